@@ -1,0 +1,77 @@
+"""Between Hydra and the library: schemas into Hydra's ConfigStore, composed config into dataclasses.
+
+Every registered schema is stored as `schema/<group>/<name>`, so each group's YAML lists only
+the values it changes and every field stays overridable (`synapse.T_g=0.1`). The composed
+config is then built into typed dataclasses, all violations reported at once, before any
+simulation starts.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import typing
+from typing import Any
+
+from hydra.core.config_store import ConfigStore
+from omegaconf import DictConfig, OmegaConf
+
+from spore_kit import registry
+from spore_kit.errors import ConfigError, Violation
+from spore_kit.experiment import Run
+from spore_kit.schema import Schema, build
+
+__all__ = ["store_schemas", "build_config"]
+
+
+def _editable(cls: type) -> DictConfig:
+    """The schema as a DictConfig Hydra can merge into (the library's dataclasses are frozen)."""
+    node = OmegaConf.structured(cls)
+
+    def thaw(n: DictConfig) -> None:
+        OmegaConf.set_readonly(n, False)
+        for key in n:
+            child = n._get_node(key)
+            if isinstance(child, DictConfig):
+                thaw(child)
+
+    thaw(node)
+    return node
+
+
+def store_schemas() -> None:
+    """Register the root schema and every group's schema with Hydra's ConfigStore."""
+    registry.import_all()
+    groups = registry.registered()
+    cs = ConfigStore.instance()
+    for group, names in groups.items():
+        for name, cls in names.items():
+            cs.store(group=f"schema/{group}", name=name, node=_editable(cls))
+    hints = typing.get_type_hints(Run)
+    root_fields = [(f.name, hints[f.name], dataclasses.field(default=f.default)) for f in dataclasses.fields(Run)]
+    root_fields += [(group, Any, dataclasses.field(default=None)) for group in groups]
+    cs.store(name="root_schema", node=_editable(dataclasses.make_dataclass("Root", root_fields)))
+
+
+def build_config(cfg: DictConfig, choices: dict[str, str]) -> tuple[Run, dict[str, Schema]]:
+    """The typed `Run` and one dataclass per group (`choices`: group -> selected name).
+
+    Raises:
+        ConfigError: every violation of every group, keys prefixed with their group.
+    """
+    data = OmegaConf.to_container(cfg, resolve=True)
+    groups = registry.registered()
+    bad: list[Violation] = []
+    built: dict[str, Any] = {}
+    top = {k: v for k, v in data.items() if k not in groups}
+    for key, cls_data in [("", top)] + [(g, data.get(g)) for g in groups if g in data]:
+        try:
+            if key == "":
+                built[key] = build(Run, cls_data)
+            else:
+                built[key] = build(registry.lookup(key, choices.get(key, "")), cls_data or {}, key + ".")
+        except ConfigError as err:
+            bad.extend(err.violations)
+    if bad:
+        raise ConfigError(bad)
+    run = built.pop("")
+    return run, built

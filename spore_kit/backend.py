@@ -1,0 +1,72 @@
+"""Brian2 code-generation set-up: Cython runtime target, compiler check, cache location, seeds.
+
+The runtime (Cython) target is the one that runs `network_operation`s, which couple the network
+to the environment; Brian2's `cpp_standalone` device silently never calls them, so it is refused.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import logging
+import os
+import shutil
+import sysconfig
+
+import brian2
+from brian2.devices.device import RuntimeDevice
+
+from spore_kit.errors import BackendError
+
+__all__ = ["configure", "require_runtime_device"]
+
+logger = logging.getLogger(__name__)
+
+
+def _compiler() -> str | None:
+    """The C++ compiler that Cython extensions would be built with, if it is on PATH."""
+    cxx = os.environ.get("CXX") or sysconfig.get_config_var("CXX") or "c++"
+    exe = cxx.split()[0]
+    return shutil.which(exe) or shutil.which("g++") or shutil.which("c++")
+
+
+def configure(target: str = "cython", cache_dir: str | None = None, seed: int | None = None) -> None:
+    """Select Brian2's code-generation target and cache, and seed Brian2's and numpy's RNGs.
+
+    Args:
+        target: "cython" (generated C++, the default) or "numpy" (slow, for debugging only).
+        cache_dir: where compiled Cython modules are kept; None keeps Brian2's default
+            (`~/.cython/brian_extensions`). Parallel jobs should each get their own.
+        seed: seed of every random number Brian2 draws (and numpy's global RNG); None leaves it.
+
+    Raises:
+        BackendError: the target is unknown, or Cython or a C++ compiler is missing.
+    """
+    if target not in ("cython", "numpy"):
+        raise BackendError(f"target must be 'cython' or 'numpy'; got {target!r}")
+    if target == "cython":
+        if importlib.util.find_spec("Cython") is None:
+            raise BackendError("the cython target needs Cython: pip install cython")
+        if _compiler() is None:
+            raise BackendError(
+                "the cython target needs a C++ compiler on PATH (g++ or clang++), e.g. "
+                "'apt-get install g++' on Debian/Ubuntu or 'xcode-select --install' on macOS"
+            )
+    require_runtime_device()
+    brian2.prefs.codegen.target = target
+    brian2.prefs.logging.file_log = False
+    if cache_dir is not None:
+        os.makedirs(cache_dir, exist_ok=True)
+        brian2.prefs.codegen.runtime.cython.cache_dir = cache_dir
+    if seed is not None:
+        brian2.seed(seed)
+
+
+def require_runtime_device() -> None:
+    """Refuse any device but runtime: standalone devices never call `network_operation`s."""
+    device = brian2.get_device()
+    if not isinstance(device, RuntimeDevice):
+        raise BackendError(
+            f"Brian2 device {type(device).__name__} is not supported: spore-kit couples the network "
+            "to its environment through network_operation, which cpp_standalone silently skips. "
+            "Use the runtime device (brian2.set_device('runtime'))."
+        )

@@ -1,0 +1,1 @@
+"""Neuron models and input layers, one module each."""

@@ -1,0 +1,301 @@
+"""SPORE: reward-based synaptic sampling (Kappel et al. 2018), as in the SPORE 2.14 NEST module.
+
+Symbols follow Kaiser et al. 2019, Eqs. (5)-(8). Per synapse i, with dt = h (1 ms):
+
+    y(t)    PSP trace of the presynaptic train, psp_scale * (f - d), tau_r / tau_m
+    e_i     e <- e*exp(-h/tau_e) + w_i * y * (z_post - rho_post*h)        (Eq. 5, per-step sum)
+    g_i     g <- g*exp(-h/tau_g) + r * e_i                                (Eq. 6, per-step sum)
+    theta_i every T_u on the absolute grid t = n*T_u, n >= 1:              (Eq. 7)
+            theta += T_u*beta*(cp*(mu - theta) + clip(c_g*g, +-max_param_change))
+                     + sqrt(2*T*T_u*beta)*N(0, 1),   clipped to [theta_min, theta_max]
+    w_i     w0*exp(theta - theta0) if theta >= 0 else 0                   (Eq. 8, module's >=)
+
+Update semantics are the module's (`synaptic_sampling_rewardgradient_synapse`): e and g are
+per-step sums without a factor h; the post neuron publishes `bap` = spike minus spike
+probability each step (0 while dead); on retraction (w becomes 0, or is 0 at t = 0) e and g are
+reset and stay frozen; a spike is transmitted with weight w (w >= 0 by construction).
+
+Choices where the module and the paper differ or the module has artefacts:
+- y is one trace per presynaptic neuron (the paper's definition), kept by the presynaptic
+  group and shared by all its synapses. The module keeps it per synapse, resets it on
+  retraction and lets it count spikes without decay while retracted, so a reforming synapse
+  sees a transient of all spikes it missed; that quirk is not reproduced. The module's
+  psp_cutoff_amplitude (f < cutoff after decay sets f = d = 0) applies to the shared trace.
+- Learning-rate annealing (paper, Sec. 2.3): beta(t) = beta * exp(-lambda * I * floor(t / I)),
+  I = anneal_interval, i.e. d beta/dt = -lambda*beta applied every I. The module has none.
+- NEST plumbing (bap/dopa trace ids, reward_transmitter) has no counterpart: the reward is the
+  shared variable `r` of the synapses, the post trace the variable `bap` of the post group.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import logging
+import math
+from collections.abc import Callable, Iterator, Sequence
+
+import numpy as np
+import pandas as pd
+from brian2 import Network, NeuronGroup, StateMonitor, Synapses, defaultclock, ms, second
+
+from spore_kit.buffers import ring_buffer_function
+from spore_kit.errors import Violation
+from spore_kit.registry import register
+from spore_kit.schema import Schema, nonnegative, ordered, positive, finite
+
+__all__ = ["SporeRule", "probe"]
+
+logger = logging.getLogger(__name__)
+
+
+@register("synapse", "spore")
+@dataclasses.dataclass(frozen=True)
+class SporeRule(Schema):
+    """Parameters of the SPORE synapse; defaults are the NEST module's (times in ms).
+
+    The paper's values (T = 0.1, beta = 1e-7, theta in [-2, 5], tau_g = 50 s, per-task tau_e
+    and cp) are set by the experiment configs, not here.
+    """
+
+    beta: float = 5e-8  # learning rate beta, per ms (module: learning_rate)
+    tau_e: float = 1000.0  # eligibility time constant tau_e, ms (module: episode_length)
+    tau_g: float = 50000.0  # reward-gradient time constant tau_g, ms (module: integration_time)
+    tau_r: float = 2.0  # PSP rise time constant, ms (module: psp_tau_rise)
+    tau_m: float = 20.0  # PSP fall time constant, ms (module: psp_tau_fall)
+    psp_cutoff: float = 1e-4  # PSP reset threshold on f (module: psp_cutoff_amplitude)
+    T: float = 0.1  # temperature T_theta (module: temperature)
+    T_g: float = 0.0  # gradient noise temperature (module: gradient_noise)
+    theta_min: float = -2.0  # module: min_param
+    theta_max: float = 5.0  # module: max_param
+    max_param_change: float = 40.0  # clip of c_g*g, Delta theta_max
+    c_e: float = 0.0  # direct gradient rate (module: direct_gradient_rate)
+    theta0: float = 3.0  # mapping offset theta_0 (module: parameter_mapping_offset)
+    w0: float = 1.0  # weight scale w_0 (module: weight_scale)
+    T_u: float = 100.0  # weight update interval, ms (module: weight_update_interval)
+    c_g: float = 1.0  # gradient scale (module: gradient_scale)
+    mu: float = 0.0  # prior mean (module: prior_mean)
+    cp: float = 1.0  # prior precision c_p (module: prior_precision)
+    simulate_retracted: bool = False  # keep integrating e, g of synapses with w = 0
+    delete_retracted: bool = False  # freeze a synapse for good at its first update with w = 0
+    anneal: bool = False  # learning-rate annealing (paper Sec. 2.3)
+    anneal_lambda: float = 8.5e-5  # lambda, per second
+    anneal_interval: float = 600.0  # I, seconds between annealing steps
+
+    def check(self) -> Iterator[Violation]:
+        yield from positive(self, "tau_e", "tau_g", "tau_r", "tau_m", "T_u", "w0", "anneal_interval")
+        yield from nonnegative(self, "beta", "psp_cutoff", "T", "T_g", "max_param_change", "cp")
+        yield from nonnegative(self, "anneal_lambda")
+        yield from finite(self, "c_e", "theta0", "c_g", "mu", "theta_min", "theta_max")
+        yield from ordered(self, "theta_min", "theta_max")
+        if self.tau_r == self.tau_m:
+            yield Violation("tau_r", self.tau_r, "must differ from tau_m (PSP scale tau_m/(tau_m - tau_r))")
+
+    def beta_at(self, t_s: float | np.ndarray) -> float | np.ndarray:
+        """The annealed learning rate beta(t) in force at simulated time t (s)."""
+        if not self.anneal:
+            return self.beta + 0 * np.asarray(t_s)
+        steps = np.floor(np.asarray(t_s) / self.anneal_interval + 1e-9)
+        return self.beta * np.exp(-self.anneal_lambda * self.anneal_interval * steps)
+
+    # --- presynaptic side: the shared PSP trace y -------------------------------------------
+
+    pre_equations = "f_psp : 1\nd_psp : 1\ny : 1"
+
+    def pre_code(self, spikes: str) -> str:
+        """Per-step update of the presynaptic trace; `spikes` is this step's spike count.
+
+        y_k is read by the synapses in step k; a spike in step k first contributes in k+1.
+        """
+        return "\n".join(
+            [
+                "f_dec = f_psp*sk_fu",
+                "d_dec = d_psp*sk_du",
+                "y = sk_psp_scale*(f_dec - d_dec)",
+                "keep = int(f_dec >= sk_psp_cutoff)",
+                f"f_psp = f_dec*keep + {spikes}",
+                f"d_psp = d_dec*keep + {spikes}",
+            ]
+        )
+
+    def pre_namespace(self, dt_ms: float) -> dict[str, float]:
+        return {
+            "sk_fu": math.exp(-dt_ms / self.tau_m),
+            "sk_du": math.exp(-dt_ms / self.tau_r),
+            "sk_psp_scale": self.tau_m / (self.tau_m - self.tau_r),
+            "sk_psp_cutoff": self.psp_cutoff,
+        }
+
+    # --- the synapse ------------------------------------------------------------------------
+
+    def synapse_equations(self) -> str:
+        lines = ["theta : 1", "w : 1", "elig : 1", "g : 1", "r : 1 (shared)"]
+        if self.c_e != 0:
+            lines.append("ge : 1")  # sum of r*e since the last update, for the direct term
+        if self.delete_retracted:
+            lines.append("deleted : 1")
+        return "\n".join(lines)
+
+    def step_code(self) -> str:
+        """Per-step e and g (Eqs. 5-6); a retracted synapse has e = 0, so it stays frozen."""
+        lines = ["elig = sk_eu*elig + w*y_pre*bap_post"]
+        if self.T_g > 0 and not self.simulate_retracted:
+            # gradient noise enters g of retracted synapses too; the module does not decay it then
+            lines.append("g = g + int(w > 0)*((sk_gu - 1)*g + r*elig)")
+        else:
+            lines.append("g = sk_gu*g + r*elig")
+        if self.c_e != 0:
+            lines.append("ge = ge + r*elig")
+        return "\n".join(lines)
+
+    def update_code(self) -> str:
+        """The T_u update of theta and w (Eqs. 7-8), on the absolute grid; t = 0 maps w only."""
+        upd = "int(t > 0*second)" + ("*(1 - deleted)" if self.delete_retracted else "")
+        lines = [
+            "beta_t = sk_beta*exp(-sk_anneal*timestep(t, sk_anneal_dt))",
+            "lr = sk_T_u*beta_t",
+            f"upd = {upd}",
+        ]
+        if self.T_g > 0:
+            lines.append("g = g + upd*sqrt(2*sk_T_g*lr)*randn()")
+        drift = "lr*(sk_cp*(sk_mu - theta) + clip(sk_c_g*g, -sk_dmax, sk_dmax))"
+        if self.c_e != 0:
+            drift += " + beta_t*sk_c_e*ge"
+        lines += [
+            f"theta_new = theta + {drift} + sqrt(2*sk_T*lr)*randn()",
+            "theta = upd*clip(theta_new, sk_theta_min, sk_theta_max) + (1 - upd)*theta",
+        ]
+        if self.c_e != 0:
+            lines.append("ge = ge*(1 - upd)")
+        lines += ["w_old = w", "w = sk_w0*exp(theta - sk_theta0)*int(theta >= 0)"]
+        if not self.simulate_retracted:
+            lines += [
+                "retract = int(w == 0)*int(w_old > 0 or t == 0*second)",
+                "elig = elig*(1 - retract)",
+                "g = g*(1 - retract)",
+            ]
+        if self.delete_retracted:
+            lines.append("deleted = deleted + (1 - deleted)*int(w == 0)")
+        return "\n".join(lines)
+
+    def synapse_namespace(self, dt_ms: float) -> dict[str, object]:
+        return {
+            "sk_eu": math.exp(-dt_ms / self.tau_e),
+            "sk_gu": math.exp(-dt_ms / self.tau_g),
+            "sk_beta": self.beta,
+            "sk_anneal": self.anneal_lambda * self.anneal_interval if self.anneal else 0.0,
+            "sk_anneal_dt": self.anneal_interval * second,
+            "sk_T_u": self.T_u,
+            "sk_T": self.T,
+            "sk_T_g": self.T_g,
+            "sk_cp": self.cp,
+            "sk_mu": self.mu,
+            "sk_c_g": self.c_g,
+            "sk_c_e": self.c_e,
+            "sk_dmax": self.max_param_change,
+            "sk_theta_min": self.theta_min,
+            "sk_theta_max": self.theta_max,
+            "sk_theta0": self.theta0,
+            "sk_w0": self.w0,
+        }
+
+    def build_synapses(
+        self, source: NeuronGroup, target: NeuronGroup, *, on_pre: str | None, dt_ms: float, name: str
+    ) -> Synapses:
+        """Plastic synapses source -> target with their per-step and T_u updates scheduled.
+
+        The source must carry `y` (see `pre_equations`), the target `bap`. Connect afterwards,
+        then set `theta`; w is mapped from theta at t = 0.
+        """
+        if not math.isclose(self.T_u / dt_ms, round(self.T_u / dt_ms)):
+            raise ValueError(f"T_u={self.T_u} ms is not a multiple of dt={dt_ms} ms")
+        syn = Synapses(
+            source,
+            target,
+            model=self.synapse_equations(),
+            on_pre=on_pre,
+            namespace=self.synapse_namespace(dt_ms),
+            multisynaptic_index="k",
+            name=name,
+        )
+        syn.run_regularly(self.step_code(), dt=dt_ms * ms, when="groups", order=10, name=f"{name}_step")
+        syn.run_regularly(self.update_code(), dt=self.T_u * ms, when="start", order=0, name=f"{name}_update")
+        return syn
+
+
+Trace = Callable[[int], float] | Sequence[float] | np.ndarray
+
+
+def _per_step(values: Trace, n_steps: int, what: str) -> np.ndarray:
+    """A trace given as a callable of the step index k or as an array, as float64 (n_steps, 1)."""
+    if callable(values):
+        arr = np.array([values(k) for k in range(n_steps)], dtype=np.float64)
+    else:
+        arr = np.asarray(values, dtype=np.float64)
+        if arr.shape != (n_steps,):
+            raise ValueError(f"{what}: expected {n_steps} values (one per step), got shape {arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{what}: values must be finite")
+    return np.ascontiguousarray(arr.reshape(n_steps, 1))
+
+
+def probe(
+    pre_spikes_ms: Sequence[float],
+    post_trace: Trace,
+    reward: Trace,
+    duration_ms: float,
+    *,
+    theta_init: float = 0.0,
+    dt_ms: float = 1.0,
+    **params: object,
+) -> pd.DataFrame:
+    """Run ONE Brian2 SPORE synapse open loop and return its state at every weight update.
+
+    It uses the same presynaptic group and synapse model as the networks. A presynaptic spike
+    at time t falls in step k = round(t/dt) and first contributes to y in step k+1.
+
+    Args:
+        pre_spikes_ms: presynaptic spike times (ms); repeated times are multiple spikes.
+        post_trace: the post neuron's `bap` (spike minus probability) per step k.
+        reward: the global reward r per step k.
+        duration_ms: simulated time; updates at t = 0, T_u, ... < duration_ms are reported.
+        theta_init: initial theta.
+        dt_ms: time step h.
+        **params: `SporeRule` fields.
+
+    Returns:
+        DataFrame with one row per weight update: t_ms, theta, w, e, g.
+    """
+    from spore_kit.neurons.spike_source import spike_source
+
+    rule = SporeRule(**params)
+    n_steps = int(round(duration_ms / dt_ms))
+    counts = np.zeros((n_steps, 1), dtype=np.int32)
+    for t in pre_spikes_ms:
+        k = int(round(t / dt_ms))
+        if not 0 <= k < n_steps:
+            raise ValueError(f"pre spike at {t} ms lies outside [0, {duration_ms}) ms")
+        counts[k, 0] += 1
+    post = ring_buffer_function("sk_probe_post", _per_step(post_trace, n_steps, "post_trace"))
+    rew = ring_buffer_function("sk_probe_reward", _per_step(reward, n_steps, "reward"))
+
+    defaultclock.dt = dt_ms * ms
+    pre = spike_source(1, ring_buffer_function("sk_probe_counts", counts), rule, dt_ms, name="sk_probe_pre")
+    target = NeuronGroup(1, "bap : 1", namespace={"sk_probe_post": post}, name="sk_probe_post_group")
+    target.run_regularly("bap = sk_probe_post(0, t_in_timesteps, 1)", when="groups", order=0)
+    syn = rule.build_synapses(pre, target, on_pre=None, dt_ms=dt_ms, name="sk_probe_syn")
+    syn.namespace["sk_probe_reward"] = rew
+    syn.connect(i=0, j=0)
+    syn.theta = theta_init
+    syn.run_regularly("r = sk_probe_reward(0, t_in_timesteps, 1)", when="groups", order=5)
+    mon = StateMonitor(syn, ["theta", "w", "elig", "g"], record=0, dt=rule.T_u * ms, when="start", order=1)
+    net = Network(pre, target, syn, mon)
+    net.run(n_steps * dt_ms * ms, namespace={})
+    return pd.DataFrame(
+        {
+            "t_ms": np.round(np.asarray(mon.t / ms) / dt_ms) * dt_ms,  # on the step grid
+            "theta": mon.theta[0],
+            "w": mon.w[0],
+            "e": mon.elig[0],
+            "g": mon.g[0],
+        }
+    )

@@ -1,0 +1,47 @@
+"""Back-end guards: standalone devices (which skip network_operation) and missing compilers."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import brian2
+import pytest
+
+from spore_kit import backend
+from spore_kit.errors import BackendError
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_cpp_standalone_is_refused():
+    brian2.set_device("cpp_standalone", build_on_run=False)
+    try:
+        with pytest.raises(BackendError, match="network_operation"):
+            backend.configure("cython")
+    finally:
+        brian2.set_device("runtime")
+        brian2.device.reinit()
+        brian2.device.activate()
+
+
+def test_missing_compiler_is_a_clear_error(monkeypatch, tmp_path):
+    monkeypatch.setenv("PATH", str(tmp_path))
+    monkeypatch.setenv("CXX", "no-such-compiler")
+    with pytest.raises(BackendError, match="C\\+\\+ compiler"):
+        backend.configure("cython")
+
+
+def test_unknown_target_is_refused():
+    with pytest.raises(BackendError, match="target"):
+        backend.configure("gpu")
+
+
+def test_network_benchmark_runs_on_a_tiny_duration():
+    out = subprocess.run(
+        [sys.executable, str(ROOT / "benchmarks" / "network_step.py"), "--seconds", "0.05", "--inputs", "8", "--per-pair", "2"],
+        capture_output=True, text=True, timeout=600,
+    )  # fmt: skip
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.count("RTF") == 2 and "SPORE / static step cost" in out.stdout

@@ -1,0 +1,100 @@
+"""The `spore-kit` command: installed names, help, early refusal of bad overrides, a real run."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pandas as pd
+import pytest
+from hydra import compose, initialize_config_module
+from hydra.errors import HydraException
+from omegaconf import open_dict
+from omegaconf.errors import OmegaConfBaseException
+
+from spore_kit.errors import ConfigError
+from spore_kit_cli.compose import build_config, store_schemas
+
+
+def _spore_kit(*args, cwd):
+    return subprocess.run(
+        [sys.executable, "-c", "from spore_kit_cli.main import main; main()", *args],
+        cwd=cwd, capture_output=True, text=True, timeout=600,
+    )  # fmt: skip
+
+
+def test_installed_under_project_names_only(tmp_path):
+    probe = "import importlib.util as u; print([bool(u.find_spec(n)) for n in ('cli', 'conf', 'spore_kit_cli', 'spore_kit_conf')])"
+    out = subprocess.run([sys.executable, "-c", probe], cwd=tmp_path, capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[False, False, True, True]"
+
+
+def test_help_lists_the_config_groups(tmp_path):
+    out = _spore_kit("--help", cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    for group in ("synapse", "network", "task"):
+        assert group in out.stdout
+
+
+def _build(overrides):
+    store_schemas()
+    with initialize_config_module("spore_kit_conf", version_base="1.3"):
+        cfg = compose("config", overrides=overrides, return_hydra_config=True)
+    choices = dict(cfg.hydra.runtime.choices)
+    with open_dict(cfg):
+        del cfg["hydra"]
+    return build_config(cfg, choices)
+
+
+BAD = [
+    ("synapse.tau_e=-1", "synapse.tau_e"),
+    ("synapse.tau_g=0", "synapse.tau_g"),
+    ("synapse.theta_min=6", "synapse.theta_min"),
+    ("synapse.T=-0.1", "synapse.T"),
+    ("synapse.beta=-1e-7", "synapse.beta"),
+    ("synapse.T_u=0", "synapse.T_u"),
+    ("synapse.cp=abc", "synapse.cp"),
+    ("synapse.tua_e=1", "synapse.tua_e"),
+    ("network.n_motor=0", "network.n_motor"),
+    ("network.motor.tau_rise_exc=20", "network.motor.tau_rise_exc"),
+    ("network.motor.dead_time=-1", "network.motor.dead_time"),
+    ("task.input_rate_hz=-5", "task.input_rate_hz"),
+    ("task=foo", "task"),
+    ("duration=0", "duration"),
+    ("duration=0.0005", "duration"),
+    ("dt=-1", "dt"),
+    ("target=gpu", "target"),
+    ("seed=1.5", "seed"),
+]
+
+
+@pytest.mark.parametrize("override, key", BAD, ids=[b[0] for b in BAD])
+def test_bad_override_is_refused_naming_the_key(override, key):
+    with pytest.raises((ConfigError, HydraException, OmegaConfBaseException)) as err:
+        _build([override])
+    assert key in str(err.value)
+    if isinstance(err.value, ConfigError):
+        assert [v[0] for v in err.value.violations] == [key]
+
+
+def test_default_config_builds():
+    run, groups = _build([])
+    assert run.duration > 0 and set(groups) == {"synapse", "network", "task"}
+    assert groups["synapse"].beta == 1e-7 and groups["network"].synapses_per_pair == 10
+
+
+def test_bad_override_exits_before_simulating(tmp_path):
+    out = _spore_kit("synapse.tau_e=-1", "synapse.theta_max=-3", cwd=tmp_path)
+    assert out.returncode != 0
+    assert "synapse.tau_e=-1.0: must be > 0" in out.stderr
+    assert "synapse.theta_min=-2.0: must be < theta_max=-3.0" in out.stderr
+    assert not (tmp_path / "outputs").exists() or not list((tmp_path / "outputs").rglob("*.parquet"))
+
+
+def test_run_writes_results_into_hydra_output_dir(tmp_path):
+    out = _spore_kit("duration=0.5", "snapshot_every=0.25", "network.synapses_per_pair=2", f"hydra.run.dir={tmp_path}/run", cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    assert f"results in {tmp_path}/run" in out.stdout
+    metrics = pd.read_parquet(tmp_path / "run" / "metrics.parquet")
+    assert list(metrics.columns) == ["t_s", "metric", "value"]
+    assert (tmp_path / "run" / ".hydra" / "config.yaml").exists()

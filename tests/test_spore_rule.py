@@ -1,0 +1,179 @@
+"""The SPORE synapse on the real Brian2 model, against the NEST module's tests and theory."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from brian2 import Network, NeuronGroup, StateMonitor, defaultclock, ms, second
+
+from spore_kit.buffers import ring_buffer_function
+from spore_kit.errors import ConfigError
+from spore_kit.neurons.spike_source import spike_source
+from spore_kit.rules.spore import SporeRule, probe
+
+# unittests/test_reward_synapse*.py of the SPORE 2.14 module: h = 1, T_u = 100, beta = 1e-4,
+# T = 0, theta(0) = 1, c_p = 1, mu = 0
+MODULE_TEST = dict(beta=1e-4, T=0.0, cp=1.0, mu=0.0)
+
+
+def test_prior_decay_matches_module_test():
+    df = probe([], lambda k: 0.0, lambda k: 0.0, 10000.0, theta_init=1.0, **MODULE_TEST)
+    assert list(df.t_ms) == [100.0 * n for n in range(100)]
+    np.testing.assert_allclose(df.theta, 0.99 ** np.arange(100), rtol=0, atol=1e-10)
+
+
+def _oracle(pre_steps, bap, reward, n_steps, theta_init, rule: SporeRule, h=1.0):
+    """Step-by-step numpy oracle of the module's update semantics (T = 0, one synapse)."""
+    fu, du = math.exp(-h / rule.tau_m), math.exp(-h / rule.tau_r)
+    scale = rule.tau_m / (rule.tau_m - rule.tau_r)
+    eu, gu = math.exp(-h / rule.tau_e), math.exp(-h / rule.tau_g)
+    lr = rule.T_u * rule.beta
+    steps_per_update = int(round(rule.T_u / h))
+    spikes = np.bincount(pre_steps, minlength=n_steps)
+    f = d = e = g = w = 0.0
+    theta = theta_init
+    rows = []
+    for k in range(n_steps):
+        if k % steps_per_update == 0:
+            if k > 0:
+                grad = min(max(rule.c_g * g, -rule.max_param_change), rule.max_param_change)
+                theta = theta + lr * (rule.cp * (rule.mu - theta) + grad)
+                theta = min(max(theta, rule.theta_min), rule.theta_max)
+            w_old = w
+            w = rule.w0 * math.exp(theta - rule.theta0) if theta >= 0 else 0.0
+            if w == 0 and (w_old != 0 or k == 0):
+                e = g = 0.0
+            rows.append((k * h, theta, w, e, g))
+        f, d = f * fu, d * du
+        y = scale * (f - d)
+        if f < rule.psp_cutoff:
+            f = d = 0.0
+        f, d = f + spikes[k], d + spikes[k]
+        e = eu * e + w * y * bap[k]
+        g = gu * g + reward[k] * e
+    return np.array(rows)
+
+
+def test_stdp_scenario_matches_numpy_oracle():
+    """test_reward_synapse_stdp without NEST artefacts: both traces a constant -0.2."""
+    params = dict(MODULE_TEST, tau_e=100.0, tau_g=10000.0)
+    spikes_ms = [10, 15, 20, 25, 50]
+    n = 10000
+    df = probe(spikes_ms, np.full(n, -0.2), np.full(n, -0.2), float(n), theta_init=1.0, **params)
+    want = _oracle(spikes_ms, np.full(n, -0.2), np.full(n, -0.2), n, 1.0, SporeRule(**params))
+    got = df[["t_ms", "theta", "w", "e", "g"]].to_numpy()
+    np.testing.assert_allclose(got, want, rtol=1e-9, atol=1e-12)
+    assert got[:, 1].max() == pytest.approx(5.0)  # theta_max is reached and holds
+
+
+def test_module_stored_table_reproduced_with_its_artefacts():
+    """The module's stored reference table, with artefact (b) of the reference doc modelled.
+
+    NEST stamps a spike at the end of its step, so its spike time t is emission in step
+    t - 1 here; the traces read 0 at steps {9, 14, 19, 24, 49}. The stored values exceed the
+    defaults theta_max = 5 and max_param_change = 40, so the test ran without either bound.
+    """
+    n = 10000
+    trace = np.full(n, -0.2)
+    trace[[9, 14, 19, 24, 49]] = 0.0
+    df = probe(
+        [9, 14, 19, 24, 49], trace, trace, float(n), theta_init=1.0,
+        tau_e=100.0, tau_g=10000.0, theta_max=100.0, max_param_change=1e9, **MODULE_TEST,
+    )  # fmt: skip
+    stored = [1.0, 1.1941197605580636, 1.5774259143750948, 2.0259103145644266, 2.4921365591257456]
+    np.testing.assert_allclose(df.theta[:5], stored, rtol=0, atol=1e-12)
+    assert df.theta.iloc[-1] == pytest.approx(19.368875639676705, abs=1e-11)
+
+
+def test_weight_map_at_theta_zero_is_positive_below_is_zero():
+    still = dict(T=0.0, cp=0.0)
+    at_zero = probe([], np.zeros(300), np.zeros(300), 300.0, theta_init=0.0, **still)
+    np.testing.assert_allclose(at_zero.w, math.exp(-3.0), rtol=1e-15)
+    below = probe([], np.zeros(300), np.zeros(300), 300.0, theta_init=-1e-12, **still)
+    assert (below.w == 0).all()
+
+
+def test_gradient_is_clipped_at_max_param_change():
+    """A huge positive gradient moves theta by exactly T_u*beta*max_param_change per update."""
+    n = 2000
+    rule = dict(T=0.0, cp=0.0, beta=1e-4, max_param_change=2.0, theta_max=50.0, tau_e=1e6, tau_g=1e6)
+    spikes = list(range(0, n, 5))
+    df = probe(spikes, np.full(n, 1.0), np.full(n, 1.0), float(n), theta_init=1.0, **rule)
+    assert (df.g.iloc[2:] > 2.0).all()
+    np.testing.assert_allclose(np.diff(df.theta.iloc[2:]), 100 * 1e-4 * 2.0, rtol=1e-12)
+
+
+def test_retraction_resets_and_freezes_e_and_g():
+    """theta falls below 0 with e, g nonzero: at that update they reset and stay 0."""
+    n = 3000
+    rule = dict(T=0.0, cp=1.0, mu=-1.0, beta=1e-4, tau_e=1e5, tau_g=1e5)
+    df = probe(list(range(0, n, 7)), np.full(n, -0.5), np.full(n, 1.0), float(n), theta_init=1.0, **rule)
+    retracted = df.w == 0
+    first = retracted.idxmax()
+    assert first > 1 and retracted.iloc[first:].all()
+    assert (df.e.iloc[first - 1] != 0) and (df.g.iloc[first - 1] != 0)
+    assert (df.e.iloc[first:] == 0).all() and (df.g.iloc[first:] == 0).all()
+
+
+def test_annealing_schedule():
+    """beta(t) = beta*exp(-lambda*I*floor(t/I)): theta moves by T_u*beta(t)*clip each update."""
+    n = 4000
+    lam, interval_s = 0.5, 1.0
+    rule = dict(
+        T=0.0, cp=0.0, beta=1e-4, max_param_change=1.0, theta_max=50.0, tau_e=1e6, tau_g=1e6,
+        anneal=True, anneal_lambda=lam, anneal_interval=interval_s,
+    )  # fmt: skip
+    df = probe(list(range(0, n, 5)), np.full(n, 1.0), np.full(n, 1.0), float(n), theta_init=1.0, **rule)
+    t_s = df.t_ms.to_numpy()[3:] / 1e3
+    want = 100 * 1e-4 * np.exp(-lam * interval_s * np.floor(t_s / interval_s + 1e-9))
+    np.testing.assert_allclose(np.diff(df.theta.to_numpy())[2:], want, rtol=1e-9)
+    assert SporeRule(**rule).beta_at(2.5) == pytest.approx(1e-4 * math.exp(-1.0))
+
+
+def test_stationary_distribution_is_the_prior():
+    """r = 0: theta is the AR(1) theta' = theta + a*(mu - theta) + sqrt(2*T*l)*N(0,1), a = l*c_p.
+
+    Its stationary law is N(mu, T/(c_p*(1 - a/2))), the discrete-time form of N(mu, T/c_p).
+    Samples of 2000 synapses at 40 update times 50 updates apart (correlation (1-a)^50 = 0.005)
+    are nearly independent: n = 80000, so the mean has s.e. sd/sqrt(n) and the variance s.e.
+    var*sqrt(2/n); tolerances are 4 s.e.
+    """
+    mu, cp, T, beta = 0.5, 2.0, 0.1, 1e-4
+    rule = SporeRule(beta=beta, cp=cp, mu=mu, T=T, theta_min=-20.0, theta_max=20.0)
+    a = rule.T_u * beta * cp
+    n_syn, burn_in, spacing, n_samples = 2000, 600, 50, 40
+    defaultclock.dt = 1 * ms
+    pre = spike_source(1, ring_buffer_function("sk_test_none", np.zeros((1, 1), np.int32)), rule, 1.0, "sk_t_pre")
+    post = NeuronGroup(1, "bap : 1", name="sk_t_post")
+    syn = rule.build_synapses(pre, post, on_pre=None, dt_ms=1.0, name="sk_t_syn")
+    syn.connect(i=0, j=0, n=n_syn)
+    syn.theta = mu
+    mon = StateMonitor(syn, "theta", record=True, dt=spacing * rule.T_u * ms, when="start", order=1)
+    Network(pre, post, syn, mon).run((burn_in + spacing * n_samples) * rule.T_u * ms, namespace={})
+    samples = mon.theta[:, mon.t >= burn_in * rule.T_u * ms].ravel()
+    n = samples.size
+    var = T / (cp * (1 - a / 2))
+    assert abs(samples.mean() - mu) < 4 * math.sqrt(var / n)
+    assert abs(samples.var() - var) < 4 * var * math.sqrt(2 / n)
+    # the shape is Gaussian: fraction within one s.d. is 0.6827, s.e. sqrt(p(1-p)/n)
+    inside = np.mean(np.abs(samples - mu) < math.sqrt(var))
+    assert abs(inside - 0.682689) < 4 * math.sqrt(0.682689 * 0.317311 / n)
+
+
+@pytest.mark.parametrize(
+    "bad, key",
+    [
+        (dict(tau_e=-1.0), "tau_e"),
+        (dict(theta_min=6.0), "theta_min"),
+        (dict(T=-0.1), "T"),
+        (dict(cp="wide"), "cp"),
+        (dict(T_u=0.0), "T_u"),
+        (dict(tau_r=20.0), "tau_r"),
+    ],
+)
+def test_bad_parameters_are_refused_naming_the_key(bad, key):
+    with pytest.raises(ConfigError) as err:
+        SporeRule(**bad)
+    assert err.value.violations[0][0] == key
