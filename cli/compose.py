@@ -17,7 +17,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from spore_kit import registry
 from spore_kit.errors import ConfigError, Violation
-from spore_kit.experiment import Run
+from spore_kit.experiment import Run, check_compatible
 from spore_kit.schema import Schema, build
 
 __all__ = ["store_schemas", "build_config"]
@@ -71,6 +71,8 @@ def build_config(cfg: DictConfig, choices: dict[str, str]) -> tuple[Run, dict[st
                 built[key] = build(registry.lookup(key, choices.get(key, "")), cls_data or {}, key + ".")
         except ConfigError as err:
             bad.extend(err.violations)
+    if not bad:
+        bad = check_compatible(built[""], built["task"], built["synapse"])
     if bad:
         raise ConfigError(bad)
     run = built.pop("")

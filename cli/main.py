@@ -33,7 +33,11 @@ def _main(cfg: DictConfig) -> None:
         print(f"spore-kit: {err}", file=sys.stderr)
         sys.exit(2)
     out_dir = hc.runtime.output_dir
-    run_experiment(run, out_dir=out_dir, **groups)
+    try:
+        run_experiment(run, out_dir=out_dir, **groups)
+    except ConfigError as err:
+        print(f"spore-kit: {err}", file=sys.stderr)
+        sys.exit(2)
     print(f"spore-kit: results in {out_dir}")
 
 

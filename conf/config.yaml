@@ -1,16 +1,24 @@
-# spore-kit: a run composes a synapse rule, a network and a task; override any key on the
-# command line (spore-kit synapse.cp=0.25 duration=60), sweep with -m.
+# spore-kit: a run composes a task with its sensor, encoder, decoder, network and synapse
+# rule. Override any key on the command line (spore-kit synapse.cp=0 duration=3600);
+# sweep with -m (spore-kit -m synapse.cp=0,0.25,1 seed=0,1,2).
 defaults:
   - root_schema
-  - synapse: spore
+  - sensor: dvs
+  - encoder: pixel_axis
+  - decoder: circular
   - network: feedforward
-  - task: openloop
+  - synapse: spore
+  - task: reaching        # selects the paper's settings of the groups above for this task
   - _self_
 
-duration: 20.0      # simulated seconds
-seed: 0             # seeds every random number: Brian2, numpy, the task
-dt: 1.0             # network time step, ms (the paper's NEST resolution)
-snapshot_every: 10.0  # simulated seconds between synapse snapshots
+duration: 500.0       # simulated seconds (the default job: about a minute of wall time)
+seed: 0               # seeds every random number: Brian2, numpy, network init, the task
+dt: 1.0               # network time step, ms (the paper's NEST resolution)
+control_dt: 10.0      # ms per control step: frames, actions and reward at 100 Hz
+reward_tau: 1.0       # s, exponential smoothing of the reward delivered to the synapses
+metrics_bin: 250.0    # s per metrics bin (the paper counts reaches per 250 s)
+snapshot_every: 250.0 # s between synapse snapshots
+progress: true
 
 hydra:
   run:

@@ -3,8 +3,15 @@
 All-to-all from `n_input` spike-source neurons (driven by a count buffer the encoder writes)
 to `n_motor` stochastic neurons, with `synapses_per_pair` parallel plastic synapses per pair
 (the paper's "mul. 10"). Initial theta ~ N(theta_init_mean, theta_init_std), clipped from
-below at theta_init_min (the paper's "N(0.8, 0.6) (clipped at 0)", read as a distribution of
-the synaptic parameter theta, since the table lists SPORE parameters).
+below at theta_init_min: the paper's "visual to motor exc. N(0.8, 0.6) (clipped at 0)" is
+read as the distribution of theta, because the SPORE module's `Connect(..., {"weight": x})`
+sets theta (its `set_weight` writes the synaptic parameter). The paper's weak-synapse counts
+do not settle the question: w < 0.07 holds initially for 22% of synapses with this reading
+and 11% with w ~ N(0.8, 0.6); the paper reports 14% (3329 of 23040) "from" the start.
+
+Optional exploration neuron (reaching, paper Table 1): Poisson noise (35 Hz) excites it
+(weight 750), every visual (pixel) input inhibits it (weights N(-500, 50)), and it excites
+every motor neuron (weight 10); it uses the motor neurons' model.
 """
 
 from __future__ import annotations
@@ -13,23 +20,38 @@ import dataclasses
 from collections.abc import Iterator
 
 import numpy as np
-from brian2 import Network, NeuronGroup, SpikeMonitor, Synapses
+from brian2 import Hz, Network, NeuronGroup, PoissonGroup, Synapses
 
-from spore_kit.buffers import ring_buffer_function
+from spore_kit.buffers import ring_buffer_function, ring_buffer_store
 from spore_kit.errors import Violation
-from spore_kit.registry import register
 from spore_kit.neurons.poisson_dbl_exp import PoissonDblExp
 from spore_kit.neurons.spike_source import spike_source
+from spore_kit.registry import register
 from spore_kit.rules.spore import SporeRule
 from spore_kit.schema import Schema, nonnegative, positive
 
-__all__ = ["FeedforwardNetwork", "SporeNetwork"]
+__all__ = ["Exploration", "FeedforwardNetwork", "SporeNetwork"]
+
+
+@dataclasses.dataclass(frozen=True)
+class Exploration(Schema):
+    """The exploration neuron that keeps a motionless agent moving (paper Table 1)."""
+
+    enabled: bool = False
+    noise_rate_hz: float = 35.0
+    w_noise: float = 750.0
+    w_inhibit_mean: float = -500.0
+    w_inhibit_std: float = 50.0
+    w_motor: float = 10.0
+
+    def check(self) -> Iterator[Violation]:
+        yield from nonnegative(self, "noise_rate_hz", "w_noise", "w_inhibit_std", "w_motor")
 
 
 @register("network", "feedforward")
 @dataclasses.dataclass(frozen=True)
 class FeedforwardNetwork(Schema):
-    """Sizes, initial parameters and neuron model of the feed-forward SPORE network."""
+    """Sizes, initial parameters and neuron models of the feed-forward SPORE network."""
 
     n_motor: int = 8
     synapses_per_pair: int = 10
@@ -37,6 +59,7 @@ class FeedforwardNetwork(Schema):
     theta_init_std: float = 0.6
     theta_init_min: float = 0.0
     motor: PoissonDblExp = dataclasses.field(default_factory=PoissonDblExp)
+    exploration: Exploration = dataclasses.field(default_factory=Exploration)
 
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "n_motor", "synapses_per_pair")
@@ -46,8 +69,9 @@ class FeedforwardNetwork(Schema):
 class SporeNetwork:
     """Brian2 objects of one feed-forward network and the buffers the closed loop exchanges.
 
-    `counts` (int32, shape (slots, n_input)) holds the input spike counts of the next
-    `slots` steps, indexed by step k % slots; `set_reward` sets the synapses' global r.
+    `counts` (int32, (slots, n_input)) holds the input spike counts of the coming `slots`
+    steps and `motor_out` (int32, (slots, n_motor)) the motor spikes of the last `slots`
+    steps, both indexed by step k % slots; `set_reward` sets the synapses' global r.
     """
 
     def __init__(
@@ -58,25 +82,52 @@ class SporeNetwork:
         dt_ms: float,
         slots: int,
         rng: np.random.Generator,
+        visual_inputs: np.ndarray | None = None,
     ):
         self.cfg, self.rule, self.dt_ms = cfg, rule, dt_ms
         self.counts = np.zeros((slots, n_input), dtype=np.int32)
+        self.motor_out = np.zeros((slots, cfg.n_motor), dtype=np.int32)
         counts_fn = ring_buffer_function("sk_input_counts", self.counts)
         self.inputs = spike_source(n_input, counts_fn, rule, dt_ms, name="sk_input")
-        self.motor: NeuronGroup = cfg.motor.build(cfg.n_motor, dt_ms, name="sk_motor")
+        self.motor: NeuronGroup = cfg.motor.build(
+            cfg.n_motor, dt_ms, name="sk_motor",
+            extra_code="_published = sk_motor_out(i, t_in_timesteps, N, z)",
+            extra_namespace={"sk_motor_out": ring_buffer_store("sk_motor_out", self.motor_out)},
+        )  # fmt: skip
         self.synapses: Synapses = rule.build_synapses(
             self.inputs, self.motor, on_pre="a_exc_post += w*n_in_pre", dt_ms=dt_ms, name="sk_plastic"
         )
         self.synapses.connect(j="k for k in range(N_post)", n=cfg.synapses_per_pair)
         theta0 = rng.normal(cfg.theta_init_mean, cfg.theta_init_std, size=len(self.synapses))
         self.synapses.theta = np.maximum(theta0, cfg.theta_init_min)
-        self.motor_spikes = SpikeMonitor(self.motor, name="sk_motor_spikes")
         self._reward = self.synapses.variables["r"].get_value()
-        self.network = Network(self.inputs, self.motor, self.synapses, self.motor_spikes)
+        self.network = Network(self.inputs, self.motor, self.synapses)
+        if cfg.exploration.enabled:
+            visual = np.arange(n_input) if visual_inputs is None else np.asarray(visual_inputs)
+            self.network.add(*self._exploration(cfg.exploration, visual, dt_ms, rng))
+
+    def _exploration(self, cfg: Exploration, visual: np.ndarray, dt_ms: float, rng: np.random.Generator):
+        noise = PoissonGroup(1, rates=cfg.noise_rate_hz * Hz, name="sk_explore_noise")
+        neuron = self.cfg.motor.build(1, dt_ms, name="sk_explore")
+        static = "w : 1 (constant)"
+        excite = Synapses(noise, neuron, static, on_pre="a_exc_post += w", name="sk_explore_excite")
+        excite.connect()
+        excite.w = cfg.w_noise
+        inhibit = Synapses(self.inputs, neuron, static, on_pre="a_inh_post += w*n_in_pre", name="sk_explore_inhibit")
+        inhibit.connect(i=visual, j=0)
+        inhibit.w = rng.normal(cfg.w_inhibit_mean, cfg.w_inhibit_std, size=len(inhibit))
+        drive = Synapses(neuron, self.motor, static, on_pre="a_exc_post += w", name="sk_explore_drive")
+        drive.connect()
+        drive.w = cfg.w_motor
+        return noise, neuron, excite, inhibit, drive
 
     def set_reward(self, r: float) -> None:
         """Set the global reward r that every synapse reads from the next step on."""
         self._reward[0] = r
+
+    def weights(self) -> np.ndarray:
+        """The current weights w (a view; copy before keeping)."""
+        return self.synapses.variables["w"].get_value()
 
     def state(self, names: tuple[str, ...] = ("theta", "w")) -> dict[str, np.ndarray]:
         """Per-synapse arrays (copies) of `names` plus the indices pre, post, k."""

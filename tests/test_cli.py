@@ -7,13 +7,10 @@ import sys
 
 import pandas as pd
 import pytest
-from hydra import compose, initialize_config_module
 from hydra.errors import HydraException
-from omegaconf import open_dict
 from omegaconf.errors import OmegaConfBaseException
 
 from spore_kit.errors import ConfigError
-from spore_kit_cli.compose import build_config, store_schemas
 
 
 def _spore_kit(*args, cwd):
@@ -32,18 +29,10 @@ def test_installed_under_project_names_only(tmp_path):
 def test_help_lists_the_config_groups(tmp_path):
     out = _spore_kit("--help", cwd=tmp_path)
     assert out.returncode == 0, out.stderr
-    for group in ("synapse", "network", "task"):
+    for group in ("synapse", "network", "task", "sensor", "encoder", "decoder"):
         assert group in out.stdout
 
 
-def _build(overrides):
-    store_schemas()
-    with initialize_config_module("spore_kit_conf", version_base="1.3"):
-        cfg = compose("config", overrides=overrides, return_hydra_config=True)
-    choices = dict(cfg.hydra.runtime.choices)
-    with open_dict(cfg):
-        del cfg["hydra"]
-    return build_config(cfg, choices)
 
 
 BAD = [
@@ -58,7 +47,15 @@ BAD = [
     ("network.n_motor=0", "network.n_motor"),
     ("network.motor.tau_rise_exc=20", "network.motor.tau_rise_exc"),
     ("network.motor.dead_time=-1", "network.motor.dead_time"),
-    ("task.input_rate_hz=-5", "task.input_rate_hz"),
+    ("task.wall_height_m=1", "task.wall_height_m"),
+    ("task.resolution=0", "task.resolution"),
+    ("sensor.model=gazebo_plgin", "sensor.model"),
+    ("sensor.contrast_threshold=0", "sensor.contrast_threshold"),
+    ("decoder.tau_ms=-100", "decoder.tau_ms"),
+    ("control_dt=2.5", "control_dt"),
+    ("metrics_bin=0.005", "metrics_bin"),
+    ("task.physics_dt=0.003", "task.physics_dt"),
+    ("synapse.T_u=100.5", "synapse.T_u"),
     ("task=foo", "task"),
     ("duration=0", "duration"),
     ("duration=0.0005", "duration"),
@@ -69,18 +66,25 @@ BAD = [
 
 
 @pytest.mark.parametrize("override, key", BAD, ids=[b[0] for b in BAD])
-def test_bad_override_is_refused_naming_the_key(override, key):
+def test_bad_override_is_refused_naming_the_key(override, key, compose_config):
     with pytest.raises((ConfigError, HydraException, OmegaConfBaseException)) as err:
-        _build([override])
+        compose_config([override])
     assert key in str(err.value)
     if isinstance(err.value, ConfigError):
         assert [v[0] for v in err.value.violations] == [key]
 
 
-def test_default_config_builds():
-    run, groups = _build([])
-    assert run.duration > 0 and set(groups) == {"synapse", "network", "task"}
-    assert groups["synapse"].beta == 1e-7 and groups["network"].synapses_per_pair == 10
+def test_default_config_builds(compose_config):
+    run, groups = compose_config([])
+    assert run.duration > 0
+    assert set(groups) == {"synapse", "network", "task", "sensor", "encoder", "decoder"}
+    assert groups["synapse"].beta == 1e-7 and groups["synapse"].tau_e == 1000.0
+    assert groups["network"].synapses_per_pair == 10 and groups["network"].exploration.enabled
+
+
+def test_did_you_mean_for_a_misspelt_choice(compose_config):
+    with pytest.raises(ConfigError, match="Did you mean 'gazebo_plugin'"):
+        compose_config(["sensor.model=gazebo_plgin"])
 
 
 def test_bad_override_exits_before_simulating(tmp_path):
@@ -92,9 +96,15 @@ def test_bad_override_exits_before_simulating(tmp_path):
 
 
 def test_run_writes_results_into_hydra_output_dir(tmp_path):
-    out = _spore_kit("duration=0.5", "snapshot_every=0.25", "network.synapses_per_pair=2", f"hydra.run.dir={tmp_path}/run", cwd=tmp_path)
+    out = _spore_kit(
+        "duration=1", "metrics_bin=0.5", "snapshot_every=0.5", "network.synapses_per_pair=2",
+        f"hydra.run.dir={tmp_path}/run", cwd=tmp_path,
+    )  # fmt: skip
     assert out.returncode == 0, out.stderr
     assert f"results in {tmp_path}/run" in out.stdout
     metrics = pd.read_parquet(tmp_path / "run" / "metrics.parquet")
     assert list(metrics.columns) == ["t_s", "metric", "value"]
-    assert (tmp_path / "run" / ".hydra" / "config.yaml").exists()
+    assert sorted(metrics.t_s.unique()) == [0.5, 1.0]
+    for name in ("config.yaml", "overrides.yaml"):
+        assert (tmp_path / "run" / ".hydra" / name).exists()
+    assert (tmp_path / "run" / "summary.png").stat().st_size > 0

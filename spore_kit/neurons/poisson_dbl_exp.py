@@ -65,8 +65,11 @@ class PoissonDblExp(Schema):
             return 0
         return max(1, int(round(self.dead_time / dt_ms)))
 
-    def build(self, n: int, dt_ms: float, name: str) -> NeuronGroup:
-        """`n` neurons; inputs go to `a_exc`/`a_inh`; `bap`, `V`, `p`, `E_sfa` are readable."""
+    def build(self, n: int, dt_ms: float, name: str, extra_code: str = "", extra_namespace: dict | None = None) -> NeuronGroup:
+        """`n` neurons; inputs go to `a_exc`/`a_inh`; `bap`, `V`, `p`, `E_sfa`, `z` are readable.
+
+        `extra_code` runs in the same per-step code after the update (e.g. publishing `z`).
+        """
         eqs = "\n".join(
             [
                 "ur_e : 1", "uf_e : 1", "ur_i : 1", "uf_i : 1",
@@ -94,7 +97,7 @@ class PoissonDblExp(Schema):
             "z = alive*int(rand() <= p)*int(rate > 0)\n"
             "bap = alive*(z - p)\n"
             "dead = dead - (1 - alive) + z*nk_dead_steps\n"
-            "E_sfa = E_sfa + z*nk_tas" + reset
+            "E_sfa = E_sfa + z*nk_tas" + reset + ("\n" + extra_code if extra_code else "")
         )
         h = dt_ms
         namespace = {
@@ -112,6 +115,7 @@ class PoissonDblExp(Schema):
             "nk_h_s": 1e-3 * h,
             "nk_dead_steps": self.dead_steps(h),
             "nk_tas": self.target_adaptation_speed,
+            **(extra_namespace or {}),
         }
         group = NeuronGroup(n, eqs, threshold="z > 0", reset="", namespace=namespace, name=name)
         group.I_e = self.I_e

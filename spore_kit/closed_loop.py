@@ -1,0 +1,119 @@
+"""The closed loop: task -> sensor -> encoder -> network -> decoder -> task, reward -> synapses.
+
+One long Brian2 `run()`; a `network_operation` at the control rate does, at each t_n = n*T_c:
+read the motor spikes of [t_{n-1}, t_n), decode them into the action for [t_n, t_{n+1}), step
+the task through that interval, turn its frame into events stamped inside the interval and
+the events into input spikes at their steps, and set the smoothed reward the synapses read.
+An event at time t in the interval reflects motion under an action decided before t_n, so
+the loop is causal; the network's first response to it comes one step later.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+from brian2 import defaultclock, ms, network_operation, second
+from tqdm import tqdm
+
+from spore_kit.metrics import BinnedMetrics
+from spore_kit.network import SporeNetwork
+from spore_kit.reward import RewardFilter
+
+__all__ = ["ClosedLoop", "LoopResult"]
+
+
+@dataclass
+class LoopResult:
+    metrics: pd.DataFrame
+    synapses: pd.DataFrame
+    timing: dict[str, float]
+
+
+class ClosedLoop:
+    """Couples one task, sensor, encoder, decoder and SPORE network for a run.
+
+    Args:
+        task, camera, encoder, decoder: built components (see their modules).
+        network: the SporeNetwork, built with `slots` = steps per control interval.
+        dt_ms, control_dt_ms: network step and control interval.
+        reward_tau_s: smoothing time constant of the delivered reward.
+        bin_s, snapshot_every_s: metric bin and synapse snapshot intervals (multiples of T_c).
+        extra_metrics: called at each bin end, returns more metrics (e.g. learning rate).
+    """
+
+    def __init__(self, task, camera, encoder, decoder, network: SporeNetwork, rng, *, dt_ms, control_dt_ms,
+                 reward_tau_s, bin_s, snapshot_every_s, extra_metrics=None):  # fmt: skip
+        self.task, self.camera, self.encoder, self.decoder, self.network = task, camera, encoder, decoder, network
+        self.dt_s, self.interval_s = dt_ms * 1e-3, control_dt_ms * 1e-3
+        self.steps = int(round(control_dt_ms / dt_ms))
+        self.bin_every = int(round(bin_s / self.interval_s))
+        self.snapshot_every = int(round(snapshot_every_s / self.interval_s))
+        self.reward = RewardFilter(reward_tau_s, self.interval_s)
+        self.metrics = BinnedMetrics(task.count_names, network.cfg.n_motor, self.interval_s)
+        self.extra_metrics = extra_metrics or (lambda t_s: {})
+        self.snapshots: list[pd.DataFrame] = []
+        self.n = 0  # control intervals done
+        self.camera.reset(task.reset(rng))
+
+    def _close_bin(self, t_s: float) -> None:
+        self.metrics.close_bin(t_s, self.network.weights(), self.extra_metrics(t_s))
+
+    def _snapshot(self, t_s: float) -> None:
+        self.snapshots.append(pd.DataFrame({"t_s": t_s, **self.network.state()}))
+
+    def control(self) -> None:
+        """One control interval, at t_n (before the network's step n*steps)."""
+        n, net = self.n, self.network
+        t_s = n * self.interval_s
+        spikes = net.motor_out.copy()
+        if n > 0:
+            self.metrics.add_motor_spikes(int(spikes.sum()))
+            if n % self.bin_every == 0:
+                self._close_bin(t_s)
+        if n % self.snapshot_every == 0:
+            self._snapshot(t_s)
+        action = self.decoder.decode(spikes)
+        result = self.task.step(action, self.interval_s)
+        events = self.camera.events(result.frame, t_s, t_s + self.interval_s)
+        self.encoder.encode(events, t_s, self.dt_s, net.counts)
+        delivered = self.reward(result.reward)
+        net.set_reward(delivered)
+        self.metrics.add_interval(result.reward, delivered, result.counts, len(events))
+        self.n += 1
+
+    def _finish(self) -> None:
+        """Account for the last interval after the run: its motor spikes, bin and snapshot."""
+        t_s = self.n * self.interval_s
+        self.metrics.add_motor_spikes(int(self.network.motor_out.sum()))
+        self._close_bin(t_s)
+        self._snapshot(t_s)  # the control step at t = duration never runs, so this is new
+
+    def run(self, duration_s: float, progress: bool = True) -> LoopResult:
+        """Simulate `duration_s` (a multiple of the control interval) in one `run()`."""
+        t0 = time.perf_counter()
+        # after the rule's T_u update (order 0), so snapshots at t include the update at t
+        op = network_operation(dt=self.interval_s * second, when="start", order=1, name="sk_control")(self.control)
+        self.network.network.add(op)
+        defaultclock.dt = self.dt_s * second
+        self.network.network.run(0 * ms, namespace={})  # compile now, so timing is the run's
+        build_s = time.perf_counter() - t0
+        bar = tqdm(total=round(duration_s, 3), unit="s", desc="simulated", disable=not progress, leave=False)
+        t1 = time.perf_counter()
+
+        def report(elapsed, completed, start, duration):
+            bar.n = round(float(completed) * duration_s, 3)
+            wall = time.perf_counter() - t1
+            bar.set_postfix(rtf=f"{bar.n / wall:.1f}x" if wall > 0 else "-", reward=f"{self.metrics.recent_reward:.3g}")
+
+        self.network.network.run(duration_s * second, namespace={}, report=report if progress else None, report_period=1 * second)
+        run_s = time.perf_counter() - t1
+        bar.close()
+        self._finish()
+        return LoopResult(
+            self.metrics.table(),
+            pd.concat(self.snapshots, ignore_index=True),
+            {"build_s": build_s, "run_s": run_s, "rtf": duration_s / run_s},
+        )

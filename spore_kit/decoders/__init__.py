@@ -1,0 +1,1 @@
+"""Decoders: turn motor spikes into actions."""

@@ -1,0 +1,49 @@
+"""Reaching decoder (paper Eq. 9): motor neurons on a circle push the ball their way.
+
+v = gain * sum_k a_k (cos beta_k, sin beta_k), beta_k = 2 k pi / N for neuron k = 1..N, where
+a_k is the neuron's activity low-pass filtered with tau (Hz). v is in m/s.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Iterator
+
+import numpy as np
+
+from spore_kit.decoders.activity import Activity
+from spore_kit.errors import Violation
+from spore_kit.registry import register
+from spore_kit.schema import Schema, nonnegative, positive
+
+__all__ = ["Circular", "CircularDecoder"]
+
+
+@register("decoder", "circular")
+@dataclasses.dataclass(frozen=True)
+class Circular(Schema):
+    """Configuration of the circular velocity decoder."""
+
+    tau_ms: float = 100.0  # low-pass time constant of the motor activities
+    gain: float = 0.05  # m/s of velocity per Hz of activity
+
+    def check(self) -> Iterator[Violation]:
+        yield from positive(self, "tau_ms")
+        yield from nonnegative(self, "gain")
+
+    def build(self, n_motor: int, dt_s: float, steps: int) -> "CircularDecoder":
+        return CircularDecoder(self, n_motor, dt_s, steps)
+
+
+class CircularDecoder:
+    """Motor spikes of one control interval -> planar velocity (m/s)."""
+
+    def __init__(self, cfg: Circular, n_motor: int, dt_s: float, steps: int):
+        self.cfg = cfg
+        self.activity = Activity(n_motor, cfg.tau_ms * 1e-3, dt_s, steps)
+        beta = 2 * np.pi * np.arange(1, n_motor + 1) / n_motor
+        self.directions = np.stack([np.cos(beta), np.sin(beta)])  # (2, N)
+
+    def decode(self, spikes: np.ndarray) -> np.ndarray:
+        """Spikes (steps, n_motor) of the last interval -> velocity (vx, vy)."""
+        return self.cfg.gain * self.directions @ self.activity.update(spikes)

@@ -1,0 +1,1 @@
+"""Encoders: turn address events into input spike counts per network time step."""

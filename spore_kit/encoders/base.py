@@ -1,0 +1,18 @@
+"""What every encoder shares: events of one control interval -> a (steps, neurons) count array."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from spore_kit.sensors.dvs import Events
+
+__all__ = ["event_steps"]
+
+
+def event_steps(events: Events, t0_s: float, dt_s: float, n_steps: int) -> np.ndarray:
+    """The network step of the interval [t0_s, t0_s + n_steps*dt_s) each event falls into.
+
+    An event stamped exactly at the interval's end (a frame time) goes to its last step.
+    """
+    steps = np.floor((events.t_s - t0_s) / dt_s + 1e-9).astype(np.int64)
+    return np.clip(steps, 0, n_steps - 1)

@@ -1,0 +1,49 @@
+"""Reaching encoder (paper Sec. 3.1.1): one neuron per pixel plus one per row and per column.
+
+Neuron layout for a W x H sensor: pixel (x, y) -> y*W + x; row y -> W*H + y; column x ->
+W*H + H + x (16 x 16 + 2 x 16 = 288 for the paper). ON and OFF events are merged. Every event
+is one spike of its pixel neuron, its row neuron and its column neuron, at the network step of
+its time stamp.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from spore_kit.encoders.base import event_steps
+from spore_kit.registry import register
+from spore_kit.schema import Schema
+from spore_kit.sensors.dvs import Events
+
+__all__ = ["PixelAxis", "PixelAxisEncoder"]
+
+
+@register("encoder", "pixel_axis")
+@dataclasses.dataclass(frozen=True)
+class PixelAxis(Schema):
+    """Pixel neurons plus axis-feature neurons; no parameters beyond the sensor's shape."""
+
+    def build(self, frame_shape: tuple[int, int]) -> "PixelAxisEncoder":
+        return PixelAxisEncoder(*frame_shape)
+
+
+class PixelAxisEncoder:
+    """Events -> spike counts of pixel, row and column neurons."""
+
+    def __init__(self, height: int, width: int):
+        self.height, self.width = height, width
+        self.n_neurons = width * height + height + width
+        self.pixel_neurons = np.arange(width * height)
+
+    def encode(self, events: Events, t0_s: float, dt_s: float, counts: np.ndarray) -> None:
+        """Overwrite `counts` (steps, n_neurons) with the spikes of `events`."""
+        counts[:] = 0
+        if len(events) == 0:
+            return
+        step = event_steps(events, t0_s, dt_s, counts.shape[0])
+        w, h = self.width, self.height
+        pixel = events.y.astype(np.int64) * w + events.x
+        for neuron in (pixel, w * h + events.y.astype(np.int64), w * h + h + events.x.astype(np.int64)):
+            np.add.at(counts, (step, neuron), 1)

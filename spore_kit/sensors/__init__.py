@@ -1,0 +1,1 @@
+"""Sensors: turn rendered frames into what the agent perceives (address events)."""

@@ -1,0 +1,126 @@
+"""Event camera (DVS) emulated from rendered frames.
+
+Two models, selected by `model`:
+
+- "log" (default): per-pixel log-intensity reference, L = ln(I + log_eps) with I in gray
+  levels 0..255. Each frame, a pixel whose L moved n contrast thresholds C from its reference
+  emits n events of that polarity and its reference moves by n*C. Event times interpolate the
+  crossings linearly between the two frames, so counts barely depend on the frame rate.
+- "gazebo_plugin": the paper-era Gazebo DVS plugin (gazebo_dvs_plugin after commit 69211a8):
+  8-bit linear intensity, per-pixel reference updated only where an event fired (it snaps to
+  the current value), strictly-greater threshold, at most one event per pixel per frame, all
+  events stamped with the frame's time.
+
+Polarity is +1 (ON, brighter) or -1 (OFF). The first frame only sets the reference; a still
+scene gives no events.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Iterator
+
+import numpy as np
+
+from spore_kit.errors import Violation, choice_error
+from spore_kit.registry import register
+from spore_kit.schema import Schema, positive
+
+__all__ = ["DVS", "EventCamera", "Events"]
+
+MODELS = ("log", "gazebo_plugin")
+
+
+@dataclasses.dataclass(frozen=True)
+class Events:
+    """Address events of one frame interval: pixel column x, row y, polarity, time (s)."""
+
+    x: np.ndarray
+    y: np.ndarray
+    polarity: np.ndarray
+    t_s: np.ndarray
+
+    def __len__(self) -> int:
+        return int(self.x.size)
+
+
+@register("sensor", "dvs")
+@dataclasses.dataclass(frozen=True)
+class DVS(Schema):
+    """Configuration of the emulated event camera."""
+
+    model: str = "log"
+    contrast_threshold: float = 0.2  # log model: C, in units of ln intensity
+    log_eps: float = 1.0  # log model: L = ln(I + log_eps)
+    intensity_threshold: int = 10  # gazebo_plugin model: gray levels (the plugin README's 10)
+
+    def check(self) -> Iterator[Violation]:
+        if self.model not in MODELS:
+            yield choice_error("model", self.model, MODELS)
+        yield from positive(self, "contrast_threshold", "log_eps")
+        if not 0 <= self.intensity_threshold < 255:
+            yield Violation("intensity_threshold", self.intensity_threshold, "must be in [0, 255)")
+
+    def build(self) -> "EventCamera":
+        return EventCamera(self)
+
+
+class EventCamera:
+    """Stateful DVS emulator: `reset(frame)`, then `events(frame, t0, t1)` per frame."""
+
+    def __init__(self, cfg: DVS):
+        self.cfg = cfg
+        self.reference: np.ndarray | None = None
+        self.previous: np.ndarray | None = None
+
+    def _level(self, frame: np.ndarray) -> np.ndarray:
+        if self.cfg.model == "log":
+            return np.log(frame.astype(np.float64) + self.cfg.log_eps)
+        return np.clip(np.rint(frame), 0, 255).astype(np.int16)  # uint8 image, signed to subtract
+
+    def reset(self, frame: np.ndarray) -> None:
+        """The first frame only initialises the per-pixel reference."""
+        self.reference = self._level(frame)
+        self.previous = self.reference.copy()
+
+    def events(self, frame: np.ndarray, t0_s: float, t1_s: float) -> Events:
+        """Events between the previous frame (time t0_s) and `frame` (time t1_s)."""
+        if self.reference is None:
+            raise RuntimeError("EventCamera.events called before reset(frame)")
+        level = self._level(frame)
+        if self.cfg.model == "log":
+            ev = self._log_events(level, t0_s, t1_s)
+        else:
+            ev = self._gazebo_events(level, t1_s)
+        self.previous = level
+        return ev
+
+    def _log_events(self, level: np.ndarray, t0_s: float, t1_s: float) -> Events:
+        c = self.cfg.contrast_threshold
+        delta = level - self.reference
+        n = np.floor(np.abs(delta) / c).astype(np.int64)
+        ys, xs = np.nonzero(n)
+        counts = n[ys, xs]
+        sign = np.sign(delta[ys, xs])
+        self.reference[ys, xs] += sign * counts * c
+        # the j-th event of a pixel (j = 1..n) crosses reference + sign*j*C; interpolate its time
+        rep = np.repeat(np.arange(ys.size), counts)
+        j = np.arange(rep.size) - np.repeat(np.cumsum(counts) - counts, counts) + 1
+        y, x, s = ys[rep], xs[rep], sign[rep]
+        ref0 = level[y, x] - delta[y, x]  # reference before this frame
+        crossing = ref0 + s * j * c
+        prev, cur = self.previous[y, x], level[y, x]
+        span = np.where(cur != prev, cur - prev, 1.0)
+        frac = np.clip((crossing - prev) / span, 0.0, 1.0)
+        t = t0_s + frac * (t1_s - t0_s)
+        order = np.argsort(t, kind="stable")
+        return Events(x[order], y[order], s[order].astype(np.int8), t[order])
+
+    def _gazebo_events(self, level: np.ndarray, t1_s: float) -> Events:
+        thr = self.cfg.intensity_threshold
+        diff = level - self.reference  # the plugin's saturating uint8 differences, signed
+        on, off = diff > thr, -diff > thr
+        self.reference[on | off] = level[on | off]  # ref += pos where fired, ref -= neg where fired
+        ys, xs = np.nonzero(on | off)
+        pol = np.where(on[ys, xs], 1, -1).astype(np.int8)
+        return Events(xs, ys, pol, np.full(xs.size, t1_s))

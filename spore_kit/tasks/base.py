@@ -1,0 +1,45 @@
+"""The contract every task fulfils, so that the closed-loop runner never knows which it drives.
+
+Like Gymnasium's `Env`, but in continuous simulated time: `step(action, duration_s)` holds
+the action for `duration_s`, then returns the camera frame at the end of the interval, the
+task's raw reward for the interval and counts of task events (reaches, resets, ...).
+Randomness comes only from the generator passed to `reset`.
+"""
+
+from __future__ import annotations
+
+import abc
+import dataclasses
+
+import numpy as np
+
+__all__ = ["StepResult", "Task"]
+
+
+@dataclasses.dataclass(frozen=True)
+class StepResult:
+    """What one control interval of a task gives back."""
+
+    frame: np.ndarray  # (height, width) float32 gray levels 0..255, at the end of the interval
+    reward: float  # the task's raw reward r(t) for the interval
+    counts: dict[str, int]  # task events in the interval, e.g. {"reaches": 1}
+    info: dict[str, float]  # ground truth for analysis (positions, errors), not seen by the agent
+
+
+class Task(abc.ABC):
+    """A simulated robot with a camera. Subclasses set `frame_shape` and `count_names`."""
+
+    frame_shape: tuple[int, int]
+    count_names: tuple[str, ...]
+
+    @abc.abstractmethod
+    def reset(self, rng: np.random.Generator) -> np.ndarray:
+        """Put the robot at its start, keep `rng` for all later randomness; return the frame."""
+
+    @abc.abstractmethod
+    def step(self, action: np.ndarray, duration_s: float) -> StepResult:
+        """Hold `action` for `duration_s` of simulated time."""
+
+    @abc.abstractmethod
+    def close(self) -> None:
+        """Release the simulator."""

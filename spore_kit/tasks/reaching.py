@@ -1,0 +1,181 @@
+"""Reaching (Kaiser et al. 2019, Sec. 3.1.1): push a ball to the centre of a walled plane.
+
+## Arena
+A 20 m x 20 m plane enclosed by 4 m walls (taller than the 2 m ball, which a planar velocity
+would push over lower walls); the goal is the centre disc of radius `goal_radius_m` (2 m).
+
+## Action
+Planar velocity (vx, vy) in m/s, held for the control interval, set on the ball before every
+physics step (like Gazebo's Planar Move plugin); walls stop it.
+
+## Sensor
+A camera `resolution` x `resolution` (16 x 16) high above the centre, seeing the whole plane
+(a telephoto perspective: an orthographic projection renders blank in TinyRenderer). Image
+row 0 is +y, column 0 is -x.
+
+## Reward
+r = 35*sqrt(r_v)*(r_beta + 1)^5, r_beta = 1 - beta_err/beta_lim_deg if beta_err < beta_lim_deg
+else 0, r_v = |v| if |v| > v_lim_mps else 0; beta_err is the angle between the direction to
+the goal and the direction the ball moved in the interval, v its mean velocity.
+
+## Reset
+When the ball's centre is within `goal_radius_m` of the centre it counts as a reach and is
+teleported to a uniformly random position at least `reset_min_distance_m` from the centre.
+The agent is not told (it only sees the abrupt change in its input).
+
+## Version history
+- v0: first version.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Iterator
+
+import numpy as np
+import pybullet
+
+from spore_kit.errors import Violation
+from spore_kit.registry import register
+from spore_kit.schema import Schema, nonnegative, positive
+from spore_kit.tasks.base import StepResult, Task
+
+__all__ = ["Reaching", "ReachingTask", "reaching_reward"]
+
+
+@register("task", "reaching")
+@dataclasses.dataclass(frozen=True)
+class Reaching(Schema):
+    """Configuration of the reaching task (lengths in m, angles in degrees)."""
+
+    arena_m: float = 20.0
+    wall_height_m: float = 4.0
+    ball_radius_m: float = 2.0
+    goal_radius_m: float = 2.0
+    reset_min_distance_m: float = 4.0  # a reset puts the ball this far from the centre at least
+    resolution: int = 16
+    physics_dt: float = 0.01  # s per pybullet step; a control interval must be a multiple
+    beta_lim_deg: float = 45.0
+    v_lim_mps: float = 0.1
+
+    def check(self) -> Iterator[Violation]:
+        yield from positive(self, "arena_m", "wall_height_m", "ball_radius_m", "goal_radius_m", "resolution")
+        yield from positive(self, "physics_dt", "beta_lim_deg")
+        yield from nonnegative(self, "v_lim_mps")
+        if self.wall_height_m <= self.ball_radius_m:
+            yield Violation("wall_height_m", self.wall_height_m, "must exceed ball_radius_m (a pushed ball climbs low walls)")
+        free = self.arena_m / 2 - self.ball_radius_m
+        if not self.goal_radius_m < self.reset_min_distance_m <= free:
+            yield Violation(
+                "reset_min_distance_m", self.reset_min_distance_m,
+                f"must be in (goal_radius_m, arena_m/2 - ball_radius_m] = ({self.goal_radius_m}, {free}]",
+            )  # fmt: skip
+
+    def build(self) -> "ReachingTask":
+        return ReachingTask(self)
+
+
+def reaching_reward(velocity: np.ndarray, to_goal: np.ndarray, beta_lim_deg: float, v_lim_mps: float) -> float:
+    """The paper's reward for moving with `velocity` when the goal lies along `to_goal`."""
+    speed = float(np.hypot(*velocity))
+    if speed <= v_lim_mps or speed == 0:
+        return 0.0
+    cos = float(np.dot(velocity, to_goal)) / (speed * float(np.hypot(*to_goal)) or 1.0)
+    beta_err = math.degrees(math.acos(min(1.0, max(-1.0, cos))))
+    r_beta = 1 - beta_err / beta_lim_deg if beta_err < beta_lim_deg else 0.0
+    return 35.0 * math.sqrt(speed) * (r_beta + 1) ** 5
+
+
+class ReachingTask(Task):
+    """The pybullet scene of the reaching task (DIRECT mode, TinyRenderer)."""
+
+    count_names = ("reaches",)
+
+    def __init__(self, cfg: Reaching):
+        self.cfg = cfg
+        self.frame_shape = (cfg.resolution, cfg.resolution)
+        self.rng = np.random.default_rng(0)
+        self.client = pybullet.connect(pybullet.DIRECT)
+        self._build_scene()
+
+    def _body(self, mass, shape, size, rgba, pos, visual_size=None):
+        c = self.client
+        if shape == pybullet.GEOM_SPHERE:
+            col = pybullet.createCollisionShape(shape, radius=size, physicsClientId=c)
+            vis = pybullet.createVisualShape(shape, radius=size, rgbaColor=rgba, physicsClientId=c)
+        else:
+            col = pybullet.createCollisionShape(shape, halfExtents=size, physicsClientId=c)
+            vis = pybullet.createVisualShape(shape, halfExtents=visual_size or size, rgbaColor=rgba, physicsClientId=c)
+        return pybullet.createMultiBody(mass, col, vis, basePosition=pos, physicsClientId=c)
+
+    def _build_scene(self) -> None:
+        cfg, c = self.cfg, self.client
+        half, h = cfg.arena_m / 2, cfg.wall_height_m / 2
+        pybullet.setGravity(0, 0, -9.81, physicsClientId=c)
+        pybullet.setTimeStep(cfg.physics_dt, physicsClientId=c)
+        # the visual ground extends past the field of view: TinyRenderer's background is white
+        self._body(0, pybullet.GEOM_BOX, [half, half, 0.5], [0.3, 0.3, 0.3, 1], [0, 0, -0.5], [4 * half, 4 * half, 0.5])
+        for x, y, hx, hy in ((half + 0.25, 0, 0.25, half + 0.5), (-half - 0.25, 0, 0.25, half + 0.5),
+                             (0, half + 0.25, half + 0.5, 0.25), (0, -half - 0.25, half + 0.5, 0.25)):  # fmt: skip
+            self._body(0, pybullet.GEOM_BOX, [hx, hy, h], [0.15, 0.15, 0.15, 1], [x, y, h])
+        self.ball = self._body(1.0, pybullet.GEOM_SPHERE, cfg.ball_radius_m, [1, 1, 1, 1], [0, 0, cfg.ball_radius_m])
+        pybullet.changeDynamics(self.ball, -1, lateralFriction=0.0, physicsClientId=c)
+        height = 25.0 * cfg.arena_m
+        self.view = pybullet.computeViewMatrix([0, 0, height], [0, 0, 0], [0, 1, 0], physicsClientId=c)
+        fov = 2 * math.degrees(math.atan((half + 0.5) / (height - cfg.wall_height_m)))
+        self.proj = pybullet.computeProjectionMatrixFOV(fov, 1.0, height / 2, 2 * height, physicsClientId=c)
+
+    def position(self) -> np.ndarray:
+        """Ball centre (x, y) in m."""
+        pos, _ = pybullet.getBasePositionAndOrientation(self.ball, physicsClientId=self.client)
+        return np.array(pos[:2])
+
+    def _place(self, xy: np.ndarray) -> None:
+        pybullet.resetBasePositionAndOrientation(
+            self.ball, [float(xy[0]), float(xy[1]), self.cfg.ball_radius_m], [0, 0, 0, 1], physicsClientId=self.client
+        )
+        pybullet.resetBaseVelocity(self.ball, [0, 0, 0], [0, 0, 0], physicsClientId=self.client)
+
+    def _random_position(self) -> np.ndarray:
+        free = self.cfg.arena_m / 2 - self.cfg.ball_radius_m
+        while True:
+            xy = self.rng.uniform(-free, free, size=2)
+            if np.hypot(*xy) >= self.cfg.reset_min_distance_m:
+                return xy
+
+    def render(self) -> np.ndarray:
+        """The camera frame: float32 gray levels 0..255 (mean of R, G, B)."""
+        n = self.cfg.resolution
+        _, _, rgba, _, _ = pybullet.getCameraImage(
+            n, n, self.view, self.proj, renderer=pybullet.ER_TINY_RENDERER, physicsClientId=self.client
+        )
+        rgb = np.asarray(rgba, dtype=np.float32).reshape(n, n, 4)[:, :, :3]
+        return rgb.mean(axis=2)
+
+    def reset(self, rng: np.random.Generator) -> np.ndarray:
+        self.rng = rng
+        self._place(self._random_position())
+        return self.render()
+
+    def step(self, action: np.ndarray, duration_s: float) -> StepResult:
+        cfg, c = self.cfg, self.client
+        n_steps = int(round(duration_s / cfg.physics_dt))
+        start = self.position()
+        vx, vy = float(action[0]), float(action[1])
+        for _ in range(n_steps):
+            pybullet.resetBaseVelocity(self.ball, [vx, vy, 0.0], [0, 0, 0], physicsClientId=c)
+            pybullet.stepSimulation(physicsClientId=c)
+        end = self.position()
+        velocity = (end - start) / duration_s
+        reward = reaching_reward(velocity, -start, cfg.beta_lim_deg, cfg.v_lim_mps)
+        reached = bool(np.hypot(*end) < cfg.goal_radius_m)
+        if reached:
+            self._place(self._random_position())
+        x, y = end
+        return StepResult(self.render(), reward, {"reaches": int(reached)}, {"x_m": x, "y_m": y})
+
+    def close(self) -> None:
+        if self.client is not None and pybullet.isConnected(self.client):
+            pybullet.disconnect(self.client)
+        self.client = None
