@@ -72,7 +72,7 @@ def build_config(cfg: DictConfig, choices: dict[str, str]) -> tuple[Run, dict[st
         except ConfigError as err:
             bad.extend(err.violations)
     if not bad:
-        bad = check_compatible(built[""], built["task"], built["synapse"])
+        bad = check_compatible(built[""], built["task"], built["encoder"], built["synapse"])
     if bad:
         raise ConfigError(bad)
     run = built.pop("")

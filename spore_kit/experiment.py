@@ -64,9 +64,9 @@ class Run(Schema):
                 yield Violation(key, value, f"must be a multiple of control_dt={self.control_dt} ms")
 
 
-def check_compatible(run: Run, task, synapse: SporeRule) -> list[Violation]:
-    """Rules across groups: control interval vs physics step, T_u vs dt."""
-    bad = []
+def check_compatible(run: Run, task, encoder, synapse: SporeRule) -> list[Violation]:
+    """Rules across groups: control interval vs physics step, T_u vs dt, sensor vs encoder."""
+    bad = list(getattr(encoder, "check_frame", lambda shape: ())(task.frame_shape))
     physics = getattr(task, "physics_dt", None)
     if physics and not _multiple(run.control_dt * 1e-3, physics):
         bad.append(Violation("task.physics_dt", physics, f"must divide control_dt={run.control_dt} ms"))
@@ -79,7 +79,7 @@ def run_experiment(
     run: Run, *, task, sensor, encoder, decoder, network: FeedforwardNetwork, synapse: SporeRule, out_dir: str | Path
 ) -> dict[str, Path]:
     """Simulate one closed-loop run and write its tables and figure into `out_dir`."""
-    bad = check_compatible(run, task, synapse)
+    bad = check_compatible(run, task, encoder, synapse)
     if bad:
         raise ConfigError(bad)
     out = Path(out_dir)
@@ -95,7 +95,7 @@ def run_experiment(
             env, sensor.build(), coder, decoder.build(network.n_motor, run.dt * 1e-3, slots), net,
             np.random.default_rng(seeds[1]), dt_ms=run.dt, control_dt_ms=run.control_dt,
             reward_tau_s=run.reward_tau, bin_s=run.metrics_bin, snapshot_every_s=run.snapshot_every,
-            extra_metrics=lambda t_s: {"learning_rate": float(synapse.beta_at(t_s))},
+            extra_metrics=lambda t_s: {"learning_rate": float(synapse.beta_at(t_s)), **env.bin_metrics()},
         )  # fmt: skip
         result = loop.run(run.duration, progress=run.progress)
     finally:

@@ -40,6 +40,10 @@ class Task(abc.ABC):
     def step(self, action: np.ndarray, duration_s: float) -> StepResult:
         """Hold `action` for `duration_s` of simulated time."""
 
+    def bin_metrics(self) -> dict[str, float]:
+        """Task metrics of the metrics bin ending now (and start the next bin)."""
+        return {}
+
     @abc.abstractmethod
     def close(self) -> None:
         """Release the simulator."""

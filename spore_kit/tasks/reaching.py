@@ -72,6 +72,10 @@ class Reaching(Schema):
                 f"must be in (goal_radius_m, arena_m/2 - ball_radius_m] = ({self.goal_radius_m}, {free}]",
             )  # fmt: skip
 
+    @property
+    def frame_shape(self) -> tuple[int, int]:
+        return (self.resolution, self.resolution)
+
     def build(self) -> "ReachingTask":
         return ReachingTask(self)
 

@@ -1,0 +1,26 @@
+# @package _global_
+# The paper's lane-following task (Sec. 3.1.2):  spore-kit task=lane_following synapse.cp=0.25
+# The constant-learning-rate control of the paper:  ... synapse.anneal=false
+defaults:
+  - /schema/task/lane_following@task
+  - override /sensor: dvs
+  - override /encoder: pooled
+  - override /decoder: steering
+  - override /network: feedforward
+  - _self_
+
+task:
+  vehicle: bicycle       # or racecar: pybullet's racecar with physics
+  speed_mps: 1.0
+  width: 128
+  height: 32
+synapse:
+  tau_e: 2000.0          # episode length 2 s (lane following)
+  cp: 0.25               # the paper's medium prior
+  anneal: true           # d beta/dt = -lambda*beta every 10 min
+  anneal_lambda: 8.5e-5
+  anneal_interval: 600.0
+network:
+  synapses_per_pair: 1   # 64 x 8 = 512 synapses
+  exploration:
+    enabled: false

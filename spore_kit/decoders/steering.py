@@ -1,0 +1,74 @@
+"""Lane-following decoder (paper Sec. 3.1.2): two populations pull the steering their way.
+
+a_L = sum of the first N/2 motor activities, a_R = sum of the others (Hz, low-pass tau). The
+paper writes r = (a_L - a_R)/(a_L + a_R) but gives decision boundaries r = {-10, -2.5, 2.5, 10},
+which a normalised ratio in [-1, 1] never reaches, and also calls the command "the difference
+of activity between these two populations". Default `mode=difference`: r = a_L - a_R (Hz)
+with those boundaries; `mode=ratio` uses the normalised ratio with `ratio_boundaries`.
+r is discretised into `commands_deg` (five, from below the first boundary to above the
+last); a positive angle turns left, so the first population steers left.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Iterator
+
+import numpy as np
+
+from spore_kit.decoders.activity import Activity
+from spore_kit.errors import Violation, choice_error
+from spore_kit.registry import register
+from spore_kit.schema import Schema, positive
+
+__all__ = ["Steering", "SteeringDecoder"]
+
+MODES = ("difference", "ratio")
+
+
+@register("decoder", "steering")
+@dataclasses.dataclass(frozen=True)
+class Steering(Schema):
+    """Configuration of the steering decoder."""
+
+    tau_ms: float = 100.0
+    mode: str = "difference"
+    boundaries: list = dataclasses.field(default_factory=lambda: [-10.0, -2.5, 2.5, 10.0])
+    ratio_boundaries: list = dataclasses.field(default_factory=lambda: [-0.5, -0.1, 0.1, 0.5])
+    commands_deg: list = dataclasses.field(default_factory=lambda: [-30.0, -15.0, 0.0, 15.0, 30.0])
+
+    def check(self) -> Iterator[Violation]:
+        yield from positive(self, "tau_ms")
+        if self.mode not in MODES:
+            yield choice_error("mode", self.mode, MODES)
+        for key in ("boundaries", "ratio_boundaries"):
+            b = list(getattr(self, key))
+            if len(b) != len(self.commands_deg) - 1 or b != sorted(b):
+                yield Violation(key, b, f"must be {len(self.commands_deg) - 1} increasing values (one fewer than commands_deg)")
+
+    def build(self, n_motor: int, dt_s: float, steps: int) -> "SteeringDecoder":
+        return SteeringDecoder(self, n_motor, dt_s, steps)
+
+
+class SteeringDecoder:
+    """Motor spikes of one control interval -> steering angle (deg)."""
+
+    def __init__(self, cfg: Steering, n_motor: int, dt_s: float, steps: int):
+        self.cfg, self.half = cfg, n_motor // 2
+        self.activity = Activity(n_motor, cfg.tau_ms * 1e-3, dt_s, steps)
+        self.bounds = np.asarray(cfg.boundaries if cfg.mode == "difference" else cfg.ratio_boundaries, float)
+        self.commands = np.asarray(cfg.commands_deg, float)
+
+    def signal(self, a: np.ndarray) -> float:
+        """The decision variable r from the activities a."""
+        left, right = a[: self.half].sum(), a[self.half :].sum()
+        if self.cfg.mode == "difference":
+            return float(left - right)
+        return float((left - right) / (left + right)) if left + right > 0 else 0.0
+
+    def command(self, r: float) -> float:
+        """The steering angle (deg) of decision value r; a boundary value takes the upper class."""
+        return float(self.commands[np.searchsorted(self.bounds, r, side="right")])
+
+    def decode(self, spikes: np.ndarray) -> np.ndarray:
+        return np.array([self.command(self.signal(self.activity.update(spikes)))])

@@ -1,0 +1,188 @@
+"""Lane following (Kaiser et al. 2019, Sec. 3.1.2): keep a car on the right lane of a track.
+
+## Track
+A closed road of two lanes (`track`, config data: straights and arcs with a left-right
+chicane), white edge lines and a dashed centre line, drawn as a procedurally generated ground
+texture. Ground truth comes from the parametric centre line (`tasks/track.py`).
+
+## Action
+A front steering angle in degrees (positive = left), held for the control interval; the
+speed is constant. `vehicle=bicycle` (default) is an exact kinematic bicycle;
+`vehicle=racecar` drives pybullet's racecar with physics (steps of `physics_dt`).
+
+## Sensor
+A `width` x `height` (128 x 32) forward camera on the car, posed from (x, y, yaw) only, so
+chassis pitch does not shake it; TinyRenderer.
+
+## Reward
+r = exp(-0.03*beta_err^2) * exp(-70*d_err^2), beta_err the heading error to the lane in
+degrees, d_err the distance to the right lane's centre in m: it halves at about 5 deg or 0.1 m.
+
+## Reset
+Leaving the road (|lateral offset| > lane_width_m from the centre line) puts the car back at
+the fixed start (s = 0, right lane centre, along the lane); the agent is not told.
+
+## Version history
+- v0: first version.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import shutil
+import tempfile
+from collections.abc import Iterator
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pybullet
+
+from spore_kit.errors import Violation, choice_error
+from spore_kit.registry import register
+from spore_kit.schema import Schema, positive, within
+from spore_kit.tasks.base import StepResult, Task
+from spore_kit.tasks.track import Track, TrackGeometry
+from spore_kit.tasks.vehicles import Bicycle, Racecar
+
+__all__ = ["LaneFollowing", "LaneFollowingTask", "lane_reward"]
+
+VEHICLES = ("bicycle", "racecar")
+
+
+@register("task", "lane_following")
+@dataclasses.dataclass(frozen=True)
+class LaneFollowing(Schema):
+    """Configuration of the lane-following task (m, s, degrees)."""
+
+    track: Track = dataclasses.field(default_factory=Track)
+    vehicle: str = "bicycle"
+    speed_mps: float = 1.0
+    wheelbase_m: float = 0.325  # pybullet's racecar
+    physics_dt: float = 0.002  # s per racecar physics step (the bicycle integrates exactly)
+    width: int = 128
+    height: int = 32
+    camera_height_m: float = 0.3
+    camera_forward_m: float = 0.1  # ahead of the pose reference point
+    camera_pitch_deg: float = 20.0  # down from the horizon
+    camera_fov_deg: float = 22.0  # vertical field of view
+
+    def check(self) -> Iterator[Violation]:
+        if self.vehicle not in VEHICLES:
+            yield choice_error("vehicle", self.vehicle, VEHICLES)
+        yield from positive(self, "speed_mps", "wheelbase_m", "physics_dt", "width", "height", "camera_height_m")
+        yield from within(self, "camera_fov_deg", 1.0, 170.0)
+        if self.camera_pitch_deg - self.camera_fov_deg / 2 <= 0:
+            yield Violation("camera_pitch_deg", self.camera_pitch_deg, "must exceed camera_fov_deg/2 (no sky in view)")
+
+    @property
+    def frame_shape(self) -> tuple[int, int]:
+        return (self.height, self.width)
+
+    def build(self) -> "LaneFollowingTask":
+        return LaneFollowingTask(self)
+
+
+def lane_reward(beta_err_deg: float, d_err_m: float) -> float:
+    """The paper's lane reward exp(-0.03*beta^2) * exp(-70*d^2)."""
+    return math.exp(-0.03 * beta_err_deg**2) * math.exp(-70.0 * d_err_m**2)
+
+
+class LaneFollowingTask(Task):
+    """The pybullet scene of the lane-following task (DIRECT mode)."""
+
+    count_names = ("resets",)
+
+    def __init__(self, cfg: LaneFollowing):
+        self.cfg = cfg
+        self.frame_shape = (cfg.height, cfg.width)
+        self.geometry = TrackGeometry(cfg.track)
+        self.client = pybullet.connect(pybullet.DIRECT)
+        self._tmp = Path(tempfile.mkdtemp(prefix="spore_kit_track_"))
+        self._ground()
+        if cfg.vehicle == "racecar":
+            pybullet.setGravity(0, 0, -9.81, physicsClientId=self.client)
+            pybullet.setTimeStep(cfg.physics_dt, physicsClientId=self.client)
+            self.vehicle = Racecar(self.client, cfg.speed_mps, cfg.wheelbase_m, cfg.physics_dt)
+        else:
+            self.vehicle = Bicycle(cfg.speed_mps, cfg.wheelbase_m, cfg.physics_dt)
+        self.proj = pybullet.computeProjectionMatrixFOV(cfg.camera_fov_deg, cfg.width / cfg.height, 0.02, 50.0)
+        self.on_lane_s = 0.0  # time since the last reset
+        self.episodes: list[float] = []  # lane episodes ended in the current bin
+
+    def _ground(self) -> None:
+        """A textured ground quad with the road drawn on it (plus a collision plane)."""
+        c = self.client
+        image, (x0, x1, y0, y1) = self.geometry.texture()
+        path = self._tmp / "track.png"
+        cv2.imwrite(str(path), image[:, :, ::-1])
+        vis = pybullet.createVisualShape(
+            pybullet.GEOM_MESH, vertices=[[x0, y0, 0], [x1, y0, 0], [x1, y1, 0], [x0, y1, 0]],
+            indices=[0, 1, 2, 0, 2, 3], uvs=[[0, 0], [1, 0], [1, 1], [0, 1]], normals=[[0, 0, 1]] * 4,
+            physicsClientId=c,
+        )  # fmt: skip
+        col = pybullet.createCollisionShape(pybullet.GEOM_PLANE, physicsClientId=c)
+        ground = pybullet.createMultiBody(0, col, vis, physicsClientId=c)
+        texture = pybullet.loadTexture(str(path), physicsClientId=c)
+        pybullet.changeVisualShape(ground, -1, textureUniqueId=texture, rgbaColor=[1, 1, 1, 1], physicsClientId=c)
+
+    def start_pose(self) -> tuple[float, float, float]:
+        """Right-lane centre at s = 0, along the lane."""
+        x, y, h = (a[0] for a in self.geometry.centre(np.array([0.0])))
+        off = self.cfg.track.lane_width_m / 2
+        return x + off * math.sin(h), y - off * math.cos(h), h
+
+    def errors(self) -> tuple[float, float, float]:
+        """(d_err m signed, beta_err deg signed, lateral offset from the centre line m)."""
+        x, y, yaw = self.vehicle.pose
+        _, lateral, heading = (a.item() for a in self.geometry.project(np.array(x), np.array(y)))
+        d_err = lateral + self.cfg.track.lane_width_m / 2  # the right lane's centre is at -w/2
+        beta = math.degrees(math.remainder(yaw - heading, 2 * math.pi))
+        return d_err, beta, lateral
+
+    def render(self) -> np.ndarray:
+        cfg = self.cfg
+        x, y, yaw = self.vehicle.pose
+        pitch = math.radians(cfg.camera_pitch_deg)
+        cy, sy, cp, sp = math.cos(yaw), math.sin(yaw), math.cos(pitch), math.sin(pitch)
+        eye = [x + cfg.camera_forward_m * cy, y + cfg.camera_forward_m * sy, cfg.camera_height_m]
+        target = [eye[0] + cy * cp, eye[1] + sy * cp, eye[2] - sp]
+        view = pybullet.computeViewMatrix(eye, target, [cy * sp, sy * sp, cp], physicsClientId=self.client)
+        _, _, rgba, _, _ = pybullet.getCameraImage(
+            cfg.width, cfg.height, view, self.proj, renderer=pybullet.ER_TINY_RENDERER, physicsClientId=self.client
+        )
+        return np.asarray(rgba, dtype=np.float32).reshape(cfg.height, cfg.width, 4)[:, :, :3].mean(axis=2)
+
+    def reset(self, rng: np.random.Generator) -> np.ndarray:
+        self.rng = rng  # the start is fixed: the task draws nothing
+        self.vehicle.reset(*self.start_pose())
+        self.on_lane_s = 0.0
+        return self.render()
+
+    def step(self, action: np.ndarray, duration_s: float) -> StepResult:
+        steer_deg = float(np.asarray(action).reshape(-1)[0])
+        self.vehicle.drive(math.radians(steer_deg), duration_s)
+        self.on_lane_s += duration_s
+        d_err, beta, lateral = self.errors()
+        reward = lane_reward(beta, d_err)
+        off = abs(lateral) > self.cfg.track.lane_width_m
+        if off:
+            self.episodes.append(self.on_lane_s)
+            self.vehicle.reset(*self.start_pose())
+            self.on_lane_s = 0.0
+        info = {"d_err_m": d_err, "beta_err_deg": beta, "steer_deg": steer_deg}
+        return StepResult(self.render(), reward, {"resets": int(off)}, info)
+
+    def bin_metrics(self) -> dict[str, float]:
+        """time_on_lane_s: mean length of the lane episodes that ended in the bin; if none
+        ended, the length of the running one so far (a lower bound)."""
+        value = float(np.mean(self.episodes)) if self.episodes else self.on_lane_s
+        self.episodes = []
+        return {"time_on_lane_s": value}
+
+    def close(self) -> None:
+        if self.client is not None and pybullet.isConnected(self.client):
+            pybullet.disconnect(self.client)
+        self.client = None
+        shutil.rmtree(self._tmp, ignore_errors=True)

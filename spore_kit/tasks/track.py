@@ -1,0 +1,166 @@
+"""Road geometry of the lane-following task: a closed chain of straights and arcs.
+
+A track is config data: segments ["straight", length_m] or ["arc", radius_m, angle_deg]
+(positive angle: left turn), chained from the origin heading +x; the chain must close on its
+start pose. `project` gives the ground truth of a point: arc length s along the centre line,
+signed lateral offset l (left positive) and the centre line's heading there. `texture`
+rasterises a top-down image with two lanes, white edge lines and a dashed centre line.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Iterator
+
+import numpy as np
+
+from spore_kit.errors import Violation
+from spore_kit.schema import Schema, positive
+
+__all__ = ["Track", "TrackGeometry"]
+
+# the paper's track is not published: two left U-turns joined by straights and a chicane
+DEFAULT_SEGMENTS = (
+    ("straight", 6.0),
+    ("arc", 3.0, 180.0),
+    ("straight", 2.0),
+    ("arc", 3.0, 30.0),
+    ("arc", 3.0, -30.0),  # with the arc before: the left-right chicane
+    ("straight", 1.0),
+    ("arc", (6.0 - 6.0 * (1 - math.cos(math.radians(30.0)))) / 2, 180.0),  # closes the loop
+)
+
+
+@dataclasses.dataclass(frozen=True)
+class Track(Schema):
+    """Track layout and road markings (lengths in m)."""
+
+    segments: list = dataclasses.field(default_factory=lambda: [list(s) for s in DEFAULT_SEGMENTS])
+    lane_width_m: float = 0.5  # each of the two lanes
+    line_width_m: float = 0.04  # edge and centre lines
+    dash_m: float = 0.3  # centre-line dash and gap length
+    texel_m: float = 0.015  # texture resolution
+    margin_m: float = 3.0  # grass around the road in the texture
+
+    def check(self) -> Iterator[Violation]:
+        yield from positive(self, "lane_width_m", "line_width_m", "dash_m", "texel_m", "margin_m")
+        try:
+            geometry = TrackGeometry(self)
+        except ValueError as err:
+            yield Violation("segments", self.segments, str(err))
+            return
+        gap = geometry.closure_error()
+        if gap > 1e-3:
+            yield Violation("segments", self.segments, f"must close on the start pose (misses by {gap:.3g} m/rad)")
+
+
+class TrackGeometry:
+    """The parametric centre line of a `Track`."""
+
+    def __init__(self, track: Track):
+        self.track = track
+        self.segments: list[dict] = []
+        x = y = heading = s = 0.0
+        for i, seg in enumerate(track.segments):
+            kind = seg[0] if seg else None
+            if kind == "straight" and len(seg) == 2 and seg[1] > 0:
+                length = float(seg[1])
+                self.segments.append(dict(kind=kind, s0=s, length=length, x0=x, y0=y, h0=heading))
+                x, y = x + length * math.cos(heading), y + length * math.sin(heading)
+            elif kind == "arc" and len(seg) == 3 and seg[1] > 0 and seg[2] != 0:
+                radius, angle = float(seg[1]), math.radians(float(seg[2]))
+                side = math.copysign(1.0, angle)  # +1: centre to the left
+                cx, cy = x - side * radius * math.sin(heading), y + side * radius * math.cos(heading)
+                length = radius * abs(angle)
+                self.segments.append(dict(kind=kind, s0=s, length=length, cx=cx, cy=cy, r=radius,
+                                          side=side, phi0=math.atan2(y - cy, x - cx), h0=heading, turn=angle))  # fmt: skip
+                heading += angle
+                phi = math.atan2(y - cy, x - cx) + angle
+                x, y = cx + radius * math.cos(phi), cy + radius * math.sin(phi)
+            else:
+                raise ValueError(f"segment {i} = {seg!r} is not ['straight', length>0] or ['arc', radius>0, angle_deg!=0]")
+            s += length
+        self.length = s
+        self.end = (x, y, heading)
+
+    def closure_error(self) -> float:
+        x, y, heading = self.end
+        turns = heading / (2 * math.pi)
+        return max(math.hypot(x, y), abs(turns - round(turns)) * 2 * math.pi)
+
+    def project(self, px: np.ndarray, py: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """For points (px, py): arc length s, signed lateral offset l (left +), heading (rad)."""
+        px, py = np.asarray(px, float), np.asarray(py, float)
+        best = np.full(px.shape, np.inf)
+        s_out, l_out, h_out = np.zeros(px.shape), np.zeros(px.shape), np.zeros(px.shape)
+        for seg in self.segments:
+            if seg["kind"] == "straight":
+                ux, uy = math.cos(seg["h0"]), math.sin(seg["h0"])
+                along = np.clip((px - seg["x0"]) * ux + (py - seg["y0"]) * uy, 0, seg["length"])
+                qx, qy = seg["x0"] + along * ux, seg["y0"] + along * uy
+                heading = np.full(px.shape, seg["h0"])
+                lateral = -(px - qx) * uy + (py - qy) * ux
+            else:
+                phi = np.arctan2(py - seg["cy"], px - seg["cx"])
+                rel = np.mod(seg["side"] * (phi - seg["phi0"]), 2 * np.pi)  # swept angle from the start
+                span = abs(seg["turn"])
+                rel = np.where(rel <= span, rel, np.where(rel - span < 2 * np.pi - rel, span, 0.0))
+                along = rel * seg["r"]
+                phi_q = seg["phi0"] + seg["side"] * rel
+                qx, qy = seg["cx"] + seg["r"] * np.cos(phi_q), seg["cy"] + seg["r"] * np.sin(phi_q)
+                heading = seg["h0"] + seg["side"] * rel
+                # left of the heading is towards the centre for a left turn
+                radial = np.hypot(px - seg["cx"], py - seg["cy"])
+                lateral = seg["side"] * (seg["r"] - radial)
+            dist = np.hypot(px - qx, py - qy)
+            closer = dist < best
+            best = np.where(closer, dist, best)
+            s_out = np.where(closer, seg["s0"] + along, s_out)
+            l_out = np.where(closer, lateral, l_out)
+            h_out = np.where(closer, heading, h_out)
+        return s_out, l_out, h_out
+
+    def centre(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Centre-line point (x, y) and heading at arc lengths s (wrapped to the lap)."""
+        s = np.mod(np.asarray(s, float), self.length)
+        x, y, h = np.zeros(s.shape), np.zeros(s.shape), np.zeros(s.shape)
+        for seg in self.segments:
+            on = (s >= seg["s0"]) & (s <= seg["s0"] + seg["length"])
+            d = s[on] - seg["s0"]
+            if seg["kind"] == "straight":
+                x[on] = seg["x0"] + d * math.cos(seg["h0"])
+                y[on] = seg["y0"] + d * math.sin(seg["h0"])
+                h[on] = seg["h0"]
+            else:
+                phi = seg["phi0"] + seg["side"] * d / seg["r"]
+                x[on], y[on] = seg["cx"] + seg["r"] * np.cos(phi), seg["cy"] + seg["r"] * np.sin(phi)
+                h[on] = seg["h0"] + seg["side"] * d / seg["r"]
+        return x, y, h
+
+    def bounds(self) -> tuple[float, float, float, float]:
+        """(x_min, x_max, y_min, y_max) of the road including the margin."""
+        x, y, _ = self.centre(np.linspace(0, self.length, 2000))
+        pad = 2 * self.track.lane_width_m + self.track.margin_m
+        return x.min() - pad, x.max() + pad, y.min() - pad, y.max() + pad
+
+    def texture(self) -> tuple[np.ndarray, tuple[float, float, float, float]]:
+        """Top-down RGB image (uint8, row 0 at y_max) of the road and its extent."""
+        t = self.track
+        x0, x1, y0, y1 = self.bounds()
+        nx, ny = int(math.ceil((x1 - x0) / t.texel_m)), int(math.ceil((y1 - y0) / t.texel_m))
+        xs = x0 + (np.arange(nx) + 0.5) * t.texel_m
+        ys = y1 - (np.arange(ny) + 0.5) * t.texel_m
+        image = np.empty((ny, nx, 3), np.uint8)
+        image[:] = (60, 110, 60)  # grass
+        half = t.lane_width_m
+        for row in range(0, ny, 256):  # in bands, to bound memory
+            gx, gy = np.meshgrid(xs, ys[row : row + 256])
+            s, l, _ = self.project(gx, gy)
+            band = image[row : row + 256]
+            a = np.abs(l)
+            band[a <= half] = (55, 55, 55)  # asphalt
+            band[(a <= half) & (a >= half - t.line_width_m)] = (235, 235, 235)  # edge lines
+            dashed = (a <= t.line_width_m / 2) & (np.mod(s, 2 * t.dash_m) < t.dash_m)
+            band[dashed] = (235, 235, 235)
+        return image, (x0, x1, y0, y1)

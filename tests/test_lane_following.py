@@ -1,0 +1,169 @@
+"""The lane-following task's pieces on real pybullet renders, and a short closed-loop run."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from spore_kit.decoders.steering import Steering
+from spore_kit.encoders.pooled import Pooled
+from spore_kit.experiment import run_experiment
+from spore_kit.sensors.dvs import DVS, Events
+from spore_kit.tasks.lane_following import LaneFollowing, lane_reward
+from spore_kit.tasks.track import Track, TrackGeometry
+
+
+def _polyline(track: Track, step: float = 0.001):
+    """The centre line by Euler-integrating the segments' curvature in small steps."""
+    x = y = heading = s = 0.0
+    pts = [(x, y, s)]
+    for seg in track.segments:
+        length = seg[1] if seg[0] == "straight" else seg[1] * math.radians(abs(seg[2]))
+        curvature = 0.0 if seg[0] == "straight" else math.copysign(1 / seg[1], seg[2])
+        n = int(math.ceil(length / step))
+        for _ in range(n):
+            heading += curvature * length / n / 2
+            x, y = x + length / n * math.cos(heading), y + length / n * math.sin(heading)
+            heading += curvature * length / n / 2
+            s += length / n
+            pts.append((x, y, s))
+    return np.array(pts)
+
+
+def test_ground_truth_matches_a_brute_force_polyline():
+    track = Track()
+    geo = TrackGeometry(track)
+    poly = _polyline(track)
+    assert math.hypot(*poly[-1, :2]) < 1e-3  # the integrated chain closes too
+    rng = np.random.default_rng(0)
+    idx = rng.integers(0, len(poly) - 1, 300)
+    tangent = poly[idx + 1, :2] - poly[idx, :2]
+    normal = np.stack([-tangent[:, 1], tangent[:, 0]], 1) / np.linalg.norm(tangent, axis=1, keepdims=True)
+    offset = rng.uniform(-0.9, 0.9, 300)
+    pts = poly[idx, :2] + offset[:, None] * normal
+    s, lateral, heading = geo.project(pts[:, 0], pts[:, 1])
+    d = np.hypot(pts[:, None, 0] - poly[None, :, 0], pts[:, None, 1] - poly[None, :, 1])
+    nearest = d.argmin(1)
+    np.testing.assert_allclose(np.abs(lateral), d.min(1), atol=2e-3)
+    np.testing.assert_allclose(np.sign(lateral), np.sign(offset))
+    ds = np.abs(s - poly[nearest, 2])
+    assert np.all(np.minimum(ds, geo.length - ds) < 0.02)
+    t = poly[np.minimum(nearest + 1, len(poly) - 1), :2] - poly[nearest, :2]
+    dh = np.remainder(heading - np.arctan2(t[:, 1], t[:, 0]) + np.pi, 2 * np.pi) - np.pi
+    assert np.all(np.abs(dh) < 0.01)
+
+
+def test_unclosed_track_is_refused():
+    with pytest.raises(Exception, match="segments"):
+        Track(segments=[["straight", 5.0], ["arc", 2.0, 90.0]])
+
+
+@pytest.fixture
+def lane():
+    task = LaneFollowing().build()
+    task.reset(np.random.default_rng(0))
+    yield task
+    task.close()
+
+
+def test_start_is_on_the_right_lane_centre(lane):
+    d_err, beta, lateral = lane.errors()
+    assert abs(d_err) < 1e-9 and abs(beta) < 1e-9 and lateral == pytest.approx(-0.25)
+    assert lane_reward(beta, d_err) == 1.0
+
+
+def test_leaving_the_track_resets_to_the_start(lane):
+    resets = 0
+    for _ in range(300):  # 3 s of hard left: a 0.56 m circle leaves a 1 m road
+        res = lane.step(np.array([30.0]), 0.01)
+        resets += res.counts["resets"]
+        if resets:
+            break
+    assert resets == 1
+    np.testing.assert_allclose(lane.vehicle.pose, lane.start_pose(), atol=1e-12)
+
+
+def test_time_on_lane_is_the_mean_episode(lane):
+    lane.step(np.array([0.0]), 1.0)
+    assert lane.bin_metrics() == {"time_on_lane_s": pytest.approx(1.0)}  # none ended: the running one
+    lengths = []
+    for _ in range(2):
+        t = 0.0
+        while True:
+            t += 0.01
+            if lane.step(np.array([30.0]), 0.01).counts["resets"]:
+                break
+        lengths.append(t)
+    lengths[0] += 1.0  # the first episode began with the straight second
+    assert lane.bin_metrics()["time_on_lane_s"] == pytest.approx(np.mean(lengths))
+
+
+def test_straight_drive_gives_events_only_while_moving(lane):
+    cam = DVS().build()
+    cam.reset(lane.render())
+    assert len(cam.events(lane.render(), 0.0, 0.01)) == 0  # same pose, same frame
+    n = sum(len(cam.events(lane.step(np.array([0.0]), 0.01).frame, 0.0, 0.01)) for _ in range(100))
+    assert n > 1000
+
+
+def test_pooled_encoder_counts_events_per_window():
+    enc = Pooled(window=8).build((32, 128))
+    assert enc.n_neurons == 64
+    counts = np.zeros((10, 64), np.int32)
+    ev = Events(np.array([0, 7, 8, 127]), np.array([0, 7, 0, 31]), np.ones(4, np.int8), np.array([0.0, 0.001, 0.002, 0.0095]))
+    enc.encode(ev, 0.0, 0.001, counts)
+    assert counts[0, 0] == 1 and counts[1, 0] == 1 and counts[2, 1] == 1 and counts[9, 63] == 1 and counts.sum() == 4
+    assert list(Pooled(window=7).check_frame((32, 128)))  # 7 does not divide 128x32
+
+
+@pytest.mark.parametrize(
+    "r, angle",
+    [(-50.0, -30.0), (-10.0001, -30.0), (-10.0, -15.0), (-2.6, -15.0), (0.0, 0.0), (2.4999, 0.0), (2.5, 15.0), (9.9, 15.0), (10.0, 30.0)],
+)
+def test_decoder_boundaries(r, angle):
+    assert Steering().build(8, 0.001, 10).command(r) == angle
+
+
+def test_decoder_difference_and_ratio_signals():
+    a = np.array([10.0, 10.0, 5.0, 5.0, 1.0, 1.0, 1.0, 1.0])
+    assert Steering().build(8, 0.001, 10).signal(a) == pytest.approx(26.0)
+    ratio = Steering(mode="ratio").build(8, 0.001, 10)
+    assert ratio.signal(a) == pytest.approx(26.0 / 34.0) and ratio.command(26.0 / 34.0) == 30.0
+    assert ratio.signal(np.zeros(8)) == 0.0
+
+
+def test_reward_halves_at_a_tenth_of_a_metre_or_five_degrees():
+    assert lane_reward(0.0, 0.1) == pytest.approx(0.5, abs=0.01)  # exp(-0.7) = 0.497
+    assert lane_reward(5.0, 0.0) == pytest.approx(0.5, abs=0.03)  # exp(-0.75) = 0.472
+    assert lane_reward(5.0, 0.1) == pytest.approx(math.exp(-1.45))
+
+
+def test_racecar_drives_with_physics():
+    task = LaneFollowing(vehicle="racecar").build()
+    try:
+        task.reset(np.random.default_rng(0))
+        start = task.vehicle.pose.copy()
+        for _ in range(100):
+            task.step(np.array([0.0]), 0.01)
+        moved = np.hypot(*(task.vehicle.pose[:2] - start[:2]))
+        assert 0.7 < moved < 1.05  # 1 m/s for 1 s, a little slower from spin-up and slip
+        assert task.render().shape == (32, 128)
+    finally:
+        task.close()
+
+
+def test_lane_run_writes_tables(tmp_path, compose_config):
+    run, groups = compose_config(["task=lane_following", "duration=6", "metrics_bin=3", "snapshot_every=3", "progress=false"])
+    assert groups["synapse"].anneal and groups["synapse"].tau_e == 2000.0 and groups["network"].synapses_per_pair == 1
+    paths = run_experiment(run, out_dir=tmp_path, **groups)
+    wide = pd.read_parquet(paths["metrics"]).pivot(index="t_s", columns="metric", values="value")
+    assert list(wide.index) == [3.0, 6.0]
+    for name in ("time_on_lane_s", "resets", "reward_mean", "weak_synapses", "learning_rate", "active_fraction"):
+        assert name in wide
+    assert (wide.learning_rate == 1e-7).all()  # first annealing step at 600 s
+    assert (wide.reward_mean > 0).all() and (wide.reward_mean <= 1).all()
+    syn = pd.read_parquet(paths["synapses"])
+    assert len(syn[syn.t_s == 0.0]) == 512
