@@ -57,7 +57,7 @@ def static(n_in: int, per_pair: int, seconds: float, rate_hz: float, seed: int) 
     src = spike_source(n_in, ring_buffer_function("sk_bench_counts", counts), SporeRule(), 1.0, "sk_bench_in")
     motor = MOTOR.build(8, 1.0, "sk_bench_motor")
     syn = Synapses(src, motor, "w : 1", on_pre="a_exc_post += w*n_in_pre", name="sk_bench_static")
-    syn.connect(j="k for k in range(N_post)", n=per_pair)
+    syn.connect(j="k for k in range(N_post)", n=per_pair)  # per-synapse static weights
     syn.w = np.exp(np.maximum(rng.normal(0.8, 0.6, len(syn)), 0) - 3)
     return _time(Network(src, motor, syn, _drive(counts, rate_hz, rng)), seconds)
 

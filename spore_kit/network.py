@@ -94,12 +94,14 @@ class SporeNetwork:
             extra_code="_published = sk_motor_out(i, t_in_timesteps, N, z)",
             extra_namespace={"sk_motor_out": ring_buffer_store("sk_motor_out", self.motor_out)},
         )  # fmt: skip
+        self.n_parallel = cfg.synapses_per_pair
         self.synapses: Synapses = rule.build_synapses(
-            self.inputs, self.motor, on_pre="a_exc_post += w*n_in_pre", dt_ms=dt_ms, name="sk_plastic"
+            self.inputs, self.motor, on_pre="a_exc_post += W*n_in_pre", dt_ms=dt_ms, name="sk_plastic", n=self.n_parallel
         )
-        self.synapses.connect(j="k for k in range(N_post)", n=cfg.synapses_per_pair)
-        theta0 = rng.normal(cfg.theta_init_mean, cfg.theta_init_std, size=len(self.synapses))
-        self.synapses.theta = np.maximum(theta0, cfg.theta_init_min)
+        self.synapses.connect()  # one Brian2 synapse per pair, holding its parallel synapses
+        theta0 = rng.normal(cfg.theta_init_mean, cfg.theta_init_std, size=(len(self.synapses), self.n_parallel))
+        for k in range(self.n_parallel):
+            self.synapses.variables[f"theta_{k}"].set_value(np.maximum(theta0[:, k], cfg.theta_init_min))
         self._reward = self.synapses.variables["r"].get_value()
         self.network = Network(self.inputs, self.motor, self.synapses)
         if cfg.exploration.enabled:
@@ -125,13 +127,22 @@ class SporeNetwork:
         """Set the global reward r that every synapse reads from the next step on."""
         self._reward[0] = r
 
+    def _per_synapse(self, name: str) -> np.ndarray:
+        """Variable `name`_k of every synapse, ordered by pair, then parallel index k."""
+        get = self.synapses.variables
+        return np.stack([get[f"{name}_{k}"].get_value() for k in range(self.n_parallel)], axis=1).ravel()
+
     def weights(self) -> np.ndarray:
-        """The current weights w (a view; copy before keeping)."""
-        return self.synapses.variables["w"].get_value()
+        """The current weights w of all synapses (a copy)."""
+        return self._per_synapse("w")
 
     def state(self, names: tuple[str, ...] = ("theta", "w")) -> dict[str, np.ndarray]:
-        """Per-synapse arrays (copies) of `names` plus the indices pre, post, k."""
-        syn = self.synapses
-        out = {"pre": syn.i[:].copy(), "post": syn.j[:].copy(), "k": syn.k[:].copy()}
-        out.update({n: syn.variables[n].get_value().copy() for n in names})
+        """Per-synapse arrays of `names` plus the indices pre, post, k (copies)."""
+        n = self.n_parallel
+        out = {
+            "pre": np.repeat(self.synapses.i[:], n),
+            "post": np.repeat(self.synapses.j[:], n),
+            "k": np.tile(np.arange(n), len(self.synapses)),
+        }
+        out.update({name: self._per_synapse(name) for name in names})
         return out

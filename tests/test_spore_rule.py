@@ -136,7 +136,7 @@ def test_stationary_distribution_is_the_prior():
     """r = 0: theta is the AR(1) theta' = theta + a*(mu - theta) + sqrt(2*T*l)*N(0,1), a = l*c_p.
 
     Its stationary law is N(mu, T/(c_p*(1 - a/2))), the discrete-time form of N(mu, T/c_p).
-    Samples of 2000 synapses at 40 update times 50 updates apart (correlation (1-a)^50 = 0.005)
+    Samples of 2000 synapses (200 pairs of 10) at 40 update times 50 updates apart (correlation (1-a)^50 = 0.005)
     are nearly independent: n = 80000, so the mean has s.e. sd/sqrt(n) and the variance s.e.
     var*sqrt(2/n); tolerances are 4 s.e.
     """
@@ -147,12 +147,15 @@ def test_stationary_distribution_is_the_prior():
     defaultclock.dt = 1 * ms
     pre = spike_source(1, ring_buffer_function("sk_test_none", np.zeros((1, 1), np.int32)), rule, 1.0, "sk_t_pre")
     post = NeuronGroup(1, "bap : 1", name="sk_t_post")
-    syn = rule.build_synapses(pre, post, on_pre=None, dt_ms=1.0, name="sk_t_syn")
-    syn.connect(i=0, j=0, n=n_syn)
-    syn.theta = mu
-    mon = StateMonitor(syn, "theta", record=True, dt=spacing * rule.T_u * ms, when="start", order=1)
+    syn = rule.build_synapses(pre, post, on_pre=None, dt_ms=1.0, name="sk_t_syn", n=10)
+    syn.connect(i=0, j=0, n=n_syn // 10)
+    names = [f"theta_{k}" for k in range(10)]
+    for name in names:
+        setattr(syn, name, mu)
+    mon = StateMonitor(syn, names, record=True, dt=spacing * rule.T_u * ms, when="start", order=1)
     Network(pre, post, syn, mon).run((burn_in + spacing * n_samples) * rule.T_u * ms, namespace={})
-    samples = mon.theta[:, mon.t >= burn_in * rule.T_u * ms].ravel()
+    late = mon.t >= burn_in * rule.T_u * ms
+    samples = np.concatenate([getattr(mon, name)[:, late].ravel() for name in names])
     n = samples.size
     var = T / (cp * (1 - a / 2))
     assert abs(samples.mean() - mu) < 4 * math.sqrt(var / n)
@@ -177,3 +180,39 @@ def test_bad_parameters_are_refused_naming_the_key(bad, key):
     with pytest.raises(ConfigError) as err:
         SporeRule(**bad)
     assert err.value.violations[0][0] == key
+
+
+def test_parallel_synapses_match_per_synapse_oracle():
+    """10 parallel synapses per pair from pair accumulators equal 10 independent synapses.
+
+    2 inputs x 2 posts x 10 synapses, distinct initial theta (some retracted), input spikes,
+    post traces and a changing reward; T = 0 so the oracle of each synapse is deterministic.
+    """
+    n_steps, n_par = 3000, 10
+    rule = SporeRule(beta=1e-4, T=0.0, cp=0.5, mu=0.2, tau_e=300.0, tau_g=5000.0, max_param_change=3.0)
+    rng = np.random.default_rng(5)
+    counts = (rng.random((n_steps, 2)) < 0.03).astype(np.int32)
+    bap = rng.normal(0.0, 0.5, (n_steps, 2))
+    reward = 1.0 + np.sin(np.arange(n_steps) / 200.0)
+    theta0 = rng.uniform(-0.5, 2.0, (4, n_par))
+    defaultclock.dt = 1 * ms
+    pre = spike_source(2, ring_buffer_function("sk_t_par_counts", counts), rule, 1.0, "sk_t_par_pre")
+    post_fn = ring_buffer_function("sk_t_par_bap", np.ascontiguousarray(bap))
+    post = NeuronGroup(2, "bap : 1", namespace={"sk_t_par_bap": post_fn}, name="sk_t_par_post")
+    post.run_regularly("bap = sk_t_par_bap(i, t_in_timesteps, N)", when="groups", order=0)
+    syn = rule.build_synapses(pre, post, on_pre=None, dt_ms=1.0, name="sk_t_par_syn", n=n_par)
+    syn.namespace["sk_t_par_r"] = ring_buffer_function("sk_t_par_r", reward.reshape(-1, 1))
+    syn.connect()
+    syn.run_regularly("r = sk_t_par_r(0, t_in_timesteps, 1)", when="groups", order=5)
+    pairs = list(zip(syn.i[:], syn.j[:]))
+    for k in range(n_par):
+        syn.variables[f"theta_{k}"].set_value(theta0[:, k])
+    names = [f"theta_{k}" for k in range(n_par)]
+    mon = StateMonitor(syn, names, record=True, dt=rule.T_u * ms, when="start", order=1)
+    Network(pre, post, syn, mon).run(n_steps * ms, namespace={})
+    for p, (i, j) in enumerate(pairs):
+        steps = np.repeat(np.arange(n_steps), counts[:, i])
+        for k in range(n_par):
+            want = _oracle(steps, bap[:, j], reward, n_steps, theta0[p, k], rule)[:, 1]
+            np.testing.assert_allclose(getattr(mon, f"theta_{k}")[p], want, rtol=1e-10, atol=1e-12)
+    assert (theta0 < 0).any() and (theta0 > 1).any()

@@ -14,6 +14,8 @@ Update semantics are the module's (`synaptic_sampling_rewardgradient_synapse`): 
 per-step sums without a factor h; the post neuron publishes `bap` = spike minus spike
 probability each step (0 while dead); on retraction (w becomes 0, or is 0 at t = 0) e and g are
 reset and stay frozen; a spike is transmitted with weight w (w >= 0 by construction).
+Parallel synapses of a pair are computed from exact per-pair accumulators (see
+`synapse_equations`), so per-step work scales with pairs, not synapses.
 
 Choices where the module and the paper differ or the module has artefacts:
 - y is one trace per presynaptic neuron (the paper's definition), kept by the presynaptic
@@ -125,62 +127,88 @@ class SporeRule(Schema):
             "sk_psp_cutoff": self.psp_cutoff,
         }
 
-    # --- the synapse ------------------------------------------------------------------------
+    # --- the synapses of one pre/post pair ---------------------------------------------------
+    #
+    # The n parallel synapses of a pair share y_pre and bap_post, and w_s is constant between
+    # updates, so (m = steps since the last update, e0/g0 the values then, P = eu^m):
+    #     e_s = P*e0_s + w_s*E,          E <- eu*E + y*bap
+    #     g_s = gu^m*g0_s + e0_s*A + w_s*B,   A <- gu*A + r*P,   B <- gu*B + r*E
+    # exactly (up to rounding). Per step only the pair's E, A, B, P change; the per-synapse
+    # e, g, theta, w are materialised every T_u. Updates lie on the absolute grid from t = 0,
+    # so m is always T_u/h there. One Brian2 synapse is one pair; its n synapses are the
+    # suffixed variables theta_s, w_s, e0_s, g0_s (s = 0..n-1); W = sum_s w_s is transmitted.
 
-    def synapse_equations(self) -> str:
-        lines = ["theta : 1", "w : 1", "elig : 1", "g : 1", "r : 1 (shared)"]
+    def synapse_equations(self, n: int) -> str:
+        lines = ["E : 1", "A : 1", "B : 1", "P : 1", "W : 1", "r : 1 (shared)"]
         if self.c_e != 0:
-            lines.append("ge : 1")  # sum of r*e since the last update, for the direct term
-        if self.delete_retracted:
-            lines.append("deleted : 1")
+            lines += ["Ad : 1", "Bd : 1"]  # undecayed sums of r*P and r*E for the direct term
+        per = ["theta", "w", "e0", "g0"] + (["deleted"] if self.delete_retracted else [])
+        lines += [f"{v}_{s} : 1" for s in range(n) for v in per]
         return "\n".join(lines)
 
     def step_code(self) -> str:
-        """Per-step e and g (Eqs. 5-6); a retracted synapse has e = 0, so it stays frozen."""
-        lines = ["elig = sk_eu*elig + w*y_pre*bap_post"]
-        if self.T_g > 0 and not self.simulate_retracted:
-            # gradient noise enters g of retracted synapses too; the module does not decay it then
-            lines.append("g = g + int(w > 0)*((sk_gu - 1)*g + r*elig)")
-        else:
-            lines.append("g = sk_gu*g + r*elig")
+        """Per-step pair accumulators (Eqs. 5-6)."""
+        lines = [
+            "P = P*sk_eu",
+            "E = sk_eu*E + y_pre*bap_post",
+            "A = sk_gu*A + r*P",
+            "B = sk_gu*B + r*E",
+        ]
         if self.c_e != 0:
-            lines.append("ge = ge + r*elig")
+            lines += ["Ad = Ad + r*P", "Bd = Bd + r*E"]
         return "\n".join(lines)
 
-    def update_code(self) -> str:
-        """The T_u update of theta and w (Eqs. 7-8), on the absolute grid; t = 0 maps w only."""
-        upd = "int(t > 0*second)" + ("*(1 - deleted)" if self.delete_retracted else "")
+    def _update_one(self, s: int) -> list[str]:
+        """theta_s and w_s at a T_u update (Eqs. 7-8), from the pair's accumulators."""
+        th, w, e0, g0 = (f"{v}_{s}" for v in ("theta", "w", "e0", "g0"))
+        upd = "upd" + (f"*(1 - deleted_{s})" if self.delete_retracted else "")
+        g_new = f"sk_gu_u*{g0} + {e0}*A + {w}*B"
+        if self.T_g > 0 and not self.simulate_retracted:
+            # the module neither decays nor integrates g of a retracted synapse
+            g_new = f"{g0} + int({w} > 0)*({g_new} - {g0})"
+        lines = [f"e_now = P*{e0} + {w}*E", f"g_now = {g_new}"]
+        if self.T_g > 0:
+            lines.append(f"g_now = g_now + {upd}*sqrt(2*sk_T_g*lr)*randn()")
+        drift = "lr*(sk_cp*(sk_mu - th_old) + clip(sk_c_g*g_now, -sk_dmax, sk_dmax))"
+        if self.c_e != 0:
+            drift += f" + beta_t*sk_c_e*({e0}*Ad + {w}*Bd)"
+        lines += [
+            f"th_old = {th}",
+            f"{th} = {upd}*clip(th_old + {drift} + sqrt(2*sk_T*lr)*randn(), sk_theta_min, sk_theta_max)"
+            f" + (1 - {upd})*th_old",
+            f"w_old = {w}",
+            f"{w} = sk_w0*exp({th} - sk_theta0)*int({th} >= 0)",
+        ]
+        if not self.simulate_retracted:
+            lines += [
+                f"retract = int({w} == 0)*int(w_old > 0 or t == 0*second)",
+                "e_now = e_now*(1 - retract)",
+                "g_now = g_now*(1 - retract)",
+            ]
+        if self.delete_retracted:
+            lines.append(f"deleted_{s} = deleted_{s} + (1 - deleted_{s})*int({w} == 0)")
+        lines += [f"{e0} = e_now", f"{g0} = g_now"]
+        return lines
+
+    def update_code(self, n: int) -> str:
+        """The T_u update of every synapse of a pair, then fresh accumulators."""
         lines = [
             "beta_t = sk_beta*exp(-sk_anneal*timestep(t, sk_anneal_dt))",
             "lr = sk_T_u*beta_t",
-            f"upd = {upd}",
+            "upd = int(t > 0*second)",
         ]
-        if self.T_g > 0:
-            lines.append("g = g + upd*sqrt(2*sk_T_g*lr)*randn()")
-        drift = "lr*(sk_cp*(sk_mu - theta) + clip(sk_c_g*g, -sk_dmax, sk_dmax))"
-        if self.c_e != 0:
-            drift += " + beta_t*sk_c_e*ge"
-        lines += [
-            f"theta_new = theta + {drift} + sqrt(2*sk_T*lr)*randn()",
-            "theta = upd*clip(theta_new, sk_theta_min, sk_theta_max) + (1 - upd)*theta",
-        ]
-        if self.c_e != 0:
-            lines.append("ge = ge*(1 - upd)")
-        lines += ["w_old = w", "w = sk_w0*exp(theta - sk_theta0)*int(theta >= 0)"]
-        if not self.simulate_retracted:
-            lines += [
-                "retract = int(w == 0)*int(w_old > 0 or t == 0*second)",
-                "elig = elig*(1 - retract)",
-                "g = g*(1 - retract)",
-            ]
-        if self.delete_retracted:
-            lines.append("deleted = deleted + (1 - deleted)*int(w == 0)")
+        for s in range(n):
+            lines += self._update_one(s)
+        lines.append("W = " + " + ".join(f"w_{s}" for s in range(n)))
+        lines += ["E = 0", "A = 0", "B = 0", "P = 1"] + (["Ad = 0", "Bd = 0"] if self.c_e != 0 else [])
         return "\n".join(lines)
 
     def synapse_namespace(self, dt_ms: float) -> dict[str, object]:
+        steps = round(self.T_u / dt_ms)
         return {
             "sk_eu": math.exp(-dt_ms / self.tau_e),
             "sk_gu": math.exp(-dt_ms / self.tau_g),
+            "sk_gu_u": math.exp(-dt_ms / self.tau_g) ** steps,
             "sk_beta": self.beta,
             "sk_anneal": self.anneal_lambda * self.anneal_interval if self.anneal else 0.0,
             "sk_anneal_dt": self.anneal_interval * second,
@@ -199,26 +227,26 @@ class SporeRule(Schema):
         }
 
     def build_synapses(
-        self, source: NeuronGroup, target: NeuronGroup, *, on_pre: str | None, dt_ms: float, name: str
+        self, source: NeuronGroup, target: NeuronGroup, *, on_pre: str | None, dt_ms: float, name: str, n: int = 1
     ) -> Synapses:
-        """Plastic synapses source -> target with their per-step and T_u updates scheduled.
+        """Plastic synapses source -> target, `n` per Brian2 synapse (pair), updates scheduled.
 
-        The source must carry `y` (see `pre_equations`), the target `bap`. Connect afterwards,
-        then set `theta`; w is mapped from theta at t = 0.
+        The source must carry `y` (see `pre_equations`), the target `bap`; `on_pre` may use
+        `W`, the pair's summed weight. Connect afterwards, then set `theta_s` (s < n); every
+        w_s is mapped from theta_s at t = 0.
         """
         if not math.isclose(self.T_u / dt_ms, round(self.T_u / dt_ms)):
             raise ValueError(f"T_u={self.T_u} ms is not a multiple of dt={dt_ms} ms")
         syn = Synapses(
             source,
             target,
-            model=self.synapse_equations(),
+            model=self.synapse_equations(n),
             on_pre=on_pre,
             namespace=self.synapse_namespace(dt_ms),
-            multisynaptic_index="k",
             name=name,
         )
         syn.run_regularly(self.step_code(), dt=dt_ms * ms, when="groups", order=10, name=f"{name}_step")
-        syn.run_regularly(self.update_code(), dt=self.T_u * ms, when="start", order=0, name=f"{name}_update")
+        syn.run_regularly(self.update_code(n), dt=self.T_u * ms, when="start", order=0, name=f"{name}_update")
         return syn
 
 
@@ -285,17 +313,17 @@ def probe(
     syn = rule.build_synapses(pre, target, on_pre=None, dt_ms=dt_ms, name="sk_probe_syn")
     syn.namespace["sk_probe_reward"] = rew
     syn.connect(i=0, j=0)
-    syn.theta = theta_init
+    syn.theta_0 = theta_init
     syn.run_regularly("r = sk_probe_reward(0, t_in_timesteps, 1)", when="groups", order=5)
-    mon = StateMonitor(syn, ["theta", "w", "elig", "g"], record=0, dt=rule.T_u * ms, when="start", order=1)
+    mon = StateMonitor(syn, ["theta_0", "w_0", "e0_0", "g0_0"], record=0, dt=rule.T_u * ms, when="start", order=1)
     net = Network(pre, target, syn, mon)
     net.run(n_steps * dt_ms * ms, namespace={})
     return pd.DataFrame(
         {
             "t_ms": np.round(np.asarray(mon.t / ms) / dt_ms) * dt_ms,  # on the step grid
-            "theta": mon.theta[0],
-            "w": mon.w[0],
-            "e": mon.elig[0],
-            "g": mon.g[0],
+            "theta": mon.theta_0[0],
+            "w": mon.w_0[0],
+            "e": mon.e0_0[0],
+            "g": mon.g0_0[0],
         }
     )
