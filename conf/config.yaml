@@ -12,6 +12,7 @@ defaults:
   - _self_
 
 duration: 500.0       # simulated seconds (the default job: about a minute of wall time)
+device: runtime       # runtime (Cython in process) or standalone (a C++ binary, faster)
 seed: 0               # seeds every random number: Brian2, numpy, network init, the task
 dt: 1.0               # network time step, ms (the paper's NEST resolution)
 control_dt: 10.0      # ms per control step: frames, actions and reward at 100 Hz

@@ -6,6 +6,8 @@ to the environment; Brian2's `cpp_standalone` device silently never calls them, 
 
 from __future__ import annotations
 
+import contextlib
+import gc
 import importlib.util
 import logging
 import os
@@ -17,9 +19,11 @@ from brian2.devices.device import RuntimeDevice
 
 from spore_kit.errors import BackendError
 
-__all__ = ["configure", "require_runtime_device"]
+__all__ = ["configure", "require_runtime_device", "use_device", "build_standalone"]
 
 logger = logging.getLogger(__name__)
+
+DEVICES = ("runtime", "standalone")
 
 
 def _compiler() -> str | None:
@@ -59,6 +63,45 @@ def configure(target: str = "cython", cache_dir: str | None = None, seed: int | 
         brian2.prefs.codegen.runtime.cython.cache_dir = cache_dir
     if seed is not None:
         brian2.seed(seed)
+
+
+@contextlib.contextmanager
+def use_device(name: str, directory: str | None = None):
+    """Select Brian2's device for the objects built inside the block; runtime afterwards.
+
+    Args:
+        name: "runtime" (Cython, in process) or "standalone" (a C++ binary).
+        directory: the standalone project directory (kept: an unchanged rebuild is fast).
+    """
+    if name not in DEVICES:
+        raise BackendError(f"device must be one of {', '.join(DEVICES)}; got {name!r}")
+    if name == "runtime":
+        yield brian2.get_device()
+        return
+    if directory is None:
+        raise BackendError("the standalone device needs a project directory")
+    # objects of an earlier build still alive would make Brian2 rename the new ones
+    # ("_1" suffixes), and renamed code recompiles
+    gc.collect()
+    brian2.set_device("cpp_standalone", directory=directory, build_on_run=False)
+    brian2.prefs.devices.cpp_standalone.extra_make_args_unix = [f"-j{os.cpu_count() or 1}"]
+    _standalone_dirs.append(directory)
+    try:
+        yield brian2.get_device()
+    finally:
+        _standalone_dirs.pop()
+        brian2.device.reinit()
+        brian2.set_device("runtime")
+        brian2.device.activate()
+
+
+_standalone_dirs: list[str] = []
+
+
+def build_standalone(run: bool) -> None:
+    """Generate and compile the standalone project into the directory `use_device` was given
+    (Brian2's `build` would otherwise write to ./output); run it too if `run`."""
+    brian2.device.build(directory=_standalone_dirs[-1], compile=True, run=run, with_output=False)
 
 
 def require_runtime_device() -> None:

@@ -1,28 +1,34 @@
-"""Brian2 functions that read and write numpy arrays shared with Python while a run goes on.
+"""Arrays shared between Python and the generated code while a run goes on.
 
-The closed loop writes the next control interval's input spike counts into one array and
-reads the motor spikes of the last interval from another; generated code reads and writes
-them in place at each time step, indexed by the step k modulo the array's number of rows.
-So environment and network exchange data at the control rate, with no Python call per step.
+The closed loop writes the next control interval's input spike counts and reward into
+arrays and reads the motor spikes of the last interval and exported synapse state from
+others; generated code reads and writes them in place at each time step, indexed by step k
+modulo the array's number of rows. Each array is a memory-mapped file, so the same bytes are
+seen by Python (numpy), by Cython code in this process (runtime device) and by a standalone
+C++ binary in another process (which finds the file through an environment variable).
 """
 
 from __future__ import annotations
 
+import os
+import shutil
+import tempfile
+
 import numpy as np
 from brian2 import Function, implementation
 
-__all__ = ["ring_buffer_function", "ring_buffer_store"]
+__all__ = ["SharedArrays", "ring_buffer_function", "ring_buffer_store"]
 
-_KINDS = {np.dtype(np.int32): ("int", "integer"), np.dtype(np.float64): ("double", "float")}
+_KINDS = {np.dtype(np.int32): ("int", "int32_t", "integer"), np.dtype(np.float64): ("double", "double", "float")}
 
-_READ = """
+_CY_READ = """
 cdef {ctype} {name}(int i, long k, int n):
     global _namespace{key}, _namespace_num{key}
     cdef long slots = _namespace_num{key} // n
     return _namespace{key}[(k % slots) * n + i]
 """
 
-_WRITE = """
+_CY_WRITE = """
 cdef int {name}(int i, long k, int n, {ctype} value):
     global _namespace{key}, _namespace_num{key}
     cdef long slots = _namespace_num{key} // n
@@ -30,44 +36,118 @@ cdef int {name}(int i, long k, int n, {ctype} value):
     return 0
 """
 
+_CPP_MAP = """
+#include <cstdint>
+#include <cstdlib>
+#include <cstdio>
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+static {cpptype}* _sk_ptr_{name} = 0;
+static long _sk_len_{name} = 0;
+static inline {cpptype}* _sk_map_{name}() {{
+    if (!_sk_ptr_{name}) {{
+        const char* path = getenv("{env}");
+        int fd = path ? open(path, O_RDWR) : -1;
+        struct stat st;
+        if (fd < 0 || fstat(fd, &st) != 0) {{ fprintf(stderr, "spore-kit: cannot open buffer {env}\\n"); exit(3); }}
+        _sk_len_{name} = st.st_size / sizeof({cpptype});
+        _sk_ptr_{name} = ({cpptype}*) mmap(0, st.st_size, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
+        close(fd);
+    }}
+    return _sk_ptr_{name};
+}}
+"""
 
-def _shared(name: str, buffer: np.ndarray, template: str, n_args: int, python_impl) -> Function:
-    """A Brian2 function over `buffer`, a C-contiguous int32/float64 array of shape (slots, n)."""
+_CPP_READ = _CPP_MAP + """
+static inline {cpptype} {name}(int i, int64_t k, int n) {{
+    {cpptype}* b = _sk_map_{name}();
+    return b[(k % (_sk_len_{name} / n)) * n + i];
+}}
+"""
+
+_CPP_WRITE = _CPP_MAP + """
+static inline int {name}(int i, int64_t k, int n, {cpptype} value) {{
+    {cpptype}* b = _sk_map_{name}();
+    b[(k % (_sk_len_{name} / n)) * n + i] = value;
+    return 0;
+}}
+"""
+
+
+def _function(name: str, buffer: np.ndarray, write: bool, env: str | None) -> Function:
     if buffer.ndim != 2 or not buffer.flags.c_contiguous:
         raise ValueError(f"{name}: buffer must be a C-contiguous 2-D array, got shape {buffer.shape}")
     if buffer.dtype not in _KINDS:
         raise ValueError(f"{name}: buffer dtype must be int32 or float64, got {buffer.dtype}")
-    ctype, brian_type = _KINDS[buffer.dtype]
+    ctype, cpptype, brian_type = _KINDS[buffer.dtype]
+    flat = buffer.reshape(-1)  # a view: writes through `buffer` are seen by the code
     key = f"_{name}_buf"
+
+    def python_impl(i, k, n, value=None):
+        index = (np.asarray(k) % (flat.size // n)) * n + np.asarray(i)
+        if value is None:
+            return flat[index]
+        flat[index] = value
+        return np.zeros_like(np.asarray(i))
+
+    n_args = 4 if write else 3
     func = Function(
         python_impl,
         arg_units=[1] * n_args,
         arg_types=["integer"] * 3 + [brian_type] * (n_args - 3),
         return_unit=1,
-        return_type=brian_type if n_args == 3 else "integer",
+        return_type="integer" if write else brian_type,
         stateless=False,
     )
-    # a flat view: writes through `buffer` are seen by the generated code and vice versa
-    code = template.format(ctype=ctype, name=name, key=key)
-    return implementation("cython", code, namespace={key: buffer.reshape(-1)}, name=name)(func)
+    cy = (_CY_WRITE if write else _CY_READ).format(ctype=ctype, name=name, key=key)
+    func = implementation("cython", cy, namespace={key: flat}, name=name)(func)
+    if env is not None:
+        cpp = (_CPP_WRITE if write else _CPP_READ).format(cpptype=cpptype, name=name, env=env)
+        func = implementation("cpp", cpp, name=name)(func)
+    return func
 
 
 def ring_buffer_function(name: str, buffer: np.ndarray) -> Function:
-    """`name(i, k, n)` returns `buffer[k % slots, i]`; keep `name` stable so compiled code is reused."""
-    flat = buffer.reshape(-1)
-
-    def read(i, k, n):
-        return flat[(np.asarray(k) % (flat.size // n)) * n + np.asarray(i)]
-
-    return _shared(name, buffer, _READ, 3, read)
+    """`name(i, k, n)` returns `buffer[k % slots, i]` (runtime device); keep `name` stable so
+    compiled code is reused."""
+    return _function(name, buffer, write=False, env=None)
 
 
 def ring_buffer_store(name: str, buffer: np.ndarray) -> Function:
-    """`name(i, k, n, value)` stores `value` at `buffer[k % slots, i]` and returns 0."""
-    flat = buffer.reshape(-1)
+    """`name(i, k, n, value)` stores `value` at `buffer[k % slots, i]` and returns 0 (runtime)."""
+    return _function(name, buffer, write=True, env=None)
 
-    def write(i, k, n, value):
-        flat[(np.asarray(k) % (flat.size // n)) * n + np.asarray(i)] = value
-        return np.zeros_like(np.asarray(i))
 
-    return _shared(name, buffer, _WRITE, 4, write)
+class SharedArrays:
+    """Named memory-mapped arrays with Brian2 read/write functions for both devices."""
+
+    def __init__(self):
+        base = "/dev/shm" if os.path.isdir("/dev/shm") else None
+        self.directory = tempfile.mkdtemp(prefix="spore_kit_", dir=base)
+        self.arrays: dict[str, np.ndarray] = {}
+
+    def array(self, name: str, shape: tuple[int, int], dtype) -> np.ndarray:
+        """A zeroed shared array (slots, n); its Brian2 functions are `reader`/`writer(name)`."""
+        path = os.path.join(self.directory, name)
+        arr = np.memmap(path, dtype=np.dtype(dtype), mode="w+", shape=shape)
+        self.arrays[name] = arr
+        return arr
+
+    def _env(self, name: str) -> str:
+        return f"SK_BUF_{name.upper()}"
+
+    def reader(self, name: str) -> Function:
+        return _function(name, self.arrays[name], write=False, env=self._env(name))
+
+    def writer(self, name: str) -> Function:
+        return _function(name, self.arrays[name], write=True, env=self._env(name))
+
+    def environ(self) -> dict[str, str]:
+        """Environment variables through which a standalone binary finds the arrays."""
+        return {self._env(name): os.path.join(self.directory, name) for name in self.arrays}
+
+    def close(self) -> None:
+        self.arrays.clear()
+        shutil.rmtree(self.directory, ignore_errors=True)

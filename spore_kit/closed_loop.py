@@ -6,21 +6,30 @@ the task through that interval, turn its frame into events stamped inside the in
 the events into input spikes at their steps, and set the smoothed reward the synapses read.
 An event at time t in the interval reflects motion under an action decided before t_n, so
 the loop is causal; the network's first response to it comes one step later.
+
+At t_n the schedule is: the rule's T_u update (when it is due), the export of theta/w (when
+due), the control step, then the synapses read the new reward. On the runtime device the
+control step is a `network_operation`; on the standalone device the binary calls it through
+`standalone.Exchange`. Both exchange data through the same shared arrays.
 """
 
 from __future__ import annotations
 
+import os
 import time
 from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
+import brian2
 from brian2 import defaultclock, ms, network_operation, second
 from tqdm import tqdm
 
+from spore_kit import backend
 from spore_kit.metrics import BinnedMetrics
 from spore_kit.network import SporeNetwork
 from spore_kit.reward import RewardFilter
+from spore_kit.standalone import Exchange
 
 __all__ = ["ClosedLoop", "LoopResult"]
 
@@ -88,28 +97,51 @@ class ClosedLoop:
         """Account for the last interval after the run: its motor spikes, bin and snapshot."""
         t_s = self.n * self.interval_s
         self.metrics.add_motor_spikes(int(self.network.motor_out.sum()))
-        self._close_bin(t_s)
-        self._snapshot(t_s)  # the control step at t = duration never runs, so this is new
+        net = self.network
+        self.metrics.close_bin(t_s, net.weights(live=True), self.extra_metrics(t_s))
+        # the control step at t = duration never runs, so this snapshot is new
+        self.snapshots.append(pd.DataFrame({"t_s": t_s, **net.state(live=True)}))
 
-    def run(self, duration_s: float, progress: bool = True) -> LoopResult:
-        """Simulate `duration_s` (a multiple of the control interval) in one `run()`."""
+    def run(self, duration_s: float, progress: bool = True, device: str = "runtime", environ=None) -> LoopResult:
+        """Simulate `duration_s` (a multiple of the control interval) in one `run()`.
+
+        device: "runtime" or "standalone" (then Brian2's cpp_standalone device must be active
+        and `environ` holds the environment the binary needs to find the shared arrays).
+        """
         t0 = time.perf_counter()
-        # after the rule's T_u update (order 0), so snapshots at t include the update at t
-        op = network_operation(dt=self.interval_s * second, when="start", order=1, name="sk_control")(self.control)
-        self.network.network.add(op)
         defaultclock.dt = self.dt_s * second
-        self.network.network.run(0 * ms, namespace={})  # compile now, so timing is the run's
-        build_s = time.perf_counter() - t0
         bar = tqdm(total=round(duration_s, 3), unit="s", desc="simulated", disable=not progress, leave=False)
-        t1 = time.perf_counter()
 
-        def report(elapsed, completed, start, duration):
-            bar.n = round(float(completed) * duration_s, 3)
-            wall = time.perf_counter() - t1
-            bar.set_postfix(rtf=f"{bar.n / wall:.1f}x" if wall > 0 else "-", reward=f"{self.metrics.recent_reward:.3g}")
+        def show(simulated_s: float) -> None:
+            bar.n = round(simulated_s, 3)
+            wall = time.perf_counter() - t_run
+            bar.set_postfix(rtf=f"{simulated_s / wall:.1f}x" if wall > 0 else "-", reward=f"{self.metrics.recent_reward:.3g}")
 
-        self.network.network.run(duration_s * second, namespace={}, report=report if progress else None, report_period=1 * second)
-        run_s = time.perf_counter() - t1
+        net = self.network.network
+        if device == "runtime":
+            net.add(network_operation(dt=self.interval_s * second, when="start", order=2, name="sk_control")(self.control))
+            net.run(0 * ms, namespace={})  # compile now, so that timing is the run's
+            build_s = time.perf_counter() - t0
+            t_run = time.perf_counter()
+            report = (lambda elapsed, done, start, duration: show(float(done) * duration_s)) if progress else None
+            net.run(duration_s * second, namespace={}, report=report, report_period=1 * second)
+        else:
+            exchange = Exchange(self.network.shared.directory)
+            net.add(exchange.controller(self.interval_s * 1e3, order=2))
+            net.run(duration_s * second, namespace={})
+            backend.build_standalone(run=False)
+            build_s = time.perf_counter() - t0
+            os.environ.update({**(environ or {}), **exchange.environ()})
+            t_run = time.perf_counter()
+            every = max(1, int(round(1.0 / self.interval_s)))
+
+            def handle(step: int) -> None:
+                self.control()
+                if progress and self.n % every == 0:
+                    show(self.n * self.interval_s)
+
+            exchange.serve(handle, lambda: brian2.device.run(with_output=False))
+        run_s = time.perf_counter() - t_run
         bar.close()
         self._finish()
         return LoopResult(

@@ -20,9 +20,9 @@ import dataclasses
 from collections.abc import Iterator
 
 import numpy as np
-from brian2 import Hz, Network, NeuronGroup, PoissonGroup, Synapses
+from brian2 import Hz, Network, NeuronGroup, PoissonGroup, Synapses, ms
 
-from spore_kit.buffers import ring_buffer_function, ring_buffer_store
+from spore_kit.buffers import SharedArrays
 from spore_kit.errors import Violation
 from spore_kit.neurons.poisson_dbl_exp import PoissonDblExp
 from spore_kit.neurons.spike_source import spike_source
@@ -67,11 +67,13 @@ class FeedforwardNetwork(Schema):
 
 
 class SporeNetwork:
-    """Brian2 objects of one feed-forward network and the buffers the closed loop exchanges.
+    """Brian2 objects of one feed-forward network and the arrays the closed loop exchanges.
 
-    `counts` (int32, (slots, n_input)) holds the input spike counts of the coming `slots`
-    steps and `motor_out` (int32, (slots, n_motor)) the motor spikes of the last `slots`
-    steps, both indexed by step k % slots; `set_reward` sets the synapses' global r.
+    Shared arrays (see `buffers.SharedArrays`): `counts` (int32, (slots, n_input)) holds the
+    input spike counts of the coming `slots` steps and `motor_out` (int32, (slots, n_motor))
+    the motor spikes of the last `slots` steps, both indexed by step k % slots; `reward`
+    (1 x 1) is read into the synapses' r at every control step (`control_dt_ms`); `exported`
+    theta and w (n_parallel x pairs) are refreshed every `export_every_ms`.
     """
 
     def __init__(
@@ -81,34 +83,48 @@ class SporeNetwork:
         rule: SporeRule,
         dt_ms: float,
         slots: int,
-        rng: np.random.Generator,
+        shared: SharedArrays,
+        export_every_ms: float,
         visual_inputs: np.ndarray | None = None,
     ):
-        self.cfg, self.rule, self.dt_ms = cfg, rule, dt_ms
-        self.counts = np.zeros((slots, n_input), dtype=np.int32)
-        self.motor_out = np.zeros((slots, cfg.n_motor), dtype=np.int32)
-        counts_fn = ring_buffer_function("sk_input_counts", self.counts)
-        self.inputs = spike_source(n_input, counts_fn, rule, dt_ms, name="sk_input")
+        self.cfg, self.rule, self.dt_ms, self.shared = cfg, rule, dt_ms, shared
+        self.counts = shared.array("sk_input_counts", (slots, n_input), np.int32)
+        self.motor_out = shared.array("sk_motor_out", (slots, cfg.n_motor), np.int32)
+        self.reward = shared.array("sk_reward", (1, 1), np.float64)
+        self.inputs = spike_source(n_input, shared.reader("sk_input_counts"), rule, dt_ms, name="sk_input")
         self.motor: NeuronGroup = cfg.motor.build(
             cfg.n_motor, dt_ms, name="sk_motor",
             extra_code="_published = sk_motor_out(i, t_in_timesteps, N, z)",
-            extra_namespace={"sk_motor_out": ring_buffer_store("sk_motor_out", self.motor_out)},
+            extra_namespace={"sk_motor_out": shared.writer("sk_motor_out")},
         )  # fmt: skip
         self.n_parallel = cfg.synapses_per_pair
         self.synapses: Synapses = rule.build_synapses(
             self.inputs, self.motor, on_pre="a_exc_post += W*n_in_pre", dt_ms=dt_ms, name="sk_plastic", n=self.n_parallel
         )
-        self.synapses.connect()  # one Brian2 synapse per pair, holding its parallel synapses
-        theta0 = rng.normal(cfg.theta_init_mean, cfg.theta_init_std, size=(len(self.synapses), self.n_parallel))
+        # one Brian2 synapse per pair, holding its parallel synapses; all-to-all connections
+        # are created pre-major, which the tables' pre/post columns rely on
+        self.synapses.connect()
+        n_pairs = n_input * cfg.n_motor
+        self._pre, self._post = np.repeat(np.arange(n_input), cfg.n_motor), np.tile(np.arange(cfg.n_motor), n_input)
+        self.synapses.pair = "i*N_post + j"
+        # drawn by Brian2 (seeded), so that the standalone binary draws them too
+        init = f"clip({cfg.theta_init_mean!r} + {cfg.theta_init_std!r}*randn(), {cfg.theta_init_min!r}, 1e300)"
         for k in range(self.n_parallel):
-            self.synapses.variables[f"theta_{k}"].set_value(np.maximum(theta0[:, k], cfg.theta_init_min))
-        self._reward = self.synapses.variables["r"].get_value()
-        self.network = Network(self.inputs, self.motor, self.synapses)
+            setattr(self.synapses, f"theta_{k}", init)
+        # after the T_u update (start, order 0) and before the control step (order 2)
+        self.exported = {v: shared.array(f"sk_export_{v}", (self.n_parallel, n_pairs), np.float64) for v in ("theta", "w")}
+        self.synapses.namespace.update({f"sk_export_{v}": shared.writer(f"sk_export_{v}") for v in self.exported})
+        export = [f"_x{k}{v} = sk_export_{v}(pair, {k}, N, {v}_{k})" for k in range(self.n_parallel) for v in self.exported]
+        self.synapses.run_regularly("\n".join(export), dt=export_every_ms * ms, when="start", order=1, name="sk_export")
+        # the reward written by the control step (order 2) reaches the synapses right after it
+        self.synapses.namespace["sk_reward"] = shared.reader("sk_reward")
+        self.synapses.run_regularly("r = sk_reward(0, 0, 1)", dt=slots * dt_ms * ms, when="start", order=3, name="sk_reward_in")
+        self.network = Network(self.inputs, self.motor, self.synapses, name="sk_network")
         if cfg.exploration.enabled:
             visual = np.arange(n_input) if visual_inputs is None else np.asarray(visual_inputs)
-            self.network.add(*self._exploration(cfg.exploration, visual, dt_ms, rng))
+            self.network.add(*self._exploration(cfg.exploration, visual, dt_ms))
 
-    def _exploration(self, cfg: Exploration, visual: np.ndarray, dt_ms: float, rng: np.random.Generator):
+    def _exploration(self, cfg: Exploration, visual: np.ndarray, dt_ms: float):
         noise = PoissonGroup(1, rates=cfg.noise_rate_hz * Hz, name="sk_explore_noise")
         neuron = self.cfg.motor.build(1, dt_ms, name="sk_explore")
         static = "w : 1 (constant)"
@@ -117,32 +133,37 @@ class SporeNetwork:
         excite.w = cfg.w_noise
         inhibit = Synapses(self.inputs, neuron, static, on_pre="a_inh_post += w*n_in_pre", name="sk_explore_inhibit")
         inhibit.connect(i=visual, j=0)
-        inhibit.w = rng.normal(cfg.w_inhibit_mean, cfg.w_inhibit_std, size=len(inhibit))
+        inhibit.w = f"{cfg.w_inhibit_mean!r} + {cfg.w_inhibit_std!r}*randn()"
         drive = Synapses(neuron, self.motor, static, on_pre="a_exc_post += w", name="sk_explore_drive")
         drive.connect()
         drive.w = cfg.w_motor
         return noise, neuron, excite, inhibit, drive
 
     def set_reward(self, r: float) -> None:
-        """Set the global reward r that every synapse reads from the next step on."""
-        self._reward[0] = r
+        """Set the global reward r that the synapses read at this control step."""
+        self.reward[0, 0] = r
 
-    def _per_synapse(self, name: str) -> np.ndarray:
-        """Variable `name`_k of every synapse, ordered by pair, then parallel index k."""
+    def _per_synapse(self, name: str, live: bool) -> np.ndarray:
+        """theta or w of every synapse, ordered by pair, then parallel index k.
+
+        live: read Brian2's arrays (between runs); else the copy exported during the run.
+        """
+        if not live:
+            return np.array(self.exported[name].T).ravel()
         get = self.synapses.variables
         return np.stack([get[f"{name}_{k}"].get_value() for k in range(self.n_parallel)], axis=1).ravel()
 
-    def weights(self) -> np.ndarray:
-        """The current weights w of all synapses (a copy)."""
-        return self._per_synapse("w")
+    def weights(self, live: bool = False) -> np.ndarray:
+        """The weights w of all synapses (a copy)."""
+        return self._per_synapse("w", live)
 
-    def state(self, names: tuple[str, ...] = ("theta", "w")) -> dict[str, np.ndarray]:
-        """Per-synapse arrays of `names` plus the indices pre, post, k (copies)."""
+    def state(self, live: bool = False) -> dict[str, np.ndarray]:
+        """Per-synapse theta and w plus the indices pre, post, k (copies)."""
         n = self.n_parallel
         out = {
-            "pre": np.repeat(self.synapses.i[:], n),
-            "post": np.repeat(self.synapses.j[:], n),
-            "k": np.tile(np.arange(n), len(self.synapses)),
+            "pre": np.repeat(self._pre, n),
+            "post": np.repeat(self._post, n),
+            "k": np.tile(np.arange(n), self._pre.size),
         }
-        out.update({name: self._per_synapse(name) for name in names})
+        out.update({name: self._per_synapse(name, live) for name in ("theta", "w")})
         return out

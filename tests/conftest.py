@@ -31,3 +31,33 @@ def composed(overrides: list[str]):
 @pytest.fixture
 def compose_config():
     return composed
+
+
+@pytest.fixture
+def on_device(request):
+    """Build inside `with on_device(device) as run:`, then `run(network, duration, environ)`.
+
+    The standalone project of a test lives in ~/.cache/spore_kit/tests/<test> so that an
+    unchanged model is not recompiled on the next test run. Read results inside the block.
+    """
+    import contextlib
+    import os
+    from pathlib import Path
+
+    import brian2
+
+    @contextlib.contextmanager
+    def use(device: str):
+        directory = Path.home() / ".cache" / "spore_kit" / "tests" / request.node.name.replace("/", "_")
+        with backend.use_device(device, str(directory)):
+            brian2.seed(1234)
+
+            def run(net, duration, environ=None):
+                net.run(duration, namespace={})
+                if device == "standalone":
+                    os.environ.update(environ or {})
+                    backend.build_standalone(run=True)
+
+            yield run
+
+    return use

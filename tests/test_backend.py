@@ -38,10 +38,12 @@ def test_unknown_target_is_refused():
         backend.configure("gpu")
 
 
-def test_network_benchmark_runs_on_a_tiny_duration():
+def test_benchmark_runs_on_a_tiny_duration():
     out = subprocess.run(
-        [sys.executable, str(ROOT / "benchmarks" / "network_step.py"), "--seconds", "0.05", "--inputs", "8", "--per-pair", "2"],
-        capture_output=True, text=True, timeout=600,
+        [sys.executable, str(ROOT / "benchmarks" / "closed_loop.py"), "--seconds", "0.2", "--tasks", "lane_following"],
+        capture_output=True, text=True, timeout=900,
     )  # fmt: skip
     assert out.returncode == 0, out.stderr
-    assert out.stdout.count("RTF") == 2 and "SPORE / static step cost" in out.stdout
+    for line in ("standalone compile: cold", "closed loop, standalone", "closed loop, runtime", "network alone",
+                 "environment alone", "NEST", "peak memory"):  # fmt: skip
+        assert line in out.stdout, out.stdout

@@ -167,3 +167,25 @@ def test_lane_run_writes_tables(tmp_path, compose_config):
     assert (wide.reward_mean > 0).all() and (wide.reward_mean <= 1).all()
     syn = pd.read_parquet(paths["synapses"])
     assert len(syn[syn.t_s == 0.0]) == 512
+
+
+def test_homography_renderer_matches_tiny_renderer():
+    """Same poses, both renderers: the images agree (TinyRenderer samples the texture at
+    pixel centres, the homography interpolates), correlation and mean difference bounded."""
+    tiny, warp = LaneFollowing().build(), LaneFollowing(renderer="homography").build()
+    try:
+        rng = np.random.default_rng(0)
+        tiny.reset(rng), warp.reset(rng)
+        corr, diff = [], []
+        for k in range(120):
+            steer = np.array([(0.0, 15.0, 0.0, -15.0)[k // 30]])
+            for task in (tiny, warp):
+                task.step(steer, 0.05)
+            a, b = tiny.render(), warp.render()
+            if k % 10 == 0 and a.std() > 5:
+                corr.append(np.corrcoef(a.ravel(), b.ravel())[0, 1])
+                diff.append(np.abs(a - b).mean())
+        assert len(corr) >= 8 and np.median(corr) > 0.8 and min(corr) > 0.7, corr
+        assert max(diff) < 15.0, diff
+    finally:
+        tiny.close(), warp.close()

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from brian2 import Network, SpikeMonitor, StateMonitor, Synapses, defaultclock, ms
 
+from spore_kit.backend import DEVICES
 from spore_kit.buffers import ring_buffer_function
 from spore_kit.neurons.poisson_dbl_exp import PoissonDblExp
 from spore_kit.neurons.spike_source import spike_source
@@ -18,7 +19,8 @@ def _run(group, duration_ms, *extra):
     Network(group, *extra).run(duration_ms * ms, namespace={})
 
 
-def test_rate_matches_renewal_theory():
+@pytest.mark.parametrize("device", DEVICES)
+def test_rate_matches_renewal_theory(device, on_device):
     """Constant I_e: each live step spikes with p = 1 - exp(-rate*h), then D dead steps.
 
     The ISI is D + G steps, G geometric with mean 1/p and variance (1-p)/p^2, so the rate is
@@ -28,12 +30,13 @@ def test_rate_matches_renewal_theory():
     h, duration_s, copies = 0.1, 10.0, 20
     currents = np.array([20, 10, 5, 3, 2, 1, 0, -1, -3], dtype=float)
     neuron = PoissonDblExp()  # module defaults: dead time 1 ms, c = (0, 1.238, 0.25)
-    defaultclock.dt = h * ms
-    group = neuron.build(len(currents) * copies, h, name="sk_t_rate")
-    group.I_e = np.repeat(currents, copies)
-    spikes = SpikeMonitor(group)
-    _run(group, duration_s * 1e3, spikes)
-    counts = np.bincount(spikes.i[:], minlength=len(group)).reshape(len(currents), copies).sum(1)
+    with on_device(device) as run:
+        defaultclock.dt = h * ms
+        group = neuron.build(len(currents) * copies, h, name="sk_t_rate")
+        group.I_e = np.repeat(currents, copies)
+        spikes = SpikeMonitor(group)
+        run(Network(group, spikes), duration_s * 1e3 * ms)
+        counts = np.bincount(spikes.i[:], minlength=len(currents) * copies).reshape(len(currents), copies).sum(1)
     rate = neuron.c_2 * np.exp(neuron.c_3 * currents)
     p = 1 - np.exp(-rate * h * 1e-3)
     D = neuron.dead_steps(h)

@@ -130,8 +130,9 @@ def test_walls_hold_the_ball(scene):
     assert scene.position()[1] == pytest.approx(10.0 - 2.0, abs=0.05)
 
 
-def test_closed_loop_run_writes_tidy_tables(tmp_path, compose_config):
-    run, groups = compose_config(["duration=20", "metrics_bin=10", "snapshot_every=10", "progress=false", "seed=4"])
+@pytest.mark.parametrize("device", ["runtime", "standalone"])
+def test_closed_loop_run_writes_tidy_tables(tmp_path, compose_config, device):
+    run, groups = compose_config(["duration=20", "metrics_bin=10", "snapshot_every=10", "progress=false", "seed=4", f"device={device}"])
     paths = run_experiment(run, out_dir=tmp_path, **groups)
     metrics = pd.read_parquet(paths["metrics"])
     assert list(metrics.columns) == ["t_s", "metric", "value"]
@@ -154,10 +155,11 @@ def test_closed_loop_run_writes_tidy_tables(tmp_path, compose_config):
     assert paths["summary"].stat().st_size > 10_000
 
 
-def test_same_seed_same_tables_other_seed_differs(tmp_path, compose_config):
+@pytest.mark.parametrize("device", ["runtime", "standalone"])
+def test_same_seed_same_tables_other_seed_differs(tmp_path, compose_config, device):
     tables = []
     for seed, sub in ((7, "a"), (7, "b"), (8, "c")):
-        run, groups = compose_config([f"seed={seed}", "duration=2", "metrics_bin=1", "snapshot_every=1", "progress=false"])
+        run, groups = compose_config([f"seed={seed}", "duration=2", "metrics_bin=1", "snapshot_every=1", "progress=false", f"device={device}"])
         tables.append(pd.read_parquet(run_experiment(run, out_dir=tmp_path / sub, **groups)["synapses"]))
     pd.testing.assert_frame_equal(tables[0], tables[1])
     assert not tables[0].theta.equals(tables[2].theta)

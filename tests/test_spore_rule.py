@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 from brian2 import Network, NeuronGroup, StateMonitor, defaultclock, ms, second
 
-from spore_kit.buffers import ring_buffer_function
+from spore_kit.backend import DEVICES
+from spore_kit.buffers import SharedArrays
 from spore_kit.errors import ConfigError
 from spore_kit.neurons.spike_source import spike_source
 from spore_kit.rules.spore import SporeRule, probe
@@ -132,7 +133,8 @@ def test_annealing_schedule():
     assert SporeRule(**rule).beta_at(2.5) == pytest.approx(1e-4 * math.exp(-1.0))
 
 
-def test_stationary_distribution_is_the_prior():
+@pytest.mark.parametrize("device", DEVICES)
+def test_stationary_distribution_is_the_prior(device, on_device):
     """r = 0: theta is the AR(1) theta' = theta + a*(mu - theta) + sqrt(2*T*l)*N(0,1), a = l*c_p.
 
     Its stationary law is N(mu, T/(c_p*(1 - a/2))), the discrete-time form of N(mu, T/c_p).
@@ -144,18 +146,22 @@ def test_stationary_distribution_is_the_prior():
     rule = SporeRule(beta=beta, cp=cp, mu=mu, T=T, theta_min=-20.0, theta_max=20.0)
     a = rule.T_u * beta * cp
     n_syn, burn_in, spacing, n_samples = 2000, 600, 50, 40
-    defaultclock.dt = 1 * ms
-    pre = spike_source(1, ring_buffer_function("sk_test_none", np.zeros((1, 1), np.int32)), rule, 1.0, "sk_t_pre")
-    post = NeuronGroup(1, "bap : 1", name="sk_t_post")
-    syn = rule.build_synapses(pre, post, on_pre=None, dt_ms=1.0, name="sk_t_syn", n=10)
-    syn.connect(i=0, j=0, n=n_syn // 10)
-    names = [f"theta_{k}" for k in range(10)]
-    for name in names:
-        setattr(syn, name, mu)
-    mon = StateMonitor(syn, names, record=True, dt=spacing * rule.T_u * ms, when="start", order=1)
-    Network(pre, post, syn, mon).run((burn_in + spacing * n_samples) * rule.T_u * ms, namespace={})
-    late = mon.t >= burn_in * rule.T_u * ms
-    samples = np.concatenate([getattr(mon, name)[:, late].ravel() for name in names])
+    shared = SharedArrays()
+    shared.array("sk_t_none", (1, 1), np.int32)
+    with on_device(device) as run:
+        defaultclock.dt = 1 * ms
+        pre = spike_source(1, shared.reader("sk_t_none"), rule, 1.0, "sk_t_pre")
+        post = NeuronGroup(1, "bap : 1", name="sk_t_post")
+        syn = rule.build_synapses(pre, post, on_pre=None, dt_ms=1.0, name="sk_t_syn", n=10)
+        syn.connect(i=0, j=0, n=n_syn // 10)
+        names = [f"theta_{k}" for k in range(10)]
+        for name in names:
+            setattr(syn, name, mu)
+        mon = StateMonitor(syn, names, record=np.arange(n_syn // 10), dt=spacing * rule.T_u * ms, when="start", order=1)
+        run(Network(pre, post, syn, mon), (burn_in + spacing * n_samples) * rule.T_u * ms, shared.environ())
+        late = mon.t >= burn_in * rule.T_u * ms
+        samples = np.concatenate([getattr(mon, name)[:, late].ravel() for name in names])
+    shared.close()
     n = samples.size
     var = T / (cp * (1 - a / 2))
     assert abs(samples.mean() - mu) < 4 * math.sqrt(var / n)
@@ -182,7 +188,8 @@ def test_bad_parameters_are_refused_naming_the_key(bad, key):
     assert err.value.violations[0][0] == key
 
 
-def test_parallel_synapses_match_per_synapse_oracle():
+@pytest.mark.parametrize("device", DEVICES)
+def test_parallel_synapses_match_per_synapse_oracle(device, on_device):
     """10 parallel synapses per pair from pair accumulators equal 10 independent synapses.
 
     2 inputs x 2 posts x 10 synapses, distinct initial theta (some retracted), input spikes,
@@ -195,24 +202,30 @@ def test_parallel_synapses_match_per_synapse_oracle():
     bap = rng.normal(0.0, 0.5, (n_steps, 2))
     reward = 1.0 + np.sin(np.arange(n_steps) / 200.0)
     theta0 = rng.uniform(-0.5, 2.0, (4, n_par))
-    defaultclock.dt = 1 * ms
-    pre = spike_source(2, ring_buffer_function("sk_t_par_counts", counts), rule, 1.0, "sk_t_par_pre")
-    post_fn = ring_buffer_function("sk_t_par_bap", np.ascontiguousarray(bap))
-    post = NeuronGroup(2, "bap : 1", namespace={"sk_t_par_bap": post_fn}, name="sk_t_par_post")
-    post.run_regularly("bap = sk_t_par_bap(i, t_in_timesteps, N)", when="groups", order=0)
-    syn = rule.build_synapses(pre, post, on_pre=None, dt_ms=1.0, name="sk_t_par_syn", n=n_par)
-    syn.namespace["sk_t_par_r"] = ring_buffer_function("sk_t_par_r", reward.reshape(-1, 1))
-    syn.connect()
-    syn.run_regularly("r = sk_t_par_r(0, t_in_timesteps, 1)", when="groups", order=5)
-    pairs = list(zip(syn.i[:], syn.j[:]))
-    for k in range(n_par):
-        syn.variables[f"theta_{k}"].set_value(theta0[:, k])
-    names = [f"theta_{k}" for k in range(n_par)]
-    mon = StateMonitor(syn, names, record=True, dt=rule.T_u * ms, when="start", order=1)
-    Network(pre, post, syn, mon).run(n_steps * ms, namespace={})
+    shared = SharedArrays()
+    for name, values in (("sk_t_par_counts", counts), ("sk_t_par_bap", bap), ("sk_t_par_r", reward.reshape(-1, 1))):
+        shared.array(name, values.shape, values.dtype)[:] = values
+    pairs = [(0, 0), (0, 1), (1, 0), (1, 1)]  # all-to-all connections are created pre-major
+    with on_device(device) as run:
+        defaultclock.dt = 1 * ms
+        pre = spike_source(2, shared.reader("sk_t_par_counts"), rule, 1.0, "sk_t_par_pre")
+        post = NeuronGroup(2, "bap : 1", namespace={"sk_t_par_bap": shared.reader("sk_t_par_bap")}, name="sk_t_par_post")
+        post.run_regularly("bap = sk_t_par_bap(i, t_in_timesteps, N)", when="groups", order=0)
+        syn = rule.build_synapses(pre, post, on_pre=None, dt_ms=1.0, name="sk_t_par_syn", n=n_par)
+        syn.namespace["sk_t_par_r"] = shared.reader("sk_t_par_r")
+        syn.connect()
+        syn.run_regularly("r = sk_t_par_r(0, t_in_timesteps, 1)", when="groups", order=5)
+        for k in range(n_par):
+            setattr(syn, f"theta_{k}", theta0[:, k])
+        names = [f"theta_{k}" for k in range(n_par)]
+        mon = StateMonitor(syn, names, record=np.arange(4), dt=rule.T_u * ms, when="start", order=1)
+        run(Network(pre, post, syn, mon), n_steps * ms, shared.environ())
+        assert list(zip(syn.i[:], syn.j[:])) == pairs
+        got = {k: getattr(mon, f"theta_{k}")[:] for k in range(n_par)}
+    shared.close()
     for p, (i, j) in enumerate(pairs):
         steps = np.repeat(np.arange(n_steps), counts[:, i])
         for k in range(n_par):
             want = _oracle(steps, bap[:, j], reward, n_steps, theta0[p, k], rule)[:, 1]
-            np.testing.assert_allclose(getattr(mon, f"theta_{k}")[p], want, rtol=1e-10, atol=1e-12)
+            np.testing.assert_allclose(got[k][p], want, rtol=1e-10, atol=1e-12)
     assert (theta0 < 0).any() and (theta0 > 1).any()

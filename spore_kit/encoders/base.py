@@ -6,7 +6,7 @@ import numpy as np
 
 from spore_kit.sensors.dvs import Events
 
-__all__ = ["event_steps"]
+__all__ = ["event_steps", "add_spikes"]
 
 
 def event_steps(events: Events, t0_s: float, dt_s: float, n_steps: int) -> np.ndarray:
@@ -16,3 +16,9 @@ def event_steps(events: Events, t0_s: float, dt_s: float, n_steps: int) -> np.nd
     """
     steps = np.floor((events.t_s - t0_s) / dt_s + 1e-9).astype(np.int64)
     return np.clip(steps, 0, n_steps - 1)
+
+
+def add_spikes(counts: np.ndarray, steps: np.ndarray, neurons: np.ndarray) -> None:
+    """counts[steps[i], neurons[i]] += 1 for every i (repeats add up), in one bincount."""
+    flat = counts.reshape(-1)
+    flat += np.bincount(steps * counts.shape[1] + neurons, minlength=flat.size).astype(counts.dtype)

@@ -12,7 +12,7 @@ import dataclasses
 
 import numpy as np
 
-from spore_kit.encoders.base import event_steps
+from spore_kit.encoders.base import add_spikes, event_steps
 from spore_kit.registry import register
 from spore_kit.schema import Schema
 from spore_kit.sensors.dvs import Events
@@ -44,6 +44,5 @@ class PixelAxisEncoder:
             return
         step = event_steps(events, t0_s, dt_s, counts.shape[0])
         w, h = self.width, self.height
-        pixel = events.y.astype(np.int64) * w + events.x
-        for neuron in (pixel, w * h + events.y.astype(np.int64), w * h + h + events.x.astype(np.int64)):
-            np.add.at(counts, (step, neuron), 1)
+        y, x = events.y.astype(np.int64), events.x.astype(np.int64)
+        add_spikes(counts, np.tile(step, 3), np.concatenate([y * w + x, w * h + y, w * h + h + x]))

@@ -12,7 +12,7 @@ from collections.abc import Iterator
 
 import numpy as np
 
-from spore_kit.encoders.base import event_steps
+from spore_kit.encoders.base import add_spikes, event_steps
 from spore_kit.errors import Violation
 from spore_kit.registry import register
 from spore_kit.schema import Schema, positive
@@ -57,4 +57,4 @@ class PooledEncoder:
         if len(events) == 0:
             return
         neuron = (events.y.astype(np.int64) // self.window) * self.cols + events.x // self.window
-        np.add.at(counts, (event_steps(events, t0_s, dt_s, counts.shape[0]), neuron), 1)
+        add_spikes(counts, event_steps(events, t0_s, dt_s, counts.shape[0]), neuron)

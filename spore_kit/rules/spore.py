@@ -139,7 +139,7 @@ class SporeRule(Schema):
     # suffixed variables theta_s, w_s, e0_s, g0_s (s = 0..n-1); W = sum_s w_s is transmitted.
 
     def synapse_equations(self, n: int) -> str:
-        lines = ["E : 1", "A : 1", "B : 1", "P : 1", "W : 1", "r : 1 (shared)"]
+        lines = ["E : 1", "A : 1", "B : 1", "P : 1", "W : 1", "r : 1 (shared)", "pair : integer (constant)"]
         if self.c_e != 0:
             lines += ["Ad : 1", "Bd : 1"]  # undecayed sums of r*P and r*E for the direct term
         per = ["theta", "w", "e0", "g0"] + (["deleted"] if self.delete_retracted else [])

@@ -33,7 +33,10 @@ MODELS = ("log", "gazebo_plugin")
 
 @dataclasses.dataclass(frozen=True)
 class Events:
-    """Address events of one frame interval: pixel column x, row y, polarity, time (s)."""
+    """Address events of one frame interval: pixel column x, row y, polarity, time (s).
+
+    Not sorted by time: the encoders bin them into network steps.
+    """
 
     x: np.ndarray
     y: np.ndarray
@@ -42,6 +45,9 @@ class Events:
 
     def __len__(self) -> int:
         return int(self.x.size)
+
+
+_NO_EVENTS = Events(np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0, np.int8), np.zeros(0))
 
 
 @register("sensor", "dvs")
@@ -100,6 +106,8 @@ class EventCamera:
         delta = level - self.reference
         n = np.floor(np.abs(delta) / c).astype(np.int64)
         ys, xs = np.nonzero(n)
+        if ys.size == 0:  # the common case of a still or slow scene
+            return _NO_EVENTS
         counts = n[ys, xs]
         sign = np.sign(delta[ys, xs])
         self.reference[ys, xs] += sign * counts * c
@@ -112,9 +120,7 @@ class EventCamera:
         prev, cur = self.previous[y, x], level[y, x]
         span = np.where(cur != prev, cur - prev, 1.0)
         frac = np.clip((crossing - prev) / span, 0.0, 1.0)
-        t = t0_s + frac * (t1_s - t0_s)
-        order = np.argsort(t, kind="stable")
-        return Events(x[order], y[order], s[order].astype(np.int8), t[order])
+        return Events(x, y, s.astype(np.int8), t0_s + frac * (t1_s - t0_s))
 
     def _gazebo_events(self, level: np.ndarray, t1_s: float) -> Events:
         thr = self.cfg.intensity_threshold

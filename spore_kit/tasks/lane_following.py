@@ -12,7 +12,9 @@ speed is constant. `vehicle=bicycle` (default) is an exact kinematic bicycle;
 
 ## Sensor
 A `width` x `height` (128 x 32) forward camera on the car, posed from (x, y, yaw) only, so
-chassis pitch does not shake it; TinyRenderer.
+chassis pitch does not shake it. `renderer=tiny` (default) renders with pybullet's
+TinyRenderer; `renderer=homography` warps the ground texture with the ground plane's
+homography (cv2.warpPerspective): the same geometry for this flat world, ~40x cheaper.
 
 ## Reward
 r = exp(-0.03*beta_err^2) * exp(-70*d_err^2), beta_err the heading error to the lane in
@@ -49,6 +51,7 @@ from spore_kit.tasks.vehicles import Bicycle, Racecar
 __all__ = ["LaneFollowing", "LaneFollowingTask", "lane_reward"]
 
 VEHICLES = ("bicycle", "racecar")
+RENDERERS = ("tiny", "homography")
 
 
 @register("task", "lane_following")
@@ -67,10 +70,13 @@ class LaneFollowing(Schema):
     camera_forward_m: float = 0.1  # ahead of the pose reference point
     camera_pitch_deg: float = 20.0  # down from the horizon
     camera_fov_deg: float = 22.0  # vertical field of view
+    renderer: str = "tiny"
 
     def check(self) -> Iterator[Violation]:
         if self.vehicle not in VEHICLES:
             yield choice_error("vehicle", self.vehicle, VEHICLES)
+        if self.renderer not in RENDERERS:
+            yield choice_error("renderer", self.renderer, RENDERERS)
         yield from positive(self, "speed_mps", "wheelbase_m", "physics_dt", "width", "height", "camera_height_m")
         yield from within(self, "camera_fov_deg", 1.0, 170.0)
         if self.camera_pitch_deg - self.camera_fov_deg / 2 <= 0:
@@ -115,6 +121,10 @@ class LaneFollowingTask(Task):
         """A textured ground quad with the road drawn on it (plus a collision plane)."""
         c = self.client
         image, (x0, x1, y0, y1) = self.geometry.texture()
+        self.texture_gray = image.astype(np.float32).mean(axis=2)
+        texel = self.cfg.track.texel_m
+        # ground (x, y, 1) -> texture pixel (u, v, 1), pixel centres at integers
+        self.ground_to_texel = np.array([[1 / texel, 0, -x0 / texel - 0.5], [0, -1 / texel, y1 / texel - 0.5], [0, 0, 1]])
         path = self._tmp / "track.png"
         cv2.imwrite(str(path), image[:, :, ::-1])
         vis = pybullet.createVisualShape(
@@ -141,18 +151,46 @@ class LaneFollowingTask(Task):
         beta = math.degrees(math.remainder(yaw - heading, 2 * math.pi))
         return d_err, beta, lateral
 
-    def render(self) -> np.ndarray:
+    def _camera(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Camera position, viewing direction and up vector in the world."""
         cfg = self.cfg
         x, y, yaw = self.vehicle.pose
         pitch = math.radians(cfg.camera_pitch_deg)
         cy, sy, cp, sp = math.cos(yaw), math.sin(yaw), math.cos(pitch), math.sin(pitch)
-        eye = [x + cfg.camera_forward_m * cy, y + cfg.camera_forward_m * sy, cfg.camera_height_m]
-        target = [eye[0] + cy * cp, eye[1] + sy * cp, eye[2] - sp]
-        view = pybullet.computeViewMatrix(eye, target, [cy * sp, sy * sp, cp], physicsClientId=self.client)
+        eye = np.array([x + cfg.camera_forward_m * cy, y + cfg.camera_forward_m * sy, cfg.camera_height_m])
+        return eye, np.array([cy * cp, sy * cp, -sp]), np.array([cy * sp, sy * sp, cp])
+
+    def render(self) -> np.ndarray:
+        """The camera frame: float32 gray levels 0..255 (mean of R, G, B)."""
+        if self.cfg.renderer == "homography":
+            return self._render_homography()
+        cfg = self.cfg
+        eye, forward, up = self._camera()
+        view = pybullet.computeViewMatrix(list(eye), list(eye + forward), list(up), physicsClientId=self.client)
         _, _, rgba, _, _ = pybullet.getCameraImage(
             cfg.width, cfg.height, view, self.proj, renderer=pybullet.ER_TINY_RENDERER, physicsClientId=self.client
         )
         return np.asarray(rgba, dtype=np.float32).reshape(cfg.height, cfg.width, 4)[:, :, :3].mean(axis=2)
+
+    def _render_homography(self) -> np.ndarray:
+        """Warp the ground texture: the rays through the corner pixels' centres meet the ground
+        plane at four points, which fix the texture-to-image homography."""
+        cfg = self.cfg
+        eye, forward, up = self._camera()
+        right = np.cross(forward, up)
+        tan_v = math.tan(math.radians(cfg.camera_fov_deg) / 2)
+        tan_h = tan_v * cfg.width / cfg.height
+        cols = np.array([0, cfg.width - 1, cfg.width - 1, 0], float)
+        rows = np.array([0, 0, cfg.height - 1, cfg.height - 1], float)
+        ndc_x = 2 * (cols + 0.5) / cfg.width - 1
+        ndc_y = 1 - 2 * (rows + 0.5) / cfg.height
+        rays = forward + (ndc_x * tan_h)[:, None] * right + (ndc_y * tan_v)[:, None] * up
+        ground = eye + (-eye[2] / rays[:, 2])[:, None] * rays
+        texel = (self.ground_to_texel @ np.c_[ground[:, :2], np.ones(4)].T).T[:, :2]
+        h = cv2.getPerspectiveTransform(texel.astype(np.float32), np.c_[cols, rows].astype(np.float32))
+        grass = float(self.texture_gray[0, 0])
+        return cv2.warpPerspective(self.texture_gray, h, (cfg.width, cfg.height), flags=cv2.INTER_LINEAR,
+                                   borderMode=cv2.BORDER_CONSTANT, borderValue=grass)  # fmt: skip
 
     def reset(self, rng: np.random.Generator) -> np.ndarray:
         self.rng = rng  # the start is fixed: the task draws nothing

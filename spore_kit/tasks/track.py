@@ -83,43 +83,45 @@ class TrackGeometry:
             s += length
         self.length = s
         self.end = (x, y, heading)
+        self._arrays()
 
     def closure_error(self) -> float:
         x, y, heading = self.end
         turns = heading / (2 * math.pi)
         return max(math.hypot(x, y), abs(turns - round(turns)) * 2 * math.pi)
 
-    def project(self, px: np.ndarray, py: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def _arrays(self) -> None:
+        """Segment parameters as arrays, so `project` broadcasts points against segments."""
+        st = [g for g in self.segments if g["kind"] == "straight"]
+        ar = [g for g in self.segments if g["kind"] == "arc"]
+        col = lambda segs, key: np.array([g[key] for g in segs], float)[None, :]  # noqa: E731
+        self._st = {k: col(st, k) for k in ("x0", "y0", "h0", "length", "s0")}
+        self._st["ux"], self._st["uy"] = np.cos(self._st["h0"]), np.sin(self._st["h0"])
+        self._ar = {k: col(ar, k) for k in ("cx", "cy", "r", "side", "phi0", "h0", "s0")}
+        self._ar["span"] = np.abs(col(ar, "turn"))
+
+    def project(self, px, py) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """For points (px, py): arc length s, signed lateral offset l (left +), heading (rad)."""
         px, py = np.asarray(px, float), np.asarray(py, float)
-        best = np.full(px.shape, np.inf)
-        s_out, l_out, h_out = np.zeros(px.shape), np.zeros(px.shape), np.zeros(px.shape)
-        for seg in self.segments:
-            if seg["kind"] == "straight":
-                ux, uy = math.cos(seg["h0"]), math.sin(seg["h0"])
-                along = np.clip((px - seg["x0"]) * ux + (py - seg["y0"]) * uy, 0, seg["length"])
-                qx, qy = seg["x0"] + along * ux, seg["y0"] + along * uy
-                heading = np.full(px.shape, seg["h0"])
-                lateral = -(px - qx) * uy + (py - qy) * ux
-            else:
-                phi = np.arctan2(py - seg["cy"], px - seg["cx"])
-                rel = np.mod(seg["side"] * (phi - seg["phi0"]), 2 * np.pi)  # swept angle from the start
-                span = abs(seg["turn"])
-                rel = np.where(rel <= span, rel, np.where(rel - span < 2 * np.pi - rel, span, 0.0))
-                along = rel * seg["r"]
-                phi_q = seg["phi0"] + seg["side"] * rel
-                qx, qy = seg["cx"] + seg["r"] * np.cos(phi_q), seg["cy"] + seg["r"] * np.sin(phi_q)
-                heading = seg["h0"] + seg["side"] * rel
-                # left of the heading is towards the centre for a left turn
-                radial = np.hypot(px - seg["cx"], py - seg["cy"])
-                lateral = seg["side"] * (seg["r"] - radial)
-            dist = np.hypot(px - qx, py - qy)
-            closer = dist < best
-            best = np.where(closer, dist, best)
-            s_out = np.where(closer, seg["s0"] + along, s_out)
-            l_out = np.where(closer, lateral, l_out)
-            h_out = np.where(closer, heading, h_out)
-        return s_out, l_out, h_out
+        shape = px.shape
+        x, y = px.reshape(-1, 1), py.reshape(-1, 1)
+        st, ar = self._st, self._ar
+        along = np.clip((x - st["x0"]) * st["ux"] + (y - st["y0"]) * st["uy"], 0, st["length"])
+        qx, qy = st["x0"] + along * st["ux"], st["y0"] + along * st["uy"]
+        d_st = np.hypot(x - qx, y - qy)
+        l_st = -(x - qx) * st["uy"] + (y - qy) * st["ux"]
+        s_st, h_st = st["s0"] + along, np.broadcast_to(st["h0"], d_st.shape)
+        # arcs: the swept angle from the arc's start, clamped to the nearer end outside it
+        rel = np.mod(ar["side"] * (np.arctan2(y - ar["cy"], x - ar["cx"]) - ar["phi0"]), 2 * np.pi)
+        rel = np.where(rel <= ar["span"], rel, np.where(rel - ar["span"] < 2 * np.pi - rel, ar["span"], 0.0))
+        phi = ar["phi0"] + ar["side"] * rel
+        d_ar = np.hypot(x - ar["cx"] - ar["r"] * np.cos(phi), y - ar["cy"] - ar["r"] * np.sin(phi))
+        l_ar = ar["side"] * (ar["r"] - np.hypot(x - ar["cx"], y - ar["cy"]))  # left of a left turn: inwards
+        s_ar, h_ar = ar["s0"] + rel * ar["r"], ar["h0"] + ar["side"] * rel
+        rows = np.arange(x.shape[0])
+        best = np.concatenate([d_st, d_ar], axis=1).argmin(axis=1)
+        return tuple(np.concatenate([a, b], axis=1)[rows, best].reshape(shape)
+                     for a, b in ((s_st, s_ar), (l_st, l_ar), (h_st, h_ar)))  # fmt: skip
 
     def centre(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Centre-line point (x, y) and heading at arc lengths s (wrapped to the lap)."""
@@ -154,10 +156,10 @@ class TrackGeometry:
         image = np.empty((ny, nx, 3), np.uint8)
         image[:] = (60, 110, 60)  # grass
         half = t.lane_width_m
-        for row in range(0, ny, 256):  # in bands, to bound memory
-            gx, gy = np.meshgrid(xs, ys[row : row + 256])
+        for row in range(0, ny, 64):  # in bands, to bound memory
+            gx, gy = np.meshgrid(xs, ys[row : row + 64])
             s, l, _ = self.project(gx, gy)
-            band = image[row : row + 256]
+            band = image[row : row + 64]
             a = np.abs(l)
             band[a <= half] = (55, 55, 55)  # asphalt
             band[(a <= half) & (a >= half - t.line_width_m)] = (235, 235, 235)  # edge lines

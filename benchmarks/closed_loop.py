@@ -1,0 +1,175 @@
+"""Speed of spore-kit's closed loop per task, against NEST timed in the same run.
+
+For each task (the paper's parameters, frames and control at 100 Hz, dt 1 ms) it prints the
+real-time factor (simulated s per wall s) of:
+  - the closed loop (physics, rendering, DVS, encoding, network with learning, decoding),
+    on the standalone and the runtime device;
+  - the network alone (inputs pre-drawn, no environment, standalone);
+  - the environment alone (task, DVS, encoder, decoder with random motor spikes);
+and the compile time of a cold (empty cache) and a warm standalone build, and peak memory.
+With `nest-simulator` installed (pip install "spore-kit[nest]"), NEST's stdp_dopamine_synapse
+network of the same size (Poisson inputs, volume transmitter) is timed too, with the ratio.
+
+    python benchmarks/closed_loop.py                      # 60 simulated s per measurement
+    python benchmarks/closed_loop.py --seconds 5 --tasks lane_following,task.renderer=homography
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import resource
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+
+def compose(spec: str, overrides: list[str]):
+    """The real conf/ for `spec` ("task" or "task,key=value,...") with `overrides`."""
+    task, *extra = spec.split(",")
+    overrides = [*extra, *overrides]
+    from hydra import compose as hydra_compose
+    from hydra import initialize_config_module
+    from omegaconf import open_dict
+
+    from spore_kit_cli.compose import build_config, store_schemas
+
+    store_schemas()
+    with initialize_config_module("spore_kit_conf", version_base="1.3"):
+        cfg = hydra_compose("config", overrides=[f"task={task}", "progress=false", *overrides], return_hydra_config=True)
+    choices = dict(cfg.hydra.runtime.choices)
+    with open_dict(cfg):
+        del cfg["hydra"]
+    return build_config(cfg, choices)
+
+
+def closed_loop(task: str, seconds: float, device: str, cache: str | None = None) -> dict:
+    """timing.json of one closed-loop run."""
+    from spore_kit.experiment import run_experiment
+
+    overrides = [f"duration={seconds}", f"metrics_bin={seconds}", f"snapshot_every={seconds}", f"device={device}"]
+    if cache:
+        overrides.append(f"cache_dir={cache}")
+    run, groups = compose(task, overrides)
+    with tempfile.TemporaryDirectory() as out:
+        run_experiment(run, out_dir=out, **groups)
+        return json.loads((Path(out) / "timing.json").read_text())
+
+
+def network_alone(task: str, seconds: float) -> float:
+    """The task's network in the standalone binary, inputs pre-drawn for the whole run."""
+    import brian2
+    from brian2 import Network, defaultclock, ms, second
+
+    from spore_kit import backend
+    from spore_kit.buffers import SharedArrays
+    from spore_kit.network import SporeNetwork
+
+    run, groups = compose(task, [])
+    n_in = groups["encoder"].build(groups["task"].frame_shape).n_neurons
+    steps = int(round(seconds * 1e3 / run.dt))
+    shared = SharedArrays()
+    try:
+        with backend.use_device("standalone", str(Path.home() / ".cache" / "spore_kit" / "bench" / f"net-{task}")):
+            brian2.seed(0)
+            defaultclock.dt = run.dt * ms
+            # 20 Hz per input neuron: closed-loop input rates are 1-60 Hz
+            net = SporeNetwork(n_in, groups["network"], groups["synapse"], run.dt, steps, shared, seconds * 1e3)
+            net.counts[:] = np.random.default_rng(0).poisson(20.0 * run.dt * 1e-3, net.counts.shape)
+            net.set_reward(1.0)
+            Network(*net.network.objects).run(seconds * second, namespace={})
+            backend.build_standalone(run=False)
+            os.environ.update(shared.environ())
+            t0 = time.perf_counter()
+            brian2.device.run(with_output=False)
+            return seconds / (time.perf_counter() - t0)
+    finally:
+        shared.close()
+
+
+def environment_alone(task: str, seconds: float) -> float:
+    """Task, DVS, encoder and decoder for `seconds`, motor spikes drawn at 20 Hz."""
+    run, groups = compose(task, [])
+    env = groups["task"].build()
+    try:
+        rng = np.random.default_rng(0)
+        camera = groups["sensor"].build()
+        camera.reset(env.reset(rng))
+        coder = groups["encoder"].build(env.frame_shape)
+        slots = int(round(run.control_dt / run.dt))
+        decoder = groups["decoder"].build(groups["network"].n_motor, run.dt * 1e-3, slots)
+        counts = np.zeros((slots, coder.n_neurons), np.int32)
+        interval = run.control_dt * 1e-3
+        n = int(round(seconds / interval))
+        spikes = (rng.random((n, slots, groups["network"].n_motor)) < 0.02).astype(np.int32)
+        t0 = time.perf_counter()
+        for step in range(n):
+            result = env.step(decoder.decode(spikes[step]), interval)
+            events = camera.events(result.frame, step * interval, (step + 1) * interval)
+            coder.encode(events, step * interval, run.dt * 1e-3, counts)
+        return seconds / (time.perf_counter() - t0)
+    finally:
+        env.close()
+
+
+def nest_baseline(task: str, seconds: float) -> float | None:
+    """NEST's stdp_dopamine_synapse network of the task's size: one Simulate, one thread."""
+    try:
+        import nest
+    except ImportError:
+        return None
+    run, groups = compose(task, [])
+    n_in = groups["encoder"].build(groups["task"].frame_shape).n_neurons
+    net = groups["network"]
+    nest.set_verbosity("M_ERROR")
+    nest.ResetKernel()
+    nest.SetKernelStatus({"resolution": run.dt, "local_num_threads": 1, "rng_seed": 1})
+    inputs = nest.Create("poisson_generator", n_in, params={"rate": 20.0})
+    relay = nest.Create("parrot_neuron", n_in)
+    motor = nest.Create("iaf_psc_exp", net.n_motor)
+    dopa = nest.Create("poisson_generator", 1, params={"rate": 10.0})
+    dopa_relay = nest.Create("parrot_neuron", 1)
+    vt = nest.Create("volume_transmitter")
+    nest.Connect(inputs, relay, "one_to_one")
+    nest.Connect(dopa, dopa_relay)
+    nest.Connect(dopa_relay, vt)
+    nest.CopyModel("stdp_dopamine_synapse", "spore_like", {"volume_transmitter": vt})
+    for _ in range(net.synapses_per_pair):
+        nest.Connect(relay, motor, "all_to_all", {"synapse_model": "spore_like", "weight": 1.0})
+    t0 = time.perf_counter()
+    nest.Simulate(seconds * 1e3)
+    return seconds / (time.perf_counter() - t0)
+
+
+def main(argv: list[str] | None = None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--seconds", type=float, default=60.0, help="simulated seconds per measurement")
+    ap.add_argument("--tasks", nargs="+", default=["reaching", "lane_following", "lane_following,task.renderer=homography"],
+                    help='task names, optionally with overrides: "lane_following,task.renderer=homography"')
+    ap.add_argument("--skip-runtime", action="store_true", help="skip the (slower) runtime device")
+    args = ap.parse_args(argv)
+    for task in args.tasks:
+        print(f"== {task} ({args.seconds:g} simulated s per measurement)", flush=True)
+        with tempfile.TemporaryDirectory() as cold:
+            first = closed_loop(task, args.seconds, "standalone", cold)
+            warm = closed_loop(task, args.seconds, "standalone", cold)
+        print(f"  standalone compile: cold {first['build_s']:.1f} s, warm {warm['build_s']:.1f} s")
+        print(f"  closed loop, standalone      RTF {warm['rtf']:8.1f}x")
+        if not args.skip_runtime:
+            print(f"  closed loop, runtime         RTF {closed_loop(task, args.seconds, 'runtime')['rtf']:8.1f}x")
+        print(f"  network alone, standalone    RTF {network_alone(task, args.seconds):8.1f}x")
+        print(f"  environment alone            RTF {environment_alone(task, args.seconds):8.1f}x")
+        nest_rtf = nest_baseline(task, args.seconds)
+        if nest_rtf is None:
+            print("  NEST baseline: nest-simulator not installed (pip install 'spore-kit[nest]')")
+        else:
+            print(f"  NEST stdp_dopamine_synapse   RTF {nest_rtf:8.1f}x   closed loop / NEST: {warm['rtf'] / nest_rtf:.1f}")
+    me, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    print(f"peak memory: python {me.ru_maxrss / 1024:.0f} MiB, largest child (binary, compiler) {kids.ru_maxrss / 1024:.0f} MiB")
+
+
+if __name__ == "__main__":
+    main()
