@@ -28,22 +28,11 @@ import numpy as np
 
 
 def compose(spec: str, overrides: list[str]):
-    """The real conf/ for `spec` ("task" or "task,key=value,...") with `overrides`."""
+    """The packaged conf/ for `spec` ("task" or "task,key=value,...") with `overrides`."""
+    from spore_kit_cli.compose import compose as compose_overrides
+
     task, *extra = spec.split(",")
-    overrides = [*extra, *overrides]
-    from hydra import compose as hydra_compose
-    from hydra import initialize_config_module
-    from omegaconf import open_dict
-
-    from spore_kit_cli.compose import build_config, store_schemas
-
-    store_schemas()
-    with initialize_config_module("spore_kit_conf", version_base="1.3"):
-        cfg = hydra_compose("config", overrides=[f"task={task}", "progress=false", *overrides], return_hydra_config=True)
-    choices = dict(cfg.hydra.runtime.choices)
-    with open_dict(cfg):
-        del cfg["hydra"]
-    return build_config(cfg, choices)
+    return compose_overrides([f"task={task}", "progress=false", *extra, *overrides])
 
 
 def closed_loop(task: str, seconds: float, device: str, cache: str | None = None) -> dict:

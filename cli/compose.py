@@ -20,7 +20,7 @@ from spore_kit.errors import ConfigError, Violation
 from spore_kit.experiment import Run, check_compatible
 from spore_kit.schema import Schema, build
 
-__all__ = ["store_schemas", "build_config"]
+__all__ = ["store_schemas", "build_config", "compose"]
 
 
 def _editable(cls: type) -> DictConfig:
@@ -77,3 +77,19 @@ def build_config(cfg: DictConfig, choices: dict[str, str]) -> tuple[Run, dict[st
         raise ConfigError(bad)
     run = built.pop("")
     return run, built
+
+
+def compose(overrides: list[str]) -> tuple[Run, dict[str, Schema]]:
+    """The packaged conf/ composed with command-line style `overrides`, built and validated
+    (for tests, benchmarks and notebooks: the same config the CLI would run)."""
+    from hydra import compose as hydra_compose
+    from hydra import initialize_config_module
+    from omegaconf import open_dict
+
+    store_schemas()
+    with initialize_config_module("spore_kit_conf", version_base="1.3"):
+        cfg = hydra_compose("config", overrides=list(overrides), return_hydra_config=True)
+    choices = dict(cfg.hydra.runtime.choices)
+    with open_dict(cfg):
+        del cfg["hydra"]
+    return build_config(cfg, choices)

@@ -15,6 +15,7 @@ control step is a `network_operation`; on the standalone device the binary calls
 
 from __future__ import annotations
 
+import math
 import os
 import time
 from dataclasses import dataclass
@@ -26,6 +27,7 @@ from brian2 import defaultclock, ms, network_operation, second
 from tqdm import tqdm
 
 from spore_kit import backend
+from spore_kit.errors import NumericalError
 from spore_kit.metrics import BinnedMetrics
 from spore_kit.network import SporeNetwork
 from spore_kit.reward import RewardFilter
@@ -51,10 +53,12 @@ class ClosedLoop:
         reward_tau_s: smoothing time constant of the delivered reward.
         bin_s, snapshot_every_s: metric bin and synapse snapshot intervals (multiples of T_c).
         extra_metrics: called at each bin end, returns more metrics (e.g. learning rate).
+        save: called with the tables so far (metrics, synapse snapshots) at every bin end and
+            at the end, so that a run that dies keeps what it had measured.
     """
 
     def __init__(self, task, camera, encoder, decoder, network: SporeNetwork, rng, *, dt_ms, control_dt_ms,
-                 reward_tau_s, bin_s, snapshot_every_s, extra_metrics=None):  # fmt: skip
+                 reward_tau_s, bin_s, snapshot_every_s, extra_metrics=None, save=None):  # fmt: skip
         self.task, self.camera, self.encoder, self.decoder, self.network = task, camera, encoder, decoder, network
         self.dt_s, self.interval_s = dt_ms * 1e-3, control_dt_ms * 1e-3
         self.steps = int(round(control_dt_ms / dt_ms))
@@ -63,31 +67,42 @@ class ClosedLoop:
         self.reward = RewardFilter(reward_tau_s, self.interval_s)
         self.metrics = BinnedMetrics(task.count_names, network.cfg.n_motor, self.interval_s)
         self.extra_metrics = extra_metrics or (lambda t_s: {})
+        self.save = save or (lambda metrics, synapses: None)
         self.snapshots: list[pd.DataFrame] = []
         self.n = 0  # control intervals done
         self.camera.reset(task.reset(rng))
 
-    def _close_bin(self, t_s: float) -> None:
-        self.metrics.close_bin(t_s, self.network.weights(), self.extra_metrics(t_s))
+    def _close_bin(self, t_s: float, live: bool = False) -> None:
+        """End a metrics bin (weights exported during the run, or `live` after it), save."""
+        weights = self.network.weights(live)
+        if not np.all(np.isfinite(weights)):
+            raise NumericalError(f"non-finite synaptic weights at t = {t_s:g} s")
+        self.metrics.close_bin(t_s, weights, self.extra_metrics(t_s))
+        self.save(self.metrics.table(), self.synapse_table())
 
-    def _snapshot(self, t_s: float) -> None:
-        self.snapshots.append(pd.DataFrame({"t_s": t_s, **self.network.state()}))
+    def _snapshot(self, t_s: float, live: bool = False) -> None:
+        self.snapshots.append(pd.DataFrame({"t_s": t_s, **self.network.state(live)}))
+
+    def synapse_table(self) -> pd.DataFrame:
+        return pd.concat(self.snapshots, ignore_index=True)
 
     def control(self) -> None:
         """One control interval, at t_n (before the network's step n*steps)."""
         n, net = self.n, self.network
         t_s = n * self.interval_s
         spikes = net.motor_out.copy()
+        if n % self.snapshot_every == 0:
+            self._snapshot(t_s)
         if n > 0:
             self.metrics.add_motor_spikes(int(spikes.sum()))
             if n % self.bin_every == 0:
-                self._close_bin(t_s)
-        if n % self.snapshot_every == 0:
-            self._snapshot(t_s)
+                self._close_bin(t_s)  # saves the tables, with the snapshot just taken
         action = self.decoder.decode(spikes)
         result = self.task.step(action, self.interval_s)
         events = self.camera.events(result.frame, t_s, t_s + self.interval_s)
         self.encoder.encode(events, t_s, self.dt_s, net.counts)
+        if not math.isfinite(result.reward):
+            raise NumericalError(f"the task's reward is {result.reward} at t = {t_s:g} s")
         delivered = self.reward(result.reward)
         net.set_reward(delivered)
         self.metrics.add_interval(result.reward, delivered, result.counts, len(events))
@@ -97,10 +112,8 @@ class ClosedLoop:
         """Account for the last interval after the run: its motor spikes, bin and snapshot."""
         t_s = self.n * self.interval_s
         self.metrics.add_motor_spikes(int(self.network.motor_out.sum()))
-        net = self.network
-        self.metrics.close_bin(t_s, net.weights(live=True), self.extra_metrics(t_s))
-        # the control step at t = duration never runs, so this snapshot is new
-        self.snapshots.append(pd.DataFrame({"t_s": t_s, **net.state(live=True)}))
+        self._snapshot(t_s, live=True)  # the control step at t = duration never runs: new
+        self._close_bin(t_s, live=True)
 
     def run(self, duration_s: float, progress: bool = True, device: str = "runtime", environ=None) -> LoopResult:
         """Simulate `duration_s` (a multiple of the control interval) in one `run()`.
@@ -131,7 +144,8 @@ class ClosedLoop:
             net.run(duration_s * second, namespace={})
             backend.build_standalone(run=False)
             build_s = time.perf_counter() - t0
-            os.environ.update({**(environ or {}), **exchange.environ()})
+            saved = dict(os.environ)
+            os.environ.update({**(environ or {}), **exchange.environ()})  # for the binary only
             t_run = time.perf_counter()
             every = max(1, int(round(1.0 / self.interval_s)))
 
@@ -140,12 +154,16 @@ class ClosedLoop:
                 if progress and self.n % every == 0:
                     show(self.n * self.interval_s)
 
-            exchange.serve(handle, lambda: brian2.device.run(with_output=False))
+            try:
+                exchange.serve(handle, lambda: brian2.device.run(with_output=False))
+            finally:
+                os.environ.clear()
+                os.environ.update(saved)
         run_s = time.perf_counter() - t_run
         bar.close()
         self._finish()
         return LoopResult(
             self.metrics.table(),
-            pd.concat(self.snapshots, ignore_index=True),
+            self.synapse_table(),
             {"build_s": build_s, "run_s": run_s, "rtf": duration_s / run_s},
         )

@@ -5,7 +5,7 @@ from __future__ import annotations
 import difflib
 from collections.abc import Iterable
 
-__all__ = ["Error", "ConfigError", "BackendError", "Violation", "choice_error"]
+__all__ = ["Error", "ConfigError", "BackendError", "NumericalError", "Violation", "choice_error"]
 
 
 class Error(Exception):
@@ -14,6 +14,10 @@ class Error(Exception):
 
 class BackendError(Error):
     """The simulator back end cannot run as asked (no compiler, unsupported device, ...)."""
+
+
+class NumericalError(Error):
+    """A state variable or the reward became NaN or infinite: the run stops, tables so far kept."""
 
 
 class Violation(tuple):

@@ -140,18 +140,21 @@ def run_experiment(
         slots = int(round(run.control_dt / run.dt))
         net = SporeNetwork(coder.n_neurons, network, synapse, run.dt, slots, shared, _export_every_ms(run),
                            visual_inputs=getattr(coder, "pixel_neurons", None))  # fmt: skip
+        paths = {"metrics": out / "metrics.parquet", "synapses": out / "synapses.parquet"}
+
+        def save(metrics, synapses):  # atomically, at every bin end: a killed run keeps its bins
+            write_table(metrics, paths["metrics"])
+            write_table(synapses, paths["synapses"])
+
         loop = ClosedLoop(
             env, sensor.build(), coder, decoder.build(network.n_motor, run.dt * 1e-3, slots), net,
             np.random.default_rng(task_seed), dt_ms=run.dt, control_dt_ms=run.control_dt,
             reward_tau_s=run.reward_tau, bin_s=run.metrics_bin, snapshot_every_s=run.snapshot_every,
             extra_metrics=lambda t_s: {"learning_rate": float(synapse.beta_at(t_s)), **env.bin_metrics()},
+            save=save,
         )  # fmt: skip
         result = loop.run(run.duration, progress=run.progress, device=run.device, environ=shared.environ())
-    paths = {
-        "metrics": write_table(result.metrics, out / "metrics.parquet"),
-        "synapses": write_table(result.synapses, out / "synapses.parquet"),
-        "summary": summary_figure(result.metrics, result.synapses, out / "summary.png", env.count_names[0]),
-    }
+    paths["summary"] = summary_figure(result.metrics, result.synapses, out / "summary.png", env.count_names[0])
     (out / "timing.json").write_text(json.dumps(result.timing, indent=2))
     logger.info("simulated %.1f s at %.1fx real time", run.duration, result.timing["rtf"])
     return paths

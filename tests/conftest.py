@@ -3,11 +3,9 @@
 from __future__ import annotations
 
 import pytest
-from hydra import compose, initialize_config_module
-from omegaconf import open_dict
 
 from spore_kit import backend
-from spore_kit_cli.compose import build_config, store_schemas
+from spore_kit_cli.compose import compose
 
 
 @pytest.fixture(autouse=True)
@@ -17,20 +15,10 @@ def brian_cython():
     yield
 
 
-def composed(overrides: list[str]):
-    """The real conf/ composed with `overrides`, built into (Run, {group: dataclass})."""
-    store_schemas()
-    with initialize_config_module("spore_kit_conf", version_base="1.3"):
-        cfg = compose("config", overrides=overrides, return_hydra_config=True)
-    choices = dict(cfg.hydra.runtime.choices)
-    with open_dict(cfg):
-        del cfg["hydra"]
-    return build_config(cfg, choices)
-
-
 @pytest.fixture
 def compose_config():
-    return composed
+    """The real conf/ composed with overrides, built into (Run, {group: dataclass})."""
+    return compose
 
 
 @pytest.fixture

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -10,9 +11,10 @@ import pytest
 
 from spore_kit.decoders.circular import Circular
 from spore_kit.encoders.pixel_axis import PixelAxisEncoder
+from spore_kit.errors import NumericalError
 from spore_kit.experiment import run_experiment
 from spore_kit.sensors.dvs import DVS, Events
-from spore_kit.tasks.reaching import Reaching, reaching_reward
+from spore_kit.tasks.reaching import Reaching, ReachingTask, reaching_reward
 
 
 @pytest.fixture
@@ -163,3 +165,45 @@ def test_same_seed_same_tables_other_seed_differs(tmp_path, compose_config, devi
         tables.append(pd.read_parquet(run_experiment(run, out_dir=tmp_path / sub, **groups)["synapses"]))
     pd.testing.assert_frame_equal(tables[0], tables[1])
     assert not tables[0].theta.equals(tables[2].theta)
+
+
+class _FailingTask(ReachingTask):
+    """A real reaching scene that breaks after 50 control steps: raises, or returns NaN reward."""
+
+    def step(self, action, duration_s):
+        self.calls = getattr(self, "calls", 0) + 1
+        result = super().step(action, duration_s)
+        if self.calls > 50:
+            if self.cfg.fail_with == "nan":
+                return dataclasses.replace(result, reward=float("nan"))
+            raise RuntimeError("controller broke")
+        return result
+
+
+@dataclasses.dataclass(frozen=True)
+class _FailingReaching(Reaching):
+    fail_with: str = "raise"  # or "nan"
+
+    def build(self):
+        return _FailingTask(self)
+
+
+def test_a_nan_reward_stops_the_run_with_a_clear_error(tmp_path, compose_config):
+    run, groups = compose_config(["duration=5", "metrics_bin=0.2", "snapshot_every=0.2", "progress=false"])
+    groups["task"] = _FailingReaching(fail_with="nan")
+    with pytest.raises(NumericalError, match="reward is nan at t = 0.5 s"):
+        run_experiment(run, out_dir=tmp_path, **groups)
+    assert sorted(pd.read_parquet(tmp_path / "metrics.parquet").t_s.unique()) == pytest.approx([0.2, 0.4])
+
+
+@pytest.mark.parametrize("device", ["runtime", "standalone"])
+def test_a_failing_control_step_stops_the_run_and_keeps_finished_bins(tmp_path, compose_config, device):
+    """The task breaks at 0.5 s: the run raises its error, the bins up to 0.4 s are on disk."""
+    run, groups = compose_config(["duration=5", "metrics_bin=0.2", "snapshot_every=0.2", "progress=false", f"device={device}"])
+    groups["task"] = _FailingReaching()
+    with pytest.raises(RuntimeError, match="controller broke"):
+        run_experiment(run, out_dir=tmp_path, **groups)
+    metrics = pd.read_parquet(tmp_path / "metrics.parquet")
+    assert sorted(metrics.t_s.unique()) == pytest.approx([0.2, 0.4])
+    assert sorted(pd.read_parquet(tmp_path / "synapses.parquet").t_s.unique()) == pytest.approx([0.0, 0.2, 0.4])
+    assert not list(tmp_path.glob(".*.tmp"))  # no partial files left behind
