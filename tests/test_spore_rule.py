@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from brian2 import Network, NeuronGroup, StateMonitor, defaultclock, ms, second
+from brian2 import Network, NeuronGroup, StateMonitor, defaultclock, ms
 
 from spore_kit.backend import DEVICES
 from spore_kit.buffers import SharedArrays

@@ -4,4 +4,5 @@ defaults:
   - _self_
 
 tau_ms: 100.0
-gain: 0.05   # m/s per Hz: 8 neurons at ~40 Hz with a 20 Hz imbalance give ~1 m/s
+gain: 0.4    # m/s per Hz (the paper gives none): the initial policy then moves the ball at
+             # ~2 m/s, ~35 DVS events/s; at 0.05 it crawls (~5 events/s) and rarely reaches

@@ -25,7 +25,7 @@ class Circular(Schema):
     """Configuration of the circular velocity decoder."""
 
     tau_ms: float = 100.0  # low-pass time constant of the motor activities
-    gain: float = 0.05  # m/s of velocity per Hz of activity
+    gain: float = 0.4  # m/s of velocity per Hz of activity (see conf/decoder/circular.yaml)
 
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "tau_ms")
