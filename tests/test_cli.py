@@ -108,3 +108,17 @@ def test_run_writes_results_into_hydra_output_dir(tmp_path):
     for name in ("config.yaml", "overrides.yaml"):
         assert (tmp_path / "run" / ".hydra" / name).exists()
     assert (tmp_path / "run" / "summary.png").stat().st_size > 0
+
+
+def test_same_seed_same_tables_across_processes(tmp_path):
+    """Two separate `spore-kit` processes with the same config and seed write equal tables."""
+    tables = []
+    for name in ("a", "b"):
+        out = _spore_kit(
+            "duration=2", "metrics_bin=1", "snapshot_every=1", "seed=11", "progress=false",
+            f"hydra.run.dir={tmp_path}/{name}", cwd=tmp_path,
+        )  # fmt: skip
+        assert out.returncode == 0, out.stderr
+        tables.append([pd.read_parquet(tmp_path / name / f) for f in ("metrics.parquet", "synapses.parquet")])
+    for first, second in zip(*tables):
+        pd.testing.assert_frame_equal(first, second)
