@@ -17,7 +17,7 @@ import tempfile
 import numpy as np
 from brian2 import Function, implementation
 
-__all__ = ["SharedArrays", "ring_buffer_function", "ring_buffer_store"]
+__all__ = ["SharedArrays", "ring_buffer_function"]
 
 _KINDS = {np.dtype(np.int32): ("int", "int32_t", "integer"), np.dtype(np.float64): ("double", "double", "float")}
 
@@ -113,11 +113,6 @@ def ring_buffer_function(name: str, buffer: np.ndarray) -> Function:
     """`name(i, k, n)` returns `buffer[k % slots, i]` (runtime device); keep `name` stable so
     compiled code is reused."""
     return _function(name, buffer, write=False, env=None)
-
-
-def ring_buffer_store(name: str, buffer: np.ndarray) -> Function:
-    """`name(i, k, n, value)` stores `value` at `buffer[k % slots, i]` and returns 0 (runtime)."""
-    return _function(name, buffer, write=True, env=None)
 
 
 class SharedArrays:

@@ -56,10 +56,6 @@ class Schema:
         """Yield the violated range rules; subclasses extend it."""
         return iter(())
 
-    def replace(self, **changes: object) -> "Schema":
-        """A copy with some fields changed (validated again)."""
-        return dataclasses.replace(self, **changes)
-
 
 def _type_name(hint: object) -> str:
     if typing.get_origin(hint) is typing.Literal:
