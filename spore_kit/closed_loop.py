@@ -27,7 +27,7 @@ from brian2 import defaultclock, ms, network_operation, second
 from tqdm import tqdm
 
 from spore_kit import backend
-from spore_kit.errors import NumericalError
+from spore_kit.errors import BackendError, NumericalError
 from spore_kit.metrics import BinnedMetrics
 from spore_kit.network import SporeNetwork
 from spore_kit.reward import RewardFilter
@@ -150,6 +150,8 @@ class ClosedLoop:
             every = max(1, int(round(1.0 / self.interval_s)))
 
             def handle(step: int) -> None:
+                if step != self.n * self.steps:  # the binary and Python must stay in lockstep
+                    raise BackendError(f"the binary is at step {step}, the control loop at {self.n * self.steps}")
                 self.control()
                 if progress and self.n % every == 0:
                     show(self.n * self.interval_s)
