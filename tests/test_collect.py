@@ -1,0 +1,30 @@
+"""`spore-kit-collect`: a real 2-job multirun joined into sweep.parquet; missing jobs listed."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pandas as pd
+
+from spore_kit_cli.collect import main as collect_main
+
+
+def test_multirun_is_collected_with_swept_columns_and_missing_jobs_listed(tmp_path, capsys):
+    sweep = tmp_path / "sweep"
+    out = subprocess.run(
+        [sys.executable, "-c", "from spore_kit_cli.main import main; main()", "-m", "seed=0,1", "synapse.cp=0.25",
+         "duration=1", "metrics_bin=0.5", "snapshot_every=0.5", "progress=false", f"hydra.sweep.dir={sweep}"],
+        cwd=tmp_path, capture_output=True, text=True, timeout=900,
+    )  # fmt: skip
+    assert out.returncode == 0, out.stderr
+    assert collect_main([str(sweep)]) == 0
+    table = pd.read_parquet(sweep / "sweep.parquet")
+    assert {"job", "t_s", "metric", "value", "seed", "synapse.cp", "task"} <= set(table.columns)
+    assert sorted(table.job.unique()) == [0, 1] and sorted(table.seed.unique()) == [0, 1]
+    assert set(table["synapse.cp"]) == {0.25} and set(table.task) == {"reaching"}
+    assert sorted(table.t_s.unique()) == [0.5, 1.0]
+    (sweep / "1" / "metrics.parquet").unlink()  # as if job 1 had died before its first bin
+    assert collect_main([str(sweep)]) == 1
+    assert "missing job 1: no metrics.parquet" in capsys.readouterr().err
+    assert sorted(pd.read_parquet(sweep / "sweep.parquet").job.unique()) == [0]
