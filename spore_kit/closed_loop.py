@@ -115,11 +115,10 @@ class ClosedLoop:
         self._snapshot(t_s, live=True)  # the control step at t = duration never runs: new
         self._close_bin(t_s, live=True)
 
-    def run(self, duration_s: float, progress: bool = True, device: str = "runtime", environ=None) -> LoopResult:
+    def run(self, duration_s: float, progress: bool = True, device: str = "runtime") -> LoopResult:
         """Simulate `duration_s` (a multiple of the control interval) in one `run()`.
 
-        device: "runtime" or "standalone" (then Brian2's cpp_standalone device must be active
-        and `environ` holds the environment the binary needs to find the shared arrays).
+        device: "runtime" or "standalone" (then Brian2's cpp_standalone device must be active).
         """
         t0 = time.perf_counter()
         defaultclock.dt = self.dt_s * second
@@ -145,7 +144,8 @@ class ClosedLoop:
             backend.build_standalone(run=False)
             build_s = time.perf_counter() - t0
             saved = dict(os.environ)
-            os.environ.update({**(environ or {}), **exchange.environ()})  # for the binary only
+            # for the binary only: where the shared arrays and the FIFOs are
+            os.environ.update({**self.network.shared.environ(), **exchange.environ()})
             t_run = time.perf_counter()
             every = max(1, int(round(1.0 / self.interval_s)))
 

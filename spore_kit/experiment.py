@@ -153,7 +153,7 @@ def run_experiment(
             extra_metrics=lambda t_s: {"learning_rate": float(synapse.beta_at(t_s)), **env.bin_metrics()},
             save=save,
         )  # fmt: skip
-        result = loop.run(run.duration, progress=run.progress, device=run.device, environ=shared.environ())
+        result = loop.run(run.duration, progress=run.progress, device=run.device)
     paths["summary"] = summary_figure(result.metrics, result.synapses, out / "summary.png", env.count_names[0])
     (out / "timing.json").write_text(json.dumps(result.timing, indent=2))
     logger.info("simulated %.1f s at %.1fx real time", run.duration, result.timing["rtf"])
