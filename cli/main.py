@@ -3,7 +3,11 @@
 Examples:
     spore-kit                              # the default job
     spore-kit synapse.cp=0.25 duration=60  # override anything
+    spore-kit -m synapse.cp=0,1 seed=0,1   # a sweep (hydra/launcher=joblib: in parallel)
     spore-kit --cfg job                    # print the composed config and exit
+
+In a sweep a job that raises is recorded (`failed.txt`) and the others go on; a job that
+finished (`done.json`) is skipped when the same sweep runs again into the same directory.
 """
 
 from __future__ import annotations
@@ -13,10 +17,13 @@ import sys
 
 import hydra
 from hydra.core.hydra_config import HydraConfig
+from hydra.types import RunMode
 from omegaconf import DictConfig
 
-from spore_kit.errors import ConfigError
+from spore_kit.checkpoint import CheckpointError
+from spore_kit.errors import ConfigError, Violation
 from spore_kit.experiment import run_experiment
+from spore_kit_cli import jobs
 from spore_kit_cli.compose import build_config, store_schemas
 
 log = logging.getLogger("spore_kit")
@@ -24,21 +31,40 @@ log = logging.getLogger("spore_kit")
 store_schemas()
 
 
+def _run(cfg: DictConfig, out_dir: str) -> None:
+    run, groups = build_config(cfg, dict(HydraConfig.get().runtime.choices))
+    run_experiment(run, out_dir=out_dir, **groups)
+
+
 @hydra.main(version_base="1.3", config_path="pkg://spore_kit_conf", config_name="config")
 def _main(cfg: DictConfig) -> None:
     hc = HydraConfig.get()
-    try:
-        run, groups = build_config(cfg, dict(hc.runtime.choices))
-    except ConfigError as err:
-        print(f"spore-kit: {err}", file=sys.stderr)
-        sys.exit(2)
     out_dir = hc.runtime.output_dir
+    overrides = list(hc.overrides.task)
+    if hc.mode != RunMode.MULTIRUN:
+        try:
+            _run(cfg, out_dir)
+        except (ConfigError, CheckpointError) as err:
+            print(f"spore-kit: {err}", file=sys.stderr)
+            sys.exit(2)
+        jobs.mark_done(out_dir, overrides)
+        print(f"spore-kit: results in {out_dir}")
+        return
     try:
-        run_experiment(run, out_dir=out_dir, **groups)
-    except ConfigError as err:
-        print(f"spore-kit: {err}", file=sys.stderr)
-        sys.exit(2)
-    print(f"spore-kit: results in {out_dir}")
+        done = jobs.finished(out_dir, overrides)
+    except FileExistsError as err:
+        raise ConfigError([Violation("hydra.sweep.dir", hc.sweep.dir, f"{err}: sweep into a new directory")]) from None
+    if done:
+        print(f"spore-kit: job {hc.job.num} already done in {out_dir}, skipped")
+        return
+    try:
+        _run(cfg, out_dir)
+    except Exception as err:  # one job's failure must not stop the sweep; collection reports it
+        jobs.mark_failed(out_dir, err)
+        log.error("job %s failed: %s", hc.job.num, err)
+        return
+    jobs.mark_done(out_dir, overrides)
+    print(f"spore-kit: job {hc.job.num} results in {out_dir}")
 
 
 def main() -> None:

@@ -1,6 +1,7 @@
 # spore-kit: a run composes a task with its sensor, encoder, decoder, network and synapse
 # rule. Override any key on the command line (spore-kit synapse.cp=0 duration=3600);
-# sweep with -m (spore-kit -m synapse.cp=0,0.25,1 seed=0,1,2).
+# sweep with -m (spore-kit -m synapse.cp=0,0.25,1 seed=0,1,2); in parallel with
+# hydra/launcher=joblib, on a Slurm cluster with hydra/launcher=slurm (extra [sweep]).
 defaults:
   - root_schema
   - sensor: dvs
@@ -20,6 +21,8 @@ reward_tau: 1.0       # s, exponential smoothing of the reward delivered to the 
 metrics_bin: 250.0    # s per metrics bin (the paper counts reaches per 250 s)
 snapshot_every: 250.0 # s between synapse snapshots
 progress: true
+video: false          # run.mp4: scene, camera, DVS events, motor activity, in the windows below
+video_window: 30.0    # s filmed at the start and at the end (or set video_starts=[0,3600])
 
 hydra:
   run:
@@ -29,3 +32,6 @@ hydra:
     subdir: ${hydra.job.num}
   job:
     chdir: false
+  callbacks:
+    collect:    # joins the jobs' metrics into sweep.parquet when a multirun ends
+      _target_: spore_kit_cli.callbacks.CollectSweep

@@ -55,10 +55,11 @@ class ClosedLoop:
         extra_metrics: called at each bin end, returns more metrics (e.g. learning rate).
         save: called with the tables so far (metrics, synapse snapshots) at every bin end and
             at the end, so that a run that dies keeps what it had measured.
+        recorder: sees every control interval (e.g. `video.VideoRecorder`), or None.
     """
 
     def __init__(self, task, camera, encoder, decoder, network: SporeNetwork, rng, *, dt_ms, control_dt_ms,
-                 reward_tau_s, bin_s, snapshot_every_s, extra_metrics=None, save=None):  # fmt: skip
+                 reward_tau_s, bin_s, snapshot_every_s, extra_metrics=None, save=None, recorder=None):  # fmt: skip
         self.task, self.camera, self.encoder, self.decoder, self.network = task, camera, encoder, decoder, network
         self.dt_s, self.interval_s = dt_ms * 1e-3, control_dt_ms * 1e-3
         self.steps = int(round(control_dt_ms / dt_ms))
@@ -68,6 +69,7 @@ class ClosedLoop:
         self.metrics = BinnedMetrics(task.count_names, network.cfg.n_motor, self.interval_s)
         self.extra_metrics = extra_metrics or (lambda t_s: {})
         self.save = save or (lambda metrics, synapses: None)
+        self.recorder = recorder
         self.snapshots: list[pd.DataFrame] = []
         self.n = 0  # control intervals done
         self.camera.reset(task.reset(rng))
@@ -86,6 +88,27 @@ class ClosedLoop:
     def synapse_table(self) -> pd.DataFrame:
         return pd.concat(self.snapshots, ignore_index=True)
 
+    @property
+    def time_s(self) -> float:
+        """Simulated time of the next control step."""
+        return self.n * self.interval_s
+
+    def state(self) -> dict:
+        """The loop's state between control steps (for checkpoints; the network's is Brian2's)."""
+        return {
+            "n": self.n, "camera": self.camera, "decoder": self.decoder, "reward": self.reward,
+            "metrics": self.metrics, "snapshots": self.snapshots, "task": self.task.state(),
+            "shared": {name: np.array(a) for name, a in self.network.shared.arrays.items()},
+        }  # fmt: skip
+
+    def restore(self, state: dict) -> None:
+        """Continue from `state()` of a loop built with the same configuration."""
+        self.n, self.camera, self.decoder = state["n"], state["camera"], state["decoder"]
+        self.reward, self.metrics, self.snapshots = state["reward"], state["metrics"], state["snapshots"]
+        self.task.restore(state["task"])
+        for name, values in state["shared"].items():
+            self.network.shared.arrays[name][:] = values
+
     def control(self) -> None:
         """One control interval, at t_n (before the network's step n*steps)."""
         n, net = self.n, self.network
@@ -101,6 +124,8 @@ class ClosedLoop:
         result = self.task.step(action, self.interval_s)
         events = self.camera.events(result.frame, t_s, t_s + self.interval_s)
         self.encoder.encode(events, t_s, self.dt_s, net.counts)
+        if self.recorder is not None:
+            self.recorder.add(t_s, self.task, result.frame, events, spikes)
         if not math.isfinite(result.reward):
             raise NumericalError(f"the task's reward is {result.reward} at t = {t_s:g} s")
         delivered = self.reward(result.reward)
@@ -115,10 +140,15 @@ class ClosedLoop:
         self._snapshot(t_s, live=True)  # the control step at t = duration never runs: new
         self._close_bin(t_s, live=True)
 
-    def run(self, duration_s: float, progress: bool = True, device: str = "runtime") -> LoopResult:
-        """Simulate `duration_s` (a multiple of the control interval) in one `run()`.
+    def run(self, duration_s: float, progress: bool = True, device: str = "runtime", checkpoint=None,
+            checkpoint_every_s: float | None = None, resume_from: dict | None = None) -> LoopResult:  # fmt: skip
+        """Simulate up to `duration_s` (a multiple of the control interval) in one `run()`.
 
         device: "runtime" or "standalone" (then Brian2's cpp_standalone device must be active).
+        checkpoint, checkpoint_every_s: on the runtime device, run in chunks of
+            `checkpoint_every_s` and `checkpoint.save` after each (Brian2 continues a run
+            exactly across `run()` calls).
+        resume_from: a loaded checkpoint to continue from (runtime device).
         """
         t0 = time.perf_counter()
         defaultclock.dt = self.dt_s * second
@@ -127,17 +157,26 @@ class ClosedLoop:
         def show(simulated_s: float) -> None:
             bar.n = round(simulated_s, 3)
             wall = time.perf_counter() - t_run
-            bar.set_postfix(rtf=f"{simulated_s / wall:.1f}x" if wall > 0 else "-", reward=f"{self.metrics.recent_reward:.3g}")
+            bar.set_postfix(rtf=f"{(simulated_s - start_s) / wall:.1f}x" if wall > 0 else "-", reward=f"{self.metrics.recent_reward:.3g}")
 
         net = self.network.network
         if device == "runtime":
             net.add(network_operation(dt=self.interval_s * second, when="start", order=2, name="sk_control")(self.control))
             net.run(0 * ms, namespace={})  # compile now, so that timing is the run's
+            if resume_from is not None:
+                checkpoint.restore(resume_from, net, self)
+            start_s = self.time_s
             build_s = time.perf_counter() - t0
             t_run = time.perf_counter()
-            report = (lambda elapsed, done, start, duration: show(float(done) * duration_s)) if progress else None
-            net.run(duration_s * second, namespace={}, report=report, report_period=1 * second)
+            while self.time_s < duration_s - 1e-9:
+                chunk_start = self.time_s
+                chunk = min(checkpoint_every_s or duration_s, duration_s - chunk_start)
+                report = (lambda e, done, s, d: show(chunk_start + float(done) * chunk)) if progress else None
+                net.run(chunk * second, namespace={}, report=report, report_period=1 * second)
+                if checkpoint is not None:
+                    checkpoint.save(net, self)
         else:
+            start_s = 0.0
             exchange = Exchange(self.network.shared.directory)
             net.add(exchange.controller(self.interval_s * 1e3, order=2))
             net.run(duration_s * second, namespace={})
@@ -167,5 +206,5 @@ class ClosedLoop:
         return LoopResult(
             self.metrics.table(),
             self.synapse_table(),
-            {"build_s": build_s, "run_s": run_s, "rtf": duration_s / run_s},
+            {"build_s": build_s, "run_s": run_s, "rtf": (duration_s - start_s) / run_s if run_s > 0 else math.inf},
         )

@@ -3,16 +3,14 @@
 `Run` holds the top-level keys (duration, seed, time steps, sampling, back end);
 `run_experiment` takes it with the built config groups and writes, into an output directory,
 `metrics.parquet` (t_s, metric, value), `synapses.parquet` (t_s, pre, post, k, theta, w),
-`summary.png` and `timing.json`. Usable from Python without Hydra; the CLI only composes.
+`summary.png`, `timing.json` and, with `video`, `run.mp4`. Usable from Python without Hydra; the CLI only composes.
 """
 
 from __future__ import annotations
 
 import contextlib
 import dataclasses
-import fcntl
 import hashlib
-import itertools
 import json
 import logging
 import math
@@ -24,13 +22,16 @@ import numpy as np
 
 from spore_kit import backend
 from spore_kit.buffers import SharedArrays
+from spore_kit.cache import cache_root, locked_slot
+from spore_kit.checkpoint import Checkpoint
 from spore_kit.closed_loop import ClosedLoop
-from spore_kit.errors import ConfigError, Violation, choice_error
+from spore_kit.errors import ConfigError, NumericalError, Violation, choice_error
 from spore_kit.network import FeedforwardNetwork, SporeNetwork
 from spore_kit.plots import summary_figure
 from spore_kit.rules.spore import SporeRule
 from spore_kit.schema import Schema, nonnegative, positive
-from spore_kit.tables import write_table
+from spore_kit.tables import write_table, write_text
+from spore_kit.video import VideoRecorder
 
 __all__ = ["Run", "run_experiment"]
 
@@ -56,21 +57,47 @@ class Run(Schema):
     progress: bool = True  # progress bar: simulated time, real-time factor, recent reward
     device: str = "runtime"  # runtime (Cython, in process) or standalone (a C++ binary, faster)
     target: str = "cython"  # runtime code generation target: cython, or numpy to debug
-    cache_dir: str | None = None  # compiled code (None: Brian2's default; standalone: ~/.cache/spore_kit)
+    cache_dir: str | None = None  # compiled code, one locked slot per running job (None: ~/.cache/spore_kit)
+    video: bool = False  # write run.mp4: scene, camera, DVS events, motor activity
+    video_window: float = 30.0  # s filmed at the start and at the end of the run
+    video_starts: list[float] | None = None  # or: the start times (s) of the filmed windows
+    video_fps: int = 25  # video frames per simulated second
+    checkpoint_every: float | None = None  # s between checkpoints (runtime device); None: none
+    resume: bool = False  # continue from the output directory's checkpoint, if there is one
 
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "duration", "dt", "control_dt", "metrics_bin", "snapshot_every")
         yield from nonnegative(self, "reward_tau")
+        yield from positive(self, "video_window", "video_fps")
+        for start in self.video_starts or ():
+            if not (isinstance(start, (int, float)) and 0 <= start < self.duration):
+                yield Violation("video_starts", self.video_starts, f"must be times in [0, duration={self.duration}) s")
+                break
         if self.target not in ("cython", "numpy"):
             yield choice_error("target", self.target, ("cython", "numpy"))
         if self.device not in backend.DEVICES:
             yield choice_error("device", self.device, backend.DEVICES)
         if self.dt > 0 and self.control_dt > 0 and not _multiple(self.control_dt, self.dt):
             yield Violation("control_dt", self.control_dt, f"must be a multiple of dt={self.dt} ms")
-        for key in ("duration", "metrics_bin", "snapshot_every"):
+        if self.checkpoint_every is not None:
+            yield from positive(self, "checkpoint_every")
+            if self.device != "runtime":
+                yield Violation("checkpoint_every", self.checkpoint_every,
+                                "needs device=runtime (the standalone binary runs the whole duration at once)")  # fmt: skip
+        if self.resume and self.checkpoint_every is None:
+            yield Violation("resume", self.resume, "needs checkpoint_every (the interval the run was checkpointed at)")
+        for key in ("duration", "metrics_bin", "snapshot_every", "checkpoint_every"):
             value = getattr(self, key)
+            if value is None:
+                continue
             if value > 0 and self.control_dt > 0 and not _multiple(value * 1e3, self.control_dt):
                 yield Violation(key, value, f"must be a multiple of control_dt={self.control_dt} ms")
+
+
+def video_windows(run: Run) -> list[tuple[float, float]]:
+    """The filmed windows: from each of `video_starts`, or the first and the last `video_window`."""
+    starts = run.video_starts if run.video_starts is not None else [0.0, max(0.0, run.duration - run.video_window)]
+    return sorted({(float(s), min(run.duration, float(s) + run.video_window)) for s in starts})
 
 
 def check_compatible(run: Run, task, encoder, synapse: SporeRule) -> list[Violation]:
@@ -90,31 +117,27 @@ def _export_every_ms(run: Run) -> float:
     return math.gcd(*steps) * run.control_dt
 
 
-@contextlib.contextmanager
-def _standalone_directory(run: Run, groups: dict) -> Iterator[str]:
-    """A build directory for this model, locked for the run; unchanged code is not rebuilt.
+# top-level keys that change neither the model nor its trajectory up to a given time
+_NOT_DYNAMICS = ("duration", "progress", "cache_dir", "resume", "checkpoint_every", "video", "video_window",
+                 "video_starts", "video_fps")  # fmt: skip
 
-    Keyed by the model's configuration (not the seed or duration, so that a sweep over seeds
-    recompiles only main.cpp); a parallel job with the same model takes the next free slot.
-    """
-    root = Path(run.cache_dir or Path.home() / ".cache" / "spore_kit") / "standalone"
-    model = {k: dataclasses.asdict(v) for k, v in groups.items()}
-    model["run"] = {k: v for k, v in dataclasses.asdict(run).items() if k not in ("seed", "duration", "progress")}
-    key = hashlib.sha1(json.dumps(model, sort_keys=True, default=str).encode()).hexdigest()[:16]
-    for slot in itertools.count():
-        directory = root / f"{key}-{slot}"
-        directory.mkdir(parents=True, exist_ok=True)
-        lock = open(directory / ".lock", "w")
-        try:
-            fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            lock.close()
-            continue
-        try:
-            yield str(directory)
-        finally:
-            lock.close()
-        return
+
+def _config_key(run: Run, groups: dict, ignore: tuple[str, ...] = _NOT_DYNAMICS) -> str:
+    """A hash of the configuration without the top-level keys in `ignore`."""
+    config = {k: dataclasses.asdict(v) for k, v in groups.items()}
+    config["run"] = {k: v for k, v in dataclasses.asdict(run).items() if k not in ignore}
+    return hashlib.sha1(json.dumps(config, sort_keys=True, default=str).encode()).hexdigest()[:16]
+
+
+def _resume_state(run: Run, checkpoint: Checkpoint | None) -> dict | None:
+    """The checkpoint to continue from, if `resume` is set and there is one."""
+    if not (run.resume and checkpoint.exists()):
+        return None
+    state = checkpoint.load()
+    if state["t_s"] > run.duration + 1e-9:
+        raise ConfigError([Violation("duration", run.duration, f"is before the checkpoint's t = {state['t_s']:g} s")])
+    logger.info("resuming from the checkpoint at t = %g s", state["t_s"])
+    return state
 
 
 def run_experiment(
@@ -125,13 +148,21 @@ def run_experiment(
     if bad:
         raise ConfigError(bad)
     out = Path(out_dir)
-    backend.configure(run.target, None if run.device == "standalone" else run.cache_dir, run.seed)
     groups = dict(task=task, sensor=sensor, encoder=encoder, decoder=decoder, network=network, synapse=synapse)
+    checkpoint = Checkpoint(out / "checkpoint.pkl", _config_key(run, groups)) if run.checkpoint_every else None
+    resume_from = _resume_state(run, checkpoint)  # before anything is built: a bad file fails fast
     task_seed = np.random.SeedSequence(run.seed)
     shared = SharedArrays()
     with contextlib.ExitStack() as stack:
         stack.callback(shared.close)
-        directory = stack.enter_context(_standalone_directory(run, groups)) if run.device == "standalone" else None
+        cache = cache_root(run.cache_dir)
+        if run.device == "standalone":
+            backend.configure(run.target, None, run.seed)
+            model = _config_key(run, groups, _NOT_DYNAMICS + ("seed",))  # seeds share a project
+            directory = str(stack.enter_context(locked_slot(cache / "standalone", model)))
+        else:
+            backend.configure(run.target, str(stack.enter_context(locked_slot(cache, "cython"))), run.seed)
+            directory = None
         stack.enter_context(backend.use_device(run.device, directory))
         brian2.seed(run.seed)  # again: the standalone device records its own seed
         env = task.build()
@@ -146,15 +177,26 @@ def run_experiment(
             write_table(metrics, paths["metrics"])
             write_table(synapses, paths["synapses"])
 
+        recorder = None
+        if run.video:
+            recorder = VideoRecorder(out / "run.mp4", video_windows(run), run.control_dt * 1e-3, network.n_motor,
+                                     env.frame_shape, run.video_fps)  # fmt: skip
+            stack.callback(recorder.close)  # also when the run fails: what was filmed is kept
         loop = ClosedLoop(
             env, sensor.build(), coder, decoder.build(network.n_motor, run.dt * 1e-3, slots), net,
             np.random.default_rng(task_seed), dt_ms=run.dt, control_dt_ms=run.control_dt,
             reward_tau_s=run.reward_tau, bin_s=run.metrics_bin, snapshot_every_s=run.snapshot_every,
             extra_metrics=lambda t_s: {"learning_rate": float(synapse.beta_at(t_s)), **env.bin_metrics()},
-            save=save,
+            save=save, recorder=recorder,
         )  # fmt: skip
-        result = loop.run(run.duration, progress=run.progress, device=run.device)
-    paths["summary"] = summary_figure(result.metrics, result.synapses, out / "summary.png", env.count_names[0])
-    (out / "timing.json").write_text(json.dumps(result.timing, indent=2))
+        try:
+            result = loop.run(run.duration, progress=run.progress, device=run.device, checkpoint=checkpoint,
+                              checkpoint_every_s=run.checkpoint_every, resume_from=resume_from)  # fmt: skip
+        except NumericalError as err:
+            if checkpoint is not None and checkpoint.exists():
+                raise NumericalError(f"{err}; the last checkpoint before it is kept: {checkpoint.path}") from err
+            raise
+    paths["summary"] = summary_figure(result.metrics, result.synapses, out / "summary.png", task.performance)
+    write_text(out / "timing.json", json.dumps(result.timing, indent=2))
     logger.info("simulated %.1f s at %.1fx real time", run.duration, result.timing["rtf"])
     return paths

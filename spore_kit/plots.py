@@ -1,22 +1,106 @@
-"""Figures drawn from result tables only (so notebooks and reports can redraw them)."""
+"""Figures drawn from result tables only (so notebooks and reports can redraw them).
+
+The panel functions draw into a given matplotlib `ax`; files are drawn on a bare
+`matplotlib.figure.Figure`, so no pyplot backend is chosen for the caller."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 import matplotlib
+import numpy as np
+import pandas as pd
+from matplotlib.figure import Figure
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
+from spore_kit.decoders.circular import directions
+from spore_kit.sweeps import condition_label, conditions
 
-__all__ = ["summary_figure"]
+__all__ = ["summary_figure", "learning_curves", "weight_histograms", "policy_vectors", "policy_field"]
+
+
+def _groups(table: pd.DataFrame, by: list[str] | None):
+    """(label, rows) per condition of `table` (by default, the swept values but the seed)."""
+    by = conditions(table) if by is None else by
+    if not by:
+        yield "all runs", table
+        return
+    for values, rows in table.groupby(by, sort=True, dropna=False):
+        yield condition_label(by, values), rows
+
+
+def learning_curves(ax, sweep: pd.DataFrame, metric: str, by: list[str] | None = None) -> None:
+    """`metric` per bin vs time, mean +- s.e.m. over seeds (one line per condition)."""
+    for i, (label, rows) in enumerate(_groups(sweep[sweep.metric == metric], by)):
+        per_seed = rows.pivot_table(index="t_s", columns="job", values="value")
+        mean = per_seed.mean(axis=1)
+        n = per_seed.count(axis=1)
+        sem = per_seed.std(axis=1, ddof=1) / np.sqrt(n)
+        color = f"C{i % 10}"
+        ax.plot(mean.index, mean, marker="o", ms=3, color=color, label=f"{label} (n={int(n.max())})")
+        ax.fill_between(mean.index, mean - sem.fillna(0), mean + sem.fillna(0), color=color, alpha=0.25, lw=0)
+    ax.set_xlabel("simulated time (s)")
+    ax.set_ylabel(f"{metric} per bin")
+    ax.legend(fontsize="small")
+
+
+def weight_histograms(ax, synapses: pd.DataFrame, times: list[float] | None = None, bins: int = 40) -> None:
+    """Histograms of w at `times` (default: up to 4 snapshot times from first to last)."""
+    available = np.sort(synapses.t_s.unique())
+    if times is None:
+        times = available[np.unique(np.linspace(0, len(available) - 1, min(4, len(available))).round().astype(int))]
+    edges = np.linspace(0, max(float(synapses.w.max()), 1e-3), bins + 1)
+    colors = matplotlib.colormaps["viridis"](np.linspace(0, 0.9, len(times)))
+    for t, color in zip(times, colors):
+        ax.hist(synapses.w[synapses.t_s == t], bins=edges, histtype="step", color=color, label=f"t = {t:g} s")
+    ax.set_yscale("log")
+    ax.set_xlabel("weight w")
+    ax.set_ylabel("synapses")
+    ax.legend(fontsize="small")
+
+
+def policy_vectors(synapses: pd.DataFrame, width: int, height: int, n_motor: int) -> pd.DataFrame:
+    """Per pixel neuron (reaching layout y*W + x, circular decoder): the velocity direction its
+    events push for, v = sum_k W_pk (cos beta_k, sin beta_k) with W_pk its summed weights to
+    motor neuron k (averaged over the runs in `synapses`), and its error to the goal direction.
+
+    Pixel centres in world axes: x = col + 1/2 - W/2, y = H/2 - row - 1/2 (row 0 is +y); the
+    goal is the image centre.
+    """
+    pixels = synapses[synapses.pre < width * height]
+    runs = max(1, pixels[["job"]].drop_duplicates().shape[0]) if "job" in pixels else 1
+    summed = pixels.groupby(["pre", "post"]).w.sum().unstack("post").reindex(columns=range(n_motor)).fillna(0) / runs
+    v = summed.to_numpy() @ directions(n_motor).T  # (pixels, 2)
+    pre = summed.index.to_numpy()
+    x = pre % width + 0.5 - width / 2
+    y = height / 2 - pre // width - 0.5
+    cos = -(v[:, 0] * x + v[:, 1] * y) / (np.hypot(v[:, 0], v[:, 1]) * np.hypot(x, y) + 1e-12)
+    return pd.DataFrame({"pre": pre, "x": x, "y": y, "vx": v[:, 0], "vy": v[:, 1],
+                         "magnitude": np.hypot(v[:, 0], v[:, 1]), "cos_to_goal": cos})  # fmt: skip
+
+
+def policy_field(ax, synapses: pd.DataFrame, width: int, height: int, n_motor: int, scale: float | None = None) -> None:
+    """The paper's policy figure: per pixel, the pushed direction (arrow), its magnitude (marker
+    area) and its angular correctness (colour: green towards the goal, red away)."""
+    field = policy_vectors(synapses, width, height, n_motor)
+    scale = scale or float(field.magnitude.max()) or 1.0
+    box = ax.get_window_extent()
+    cell_pt = min(box.width / width, box.height / height) * 72 / ax.figure.dpi
+    ax.scatter(field.x, field.y, s=(0.9 * cell_pt) ** 2 * field.magnitude / scale,
+               c=field.cos_to_goal, cmap="RdYlGn", vmin=-1, vmax=1, marker="s")  # fmt: skip
+    unit = field[["vx", "vy"]].to_numpy() / (field.magnitude.to_numpy()[:, None] + 1e-12)
+    ax.quiver(field.x, field.y, unit[:, 0], unit[:, 1], angles="xy", scale_units="xy", scale=2.2, width=0.004)
+    ax.plot(0, 0, marker="*", color="k", ms=10)
+    ax.set_aspect("equal")
+    ax.set_xlim(-width / 2, width / 2)
+    ax.set_ylim(-height / 2, height / 2)
+    ax.set_xticks([])
+    ax.set_yticks([])
 
 
 def summary_figure(metrics: pd.DataFrame, synapses: pd.DataFrame, path: str | Path, performance: str) -> Path:
     """Learning curve (`performance` per bin, and mean reward) beside the weight histograms."""
-    fig, (ax_perf, ax_w) = plt.subplots(1, 2, figsize=(10, 3.8))
+    fig = Figure(figsize=(10, 3.8))
+    ax_perf, ax_w = fig.subplots(1, 2)
     wide = metrics.pivot_table(index="t_s", columns="metric", values="value")
     if performance in wide:
         ax_perf.plot(wide.index, wide[performance], marker="o", color="C0")
@@ -39,5 +123,4 @@ def summary_figure(metrics: pd.DataFrame, synapses: pd.DataFrame, path: str | Pa
     ax_w.legend()
     fig.tight_layout()
     fig.savefig(path, dpi=100)
-    plt.close(fig)
     return Path(path)

@@ -62,6 +62,10 @@ BAD = [
     ("dt=-1", "dt"),
     ("target=gpu", "target"),
     ("seed=1.5", "seed"),
+    ("resume=true", "resume"),
+    ("checkpoint_every=-5", "checkpoint_every"),
+    ("checkpoint_every=0.005", "checkpoint_every"),
+    ("video_fps=0", "video_fps"),
 ]
 
 

@@ -26,5 +26,5 @@ def test_multirun_is_collected_with_swept_columns_and_missing_jobs_listed(tmp_pa
     assert sorted(table.t_s.unique()) == [0.5, 1.0]
     (sweep / "1" / "metrics.parquet").unlink()  # as if job 1 had died before its first bin
     assert collect_main([str(sweep)]) == 1
-    assert "missing job 1: no metrics.parquet" in capsys.readouterr().err
+    assert "job 1: no metrics.parquet" in capsys.readouterr().err
     assert sorted(pd.read_parquet(sweep / "sweep.parquet").job.unique()) == [0]

@@ -16,7 +16,13 @@ from spore_kit.errors import Violation
 from spore_kit.registry import register
 from spore_kit.schema import Schema, nonnegative, positive
 
-__all__ = ["Circular", "CircularDecoder"]
+__all__ = ["Circular", "CircularDecoder", "directions"]
+
+
+def directions(n_motor: int) -> np.ndarray:
+    """Unit vectors (2, N) of the motor neurons: beta_k = 2 k pi / N for k = 1..N."""
+    beta = 2 * np.pi * np.arange(1, n_motor + 1) / n_motor
+    return np.stack([np.cos(beta), np.sin(beta)])
 
 
 @register("decoder", "circular")
@@ -41,8 +47,7 @@ class CircularDecoder:
     def __init__(self, cfg: Circular, n_motor: int, dt_s: float, steps: int):
         self.cfg = cfg
         self.activity = Activity(n_motor, cfg.tau_ms * 1e-3, dt_s, steps)
-        beta = 2 * np.pi * np.arange(1, n_motor + 1) / n_motor
-        self.directions = np.stack([np.cos(beta), np.sin(beta)])  # (2, N)
+        self.directions = directions(n_motor)
 
     def decode(self, spikes: np.ndarray) -> np.ndarray:
         """Spikes (steps, n_motor) of the last interval -> velocity (vx, vy)."""

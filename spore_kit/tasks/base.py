@@ -10,10 +10,30 @@ from __future__ import annotations
 
 import abc
 import dataclasses
+import os
+import tempfile
+from pathlib import Path
 
 import numpy as np
+import pybullet
 
-__all__ = ["StepResult", "Task"]
+__all__ = ["StepResult", "Task", "bullet_state", "restore_bullet"]
+
+
+def bullet_state(client: int) -> bytes:
+    """The pybullet world's full dynamic state (a .bullet file's bytes), for checkpoints."""
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "world.bullet")
+        pybullet.saveBullet(path, physicsClientId=client)
+        return Path(path).read_bytes()
+
+
+def restore_bullet(client: int, blob: bytes) -> None:
+    """Restore `bullet_state` into a world built the same way (restoreState: exact)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "world.bullet")
+        Path(path).write_bytes(blob)
+        pybullet.restoreState(fileName=path, physicsClientId=client)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -39,6 +59,18 @@ class Task(abc.ABC):
     @abc.abstractmethod
     def step(self, action: np.ndarray, duration_s: float) -> StepResult:
         """Hold `action` for `duration_s` of simulated time."""
+
+    def scene(self, size: int) -> np.ndarray | None:
+        """An RGB uint8 overview of the scene (size x size) for videos; None if the task has none."""
+        return None
+
+    @abc.abstractmethod
+    def state(self) -> dict:
+        """Everything needed to continue exactly (simulator state, generator), picklable."""
+
+    @abc.abstractmethod
+    def restore(self, state: dict) -> None:
+        """Continue from `state()` of a task built with the same configuration."""
 
     def bin_metrics(self) -> dict[str, float]:
         """Task metrics of the metrics bin ending now (and start the next bin)."""

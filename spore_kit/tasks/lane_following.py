@@ -35,6 +35,7 @@ import math
 import shutil
 import tempfile
 from collections.abc import Iterator
+from typing import ClassVar
 from pathlib import Path
 
 import cv2
@@ -44,7 +45,7 @@ import pybullet
 from spore_kit.errors import Violation, choice_error
 from spore_kit.registry import register
 from spore_kit.schema import Schema, positive, within
-from spore_kit.tasks.base import StepResult, Task
+from spore_kit.tasks.base import StepResult, Task, bullet_state, restore_bullet
 from spore_kit.tasks.track import Track, TrackGeometry
 from spore_kit.tasks.vehicles import Bicycle, Racecar
 
@@ -58,6 +59,8 @@ RENDERERS = ("tiny", "homography")
 @dataclasses.dataclass(frozen=True)
 class LaneFollowing(Schema):
     """Configuration of the lane-following task (m, s, degrees)."""
+
+    performance: ClassVar[str] = "time_on_lane_s"  # the metric its learning curves show (paper figures)
 
     track: Track = dataclasses.field(default_factory=Track)
     vehicle: str = "bicycle"
@@ -133,6 +136,10 @@ class LaneFollowingTask(Task):
             physicsClientId=c,
         )  # fmt: skip
         col = pybullet.createCollisionShape(pybullet.GEOM_PLANE, physicsClientId=c)
+        self.texture_rgb = image
+        road = np.argwhere(image[:, :, 0] != image[0, 0, 0])  # not grass: the videos' overview
+        self.scene_origin = np.maximum(road.min(axis=0) - 20, 0)
+        self.scene_size = road.max(axis=0) + 20 - self.scene_origin
         ground = pybullet.createMultiBody(0, col, vis, physicsClientId=c)
         texture = pybullet.loadTexture(str(path), physicsClientId=c)
         pybullet.changeVisualShape(ground, -1, textureUniqueId=texture, rgbaColor=[1, 1, 1, 1], physicsClientId=c)
@@ -192,6 +199,20 @@ class LaneFollowingTask(Task):
         return cv2.warpPerspective(self.texture_gray, h, (cfg.width, cfg.height), flags=cv2.INTER_LINEAR,
                                    borderMode=cv2.BORDER_CONSTANT, borderValue=grass)  # fmt: skip
 
+    def scene(self, size: int) -> np.ndarray:
+        """The road from above with the car (dot) and its heading (line), for videos."""
+        r0, c0 = self.scene_origin
+        crop = self.texture_rgb[r0 : r0 + self.scene_size[0], c0 : c0 + self.scene_size[1]]
+        scale = size / max(crop.shape[:2])
+        image = cv2.resize(crop, (round(crop.shape[1] * scale), round(crop.shape[0] * scale)), interpolation=cv2.INTER_AREA)
+        x, y, yaw = self.vehicle.pose
+        u, v, _ = self.ground_to_texel @ np.array([x, y, 1.0])
+        u, v = (u - c0) * scale, (v - r0) * scale
+        tip = (u + 12 * math.cos(yaw), v - 12 * math.sin(yaw))
+        cv2.line(image, (round(u), round(v)), (round(tip[0]), round(tip[1])), (255, 60, 0), 2)
+        cv2.circle(image, (round(u), round(v)), 4, (255, 200, 0), -1)
+        return image
+
     def reset(self, rng: np.random.Generator) -> np.ndarray:
         self.rng = rng  # the start is fixed: the task draws nothing
         self.vehicle.reset(*self.start_pose())
@@ -218,6 +239,17 @@ class LaneFollowingTask(Task):
         value = float(np.mean(self.episodes)) if self.episodes else self.on_lane_s
         self.episodes = []
         return {"time_on_lane_s": value}
+
+    def state(self) -> dict:
+        # the bicycle's pose lives in Python, the racecar's in pybullet
+        return {"bullet": bullet_state(self.client), "pose": np.array(self.vehicle.pose),
+                "on_lane_s": self.on_lane_s, "episodes": list(self.episodes), "rng": self.rng}  # fmt: skip
+
+    def restore(self, state: dict) -> None:
+        restore_bullet(self.client, state["bullet"])
+        if isinstance(self.vehicle, Bicycle):
+            self.vehicle.pose = state["pose"]
+        self.on_lane_s, self.episodes, self.rng = state["on_lane_s"], state["episodes"], state["rng"]
 
     def close(self) -> None:
         if self.client is not None and pybullet.isConnected(self.client):

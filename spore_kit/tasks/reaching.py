@@ -32,6 +32,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections.abc import Iterator
+from typing import ClassVar
 
 import numpy as np
 import pybullet
@@ -39,7 +40,7 @@ import pybullet
 from spore_kit.errors import Violation
 from spore_kit.registry import register
 from spore_kit.schema import Schema, nonnegative, positive
-from spore_kit.tasks.base import StepResult, Task
+from spore_kit.tasks.base import StepResult, Task, bullet_state, restore_bullet
 
 __all__ = ["Reaching", "ReachingTask", "reaching_reward"]
 
@@ -48,6 +49,8 @@ __all__ = ["Reaching", "ReachingTask", "reaching_reward"]
 @dataclasses.dataclass(frozen=True)
 class Reaching(Schema):
     """Configuration of the reaching task (lengths in m, angles in degrees)."""
+
+    performance: ClassVar[str] = "reaches"  # the metric its learning curves show (paper figures)
 
     arena_m: float = 20.0
     wall_height_m: float = 4.0
@@ -157,6 +160,15 @@ class ReachingTask(Task):
         rgb = np.asarray(rgba, dtype=np.float32).reshape(n, n, 4)[:, :, :3]
         return rgb.mean(axis=2)
 
+    def scene(self, size: int) -> np.ndarray:
+        """An oblique view of the arena (for videos), TinyRenderer."""
+        c, half = self.client, self.cfg.arena_m / 2
+        view = pybullet.computeViewMatrix([0, -3.2 * half, 3.4 * half], [0, 0, 0], [0, 0, 1], physicsClientId=c)
+        proj = pybullet.computeProjectionMatrixFOV(40, 1.0, 0.5, 10 * half, physicsClientId=c)
+        _, _, rgba, _, _ = pybullet.getCameraImage(size, size, view, proj, renderer=pybullet.ER_TINY_RENDERER,
+                                                   physicsClientId=c)  # fmt: skip
+        return np.asarray(rgba, dtype=np.uint8).reshape(size, size, 4)[:, :, :3]
+
     def reset(self, rng: np.random.Generator) -> np.ndarray:
         self.rng = rng
         self._place(self._random_position())
@@ -178,6 +190,13 @@ class ReachingTask(Task):
             self._place(self._random_position())
         x, y = end
         return StepResult(self.render(), reward, {"reaches": int(reached)}, {"x_m": x, "y_m": y})
+
+    def state(self) -> dict:
+        return {"bullet": bullet_state(self.client), "rng": self.rng}
+
+    def restore(self, state: dict) -> None:
+        restore_bullet(self.client, state["bullet"])
+        self.rng = state["rng"]
 
     def close(self) -> None:
         if self.client is not None and pybullet.isConnected(self.client):

@@ -1,0 +1,21 @@
+"""Hydra callbacks of `spore-kit`: collect a multirun's tables when its last job has ended."""
+
+from __future__ import annotations
+
+import sys
+from typing import Any
+
+from hydra.experimental.callback import Callback
+from omegaconf import DictConfig
+
+from spore_kit_cli.collect import collect_into
+
+__all__ = ["CollectSweep"]
+
+
+class CollectSweep(Callback):
+    """Write `sweep.parquet` into the sweep directory; exit 1 if any job failed or is missing."""
+
+    def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
+        if collect_into(config.hydra.sweep.dir):
+            sys.exit(1)  # after every job ran and the finished ones were collected

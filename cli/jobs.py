@@ -1,0 +1,61 @@
+"""Job status markers in a job's output directory: `done.json` when it finished, `failed.txt`
+(the traceback) when it raised. A re-run sweep skips done jobs; collection reports the rest."""
+
+from __future__ import annotations
+
+import json
+import traceback
+from pathlib import Path
+
+from spore_kit.tables import write_text
+
+__all__ = ["DONE", "FAILED", "finished", "mark_done", "mark_failed", "status"]
+
+DONE, FAILED = "done.json", "failed.txt"
+_HOW_NOT_WHAT = ("resume", "progress")  # overrides that do not make a job another job
+
+
+def _job(overrides: list[str]) -> list[str]:
+    return sorted(o for o in overrides if o.split("=", 1)[0].lstrip("+~") not in _HOW_NOT_WHAT)
+
+
+def mark_done(job_dir: str | Path, overrides: list[str]) -> None:
+    """Record that the job with these command-line overrides finished (and clear a failure)."""
+    job_dir = Path(job_dir)
+    (job_dir / FAILED).unlink(missing_ok=True)
+    write_text(job_dir / DONE, json.dumps({"overrides": _job(overrides)}, indent=2))
+
+
+def mark_failed(job_dir: str | Path, error: BaseException) -> None:
+    """Record the job's exception (its last line is what collection reports)."""
+    job_dir = Path(job_dir)
+    job_dir.mkdir(parents=True, exist_ok=True)
+    (job_dir / DONE).unlink(missing_ok=True)
+    text = "".join(traceback.format_exception(error)) + f"{type(error).__name__}: {' '.join(str(error).split())}\n"
+    write_text(job_dir / FAILED, text)
+
+
+def finished(job_dir: str | Path, overrides: list[str]) -> bool:
+    """Whether this job directory holds a finished run of these overrides (`resume` and
+    `progress` aside).
+
+    Raises:
+        FileExistsError: it holds a finished run of other overrides.
+    """
+    marker = Path(job_dir) / DONE
+    if not marker.exists():
+        return False
+    done = json.loads(marker.read_text())["overrides"]
+    if done != _job(overrides):
+        raise FileExistsError(f"{job_dir} holds a finished job with other overrides {done}")
+    return True
+
+
+def status(job_dir: str | Path) -> str | None:
+    """None if the job finished, else why not ("failed: ...", "unfinished")."""
+    job_dir = Path(job_dir)
+    if (job_dir / DONE).exists():
+        return None
+    if (job_dir / FAILED).exists():
+        return "failed: " + (job_dir / FAILED).read_text().strip().splitlines()[-1]
+    return "unfinished (no done marker)"

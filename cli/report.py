@@ -1,0 +1,104 @@
+"""`spore-kit-report DIR`: the paper's figures from a collected sweep (collects it first if needed).
+
+Per task in the sweep: `<task>_learning.png` (its performance metric, e.g. reaches per bin or
+time on lane, and the active-synapse fraction: mean +- s.e.m. over seeds, one line per
+condition), `<task>_weights.png` (weight histograms over time, per condition) and, for runs
+with the pixel encoder and the circular decoder, `<task>_policy.png` (the policy field at the
+first and the last snapshot, per condition). Written into DIR/report/.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+from matplotlib.figure import Figure
+import pandas as pd
+import yaml
+
+from spore_kit import plots, registry
+from spore_kit.sweeps import condition_label, conditions, job_config, load_sweep, load_synapses
+from spore_kit_cli.collect import collect_into
+
+__all__ = ["report", "main"]
+
+
+def _save(fig, path: Path) -> Path:
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    return path
+
+
+def _choices(directory: Path, job: int) -> dict[str, str]:
+    hydra = yaml.safe_load((directory / str(job) / ".hydra" / "hydra.yaml").read_text())
+    return hydra["hydra"]["runtime"]["choices"]
+
+
+def _task_figures(directory: Path, sweep: pd.DataFrame, task: str, out: Path) -> list[Path]:
+    registry.import_all()
+    performance = registry.lookup("task", task).performance
+    by = conditions(sweep)
+    fig = Figure(figsize=(11, 4))
+    axes = fig.subplots(1, 2)
+    plots.learning_curves(axes[0], sweep, performance, by)
+    axes[0].set_title(f"{task}: {performance}")
+    plots.learning_curves(axes[1], sweep, "active_fraction", by)
+    axes[1].set_title("active synapses (w > 0)")
+    written = [_save(fig, out / f"{task}_learning.png")]
+
+    first = int(sweep.job.min())
+    times = np.sort(pd.read_parquet(directory / str(first) / "synapses.parquet", columns=["t_s"]).t_s.unique())
+    times = list(times[np.unique(np.linspace(0, len(times) - 1, min(4, len(times))).round().astype(int))])
+    synapses = load_synapses(directory, sweep, times)
+    groups = list(synapses.groupby(by, sort=True)) if by else [((), synapses)]
+    fig = Figure(figsize=(4.5 * len(groups), 3.8))
+    axes = fig.subplots(1, len(groups), squeeze=False)
+    for ax, (values, rows) in zip(axes[0], groups):
+        plots.weight_histograms(ax, rows, times)
+        ax.set_title(condition_label(by, values), fontsize="medium")
+    written.append(_save(fig, out / f"{task}_weights.png"))
+
+    choices = _choices(directory, first)
+    if choices.get("encoder") == "pixel_axis" and choices.get("decoder") == "circular":
+        cfg = job_config(directory, first)
+        size, n_motor = cfg["task"]["resolution"], cfg["network"]["n_motor"]
+        ends = [times[0], times[-1]]
+        fig = Figure(figsize=(7, 3.5 * len(groups)))
+        axes = fig.subplots(len(groups), 2, squeeze=False)
+        for row, (values, rows) in zip(axes, groups):
+            for ax, t in zip(row, ends):
+                plots.policy_field(ax, rows[rows.t_s == t], size, size, n_motor)
+                ax.set_title(f"{condition_label(by, values)}\nt = {t:g} s", fontsize="medium")
+        written.append(_save(fig, out / f"{task}_policy.png"))
+    return written
+
+
+def report(directory: str | Path) -> list[Path]:
+    """Draw every figure of the sweep in `directory`; return the files written."""
+    directory = Path(directory)
+    if not (directory / "sweep.parquet").exists():
+        collect_into(directory)
+    sweep = load_sweep(directory)
+    if sweep.empty:
+        raise SystemExit(f"spore-kit-report: no finished job in {directory}")
+    out = directory / "report"
+    out.mkdir(exist_ok=True)
+    written = []
+    for task, rows in sweep.groupby("task"):
+        written += _task_figures(directory, rows, str(task), out)
+    return written
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="spore-kit-report", description=__doc__.splitlines()[0])
+    ap.add_argument("directory", help="a multirun directory (multirun/<date>/<time>)")
+    args = ap.parse_args(argv)
+    for path in report(args.directory):
+        print(f"spore-kit-report: {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,133 @@
+"""Checkpoints: everything a run needs to continue exactly, in one file written atomically.
+
+At each checkpoint (a boundary between chunks of the runtime device's `run()`), the file holds
+the Brian2 network's full state including its random number generator (`Network.store`), the
+shared arrays the network and the loop exchange, the task's simulator state and generator, and
+the loop's own state (sensor references, decoder and reward filters, metrics and snapshots so
+far). Resuming rebuilds the same run, restores all of it and continues from the checkpoint's
+time; the tables come out identical to an uninterrupted run's.
+
+The file is a pickle: loading it can execute code, so only resume from checkpoints you wrote.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import os
+import pickle
+import tempfile
+from pathlib import Path
+
+import brian2
+import numpy as np
+from brian2.codegen.generators.cython_generator import _BUFFER_SIZE
+
+from spore_kit.errors import Error
+from spore_kit.tables import replacing
+
+__all__ = ["Checkpoint", "CheckpointError"]
+
+FORMAT = 1
+
+
+class CheckpointError(Error):
+    """A checkpoint cannot be resumed from (truncated, corrupt, or of another run)."""
+
+
+# Brian2's Cython rand()/randn() draw from a malloc'd buffer of numpy random numbers whose
+# *pointer* its random state holds, so a state stored in one process and restored in another
+# points nowhere (a segfault). The buffers' contents are therefore saved by value and put
+# into freshly malloc'd buffers on restore (Brian2's code frees them with free()).
+_libc = ctypes.CDLL(None)
+_libc.malloc.restype = ctypes.c_void_p
+_libc.malloc.argtypes = [ctypes.c_size_t]
+_libc.free.argtypes = [ctypes.c_void_p]
+_KINDS = ("rand", "randn")
+
+
+def _random_buffers() -> dict[str, np.ndarray | None]:
+    device = brian2.get_device()
+    saved = {}
+    for kind in _KINDS:
+        address = int(getattr(device, f"{kind}_buffer")[0])
+        saved[kind] = np.ctypeslib.as_array((ctypes.c_double * _BUFFER_SIZE).from_address(address)).copy() if address else None
+    return saved
+
+
+def _restore_random_buffers(saved: dict[str, np.ndarray | None], previous: dict[str, int]) -> None:
+    """After Brian2's restore: replace the stale pointers by buffers holding the saved values."""
+    device = brian2.get_device()
+    for kind in _KINDS:
+        if previous[kind]:
+            _libc.free(previous[kind])  # this process's buffer, replaced
+        data = saved[kind]
+        address = 0
+        if data is not None:
+            address = _libc.malloc(data.nbytes)
+            ctypes.memmove(address, data.ctypes.data, data.nbytes)
+        getattr(device, f"{kind}_buffer")[0] = address
+
+
+def _network_bytes(net: brian2.Network) -> bytes:
+    """The network's full state (variables, clocks, spike queues, RNG) via Brian2's own store."""
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "network.pkl")
+        net.store("checkpoint", filename=path)
+        return Path(path).read_bytes()
+
+
+def _restore_network(net: brian2.Network, blob: bytes, buffers: dict) -> None:
+    device = brian2.get_device()
+    previous = {kind: int(getattr(device, f"{kind}_buffer")[0]) for kind in _KINDS}
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "network.pkl")
+        Path(path).write_bytes(blob)
+        net.restore("checkpoint", filename=path, restore_random_state=True)
+    _restore_random_buffers(buffers, previous)
+
+
+class Checkpoint:
+    """The checkpoint file of one run; `key` identifies the run's configuration (seed included),
+    so a checkpoint of another configuration is refused."""
+
+    def __init__(self, path: str | Path, key: str):
+        self.path, self.key = Path(path), key
+
+    def save(self, net: brian2.Network, loop) -> None:
+        """Write the state of `net` and of the closed `loop` (at a chunk boundary)."""
+        state = {"format": FORMAT, "key": self.key, "t_s": loop.time_s, "network": _network_bytes(net),
+                 "random_buffers": _random_buffers(), "loop": loop.state()}  # fmt: skip
+        with replacing(self.path) as tmp, open(tmp, "wb") as f:
+            pickle.dump(state, f, protocol=pickle.HIGHEST_PROTOCOL)
+
+    def exists(self) -> bool:
+        return self.path.exists()
+
+    def load(self) -> dict:
+        """The checkpoint's contents, checked.
+
+        Raises:
+            CheckpointError: the file is truncated or corrupt, or from another configuration.
+        """
+        try:
+            with open(self.path, "rb") as f:
+                state = pickle.load(f)
+        except (EOFError, pickle.UnpicklingError, ValueError, TypeError, AttributeError, ImportError) as err:
+            raise CheckpointError(
+                f"checkpoint {self.path} is truncated or corrupt ({type(err).__name__}: {err}); "
+                "delete it to start the run over"
+            ) from err
+        if not isinstance(state, dict) or state.get("format") != FORMAT:
+            raise CheckpointError(f"checkpoint {self.path} is not a spore-kit checkpoint of format {FORMAT}")
+        if state["key"] != self.key:
+            raise CheckpointError(
+                f"checkpoint {self.path} belongs to another configuration (seed or parameters differ); "
+                "resume with the same config, or use a new output directory"
+            )
+        return state
+
+    @staticmethod
+    def restore(state: dict, net: brian2.Network, loop) -> None:
+        """Put `net` and `loop` (built like the checkpointed run) into the checkpointed state."""
+        _restore_network(net, state["network"], state["random_buffers"])
+        loop.restore(state["loop"])

@@ -1,0 +1,51 @@
+"""Reading a collected sweep (`sweep.parquet` and its job directories) for figures and notebooks.
+
+A condition is one combination of the swept values other than the seed: curves are averaged
+over the seeds of a condition.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pandas as pd
+import yaml
+
+__all__ = ["conditions", "condition_label", "load_sweep", "load_synapses", "job_config"]
+
+_NOT_SWEPT = ("job", "t_s", "metric", "value", "seed", "task")
+
+
+def load_sweep(directory: str | Path) -> pd.DataFrame:
+    """The tidy table `spore-kit-collect` wrote: job, t_s, metric, value, swept values, task."""
+    return pd.read_parquet(Path(directory) / "sweep.parquet")
+
+
+def conditions(sweep: pd.DataFrame) -> list[str]:
+    """The override columns whose value varies across the runs (a value common to every run,
+    like `duration=18000`, does not split them), except job, seed, time and value."""
+    return [c for c in sweep.columns if c not in _NOT_SWEPT and sweep[c].nunique(dropna=False) > 1]
+
+
+def condition_label(keys: list[str], values) -> str:
+    values = values if isinstance(values, tuple) else (values,)
+    return ", ".join(f"{k}={v}" for k, v in zip(keys, values)) or "all runs"
+
+
+def job_config(directory: str | Path, job: int) -> dict:
+    """The composed config a job ran (its `.hydra/config.yaml`)."""
+    return yaml.safe_load((Path(directory) / str(job) / ".hydra" / "config.yaml").read_text())
+
+
+def load_synapses(directory: str | Path, sweep: pd.DataFrame, times: list[float] | None = None) -> pd.DataFrame:
+    """Every collected job's synapse snapshots (only at `times` if given), with the job's
+    swept values as columns, like `sweep`."""
+    keys = [c for c in ("job", "task", "seed") if c in sweep] + conditions(sweep)
+    frames = []
+    for row in sweep[keys].drop_duplicates("job").itertuples(index=False):
+        filters = [("t_s", "in", list(times))] if times is not None else None
+        table = pd.read_parquet(Path(directory) / str(row.job) / "synapses.parquet", filters=filters)
+        for key, value in zip(keys, row):
+            table[key] = value
+        frames.append(table)
+    return pd.concat(frames, ignore_index=True)

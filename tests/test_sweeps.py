@@ -1,0 +1,110 @@
+"""Sweeps for real: a joblib multirun collected by its callback, resumed, with a failing job,
+the submitit local launcher, the report's figures and the notebooks executed on the results."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import matplotlib.image
+import nbformat
+import numpy as np
+import pandas as pd
+import pytest
+from nbclient import NotebookClient
+
+from spore_kit_cli.report import main as report_main
+
+NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
+SHORT = ["duration=2", "metrics_bin=1", "snapshot_every=1", "progress=false", "device=standalone"]
+
+
+def _spore_kit(*args, cwd):
+    return subprocess.run(
+        [sys.executable, "-c", "from spore_kit_cli.main import main; main()", *args],
+        cwd=cwd, capture_output=True, text=True, timeout=1200,
+    )  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def reaching_sweep(tmp_path_factory):
+    """A 4-job reaching sweep (c_p x seed), 2 jobs at a time through the joblib launcher."""
+    root = tmp_path_factory.mktemp("reaching")
+    args = ["-m", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2", "synapse.cp=0,1", "seed=0,1", *SHORT,
+            f"hydra.sweep.dir={root / 'sweep'}"]  # fmt: skip
+    out = _spore_kit(*args, cwd=root)
+    assert out.returncode == 0, out.stderr[-3000:]
+    return root / "sweep", args, root
+
+
+@pytest.fixture(scope="module")
+def lane_sweep(tmp_path_factory):
+    """Annealing on and off, one seed each, through the submitit launcher's local executor."""
+    root = tmp_path_factory.mktemp("lane")
+    out = _spore_kit("-m", "hydra/launcher=submitit_local", "task=lane_following", "task.renderer=homography",
+                     "synapse.anneal=true,false", *SHORT, f"hydra.sweep.dir={root / 'sweep'}", cwd=root)  # fmt: skip
+    assert out.returncode == 0, out.stderr[-3000:]
+    return root / "sweep"
+
+
+def test_joblib_sweep_is_collected_at_its_end(reaching_sweep):
+    sweep, _, _ = reaching_sweep
+    table = pd.read_parquet(sweep / "sweep.parquet")
+    assert {"job", "t_s", "metric", "value", "seed", "synapse.cp", "task"} <= set(table.columns)
+    runs = table[["job", "seed", "synapse.cp"]].drop_duplicates()
+    assert len(runs) == 4
+    assert set(map(tuple, runs[["seed", "synapse.cp"]].to_numpy())) == {(0, 0), (0, 1), (1, 0), (1, 1)}
+    assert sorted(table.t_s.unique()) == [1.0, 2.0] and set(table.task) == {"reaching"}
+    assert all((sweep / str(job) / "done.json").exists() for job in range(4))
+
+
+def test_rerun_sweep_skips_finished_jobs(reaching_sweep):
+    sweep, args, root = reaching_sweep
+    before = {job: (sweep / str(job) / "metrics.parquet").stat().st_mtime_ns for job in range(4)}
+    out = _spore_kit(*args, cwd=root)
+    assert out.returncode == 0, out.stderr[-3000:]
+    assert out.stdout.count("already done") == 4
+    assert before == {job: (sweep / str(job) / "metrics.parquet").stat().st_mtime_ns for job in range(4)}
+
+
+def test_failing_job_is_reported_and_the_others_collected(tmp_path):
+    sweep = tmp_path / "sweep"
+    out = _spore_kit("-m", "synapse.cp=0.25,-1", *SHORT, f"hydra.sweep.dir={sweep}", cwd=tmp_path)
+    assert out.returncode == 1
+    assert "job 1: failed: ConfigError: invalid configuration: synapse.cp=-1" in out.stderr
+    assert "synapse.cp" in (sweep / "1" / "failed.txt").read_text()
+    table = pd.read_parquet(sweep / "sweep.parquet")
+    assert sorted(table.job.unique()) == [0] and (sweep / "0" / "done.json").exists()
+
+
+def test_submitit_local_launcher_runs_both_jobs(lane_sweep):
+    table = pd.read_parquet(lane_sweep / "sweep.parquet")
+    assert set(table["synapse.anneal"]) == {True, False} and set(table.task) == {"lane_following"}
+    assert "time_on_lane_s" in set(table.metric) and table.job.nunique() == 2
+
+
+def _is_figure(path: Path) -> bool:
+    image = matplotlib.image.imread(path)
+    return image.ndim == 3 and min(image.shape[:2]) > 100 and float(np.std(image)) > 0.01
+
+
+def test_report_writes_the_figures(reaching_sweep, lane_sweep):
+    sweep, _, _ = reaching_sweep
+    assert report_main([str(sweep)]) == 0
+    assert report_main([str(lane_sweep)]) == 0
+    for path in [sweep / "report" / f"reaching_{name}.png" for name in ("learning", "weights", "policy")] + [
+        lane_sweep / "report" / f"lane_following_{name}.png" for name in ("learning", "weights")
+    ]:
+        assert path.stat().st_size > 0 and _is_figure(path), path
+    assert not (lane_sweep / "report" / "lane_following_policy.png").exists()  # no pixel encoder there
+
+
+@pytest.mark.parametrize("notebook", ["reaching_prior", "lane_annealing"])
+def test_notebook_executes_on_a_sweep(notebook, reaching_sweep, lane_sweep, monkeypatch, tmp_path):
+    sweep = reaching_sweep[0] if notebook == "reaching_prior" else lane_sweep
+    monkeypatch.setenv("SPORE_KIT_SWEEP", str(sweep))
+    nb = nbformat.read(NOTEBOOKS / f"{notebook}.ipynb", as_version=4)
+    NotebookClient(nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}).execute()
+    figures = [o for cell in nb.cells if cell.cell_type == "code" for o in cell.outputs if "image/png" in o.get("data", {})]
+    assert len(figures) >= 2
