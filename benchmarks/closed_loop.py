@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import resource
 import tempfile
 import time
@@ -53,7 +52,7 @@ def network_alone(task: str, seconds: float) -> float:
     import brian2
     from brian2 import Network, defaultclock, ms, second
 
-    from spore_kit import backend
+    from spore_kit import backend, standalone
     from spore_kit.buffers import SharedArrays
     from spore_kit.network import SporeNetwork
 
@@ -71,9 +70,8 @@ def network_alone(task: str, seconds: float) -> float:
             net.set_reward(1.0)
             Network(*net.network.objects).run(seconds * second, namespace={})
             backend.build_standalone(run=False)
-            os.environ.update(shared.environ())
             t0 = time.perf_counter()
-            brian2.device.run(with_output=False)
+            standalone.run_library(brian2.device.project_dir, environ=shared.environ())
             return seconds / (time.perf_counter() - t0)
     finally:
         shared.close()

@@ -17,6 +17,7 @@ import sysconfig
 import brian2
 from brian2.devices.device import RuntimeDevice
 
+from spore_kit import standalone
 from spore_kit.errors import BackendError
 
 __all__ = ["configure", "require_runtime_device", "use_device", "build_standalone"]
@@ -84,11 +85,17 @@ def use_device(name: str, directory: str | None = None):
     # ("_1" suffixes), and renamed code recompiles
     gc.collect()
     brian2.set_device("cpp_standalone", directory=directory, build_on_run=False)
+    cpp = brian2.prefs.codegen.cpp
+    saved = list(cpp.extra_compile_args_gcc), list(cpp.extra_link_args)
+    # linked as a shared library that runs in this process (spore_kit.standalone)
+    cpp.extra_compile_args_gcc = saved[0] + standalone.COMPILE_ARGS
+    cpp.extra_link_args = saved[1] + standalone.LINK_ARGS
     brian2.prefs.devices.cpp_standalone.extra_make_args_unix = [f"-j{os.cpu_count() or 1}"]
     _standalone_dirs.append(directory)
     try:
         yield brian2.get_device()
     finally:
+        cpp.extra_compile_args_gcc, cpp.extra_link_args = saved
         _standalone_dirs.pop()
         brian2.device.reinit()
         brian2.set_device("runtime")
@@ -98,10 +105,13 @@ def use_device(name: str, directory: str | None = None):
 _standalone_dirs: list[str] = []
 
 
-def build_standalone(run: bool) -> None:
+def build_standalone(run: bool, environ: dict[str, str] | None = None) -> None:
     """Generate and compile the standalone project into the directory `use_device` was given
-    (Brian2's `build` would otherwise write to ./output); run it too if `run`."""
-    brian2.device.build(directory=_standalone_dirs[-1], compile=True, run=run, with_output=False)
+    (Brian2's `build` would otherwise write to ./output); run it in process too if `run`,
+    with `environ` set (see `standalone.run_library`)."""
+    brian2.device.build(directory=_standalone_dirs[-1], compile=True, run=False, with_output=False)
+    if run:
+        standalone.run_library(_standalone_dirs[-1], environ=environ)
 
 
 def require_runtime_device() -> None:

@@ -9,14 +9,13 @@ the loop is causal; the network's first response to it comes one step later.
 
 At t_n the schedule is: the rule's T_u update (when it is due), the export of theta/w (when
 due), the control step, then the synapses read the new reward. On the runtime device the
-control step is a `network_operation`; on the standalone device the binary calls it through
-`standalone.Exchange`. Both exchange data through the same shared arrays.
+control step is a `network_operation`; on the standalone device the simulation library calls
+it (`standalone.run_library`). Both exchange data through the same shared arrays.
 """
 
 from __future__ import annotations
 
 import math
-import os
 import time
 from dataclasses import dataclass
 
@@ -26,12 +25,11 @@ import brian2
 from brian2 import defaultclock, ms, network_operation, second
 from tqdm import tqdm
 
-from spore_kit import backend
+from spore_kit import backend, standalone
 from spore_kit.errors import BackendError, NumericalError
 from spore_kit.metrics import BinnedMetrics
 from spore_kit.network import SporeNetwork
 from spore_kit.reward import RewardFilter
-from spore_kit.standalone import Exchange
 
 __all__ = ["ClosedLoop", "LoopResult"]
 
@@ -157,7 +155,8 @@ class ClosedLoop:
         def show(simulated_s: float) -> None:
             bar.n = round(simulated_s, 3)
             wall = time.perf_counter() - t_run
-            bar.set_postfix(rtf=f"{(simulated_s - start_s) / wall:.1f}x" if wall > 0 else "-", reward=f"{self.metrics.recent_reward:.3g}")
+            rtf = f"{(simulated_s - start_s) / wall:.1f}x" if wall > 0 else "-"
+            bar.set_postfix(rtf=rtf, reward=f"{self.metrics.recent_reward:.3g}")
 
         net = self.network.network
         if device == "runtime":
@@ -171,35 +170,29 @@ class ClosedLoop:
             while self.time_s < duration_s - 1e-9:
                 chunk_start = self.time_s
                 chunk = min(checkpoint_every_s or duration_s, duration_s - chunk_start)
-                report = (lambda e, done, s, d: show(chunk_start + float(done) * chunk)) if progress else None
+                report = (lambda e, done, s, d, begin=chunk_start, span=chunk: show(begin + float(done) * span)) if progress else None
                 net.run(chunk * second, namespace={}, report=report, report_period=1 * second)
                 if checkpoint is not None:
                     checkpoint.save(net, self)
         else:
             start_s = 0.0
-            exchange = Exchange(self.network.shared.directory)
-            net.add(exchange.controller(self.interval_s * 1e3, order=2))
+            net.add(standalone.controller(self.interval_s * 1e3, order=2))
             net.run(duration_s * second, namespace={})
             backend.build_standalone(run=False)
             build_s = time.perf_counter() - t0
-            saved = dict(os.environ)
-            # for the binary only: where the shared arrays and the FIFOs are
-            os.environ.update({**self.network.shared.environ(), **exchange.environ()})
             t_run = time.perf_counter()
             every = max(1, int(round(1.0 / self.interval_s)))
 
             def handle(step: int) -> None:
-                if step != self.n * self.steps:  # the binary and Python must stay in lockstep
-                    raise BackendError(f"the binary is at step {step}, the control loop at {self.n * self.steps}")
+                if step != self.n * self.steps:  # the library and Python must stay in lockstep
+                    raise BackendError(f"the simulation is at step {step}, the control loop at {self.n * self.steps}")
                 self.control()
                 if progress and self.n % every == 0:
                     show(self.n * self.interval_s)
 
-            try:
-                exchange.serve(handle, lambda: brian2.device.run(with_output=False))
-            finally:
-                os.environ.clear()
-                os.environ.update(saved)
+            standalone.run_library(brian2.device.project_dir, handle, self.network.shared.environ())
+            if self.time_s < duration_s - 1e-9:
+                raise KeyboardInterrupt(f"the simulation stopped at t = {self.time_s:g} s")
         run_s = time.perf_counter() - t_run
         bar.close()
         self._finish()

@@ -1,109 +1,109 @@
-"""Brian2's cpp_standalone device in closed loop: the binary hands control to Python.
+"""Brian2's cpp_standalone device in closed loop, in this process: the C++ loop calls Python.
 
 Standalone code runs the whole simulation loop in C++ (no per-step Python scheduling) but
-never calls `network_operation`s. So a 1-neuron controller group calls `sk_exchange` once per
-control interval (run_regularly, at the start of the step): it writes the step index to one
-FIFO and blocks on another until Python has run the control step, which reads and writes the
-memory-mapped arrays of `buffers.SharedArrays` that the generated code also uses. Python
-serves these requests in the main thread while Brian2's `device.run` waits for the binary in
-a second thread. The two processes alternate, never run at once. Linux FIFO semantics
-(opening with O_RDWR) are assumed.
+never calls `network_operation`s. The project is therefore linked as a shared library
+(`backend.use_device` adds -fPIC and -shared) whose `main()` runs here through ctypes. A
+1-neuron controller group calls `sk_exchange(step)` once per control interval (run_regularly
+at the start of the step), which calls a Python callback (a ctypes function pointer whose
+address the library reads from the environment) that runs the control step on the shared
+arrays of `buffers.SharedArrays`. No process switch, no pipe: the hand-over is a C call.
+A callback that raises stops the simulation (`Network::_globally_stopped`); its exception is
+raised when `main()` has returned.
 """
 
 from __future__ import annotations
 
+import ctypes
+import itertools
 import os
-import select
-import threading
+import shutil
+import signal
 from collections.abc import Callable
+from pathlib import Path
 
+import brian2
 from brian2 import Function, NeuronGroup, implementation, ms
 
 from spore_kit.errors import BackendError
 
-__all__ = ["Exchange"]
+__all__ = ["controller", "run_library", "LINK_ARGS", "COMPILE_ARGS"]
+
+COMPILE_ARGS = ["-fPIC"]
+LINK_ARGS = ["-shared", "-Wl,-Bsymbolic"]  # bind the library's own symbols to itself
 
 _CPP = r"""
 #include <cstdint>
-#include <cstdio>
 #include <cstdlib>
-#include <fcntl.h>
-#include <unistd.h>
-static int _sk_req = -1, _sk_ack = -1;
+typedef int (*_sk_callback_t)(int64_t);
+static _sk_callback_t _sk_callback = 0;
 static inline int sk_exchange(int64_t k) {
-    if (_sk_req < 0) {
-        const char* req = getenv("SK_FIFO_REQ");
-        const char* ack = getenv("SK_FIFO_ACK");
-        _sk_req = req ? open(req, O_WRONLY) : -1;
-        _sk_ack = ack ? open(ack, O_RDONLY) : -1;
-        if (_sk_req < 0 || _sk_ack < 0) { fprintf(stderr, "spore-kit: cannot open the control FIFOs\n"); exit(3); }
+    if (!_sk_callback) {
+        const char* address = getenv("SK_EXCHANGE_CALLBACK");
+        _sk_callback = address ? (_sk_callback_t) strtoull(address, 0, 10) : 0;
     }
-    char c;
-    if (write(_sk_req, &k, sizeof(k)) != (ssize_t) sizeof(k) || read(_sk_ack, &c, 1) != 1) {
-        fprintf(stderr, "spore-kit: the controlling process went away\n");
-        exit(4);
-    }
+    if (!_sk_callback || _sk_callback(k) != 0)
+        Network::_globally_stopped = true;
     return 0;
 }
 """
 
+_CALLBACK = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_int64)
+_loads = itertools.count()
 
-class Exchange:
-    """The FIFO pair of one standalone run and the controller group that uses it."""
 
-    def __init__(self, directory: str):
-        self.req_path = os.path.join(directory, "sk_req.fifo")
-        self.ack_path = os.path.join(directory, "sk_ack.fifo")
-        for path in (self.req_path, self.ack_path):
-            os.mkfifo(path)
+def controller(control_dt_ms: float, order: int) -> NeuronGroup:
+    """A group whose only job is to call `sk_exchange` (the Python control step) every interval."""
+    func = Function(lambda k: 0, arg_units=[1], arg_types=["integer"], return_unit=1, return_type="integer", stateless=False)
+    func = implementation("cpp", _CPP, name="sk_exchange")(func)
+    group = NeuronGroup(1, "", namespace={"sk_exchange": func}, name="sk_controller")
+    group.run_regularly("_done = sk_exchange(t_in_timesteps)", dt=control_dt_ms * ms, when="start", order=order)
+    return group
 
-    def environ(self) -> dict[str, str]:
-        return {"SK_FIFO_REQ": self.req_path, "SK_FIFO_ACK": self.ack_path}
 
-    @staticmethod
-    def controller(control_dt_ms: float, order: int) -> NeuronGroup:
-        """A group whose only job is to call `sk_exchange` every control interval."""
-        func = Function(lambda k: 0, arg_units=[1], arg_types=["integer"], return_unit=1, return_type="integer", stateless=False)
-        func = implementation("cpp", _CPP, name="sk_exchange")(func)
-        group = NeuronGroup(1, "", namespace={"sk_exchange": func}, name="sk_controller")
-        group.run_regularly("_done = sk_exchange(t_in_timesteps)", dt=control_dt_ms * ms, when="start", order=order)
-        return group
+def run_library(directory: str, handle: Callable[[int], None] | None = None, environ: dict[str, str] | None = None) -> None:
+    """Run the built project in `directory` in process, with `handle(step)` as the control step
+    and `environ` set for its duration; afterwards Brian2 reads the results as after `device.run`.
 
-    def serve(self, handle: Callable[[int], None], run_binary: Callable[[], None]) -> None:
-        """Run the binary in a thread; call `handle(step)` for each of its requests.
+    Raises:
+        the exception `handle` raised (the simulation stopped there), or BackendError.
+    """
+    device = brian2.get_device()
+    # a fresh copy per run: dlopen of an already loaded path would return the used library
+    copy = Path(directory) / f".main-{os.getpid()}-{next(_loads)}.so"
+    shutil.copyfile(Path(directory) / "main", copy)
+    try:
+        library = ctypes.CDLL(str(copy))
+    finally:
+        copy.unlink()
+    failure: list[BaseException] = []
 
-        Raises:
-            BackendError: the binary failed (its error is chained), or `handle` raised, in
-                which case the binary is stopped.
-        """
-        failure: list[BaseException] = []
-
-        def target():
-            try:
-                run_binary()
-            except BaseException as err:  # reported in the main thread
-                failure.append(err)
-
-        # O_RDWR opens of a FIFO never block; the binary's opens then succeed at once
-        req = os.open(self.req_path, os.O_RDWR)
-        ack = os.open(self.ack_path, os.O_RDWR)
-        thread = threading.Thread(target=target, name="spore-kit-standalone", daemon=True)
-        thread.start()
+    def call(step: int) -> int:
         try:
-            while True:
-                ready, _, _ = select.select([req], [], [], 0.2)
-                if not ready:
-                    if not thread.is_alive():
-                        break
-                    continue
-                data = os.read(req, 8)
-                while len(data) < 8:
-                    data += os.read(req, 8 - len(data))
-                handle(int.from_bytes(data, "little", signed=True))
-                os.write(ack, b"a")
-        finally:
-            os.close(ack)  # a binary still waiting now reads EOF and exits
-            os.close(req)
-            thread.join()
-        if failure:
-            raise BackendError(f"the standalone simulation failed: {failure[0]}") from failure[0]
+            if handle is not None:
+                handle(step)
+            return 0
+        except BaseException as err:  # raised below, once the C++ loop has stopped
+            failure.append(err)
+            return 1
+
+    callback = _CALLBACK(call)
+    results = os.path.join(os.path.abspath(device.results_dir), "")
+    os.makedirs(results, exist_ok=True)
+    argv = [b"main", b"--results_dir", results.encode()]
+    saved_env, saved_sigint, cwd = dict(os.environ), signal.getsignal(signal.SIGINT), os.getcwd()
+    os.environ.update({**(environ or {}), "SK_EXCHANGE_CALLBACK": str(ctypes.cast(callback, ctypes.c_void_p).value)})
+    try:
+        os.chdir(directory)  # the generated code opens its files relative to the project
+        status = library.main(len(argv), (ctypes.c_char_p * len(argv))(*argv))
+    finally:
+        os.chdir(cwd)
+        signal.signal(signal.SIGINT, saved_sigint)  # main() installed Brian2's own handler
+        os.environ.clear()
+        os.environ.update(saved_env)
+    if failure:
+        raise failure[0]
+    if status != 0:
+        raise BackendError(f"the standalone simulation in {directory} exited with status {status}")
+    device.has_been_run = True
+    run_time, completed = Path(results, "last_run_info.txt").read_text().split()
+    device._last_run_time, device._last_run_completed_fraction = float(run_time), float(completed)

@@ -29,7 +29,6 @@ def on_device(request):
     unchanged model is not recompiled on the next test run. Read results inside the block.
     """
     import contextlib
-    import os
     from pathlib import Path
 
     import brian2
@@ -43,8 +42,7 @@ def on_device(request):
             def run(net, duration, environ=None):
                 net.run(duration, namespace={})
                 if device == "standalone":
-                    os.environ.update(environ or {})
-                    backend.build_standalone(run=True)
+                    backend.build_standalone(run=True, environ=environ)
 
             yield run
 

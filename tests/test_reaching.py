@@ -207,3 +207,33 @@ def test_a_failing_control_step_stops_the_run_and_keeps_finished_bins(tmp_path, 
     assert sorted(metrics.t_s.unique()) == pytest.approx([0.2, 0.4])
     assert sorted(pd.read_parquet(tmp_path / "synapses.parquet").t_s.unique()) == pytest.approx([0.0, 0.2, 0.4])
     assert not list(tmp_path.glob(".*.tmp"))  # no partial files left behind
+
+
+def test_analytic_renderer_matches_tinyrenderer():
+    """Same ball outline at random positions, and nearly the same DVS events on a drive."""
+    tiny, analytic = Reaching().build(), Reaching(renderer="analytic").build()
+    rng = np.random.default_rng(3)
+    for task in (tiny, analytic):
+        task.reset(np.random.default_rng(0))
+    mismatched, pixels = 0, 0
+    for xy in rng.uniform(-8, 8, size=(300, 2)):
+        tiny._place(xy)
+        analytic._place(xy)
+        a, b = tiny.render() > 75, analytic.render() > 75  # the ground is 71
+        mismatched += np.count_nonzero(a != b)
+        pixels += np.count_nonzero(a)
+    assert mismatched < 0.1 * pixels  # facets of TinyRenderer's sphere mesh vs the true sphere
+    counts = []
+    for task in (tiny, analytic):
+        task._place(np.array([-7.0, -6.0]))
+        camera = DVS().build()
+        camera.reset(task.render())
+        per_frame = []
+        for k in range(2000):
+            heading = 0.3 * np.sin(k / 200)
+            frame = task.step(np.array([2 * np.cos(heading), 1.5 * np.sin(heading + 1)]), 0.01).frame
+            per_frame.append(len(camera.events(frame, k * 0.01, (k + 1) * 0.01)))
+        counts.append(np.array(per_frame))
+        task.close()
+    assert abs(counts[1].sum() - counts[0].sum()) < 0.1 * counts[0].sum()
+    assert np.corrcoef(*counts)[0, 1] > 0.6

@@ -11,7 +11,10 @@ physics step (like Gazebo's Planar Move plugin); walls stop it.
 ## Sensor
 A camera `resolution` x `resolution` (16 x 16) high above the centre, seeing the whole plane
 (a telephoto perspective: an orthographic projection renders blank in TinyRenderer). Image
-row 0 is +y, column 0 is -x.
+row 0 is +y, column 0 is -x. `renderer=tiny` (default) renders with pybullet's TinyRenderer;
+`renderer=analytic` intersects the same camera's rays with the ball (a sphere on a flat
+ground: the only thing in view), sampled where TinyRenderer samples, and shades it with a
+Lambert model fitted to TinyRenderer's images: the same ball outline, ~10x cheaper.
 
 ## Reward
 r = 35*sqrt(r_v)*(r_beta + 1)^5, r_beta = 1 - beta_err/beta_lim_deg if beta_err < beta_lim_deg
@@ -37,12 +40,20 @@ from typing import ClassVar
 import numpy as np
 import pybullet
 
-from spore_kit.errors import Violation
+from spore_kit.errors import Violation, choice_error
 from spore_kit.registry import register
 from spore_kit.schema import Schema, nonnegative, positive
 from spore_kit.tasks.base import StepResult, Task, bullet_state, restore_bullet
 
 __all__ = ["Reaching", "ReachingTask", "reaching_reward"]
+
+RENDERERS = ("tiny", "analytic")
+# Lambert shading fitted (least squares, 300 random ball positions) to TinyRenderer's images
+# of this scene: gray = albedo * (AMBIENT + DIFFUSE * max(0, n . LIGHT)); rms error 20 gray
+# levels inside the ball (TinyRenderer shades the sphere's facets, not a smooth normal)
+_AMBIENT, _DIFFUSE = 100.9, 149.8
+_LIGHT = np.array([-0.243, 0.129, 0.961])
+_BALL_ALBEDO, _GROUND_GRAY = 1.0, 71.0
 
 
 @register("task", "reaching")
@@ -61,11 +72,14 @@ class Reaching(Schema):
     physics_dt: float = 0.01  # s per pybullet step; a control interval must be a multiple
     beta_lim_deg: float = 45.0
     v_lim_mps: float = 0.1
+    renderer: str = "tiny"  # tiny (pybullet's TinyRenderer) or analytic (ray-sphere, cheaper)
 
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "arena_m", "wall_height_m", "ball_radius_m", "goal_radius_m", "resolution")
         yield from positive(self, "physics_dt", "beta_lim_deg")
         yield from nonnegative(self, "v_lim_mps")
+        if self.renderer not in RENDERERS:
+            yield choice_error("renderer", self.renderer, RENDERERS)
         if self.wall_height_m <= self.ball_radius_m:
             yield Violation("wall_height_m", self.wall_height_m, "must exceed ball_radius_m (a pushed ball climbs low walls)")
         free = self.arena_m / 2 - self.ball_radius_m
@@ -132,6 +146,13 @@ class ReachingTask(Task):
         self.view = pybullet.computeViewMatrix([0, 0, height], [0, 0, 0], [0, 1, 0], physicsClientId=c)
         fov = 2 * math.degrees(math.atan((half + 0.5) / (height - cfg.wall_height_m)))
         self.proj = pybullet.computeProjectionMatrixFOV(fov, 1.0, height / 2, 2 * height, physicsClientId=c)
+        # the analytic renderer's rays, through the points TinyRenderer samples: pixel (row i,
+        # column j) at NDC (2j/n - 1, 1 - 2(i+1)/n), i.e. its raster's integer corners
+        n, tan = cfg.resolution, math.tan(math.radians(fov) / 2)
+        ndc = 2 * np.arange(n) / n - 1
+        rays = np.stack(np.broadcast_arrays(ndc[None, :] * tan, -(ndc[:, None] + 2 / n) * tan, -1.0), axis=-1)
+        self.rays = (rays / np.linalg.norm(rays, axis=-1, keepdims=True)).reshape(-1, 3)
+        self.eye = np.array([0.0, 0.0, height])
 
     def position(self) -> np.ndarray:
         """Ball centre (x, y) in m."""
@@ -153,12 +174,28 @@ class ReachingTask(Task):
 
     def render(self) -> np.ndarray:
         """The camera frame: float32 gray levels 0..255 (mean of R, G, B)."""
+        if self.cfg.renderer == "analytic":
+            return self._render_analytic()
         n = self.cfg.resolution
         _, _, rgba, _, _ = pybullet.getCameraImage(
             n, n, self.view, self.proj, renderer=pybullet.ER_TINY_RENDERER, physicsClientId=self.client
         )
         rgb = np.asarray(rgba, dtype=np.float32).reshape(n, n, 4)[:, :, :3]
         return rgb.mean(axis=2)
+
+    def _render_analytic(self) -> np.ndarray:
+        """Ray-sphere intersection per pixel; Lambert-shaded ball on a uniform ground."""
+        r = self.cfg.ball_radius_m
+        x, y = self.position()
+        to_eye = self.eye - np.array([x, y, r])
+        b = self.rays @ to_eye
+        disc = b * b - (to_eye @ to_eye - r * r)
+        frame = np.full(self.rays.shape[0], _GROUND_GRAY, np.float32)
+        hit = disc > 0
+        if hit.any():
+            normals = (to_eye + (-b[hit] - np.sqrt(disc[hit]))[:, None] * self.rays[hit]) / r
+            frame[hit] = _BALL_ALBEDO * (_AMBIENT + _DIFFUSE * np.maximum(normals @ _LIGHT, 0.0))
+        return frame.reshape(self.frame_shape)
 
     def scene(self, size: int) -> np.ndarray:
         """An oblique view of the arena (for videos), TinyRenderer."""
