@@ -109,9 +109,19 @@ def build_standalone(run: bool, environ: dict[str, str] | None = None) -> None:
     """Generate and compile the standalone project into the directory `use_device` was given
     (Brian2's `build` would otherwise write to ./output); run it in process too if `run`,
     with `environ` set (see `standalone.run_library`)."""
-    brian2.device.build(directory=_standalone_dirs[-1], compile=True, run=False, with_output=False)
+    directory = _standalone_dirs[-1]
+    make_args = brian2.prefs.devices.cpp_standalone.extra_make_args_unix
+    if os.path.exists(os.path.join(directory, "make.deps")):
+        # Brian2's makefile regenerates its header dependencies (g++ -MM over every source,
+        # ~2 s) whenever main.cpp changes, as it does with each seed or duration; a project
+        # directory holds one model (keyed by its config), whose sources and includes stay
+        brian2.prefs.devices.cpp_standalone.extra_make_args_unix = [*make_args, "-o", "make.deps"]
+    try:
+        brian2.device.build(directory=directory, compile=True, run=False, with_output=False)
+    finally:
+        brian2.prefs.devices.cpp_standalone.extra_make_args_unix = make_args
     if run:
-        standalone.run_library(_standalone_dirs[-1], environ=environ)
+        standalone.run_library(directory, environ=environ)
 
 
 def require_runtime_device() -> None:

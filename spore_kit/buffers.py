@@ -126,7 +126,8 @@ class SharedArrays:
     def array(self, name: str, shape: tuple[int, int], dtype) -> np.ndarray:
         """A zeroed shared array (slots, n); its Brian2 functions are `reader`/`writer(name)`."""
         path = os.path.join(self.directory, name)
-        arr = np.memmap(path, dtype=np.dtype(dtype), mode="w+", shape=shape)
+        # a plain ndarray view of the mapping: indexing a np.memmap makes memmap objects, slowly
+        arr = np.memmap(path, dtype=np.dtype(dtype), mode="w+", shape=shape).view(np.ndarray)
         self.arrays[name] = arr
         return arr
 

@@ -33,7 +33,8 @@ def _polyline(track: Track, step: float = 0.001):
     return np.array(pts)
 
 
-def test_ground_truth_matches_a_brute_force_polyline():
+@pytest.mark.parametrize("per_point", [False, True], ids=["vectorised", "per_point"])
+def test_ground_truth_matches_a_brute_force_polyline(per_point):
     track = Track()
     geo = TrackGeometry(track)
     poly = _polyline(track)
@@ -44,7 +45,10 @@ def test_ground_truth_matches_a_brute_force_polyline():
     normal = np.stack([-tangent[:, 1], tangent[:, 0]], 1) / np.linalg.norm(tangent, axis=1, keepdims=True)
     offset = rng.uniform(-0.9, 0.9, 300)
     pts = poly[idx, :2] + offset[:, None] * normal
-    s, lateral, heading = geo.project(pts[:, 0], pts[:, 1])
+    if per_point:  # the scalar path the task uses every control step
+        s, lateral, heading = np.array([geo.project_point(x, y) for x, y in pts]).T
+    else:
+        s, lateral, heading = geo.project(pts[:, 0], pts[:, 1])
     d = np.hypot(pts[:, None, 0] - poly[None, :, 0], pts[:, None, 1] - poly[None, :, 1])
     nearest = d.argmin(1)
     np.testing.assert_allclose(np.abs(lateral), d.min(1), atol=2e-3)

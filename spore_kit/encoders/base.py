@@ -14,8 +14,8 @@ def event_steps(events: Events, t0_s: float, dt_s: float, n_steps: int) -> np.nd
 
     An event stamped exactly at the interval's end (a frame time) goes to its last step.
     """
-    steps = np.floor((events.t_s - t0_s) / dt_s + 1e-9).astype(np.int64)
-    return np.clip(steps, 0, n_steps - 1)
+    steps = ((events.t_s - t0_s) / dt_s + 1e-9).astype(np.int64)  # floor: times are >= t0_s
+    return np.minimum(steps, n_steps - 1)
 
 
 def add_spikes(counts: np.ndarray, steps: np.ndarray, neurons: np.ndarray) -> None:

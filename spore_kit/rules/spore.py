@@ -42,6 +42,7 @@ from brian2 import Network, NeuronGroup, StateMonitor, Synapses, defaultclock, m
 
 from spore_kit.buffers import ring_buffer_function
 from spore_kit.errors import Violation
+from spore_kit.normal import sk_randn
 from spore_kit.registry import register
 from spore_kit.schema import Schema, nonnegative, ordered, positive, finite
 
@@ -168,13 +169,13 @@ class SporeRule(Schema):
             g_new = f"{g0} + int({w} > 0)*({g_new} - {g0})"
         lines = [f"e_now = P*{e0} + {w}*E", f"g_now = {g_new}"]
         if self.T_g > 0:
-            lines.append(f"g_now = g_now + {upd}*sqrt(2*sk_T_g*lr)*randn()")
+            lines.append(f"g_now = g_now + {upd}*sqrt(2*sk_T_g*lr)*sk_randn()")
         drift = "lr*(sk_cp*(sk_mu - th_old) + clip(sk_c_g*g_now, -sk_dmax, sk_dmax))"
         if self.c_e != 0:
             drift += f" + beta_t*sk_c_e*({e0}*Ad + {w}*Bd)"
         lines += [
             f"th_old = {th}",
-            f"{th} = {upd}*clip(th_old + {drift} + sqrt(2*sk_T*lr)*randn(), sk_theta_min, sk_theta_max)"
+            f"{th} = {upd}*clip(th_old + {drift} + sqrt(2*sk_T*lr)*sk_randn(), sk_theta_min, sk_theta_max)"
             f" + (1 - {upd})*th_old",
             f"w_old = {w}",
             f"{w} = sk_w0*exp({th} - sk_theta0)*int({th} >= 0)",
@@ -224,6 +225,7 @@ class SporeRule(Schema):
             "sk_theta_max": self.theta_max,
             "sk_theta0": self.theta0,
             "sk_w0": self.w0,
+            "sk_randn": sk_randn,
         }
 
     def build_synapses(

@@ -103,24 +103,28 @@ class EventCamera:
 
     def _log_events(self, level: np.ndarray, t0_s: float, t1_s: float) -> Events:
         c = self.cfg.contrast_threshold
-        delta = level - self.reference
-        n = np.floor(np.abs(delta) / c).astype(np.int64)
-        ys, xs = np.nonzero(n)
-        if ys.size == 0:  # the common case of a still or slow scene
+        # flat views: 1-D indexing is much cheaper than (row, column) fancy indexing
+        ref, cur_all, prev_all = self.reference.reshape(-1), level.reshape(-1), self.previous.reshape(-1)
+        delta = cur_all - ref
+        n = (np.abs(delta) / c).astype(np.int64)  # floor: the argument is >= 0
+        pixels = np.flatnonzero(n)
+        if pixels.size == 0:  # the common case of a still or slow scene
             return _NO_EVENTS
-        counts = n[ys, xs]
-        sign = np.sign(delta[ys, xs])
-        self.reference[ys, xs] += sign * counts * c
-        # the j-th event of a pixel (j = 1..n) crosses reference + sign*j*C; interpolate its time
-        rep = np.repeat(np.arange(ys.size), counts)
-        j = np.arange(rep.size) - np.repeat(np.cumsum(counts) - counts, counts) + 1
-        y, x, s = ys[rep], xs[rep], sign[rep]
-        ref0 = level[y, x] - delta[y, x]  # reference before this frame
-        crossing = ref0 + s * j * c
-        prev, cur = self.previous[y, x], level[y, x]
+        counts, sign = n[pixels], np.sign(delta[pixels])
+        ref0 = ref[pixels]  # the reference before this frame
+        ref[pixels] = ref0 + sign * counts * c
+        # the j-th event of a pixel (j = 1..n) crosses ref0 + sign*j*C; interpolate its time
+        if counts.max() > 1:
+            rep = np.repeat(np.arange(pixels.size), counts)
+            j = np.arange(rep.size) - np.repeat(np.cumsum(counts) - counts, counts) + 1
+            pixels, sign, crossing = pixels[rep], sign[rep], ref0[rep] + sign[rep] * j * c
+        else:
+            crossing = ref0 + sign * c
+        prev, cur = prev_all[pixels], cur_all[pixels]
         span = np.where(cur != prev, cur - prev, 1.0)
         frac = np.clip((crossing - prev) / span, 0.0, 1.0)
-        return Events(x, y, s.astype(np.int8), t0_s + frac * (t1_s - t0_s))
+        y, x = np.divmod(pixels, level.shape[1])
+        return Events(x, y, sign.astype(np.int8), t0_s + frac * (t1_s - t0_s))
 
     def _gazebo_events(self, level: np.ndarray, t1_s: float) -> Events:
         thr = self.cfg.intensity_threshold

@@ -117,6 +117,14 @@ class LaneFollowingTask(Task):
         else:
             self.vehicle = Bicycle(cfg.speed_mps, cfg.wheelbase_m, cfg.physics_dt)
         self.proj = pybullet.computeProjectionMatrixFOV(cfg.camera_fov_deg, cfg.width / cfg.height, 0.02, 50.0)
+        # the homography renderer's corner pixels (centres) and their (tan) offsets from the axis
+        cols = np.array([0, cfg.width - 1, cfg.width - 1, 0], float)
+        rows = np.array([0, 0, cfg.height - 1, cfg.height - 1], float)
+        tan_v = math.tan(math.radians(cfg.camera_fov_deg) / 2)
+        self._corner_pixels = np.c_[cols, rows].astype(np.float32)
+        self._corner_ndc = np.c_[(2 * (cols + 0.5) / cfg.width - 1) * tan_v * cfg.width / cfg.height,
+                                 (1 - 2 * (rows + 0.5) / cfg.height) * tan_v]  # fmt: skip
+        self._grass = float(self.texture_gray[0, 0])
         self.on_lane_s = 0.0  # time since the last reset
         self.episodes: list[float] = []  # lane episodes ended in the current bin
 
@@ -153,7 +161,7 @@ class LaneFollowingTask(Task):
     def errors(self) -> tuple[float, float, float]:
         """(d_err m signed, beta_err deg signed, lateral offset from the centre line m)."""
         x, y, yaw = self.vehicle.pose
-        _, lateral, heading = (a.item() for a in self.geometry.project(np.array(x), np.array(y)))
+        _, lateral, heading = self.geometry.project_point(float(x), float(y))
         d_err = lateral + self.cfg.track.lane_width_m / 2  # the right lane's centre is at -w/2
         beta = math.degrees(math.remainder(yaw - heading, 2 * math.pi))
         return d_err, beta, lateral
@@ -184,20 +192,14 @@ class LaneFollowingTask(Task):
         plane at four points, which fix the texture-to-image homography."""
         cfg = self.cfg
         eye, forward, up = self._camera()
-        right = np.cross(forward, up)
-        tan_v = math.tan(math.radians(cfg.camera_fov_deg) / 2)
-        tan_h = tan_v * cfg.width / cfg.height
-        cols = np.array([0, cfg.width - 1, cfg.width - 1, 0], float)
-        rows = np.array([0, 0, cfg.height - 1, cfg.height - 1], float)
-        ndc_x = 2 * (cols + 0.5) / cfg.width - 1
-        ndc_y = 1 - 2 * (rows + 0.5) / cfg.height
-        rays = forward + (ndc_x * tan_h)[:, None] * right + (ndc_y * tan_v)[:, None] * up
-        ground = eye + (-eye[2] / rays[:, 2])[:, None] * rays
-        texel = (self.ground_to_texel @ np.c_[ground[:, :2], np.ones(4)].T).T[:, :2]
-        h = cv2.getPerspectiveTransform(texel.astype(np.float32), np.c_[cols, rows].astype(np.float32))
-        grass = float(self.texture_gray[0, 0])
+        right = np.array([forward[1] * up[2] - forward[2] * up[1], forward[2] * up[0] - forward[0] * up[2],
+                          forward[0] * up[1] - forward[1] * up[0]])  # fmt: skip
+        rays = forward + self._corner_ndc[:, :1] * right + self._corner_ndc[:, 1:] * up
+        ground = eye[:2] + (-eye[2] / rays[:, 2])[:, None] * rays[:, :2]
+        texel = ground @ self.ground_to_texel[:2, :2].T + self.ground_to_texel[:2, 2]
+        h = cv2.getPerspectiveTransform(texel.astype(np.float32), self._corner_pixels)
         return cv2.warpPerspective(self.texture_gray, h, (cfg.width, cfg.height), flags=cv2.INTER_LINEAR,
-                                   borderMode=cv2.BORDER_CONSTANT, borderValue=grass)  # fmt: skip
+                                   borderMode=cv2.BORDER_CONSTANT, borderValue=self._grass)  # fmt: skip
 
     def scene(self, size: int) -> np.ndarray:
         """The road from above with the car (dot) and its heading (line), for videos."""

@@ -99,10 +99,11 @@ class Reaching(Schema):
 
 def reaching_reward(velocity: np.ndarray, to_goal: np.ndarray, beta_lim_deg: float, v_lim_mps: float) -> float:
     """The paper's reward for moving with `velocity` when the goal lies along `to_goal`."""
-    speed = float(np.hypot(*velocity))
+    vx, vy, gx, gy = float(velocity[0]), float(velocity[1]), float(to_goal[0]), float(to_goal[1])
+    speed = math.hypot(vx, vy)
     if speed <= v_lim_mps or speed == 0:
         return 0.0
-    cos = float(np.dot(velocity, to_goal)) / (speed * float(np.hypot(*to_goal)) or 1.0)
+    cos = (vx * gx + vy * gy) / (speed * math.hypot(gx, gy) or 1.0)
     beta_err = math.degrees(math.acos(min(1.0, max(-1.0, cos))))
     r_beta = 1 - beta_err / beta_lim_deg if beta_err < beta_lim_deg else 0.0
     return 35.0 * math.sqrt(speed) * (r_beta + 1) ** 5
@@ -154,10 +155,10 @@ class ReachingTask(Task):
         self.rays = (rays / np.linalg.norm(rays, axis=-1, keepdims=True)).reshape(-1, 3)
         self.eye = np.array([0.0, 0.0, height])
 
-    def position(self) -> np.ndarray:
+    def position(self) -> tuple[float, float]:
         """Ball centre (x, y) in m."""
         pos, _ = pybullet.getBasePositionAndOrientation(self.ball, physicsClientId=self.client)
-        return np.array(pos[:2])
+        return pos[0], pos[1]
 
     def _place(self, xy: np.ndarray) -> None:
         pybullet.resetBasePositionAndOrientation(
@@ -172,10 +173,11 @@ class ReachingTask(Task):
             if np.hypot(*xy) >= self.cfg.reset_min_distance_m:
                 return xy
 
-    def render(self) -> np.ndarray:
-        """The camera frame: float32 gray levels 0..255 (mean of R, G, B)."""
+    def render(self, position: tuple[float, float] | None = None) -> np.ndarray:
+        """The camera frame: float32 gray levels 0..255 (mean of R, G, B). `position`: the
+        ball's, when the caller knows it (the analytic renderer then needs no query)."""
         if self.cfg.renderer == "analytic":
-            return self._render_analytic()
+            return self._render_analytic(position)
         n = self.cfg.resolution
         _, _, rgba, _, _ = pybullet.getCameraImage(
             n, n, self.view, self.proj, renderer=pybullet.ER_TINY_RENDERER, physicsClientId=self.client
@@ -183,18 +185,20 @@ class ReachingTask(Task):
         rgb = np.asarray(rgba, dtype=np.float32).reshape(n, n, 4)[:, :, :3]
         return rgb.mean(axis=2)
 
-    def _render_analytic(self) -> np.ndarray:
+    def _render_analytic(self, position: tuple[float, float] | None = None) -> np.ndarray:
         """Ray-sphere intersection per pixel; Lambert-shaded ball on a uniform ground."""
         r = self.cfg.ball_radius_m
-        x, y = self.position()
-        to_eye = self.eye - np.array([x, y, r])
+        x, y = self.position() if position is None else position
+        to_eye = np.array([-x, -y, self.eye[2] - r])
         b = self.rays @ to_eye
-        disc = b * b - (to_eye @ to_eye - r * r)
+        disc = b * b - (x * x + y * y + (self.eye[2] - r) ** 2 - r * r)
         frame = np.full(self.rays.shape[0], _GROUND_GRAY, np.float32)
-        hit = disc > 0
-        if hit.any():
-            normals = (to_eye + (-b[hit] - np.sqrt(disc[hit]))[:, None] * self.rays[hit]) / r
-            frame[hit] = _BALL_ALBEDO * (_AMBIENT + _DIFFUSE * np.maximum(normals @ _LIGHT, 0.0))
+        hit = np.flatnonzero(disc > 0)
+        if hit.size:
+            rays = self.rays[hit]
+            distance = b[hit] + np.sqrt(disc[hit])  # along each ray from the eye to the ball
+            normals = to_eye - distance[:, None] * rays
+            frame[hit] = _BALL_ALBEDO * (_AMBIENT + _DIFFUSE / r * np.maximum(normals @ _LIGHT, 0.0))
         return frame.reshape(self.frame_shape)
 
     def scene(self, size: int) -> np.ndarray:
@@ -219,14 +223,13 @@ class ReachingTask(Task):
         for _ in range(n_steps):
             pybullet.resetBaseVelocity(self.ball, [vx, vy, 0.0], [0, 0, 0], physicsClientId=c)
             pybullet.stepSimulation(physicsClientId=c)
-        end = self.position()
-        velocity = (end - start) / duration_s
-        reward = reaching_reward(velocity, -start, cfg.beta_lim_deg, cfg.v_lim_mps)
-        reached = bool(np.hypot(*end) < cfg.goal_radius_m)
+        x, y = end = self.position()
+        velocity = ((x - start[0]) / duration_s, (y - start[1]) / duration_s)
+        reward = reaching_reward(velocity, (-start[0], -start[1]), cfg.beta_lim_deg, cfg.v_lim_mps)
+        reached = math.hypot(x, y) < cfg.goal_radius_m
         if reached:
             self._place(self._random_position())
-        x, y = end
-        return StepResult(self.render(), reward, {"reaches": int(reached)}, {"x_m": x, "y_m": y})
+        return StepResult(self.render(None if reached else end), reward, {"reaches": int(reached)}, {"x_m": x, "y_m": y})
 
     def state(self) -> dict:
         return {"bullet": bullet_state(self.client), "rng": self.rng}

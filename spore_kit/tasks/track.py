@@ -123,6 +123,29 @@ class TrackGeometry:
         return tuple(np.concatenate([a, b], axis=1)[rows, best].reshape(shape)
                      for a, b in ((s_st, s_ar), (l_st, l_ar), (h_st, h_ar)))  # fmt: skip
 
+    def project_point(self, x: float, y: float) -> tuple[float, float, float]:
+        """`project` of one point with scalar math: the car's pose, every control step, where
+        numpy's per-call overhead on a single point would cost ~20x more."""
+        best = (math.inf, 0.0, 0.0, 0.0)
+        for g in self.segments:
+            if g["kind"] == "straight":
+                ux, uy = math.cos(g["h0"]), math.sin(g["h0"])
+                along = min(max((x - g["x0"]) * ux + (y - g["y0"]) * uy, 0.0), g["length"])
+                dx, dy = x - g["x0"] - along * ux, y - g["y0"] - along * uy
+                candidate = (math.hypot(dx, dy), g["s0"] + along, -dx * uy + dy * ux, g["h0"])
+            else:
+                span = abs(g["turn"])
+                rel = (g["side"] * (math.atan2(y - g["cy"], x - g["cx"]) - g["phi0"])) % (2 * math.pi)
+                if rel > span:
+                    rel = span if rel - span < 2 * math.pi - rel else 0.0
+                phi = g["phi0"] + g["side"] * rel
+                distance = math.hypot(x - g["cx"] - g["r"] * math.cos(phi), y - g["cy"] - g["r"] * math.sin(phi))
+                lateral = g["side"] * (g["r"] - math.hypot(x - g["cx"], y - g["cy"]))
+                candidate = (distance, g["s0"] + rel * g["r"], lateral, g["h0"] + g["side"] * rel)
+            if candidate[0] < best[0]:
+                best = candidate
+        return best[1:]
+
     def centre(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Centre-line point (x, y) and heading at arc lengths s (wrapped to the lap)."""
         s = np.mod(np.asarray(s, float), self.length)
