@@ -11,7 +11,7 @@ With `nest-simulator` installed (pip install "spore-kit[nest]"), NEST's stdp_dop
 network of the same size (Poisson inputs, volume transmitter) is timed too, with the ratio.
 
     python benchmarks/closed_loop.py                      # 60 simulated s per measurement
-    python benchmarks/closed_loop.py --seconds 5 --tasks lane_following,task.renderer=homography
+    python benchmarks/closed_loop.py --seconds 5 --tasks lane_following,task.renderer=tiny
 """
 
 from __future__ import annotations
@@ -134,8 +134,8 @@ def nest_baseline(task: str, seconds: float) -> float | None:
 def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--seconds", type=float, default=60.0, help="simulated seconds per measurement")
-    ap.add_argument("--tasks", nargs="+", default=["reaching", "lane_following", "lane_following,task.renderer=homography"],
-                    help='task names, optionally with overrides: "lane_following,task.renderer=homography"')
+    ap.add_argument("--tasks", nargs="+", default=["reaching", "reaching,task.renderer=tiny", "lane_following", "lane_following,task.renderer=tiny"],
+                    help='task names, optionally with overrides: "lane_following,task.renderer=tiny"')
     ap.add_argument("--skip-runtime", action="store_true", help="skip the (slower) runtime device")
     args = ap.parse_args(argv)
     for task in args.tasks:

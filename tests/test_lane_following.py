@@ -176,7 +176,7 @@ def test_lane_run_writes_tables(tmp_path, compose_config):
 def test_homography_renderer_matches_tiny_renderer():
     """Same poses, both renderers: the images agree (TinyRenderer samples the texture at
     pixel centres, the homography interpolates), correlation and mean difference bounded."""
-    tiny, warp = LaneFollowing().build(), LaneFollowing(renderer="homography").build()
+    tiny, warp = LaneFollowing(renderer="tiny").build(), LaneFollowing(renderer="homography").build()
     try:
         rng = np.random.default_rng(0)
         tiny.reset(rng), warp.reset(rng)

@@ -211,7 +211,7 @@ def test_a_failing_control_step_stops_the_run_and_keeps_finished_bins(tmp_path, 
 
 def test_analytic_renderer_matches_tinyrenderer():
     """Same ball outline at random positions, and nearly the same DVS events on a drive."""
-    tiny, analytic = Reaching().build(), Reaching(renderer="analytic").build()
+    tiny, analytic = Reaching(renderer="tiny").build(), Reaching(renderer="analytic").build()
     rng = np.random.default_rng(3)
     for task in (tiny, analytic):
         task.reset(np.random.default_rng(0))

@@ -42,7 +42,7 @@ def reaching_sweep(tmp_path_factory):
 def lane_sweep(tmp_path_factory):
     """Annealing on and off, one seed each, through the submitit launcher's local executor."""
     root = tmp_path_factory.mktemp("lane")
-    out = _spore_kit("-m", "hydra/launcher=submitit_local", "task=lane_following", "task.renderer=homography",
+    out = _spore_kit("-m", "hydra/launcher=submitit_local", "task=lane_following",
                      "synapse.anneal=true,false", *SHORT, f"hydra.sweep.dir={root / 'sweep'}", cwd=root)  # fmt: skip
     assert out.returncode == 0, out.stderr[-3000:]
     return root / "sweep"

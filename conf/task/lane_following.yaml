@@ -14,7 +14,7 @@ task:
   speed_mps: 1.0
   width: 128
   height: 32
-  renderer: tiny         # or homography: the flat ground warped, ~10x cheaper per frame
+  renderer: homography   # the flat ground warped (~10x cheaper); tiny: pybullet's TinyRenderer
 synapse:
   tau_e: 2000.0          # episode length 2 s (lane following)
   cp: 0.25               # the paper's medium prior

@@ -12,8 +12,8 @@ speed is constant. `vehicle=bicycle` (default) is an exact kinematic bicycle;
 
 ## Sensor
 A `width` x `height` (128 x 32) forward camera on the car, posed from (x, y, yaw) only, so
-chassis pitch does not shake it. `renderer=tiny` (default) renders with pybullet's
-TinyRenderer; `renderer=homography` warps the ground texture with the ground plane's
+chassis pitch does not shake it. `renderer=tiny` renders with pybullet's
+TinyRenderer; `renderer=homography` (default) warps the ground texture with the ground plane's
 homography (cv2.warpPerspective): the same geometry for this flat world, ~40x cheaper.
 
 ## Reward
@@ -73,7 +73,7 @@ class LaneFollowing(Schema):
     camera_forward_m: float = 0.1  # ahead of the pose reference point
     camera_pitch_deg: float = 20.0  # down from the horizon
     camera_fov_deg: float = 22.0  # vertical field of view
-    renderer: str = "tiny"
+    renderer: str = "homography"
 
     def check(self) -> Iterator[Violation]:
         if self.vehicle not in VEHICLES:

@@ -11,8 +11,8 @@ physics step (like Gazebo's Planar Move plugin); walls stop it.
 ## Sensor
 A camera `resolution` x `resolution` (16 x 16) high above the centre, seeing the whole plane
 (a telephoto perspective: an orthographic projection renders blank in TinyRenderer). Image
-row 0 is +y, column 0 is -x. `renderer=tiny` (default) renders with pybullet's TinyRenderer;
-`renderer=analytic` intersects the same camera's rays with the ball (a sphere on a flat
+row 0 is +y, column 0 is -x. `renderer=tiny` renders with pybullet's TinyRenderer;
+`renderer=analytic` (default) intersects the same camera's rays with the ball (a sphere on a flat
 ground: the only thing in view), sampled where TinyRenderer samples, and shades it with a
 Lambert model fitted to TinyRenderer's images: the same ball outline, ~10x cheaper.
 
@@ -72,7 +72,7 @@ class Reaching(Schema):
     physics_dt: float = 0.01  # s per pybullet step; a control interval must be a multiple
     beta_lim_deg: float = 45.0
     v_lim_mps: float = 0.1
-    renderer: str = "tiny"  # tiny (pybullet's TinyRenderer) or analytic (ray-sphere, cheaper)
+    renderer: str = "analytic"  # analytic (ray-sphere, ~7x cheaper) or tiny (pybullet's TinyRenderer)
 
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "arena_m", "wall_height_m", "ball_radius_m", "goal_radius_m", "resolution")
