@@ -147,7 +147,7 @@ def run_experiment(
     bad = check_compatible(run, task, encoder, synapse)
     if bad:
         raise ConfigError(bad)
-    out = Path(out_dir)
+    out = Path(out_dir).resolve()  # the standalone library runs with its project as the cwd
     groups = dict(task=task, sensor=sensor, encoder=encoder, decoder=decoder, network=network, synapse=synapse)
     checkpoint = Checkpoint(out / "checkpoint.pkl", _config_key(run, groups)) if run.checkpoint_every else None
     resume_from = _resume_state(run, checkpoint)  # before anything is built: a bad file fails fast

@@ -237,3 +237,12 @@ def test_analytic_renderer_matches_tinyrenderer():
         task.close()
     assert abs(counts[1].sum() - counts[0].sum()) < 0.1 * counts[0].sum()
     assert np.corrcoef(*counts)[0, 1] > 0.6
+
+
+def test_a_relative_output_directory_is_the_callers_on_the_standalone_device(tmp_path, monkeypatch, compose_config):
+    """The standalone library runs with its project as the working directory: results must
+    still land where the caller meant."""
+    monkeypatch.chdir(tmp_path)
+    run, groups = compose_config(["duration=1", "metrics_bin=1", "snapshot_every=1", "progress=false", "device=standalone"])
+    paths = run_experiment(run, out_dir="relative/out", **groups)
+    assert paths["metrics"] == tmp_path / "relative" / "out" / "metrics.parquet" and paths["metrics"].exists()
