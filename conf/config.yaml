@@ -18,6 +18,7 @@ seed: 0               # seeds every random number: Brian2, numpy, network init, 
 dt: 1.0               # network time step, ms (the paper's NEST resolution)
 control_dt: 10.0      # ms per control step: frames, actions and reward at 100 Hz
 reward_tau: 1.0       # s, exponential smoothing of the reward delivered to the synapses
+reward_norm_tau: 0.0  # s, divide by the running mean over this time, as the SPORE examples (750); 0: off
 metrics_bin: 250.0    # s per metrics bin (the paper counts reaches per 250 s)
 snapshot_every: 250.0 # s between synapse snapshots
 progress: true

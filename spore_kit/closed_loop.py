@@ -48,7 +48,8 @@ class ClosedLoop:
         task, camera, encoder, decoder: built components (see their modules).
         network: the SporeNetwork, built with `slots` = steps per control interval.
         dt_ms, control_dt_ms: network step and control interval.
-        reward_tau_s: smoothing time constant of the delivered reward.
+        reward_tau_s, reward_norm_tau_s: smoothing and normalisation time constants of the
+            delivered reward (`reward.RewardFilter`).
         bin_s, snapshot_every_s: metric bin and synapse snapshot intervals (multiples of T_c).
         extra_metrics: called at each bin end, returns more metrics (e.g. learning rate).
         save: called with the tables so far (metrics, synapse snapshots) at every bin end and
@@ -57,13 +58,14 @@ class ClosedLoop:
     """
 
     def __init__(self, task, camera, encoder, decoder, network: SporeNetwork, rng, *, dt_ms, control_dt_ms,
-                 reward_tau_s, bin_s, snapshot_every_s, extra_metrics=None, save=None, recorder=None):  # fmt: skip
+                 reward_tau_s, bin_s, snapshot_every_s, reward_norm_tau_s=0.0, extra_metrics=None, save=None,
+                 recorder=None):  # fmt: skip
         self.task, self.camera, self.encoder, self.decoder, self.network = task, camera, encoder, decoder, network
         self.dt_s, self.interval_s = dt_ms * 1e-3, control_dt_ms * 1e-3
         self.steps = int(round(control_dt_ms / dt_ms))
         self.bin_every = int(round(bin_s / self.interval_s))
         self.snapshot_every = int(round(snapshot_every_s / self.interval_s))
-        self.reward = RewardFilter(reward_tau_s, self.interval_s)
+        self.reward = RewardFilter(reward_tau_s, self.interval_s, reward_norm_tau_s)
         self.metrics = BinnedMetrics(task.count_names, network.cfg.n_motor, self.interval_s)
         self.extra_metrics = extra_metrics or (lambda t_s: {})
         self.save = save or (lambda metrics, synapses: None)

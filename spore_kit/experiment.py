@@ -52,6 +52,7 @@ class Run(Schema):
     dt: float = 1.0  # network time step h, ms
     control_dt: float = 10.0  # ms between control steps (frames, actions, reward): 100 Hz
     reward_tau: float = 1.0  # s, smoothing of the reward delivered to the synapses (0: none)
+    reward_norm_tau: float = 0.0  # s, normalise by the running mean over this time (0: off; examples: 750)
     metrics_bin: float = 250.0  # s per metrics bin (the paper's 250 s)
     snapshot_every: float = 250.0  # s between synapse snapshots (t = 0 and the end included)
     progress: bool = True  # progress bar: simulated time, real-time factor, recent reward
@@ -67,7 +68,7 @@ class Run(Schema):
 
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "duration", "dt", "control_dt", "metrics_bin", "snapshot_every")
-        yield from nonnegative(self, "reward_tau")
+        yield from nonnegative(self, "reward_tau", "reward_norm_tau")
         yield from positive(self, "video_window", "video_fps")
         for start in self.video_starts or ():
             if not (isinstance(start, (int, float)) and 0 <= start < self.duration):
@@ -185,7 +186,8 @@ def run_experiment(
         loop = ClosedLoop(
             env, sensor.build(), coder, decoder.build(network.n_motor, run.dt * 1e-3, slots), net,
             np.random.default_rng(task_seed), dt_ms=run.dt, control_dt_ms=run.control_dt,
-            reward_tau_s=run.reward_tau, bin_s=run.metrics_bin, snapshot_every_s=run.snapshot_every,
+            reward_tau_s=run.reward_tau, reward_norm_tau_s=run.reward_norm_tau, bin_s=run.metrics_bin,
+            snapshot_every_s=run.snapshot_every,
             extra_metrics=lambda t_s: {"learning_rate": float(synapse.beta_at(t_s)), **env.bin_metrics()},
             save=save, recorder=recorder,
         )  # fmt: skip

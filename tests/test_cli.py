@@ -66,6 +66,7 @@ BAD = [
     ("checkpoint_every=-5", "checkpoint_every"),
     ("checkpoint_every=0.005", "checkpoint_every"),
     ("video_fps=0", "video_fps"),
+    ("reward_norm_tau=-1", "reward_norm_tau"),
 ]
 
 
