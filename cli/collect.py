@@ -17,6 +17,7 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
+from spore_kit.sweeps import job_choices
 from spore_kit.tables import write_table
 from spore_kit_cli import jobs
 
@@ -30,8 +31,7 @@ def _swept(job: Path) -> dict[str, object]:
     for item in overrides:
         key, _, value = str(item).partition("=")
         values[key.lstrip("+~")] = yaml.safe_load(value)
-    hydra = yaml.safe_load((job / ".hydra" / "hydra.yaml").read_text())
-    values.setdefault("task", hydra["hydra"]["runtime"]["choices"].get("task"))
+    values.setdefault("task", job_choices(job.parent, job.name).get("task"))
     return values
 
 

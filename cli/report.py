@@ -13,13 +13,11 @@ import argparse
 import sys
 from pathlib import Path
 
-import numpy as np
 from matplotlib.figure import Figure
 import pandas as pd
-import yaml
 
 from spore_kit import plots, registry
-from spore_kit.sweeps import condition_label, conditions, job_config, load_sweep, load_synapses
+from spore_kit.sweeps import conditions, job_choices, job_config, load_sweep, load_synapses
 from spore_kit_cli.collect import collect_into
 
 __all__ = ["report", "main"]
@@ -29,11 +27,6 @@ def _save(fig, path: Path) -> Path:
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     return path
-
-
-def _choices(directory: Path, job: int) -> dict[str, str]:
-    hydra = yaml.safe_load((directory / str(job) / ".hydra" / "hydra.yaml").read_text())
-    return hydra["hydra"]["runtime"]["choices"]
 
 
 def _task_figures(directory: Path, sweep: pd.DataFrame, task: str, out: Path) -> list[Path]:
@@ -49,28 +42,26 @@ def _task_figures(directory: Path, sweep: pd.DataFrame, task: str, out: Path) ->
     written = [_save(fig, out / f"{task}_learning.png")]
 
     first = int(sweep.job.min())
-    times = np.sort(pd.read_parquet(directory / str(first) / "synapses.parquet", columns=["t_s"]).t_s.unique())
-    times = list(times[np.unique(np.linspace(0, len(times) - 1, min(4, len(times))).round().astype(int))])
-    synapses = load_synapses(directory, sweep, times)
-    groups = list(synapses.groupby(by, sort=True)) if by else [((), synapses)]
+    times = plots.spread_times(pd.read_parquet(directory / str(first) / "synapses.parquet", columns=["t_s"]).t_s)
+    groups = list(plots.by_condition(load_synapses(directory, sweep, times), by))
     fig = Figure(figsize=(4.5 * len(groups), 3.8))
     axes = fig.subplots(1, len(groups), squeeze=False)
-    for ax, (values, rows) in zip(axes[0], groups):
+    for ax, (label, rows) in zip(axes[0], groups):
         plots.weight_histograms(ax, rows, times)
-        ax.set_title(condition_label(by, values), fontsize="medium")
+        ax.set_title(label, fontsize="medium")
     written.append(_save(fig, out / f"{task}_weights.png"))
 
-    choices = _choices(directory, first)
+    choices = job_choices(directory, first)
     if choices.get("encoder") == "pixel_axis" and choices.get("decoder") == "circular":
         cfg = job_config(directory, first)
         size, n_motor = cfg["task"]["resolution"], cfg["network"]["n_motor"]
         ends = [times[0], times[-1]]
         fig = Figure(figsize=(7, 3.5 * len(groups)))
         axes = fig.subplots(len(groups), 2, squeeze=False)
-        for row, (values, rows) in zip(axes, groups):
+        for row, (label, rows) in zip(axes, groups):
             for ax, t in zip(row, ends):
                 plots.policy_field(ax, rows[rows.t_s == t], size, size, n_motor)
-                ax.set_title(f"{condition_label(by, values)}\nt = {t:g} s", fontsize="medium")
+                ax.set_title(f"{label}\nt = {t:g} s", fontsize="medium")
         written.append(_save(fig, out / f"{task}_policy.png"))
     return written
 

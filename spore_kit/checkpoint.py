@@ -16,6 +16,7 @@ import ctypes
 import os
 import pickle
 import tempfile
+from collections.abc import Callable
 from pathlib import Path
 
 import brian2
@@ -25,7 +26,7 @@ from brian2.codegen.generators.cython_generator import _BUFFER_SIZE
 from spore_kit.errors import Error
 from spore_kit.tables import replacing
 
-__all__ = ["Checkpoint", "CheckpointError"]
+__all__ = ["Checkpoint", "CheckpointError", "bytes_of", "from_bytes"]
 
 FORMAT = 1
 
@@ -68,21 +69,26 @@ def _restore_random_buffers(saved: dict[str, np.ndarray | None], previous: dict[
         getattr(device, f"{kind}_buffer")[0] = address
 
 
-def _network_bytes(net: brian2.Network) -> bytes:
-    """The network's full state (variables, clocks, spike queues, RNG) via Brian2's own store."""
+def bytes_of(save: Callable[[str], object]) -> bytes:
+    """The bytes `save(path)` writes into a file (for simulators that save state only to files)."""
     with tempfile.TemporaryDirectory() as tmp:
-        path = os.path.join(tmp, "network.pkl")
-        net.store("checkpoint", filename=path)
+        path = os.path.join(tmp, "state")
+        save(path)
         return Path(path).read_bytes()
+
+
+def from_bytes(blob: bytes, load: Callable[[str], object]) -> None:
+    """`load(path)` from a file holding `blob` (the inverse of `bytes_of`)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "state")
+        Path(path).write_bytes(blob)
+        load(path)
 
 
 def _restore_network(net: brian2.Network, blob: bytes, buffers: dict) -> None:
     device = brian2.get_device()
     previous = {kind: int(getattr(device, f"{kind}_buffer")[0]) for kind in _KINDS}
-    with tempfile.TemporaryDirectory() as tmp:
-        path = os.path.join(tmp, "network.pkl")
-        Path(path).write_bytes(blob)
-        net.restore("checkpoint", filename=path, restore_random_state=True)
+    from_bytes(blob, lambda path: net.restore("checkpoint", filename=path, restore_random_state=True))
     _restore_random_buffers(buffers, previous)
 
 
@@ -95,7 +101,7 @@ class Checkpoint:
 
     def save(self, net: brian2.Network, loop) -> None:
         """Write the state of `net` and of the closed `loop` (at a chunk boundary)."""
-        state = {"format": FORMAT, "key": self.key, "t_s": loop.time_s, "network": _network_bytes(net),
+        state = {"format": FORMAT, "key": self.key, "t_s": loop.time_s, "network": bytes_of(lambda path: net.store("checkpoint", filename=path)),
                  "random_buffers": _random_buffers(), "loop": loop.state()}  # fmt: skip
         with replacing(self.path) as tmp, open(tmp, "wb") as f:
             pickle.dump(state, f, protocol=pickle.HIGHEST_PROTOCOL)

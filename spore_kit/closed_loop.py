@@ -111,8 +111,7 @@ class ClosedLoop:
 
     def control(self) -> None:
         """One control interval, at t_n (before the network's step n*steps)."""
-        n, net = self.n, self.network
-        t_s = n * self.interval_s
+        n, net, t_s = self.n, self.network, self.time_s
         spikes = net.motor_out.copy()
         if n % self.snapshot_every == 0:
             self._snapshot(t_s)
@@ -135,7 +134,7 @@ class ClosedLoop:
 
     def _finish(self) -> None:
         """Account for the last interval after the run: its motor spikes, bin and snapshot."""
-        t_s = self.n * self.interval_s
+        t_s = self.time_s
         self.metrics.add_motor_spikes(int(self.network.motor_out.sum()))
         self._snapshot(t_s, live=True)  # the control step at t = duration never runs: new
         self._close_bin(t_s, live=True)
@@ -190,7 +189,7 @@ class ClosedLoop:
                     raise BackendError(f"the simulation is at step {step}, the control loop at {self.n * self.steps}")
                 self.control()
                 if progress and self.n % every == 0:
-                    show(self.n * self.interval_s)
+                    show(self.time_s)
 
             standalone.run_library(brian2.device.project_dir, handle, self.network.shared.environ())
             if self.time_s < duration_s - 1e-9:

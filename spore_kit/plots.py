@@ -15,11 +15,13 @@ from matplotlib.figure import Figure
 from spore_kit.decoders.circular import directions
 from spore_kit.sweeps import condition_label, conditions
 
-__all__ = ["summary_figure", "learning_curves", "weight_histograms", "policy_vectors", "policy_field"]
+__all__ = ["summary_figure", "by_condition", "spread_times", "learning_curves", "weight_histograms",
+           "policy_vectors", "policy_field"]
 
 
-def _groups(table: pd.DataFrame, by: list[str] | None):
-    """(label, rows) per condition of `table` (by default, the swept values but the seed)."""
+def by_condition(table: pd.DataFrame, by: list[str] | None = None):
+    """(label, rows) per condition of `table` (by default, the swept values but the seed; pass
+    `by` for tables with other varying columns, such as synapse snapshots)."""
     by = conditions(table) if by is None else by
     if not by:
         yield "all runs", table
@@ -28,9 +30,15 @@ def _groups(table: pd.DataFrame, by: list[str] | None):
         yield condition_label(by, values), rows
 
 
+def spread_times(times, most: int = 4) -> list[float]:
+    """Up to `most` of the sorted distinct `times`, evenly spread from the first to the last."""
+    times = np.sort(np.unique(times))
+    return list(times[np.unique(np.linspace(0, len(times) - 1, min(most, len(times))).round().astype(int))])
+
+
 def learning_curves(ax, sweep: pd.DataFrame, metric: str, by: list[str] | None = None) -> None:
     """`metric` per bin vs time, mean +- s.e.m. over seeds (one line per condition)."""
-    for i, (label, rows) in enumerate(_groups(sweep[sweep.metric == metric], by)):
+    for i, (label, rows) in enumerate(by_condition(sweep[sweep.metric == metric], by)):
         per_seed = rows.pivot_table(index="t_s", columns="job", values="value")
         mean = per_seed.mean(axis=1)
         n = per_seed.count(axis=1)
@@ -45,9 +53,8 @@ def learning_curves(ax, sweep: pd.DataFrame, metric: str, by: list[str] | None =
 
 def weight_histograms(ax, synapses: pd.DataFrame, times: list[float] | None = None, bins: int = 40) -> None:
     """Histograms of w at `times` (default: up to 4 snapshot times from first to last)."""
-    available = np.sort(synapses.t_s.unique())
     if times is None:
-        times = available[np.unique(np.linspace(0, len(available) - 1, min(4, len(available))).round().astype(int))]
+        times = spread_times(synapses.t_s)
     edges = np.linspace(0, max(float(synapses.w.max()), 1e-3), bins + 1)
     colors = matplotlib.colormaps["viridis"](np.linspace(0, 0.9, len(times)))
     for t, color in zip(times, colors):

@@ -11,7 +11,7 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
-__all__ = ["conditions", "condition_label", "load_sweep", "load_synapses", "job_config"]
+__all__ = ["conditions", "condition_label", "load_sweep", "load_synapses", "job_config", "job_choices"]
 
 _NOT_SWEPT = ("job", "t_s", "metric", "value", "seed", "task")
 
@@ -35,6 +35,12 @@ def condition_label(keys: list[str], values) -> str:
 def job_config(directory: str | Path, job: int) -> dict:
     """The composed config a job ran (its `.hydra/config.yaml`)."""
     return yaml.safe_load((Path(directory) / str(job) / ".hydra" / "config.yaml").read_text())
+
+
+def job_choices(directory: str | Path, job: int | str) -> dict[str, str]:
+    """The config group options a job ran with (task, encoder, ...: Hydra's runtime choices)."""
+    hydra = yaml.safe_load((Path(directory) / str(job) / ".hydra" / "hydra.yaml").read_text())
+    return hydra["hydra"]["runtime"]["choices"]
 
 
 def load_synapses(directory: str | Path, sweep: pd.DataFrame, times: list[float] | None = None) -> pd.DataFrame:

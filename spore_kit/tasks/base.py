@@ -10,30 +10,23 @@ from __future__ import annotations
 
 import abc
 import dataclasses
-import os
-import tempfile
-from pathlib import Path
 
 import numpy as np
 import pybullet
+
+from spore_kit.checkpoint import bytes_of, from_bytes
 
 __all__ = ["StepResult", "Task", "bullet_state", "restore_bullet"]
 
 
 def bullet_state(client: int) -> bytes:
     """The pybullet world's full dynamic state (a .bullet file's bytes), for checkpoints."""
-    with tempfile.TemporaryDirectory() as tmp:
-        path = os.path.join(tmp, "world.bullet")
-        pybullet.saveBullet(path, physicsClientId=client)
-        return Path(path).read_bytes()
+    return bytes_of(lambda path: pybullet.saveBullet(path, physicsClientId=client))
 
 
 def restore_bullet(client: int, blob: bytes) -> None:
     """Restore `bullet_state` into a world built the same way (restoreState: exact)."""
-    with tempfile.TemporaryDirectory() as tmp:
-        path = os.path.join(tmp, "world.bullet")
-        Path(path).write_bytes(blob)
-        pybullet.restoreState(fileName=path, physicsClientId=client)
+    from_bytes(blob, lambda path: pybullet.restoreState(fileName=path, physicsClientId=client))
 
 
 @dataclasses.dataclass(frozen=True)
