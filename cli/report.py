@@ -4,7 +4,9 @@ Per task in the sweep: `<task>_learning.png` (its performance metric, e.g. reach
 time on lane, and the active-synapse fraction: mean +- s.e.m. over seeds, one line per
 condition), `<task>_weights.png` (weight histograms over time, per condition) and, for runs
 with the pixel encoder and the circular decoder, `<task>_policy.png` (the policy field at the
-first and the last snapshot, per condition). Written into DIR/report/.
+first and the last snapshot, per condition). `performance.csv` and `performance.md`: per task
+and condition, the performance metric averaged over each job's bins, mean +- s.e.m. over jobs
+(the baseline table of `policy=random,ideal` sweeps). Written into DIR/report/.
 """
 
 from __future__ import annotations
@@ -17,7 +19,7 @@ from matplotlib.figure import Figure
 import pandas as pd
 
 from spore_kit import plots, registry
-from spore_kit.sweeps import conditions, job_choices, job_config, load_sweep, load_synapses
+from spore_kit.sweeps import conditions, job_choices, job_config, load_sweep, load_synapses, performance_table
 from spore_kit_cli.collect import collect_into
 
 __all__ = ["report", "main"]
@@ -79,7 +81,22 @@ def report(directory: str | Path) -> list[Path]:
     written = []
     for task, rows in sweep.groupby("task"):
         written += _task_figures(directory, rows, str(task), out)
-    return written
+    registry.import_all()
+    table = performance_table(sweep, {str(t): registry.lookup("task", str(t)).performance for t in sweep.task.unique()})
+    table.to_csv(out / "performance.csv", index=False)
+    (out / "performance.md").write_text(_markdown(table))
+    print(_markdown(table), end="")
+    return written + [out / "performance.csv", out / "performance.md"]
+
+
+def _markdown(table: pd.DataFrame) -> str:
+    """The performance table as Markdown: one row per task and condition."""
+    keys = [c for c in table.columns if c not in ("mean", "sem", "n", "per_job")]
+    lines = ["| " + " | ".join(keys + ["mean +- s.e.m.", "n", "per job"]) + " |", "|" + "---|" * (len(keys) + 3)]
+    for d in table.to_dict("records"):
+        lines.append("| " + " | ".join([str(d[k]) for k in keys] + [f"{d['mean']:.3g} +- {d['sem']:.2g}", str(d["n"]),
+                                                                        d["per_job"]]) + " |")  # fmt: skip
+    return "\n".join(lines) + "\n"
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -9,6 +9,7 @@ defaults:
   - decoder: circular
   - network: feedforward
   - synapse: spore
+  - policy: learn         # or random / ideal (frozen reference policies) / file (a snapshot)
   - task: reaching        # selects the paper's settings of the groups above for this task
   - _self_
 

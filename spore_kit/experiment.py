@@ -28,6 +28,8 @@ from spore_kit.closed_loop import ClosedLoop
 from spore_kit.errors import ConfigError, NumericalError, Violation, choice_error
 from spore_kit.network import FeedforwardNetwork, SporeNetwork
 from spore_kit.plots import summary_figure
+from spore_kit.policies.base import Policy, PolicyContext
+from spore_kit.policies.learn import Learn
 from spore_kit.rules.spore import SporeRule
 from spore_kit.schema import Schema, nonnegative, positive
 from spore_kit.tables import write_table, write_text
@@ -142,14 +144,22 @@ def _resume_state(run: Run, checkpoint: Checkpoint | None) -> dict | None:
 
 
 def run_experiment(
-    run: Run, *, task, sensor, encoder, decoder, network: FeedforwardNetwork, synapse: SporeRule, out_dir: str | Path
+    run: Run, *, task, sensor, encoder, decoder, network: FeedforwardNetwork, synapse: SporeRule,
+    policy: Policy = Learn(), out_dir: str | Path,
 ) -> dict[str, Path]:
-    """Simulate one closed-loop run and write its tables and figure into `out_dir`."""
+    """Simulate one closed-loop run and write its tables and figure into `out_dir`.
+
+    `policy` sets the initial theta and whether the synapses learn (a frozen policy runs the
+    rule with beta = 0).
+    """
     bad = check_compatible(run, task, encoder, synapse)
     if bad:
         raise ConfigError(bad)
+    if not policy.learns:
+        synapse = dataclasses.replace(synapse, beta=0.0)
     out = Path(out_dir).resolve()  # the standalone library runs with its project as the cwd
-    groups = dict(task=task, sensor=sensor, encoder=encoder, decoder=decoder, network=network, synapse=synapse)
+    groups = dict(task=task, sensor=sensor, encoder=encoder, decoder=decoder, network=network, synapse=synapse,
+                  policy=policy)  # fmt: skip
     checkpoint = Checkpoint(out / "checkpoint.pkl", _config_key(run, groups)) if run.checkpoint_every else None
     resume_from = _resume_state(run, checkpoint)  # before anything is built: a bad file fails fast
     task_seed = np.random.SeedSequence(run.seed)
@@ -170,8 +180,11 @@ def run_experiment(
         stack.callback(env.close)
         coder = encoder.build(env.frame_shape)
         slots = int(round(run.control_dt / run.dt))
+        motor_decoder = decoder.build(network.n_motor, run.dt * 1e-3, slots)
+        theta = policy.theta(PolicyContext(env, coder, motor_decoder, coder.n_neurons, network.n_motor,
+                                           network.synapses_per_pair))  # fmt: skip
         net = SporeNetwork(coder.n_neurons, network, synapse, run.dt, slots, shared, _export_every_ms(run),
-                           visual_inputs=getattr(coder, "pixel_neurons", None))  # fmt: skip
+                           visual_inputs=getattr(coder, "pixel_neurons", None), theta=theta)  # fmt: skip
         paths = {"metrics": out / "metrics.parquet", "synapses": out / "synapses.parquet"}
 
         def save(metrics, synapses):  # atomically, at every bin end: a killed run keeps its bins
@@ -184,7 +197,7 @@ def run_experiment(
                                      env.frame_shape, run.video_fps)  # fmt: skip
             stack.callback(recorder.close)  # also when the run fails: what was filmed is kept
         loop = ClosedLoop(
-            env, sensor.build(), coder, decoder.build(network.n_motor, run.dt * 1e-3, slots), net,
+            env, sensor.build(), coder, motor_decoder, net,
             np.random.default_rng(task_seed), dt_ms=run.dt, control_dt_ms=run.control_dt,
             reward_tau_s=run.reward_tau, reward_norm_tau_s=run.reward_norm_tau, bin_s=run.metrics_bin,
             snapshot_every_s=run.snapshot_every,

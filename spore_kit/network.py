@@ -12,6 +12,8 @@ and 11% with w ~ N(0.8, 0.6); the paper reports 14% (3329 of 23040) "from" the s
 Optional exploration neuron (reaching, paper Table 1): Poisson noise (35 Hz) excites it
 (weight 750), every visual (pixel) input inhibits it (weights N(-500, 50)), and it excites
 every motor neuron (weight 10); it uses the motor neurons' model.
+
+`theta` (a policy's, see `spore_kit.policies`) replaces the random initial draw.
 """
 
 from __future__ import annotations
@@ -86,6 +88,7 @@ class SporeNetwork:
         shared: SharedArrays,
         export_every_ms: float,
         visual_inputs: np.ndarray | None = None,
+        theta: np.ndarray | None = None,
     ):
         self.cfg, self.rule, self.dt_ms, self.shared = cfg, rule, dt_ms, shared
         self.counts = shared.array("sk_input_counts", (slots, n_input), np.int32)
@@ -107,10 +110,13 @@ class SporeNetwork:
         n_pairs = n_input * cfg.n_motor
         self._pre, self._post = np.repeat(np.arange(n_input), cfg.n_motor), np.tile(np.arange(cfg.n_motor), n_input)
         self.synapses.pair = "i*N_post + j"
-        # drawn by Brian2 (seeded), so that the standalone binary draws them too
+        # drawn by Brian2 (seeded), so that the standalone binary draws them too; or given
+        # (a policy's theta, (n_pairs, n_parallel), pairs pre-major)
         init = f"clip({cfg.theta_init_mean!r} + {cfg.theta_init_std!r}*randn(), {cfg.theta_init_min!r}, 1e300)"
+        if theta is not None and np.shape(theta) != (n_pairs, self.n_parallel):
+            raise ValueError(f"theta must have shape {(n_pairs, self.n_parallel)}; got {np.shape(theta)}")
         for k in range(self.n_parallel):
-            setattr(self.synapses, f"theta_{k}", init)
+            setattr(self.synapses, f"theta_{k}", init if theta is None else np.asarray(theta[:, k], np.float64))
         # after the T_u update (start, order 0) and before the control step (order 2)
         self.exported = {v: shared.array(f"sk_export_{v}", (self.n_parallel, n_pairs), np.float64) for v in ("theta", "w")}
         self.synapses.namespace.update({f"sk_export_{v}": shared.writer(f"sk_export_{v}") for v in self.exported})

@@ -11,7 +11,8 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
-__all__ = ["conditions", "condition_label", "load_sweep", "load_synapses", "job_config", "job_choices"]
+__all__ = ["conditions", "condition_label", "load_sweep", "load_synapses", "job_config", "job_choices",
+           "performance_table"]
 
 _NOT_SWEPT = ("job", "t_s", "metric", "value", "seed", "task")
 
@@ -55,3 +56,22 @@ def load_synapses(directory: str | Path, sweep: pd.DataFrame, times: list[float]
             table[key] = value
         frames.append(table)
     return pd.concat(frames, ignore_index=True)
+
+
+def performance_table(sweep: pd.DataFrame, metric_of_task: dict[str, str]) -> pd.DataFrame:
+    """Per task and condition: its performance metric (`metric_of_task[task]`) averaged over
+    each job's bins, then the mean, s.e.m. and number of jobs. Columns: task, the condition
+    columns, metric, mean, sem, n, per_job (the jobs' values, comma-separated)."""
+    rows = []
+    by = conditions(sweep)
+    for task, in_task in sweep.groupby("task"):
+        metric = metric_of_task[str(task)]
+        per_job = in_task[in_task.metric == metric].groupby(["job", *by], dropna=False).value.mean().reset_index()
+        groups = per_job.groupby(by, dropna=False) if by else [((), per_job)]
+        for values, jobs in groups:
+            values = values if isinstance(values, tuple) else (values,)
+            n = len(jobs)
+            rows.append({"task": task, **dict(zip(by, values)), "metric": metric, "mean": jobs.value.mean(),
+                         "sem": jobs.value.std(ddof=1) / n**0.5 if n > 1 else float("nan"), "n": n,
+                         "per_job": ", ".join(f"{v:.3g}" for v in jobs.value)})  # fmt: skip
+    return pd.DataFrame(rows)

@@ -29,7 +29,7 @@ def test_installed_under_project_names_only(tmp_path):
 def test_help_lists_the_config_groups(tmp_path):
     out = _spore_kit("--help", cwd=tmp_path)
     assert out.returncode == 0, out.stderr
-    for group in ("synapse", "network", "task", "sensor", "encoder", "decoder"):
+    for group in ("synapse", "network", "task", "sensor", "encoder", "decoder", "policy"):
         assert group in out.stdout
 
 
@@ -82,7 +82,8 @@ def test_bad_override_is_refused_naming_the_key(override, key, compose_config):
 def test_default_config_builds(compose_config):
     run, groups = compose_config([])
     assert run.duration > 0
-    assert set(groups) == {"synapse", "network", "task", "sensor", "encoder", "decoder"}
+    assert set(groups) == {"synapse", "network", "task", "sensor", "encoder", "decoder", "policy"}
+    assert groups["policy"].learns
     assert groups["synapse"].beta == 1e-7 and groups["synapse"].tau_e == 1000.0
     assert groups["network"].synapses_per_pair == 10 and groups["network"].exploration.enabled
 

@@ -48,8 +48,8 @@ def test_log_events_barely_depend_on_frame_rate():
     task.reset(np.random.default_rng(0))
     counts = []
     for interval in (0.02, 0.005):
-        task._place(np.array([-6.0, -3.0]))
-        counts.append(_drive(task, DVS().build(), (2.0, 1.0), 4.0, interval))
+        task._place(np.array([-7.0, -7.0]))  # the path passes 5 m from the centre: no reach
+        counts.append(_drive(task, DVS().build(), (2.0, 0.5), 4.0, interval))
     task.close()
     assert counts[0] > 50 and abs(counts[0] - counts[1]) < 0.15 * counts[0], counts
 
@@ -124,6 +124,24 @@ def test_reaching_the_goal_resets_the_ball(scene):
     assert res.counts == {"reaches": 1}
     assert np.hypot(*scene.position()) >= scene.cfg.reset_min_distance_m
     assert scene.step(np.zeros(2), 0.1).counts == {"reaches": 0}
+
+
+@pytest.mark.parametrize("reach, counted", [("overlap", 1), ("centre", 0)])
+def test_reach_criterion_touching_or_centre_inside(reach, counted):
+    """At 3 m from the centre the 2 m ball overlaps the 2 m goal disc, its centre is outside."""
+    task = Reaching(reach=reach).build()
+    try:
+        task.reset(np.random.default_rng(0))
+        task._place(np.array([3.5, 0.0]))
+        assert task.step(np.array([-0.5, 0.0]), 1.0).counts == {"reaches": counted}
+    finally:
+        task.close()
+
+
+def test_commands_above_the_speed_limit_keep_their_direction(scene):
+    scene._place(np.array([-5.0, -5.0]))
+    scene.step(np.array([300.0, 400.0]), 0.5)  # 500 m/s commanded, 6 m/s allowed
+    assert np.subtract(scene.position(), (-5.0, -5.0)) == pytest.approx((0.6 * 3.0, 0.8 * 3.0), abs=0.02)
 
 
 def test_walls_hold_the_ball(scene):

@@ -98,6 +98,9 @@ def test_report_writes_the_figures(reaching_sweep, lane_sweep):
     ]:
         assert path.stat().st_size > 0 and _is_figure(path), path
     assert not (lane_sweep / "report" / "lane_following_policy.png").exists()  # no pixel encoder there
+    table = pd.read_csv(sweep / "report" / "performance.csv")
+    assert set(table.task) == {"reaching"} and (table.metric == "reaches").all() and (table.n >= 1).all()
+    assert "| reaching |" in (sweep / "report" / "performance.md").read_text()
 
 
 @pytest.mark.parametrize("notebook", ["reaching_prior", "lane_annealing"])

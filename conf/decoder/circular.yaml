@@ -4,5 +4,7 @@ defaults:
   - _self_
 
 tau_ms: 100.0
-gain: 0.4    # m/s per Hz (the paper gives none): the initial policy then moves the ball at
-             # ~2 m/s, ~35 DVS events/s; at 0.05 it crawls (~5 events/s) and rarely reaches
+gain: 1.6    # m/s per Hz (the paper gives none). With the task's 6 m/s speed limit, a strong
+             # policy moves at the limit and the random policy's motor noise (~20 Hz per
+             # neuron) mostly does too, so that it wanders: 0.4 left it pinned to a wall
+             # (docs/calibration.md)

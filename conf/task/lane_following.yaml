@@ -9,6 +9,9 @@ defaults:
   - override /network: feedforward
   - _self_
 
+# Calibration (docs/calibration.md), learning off: the hand-wired map (policy=ideal) never
+# leaves the road; the frozen random weights leave it every ~5 s (paper: ~10 s). The log DVS
+# gives ~75 000 events/s here; the Gazebo plugin model fewer, but a worse random policy.
 task:
   vehicle: bicycle       # or racecar: pybullet's racecar with physics
   speed_mps: 1.0

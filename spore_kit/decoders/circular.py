@@ -31,7 +31,7 @@ class Circular(Schema):
     """Configuration of the circular velocity decoder."""
 
     tau_ms: float = 100.0  # low-pass time constant of the motor activities
-    gain: float = 0.4  # m/s of velocity per Hz of activity (see conf/decoder/circular.yaml)
+    gain: float = 1.6  # m/s of velocity per Hz of activity (see conf/decoder/circular.yaml)
 
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "tau_ms")
@@ -48,6 +48,12 @@ class CircularDecoder:
         self.cfg = cfg
         self.activity = Activity(n_motor, cfg.tau_ms * 1e-3, dt_s, steps)
         self.directions = directions(n_motor)
+
+    def motors_for(self, action: np.ndarray) -> np.ndarray:
+        """How much each motor neuron serves velocity direction `action`: max(0, cos) of the
+        angle between its direction and the action's (for hand-set policies)."""
+        norm = float(np.hypot(*action[:2]))
+        return np.maximum(0.0, self.directions.T @ np.asarray(action[:2]) / norm) if norm > 0 else np.zeros(self.directions.shape[1])
 
     def decode(self, spikes: np.ndarray) -> np.ndarray:
         """Spikes (steps, n_motor) of the last interval -> velocity (vx, vy)."""

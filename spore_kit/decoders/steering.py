@@ -70,5 +70,14 @@ class SteeringDecoder:
         """The steering angle (deg) of decision value r; a boundary value takes the upper class."""
         return float(self.commands[np.searchsorted(self.bounds, r, side="right")])
 
+    def motors_for(self, action: np.ndarray) -> np.ndarray:
+        """How much each motor neuron serves steering angle `action[0]` (deg, + left): the left
+        population |angle|/max for a left turn, the right one for a right turn."""
+        angle, top = float(np.asarray(action).reshape(-1)[0]), float(np.abs(self.commands).max()) or 1.0
+        m = np.zeros(self.activity.a.size)
+        m[: self.half] = np.clip(angle / top, 0, 1)
+        m[self.half :] = np.clip(-angle / top, 0, 1)
+        return m
+
     def decode(self, spikes: np.ndarray) -> np.ndarray:
         return np.array([self.command(self.signal(self.activity.update(spikes)))])

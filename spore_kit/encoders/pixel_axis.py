@@ -37,6 +37,15 @@ class PixelAxisEncoder:
         self.n_neurons = width * height + height + width
         self.pixel_neurons = np.arange(width * height)
 
+    def regions(self) -> np.ndarray:
+        """(n_neurons, height, width) bool: the pixels whose events each neuron fires for."""
+        h, w = self.height, self.width
+        out = np.zeros((self.n_neurons, h, w), bool)
+        out[np.arange(h * w), np.arange(h * w) // w, np.arange(h * w) % w] = True
+        out[h * w + np.arange(h), np.arange(h), :] = True
+        out[h * w + h + np.arange(w), :, np.arange(w)] = True
+        return out
+
     def encode(self, events: Events, t0_s: float, dt_s: float, counts: np.ndarray) -> None:
         """Overwrite `counts` (steps, n_neurons) with the spikes of `events`."""
         counts[:] = 0

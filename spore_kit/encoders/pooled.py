@@ -51,6 +51,15 @@ class PooledEncoder:
         self.rows, self.cols = frame_shape[0] // window, frame_shape[1] // window
         self.n_neurons = self.rows * self.cols
 
+    def regions(self) -> np.ndarray:
+        """(n_neurons, height, width) bool: the block of pixels each neuron pools."""
+        win = self.window
+        out = np.zeros((self.n_neurons, self.rows * win, self.cols * win), bool)
+        for n in range(self.n_neurons):
+            r, c = divmod(n, self.cols)
+            out[n, r * win : (r + 1) * win, c * win : (c + 1) * win] = True
+        return out
+
     def encode(self, events: Events, t0_s: float, dt_s: float, counts: np.ndarray) -> None:
         """Overwrite `counts` (steps, n_neurons) with the spikes of `events`."""
         counts[:] = 0

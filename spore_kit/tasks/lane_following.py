@@ -166,6 +166,29 @@ class LaneFollowingTask(Task):
         beta = math.degrees(math.remainder(yaw - heading, 2 * math.pi))
         return d_err, beta, lateral
 
+    def ground_offsets(self, rows: np.ndarray, cols: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Where pixels (rows, cols) see the ground in the car's frame: (ahead m, left m)."""
+        cfg = self.cfg
+        pitch, tan_v = math.radians(cfg.camera_pitch_deg), math.tan(math.radians(cfg.camera_fov_deg) / 2)
+        ndc_x = (2 * (cols + 0.5) / cfg.width - 1) * tan_v * cfg.width / cfg.height
+        ndc_y = (1 - 2 * (rows + 0.5) / cfg.height) * tan_v
+        # forward (cos p, 0, -sin p), up (sin p, 0, cos p), right (0, -1, 0) in the car's frame
+        ahead = math.cos(pitch) + ndc_y * math.sin(pitch)
+        down = math.sin(pitch) - ndc_y * math.cos(pitch)
+        t = cfg.camera_height_m / down
+        return cfg.camera_forward_m + t * ahead, -t * ndc_x
+
+    def desired_action(self, region: np.ndarray) -> np.ndarray:
+        """The steering (deg, + left) a hand-wired driver gives to events in the pixels
+        `region`: away from the side they are on, the more the nearer to the lane centre
+        (full turn at the centre, half at the lane's own lines, none a lane width beyond)."""
+        rows, cols = np.nonzero(region)
+        _, left = self.ground_offsets(rows, cols)
+        lateral = float(np.mean(left))
+        width = self.cfg.track.lane_width_m
+        strength = max(0.0, 1.0 - abs(lateral) / width)
+        return np.array([-math.copysign(30.0 * strength, lateral)])
+
     def _camera(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Camera position, viewing direction and up vector in the world."""
         cfg = self.cfg

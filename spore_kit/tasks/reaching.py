@@ -6,7 +6,10 @@ would push over lower walls); the goal is the centre disc of radius `goal_radius
 
 ## Action
 Planar velocity (vx, vy) in m/s, held for the control interval, set on the ball before every
-physics step (like Gazebo's Planar Move plugin); walls stop it.
+physics step (like Gazebo's Planar Move plugin); walls stop it. A command faster than
+`max_speed_mps` (6 m/s) is scaled down to it, keeping its direction: a strong policy's
+motor neurons fire at up to hundreds of Hz, which unclipped would carry the ball metres per
+control step (the paper gives no limit; calibration in docs/calibration.md).
 
 ## Sensor
 A camera `resolution` x `resolution` (16 x 16) high above the centre, seeing the whole plane
@@ -22,11 +25,16 @@ else 0, r_v = |v| if |v| > v_lim_mps else 0; beta_err is the angle between the d
 the goal and the direction the ball moved in the interval, v its mean velocity.
 
 ## Reset
-When the ball's centre is within `goal_radius_m` of the centre it counts as a reach and is
-teleported to a uniformly random position at least `reset_min_distance_m` from the centre.
-The agent is not told (it only sees the abrupt change in its input).
+`reach=overlap` (default): when the ball touches the goal disc (centre distance below
+ball_radius_m + goal_radius_m = 4 m) it counts as a reach; `reach=centre`: when its centre is
+inside the disc (2 m). The paper's "ball of 2 m radius which has to move towards the 2 m
+radius center" leaves it open; a hand-set ideal policy hovers 3.6-4.5 m from the centre and
+almost never gets its centre inside (docs/calibration.md). The ball is then teleported to a
+uniformly random position at least `reset_min_distance_m` (6 m) from the centre. The agent is
+not told (it only sees the abrupt change in its input).
 
 ## Version history
+- v1: reach by overlap (was: centre inside), reset at >= 6 m (was 4 m), speed limit 6 m/s.
 - v0: first version.
 """
 
@@ -48,6 +56,7 @@ from spore_kit.tasks.base import StepResult, Task, bullet_state, restore_bullet
 __all__ = ["Reaching", "ReachingTask", "reaching_reward"]
 
 RENDERERS = ("tiny", "analytic")
+REACH = ("overlap", "centre")
 # Lambert shading fitted (least squares, 300 random ball positions) to TinyRenderer's images
 # of this scene: gray = albedo * (AMBIENT + DIFFUSE * max(0, n . LIGHT)); rms error 20 gray
 # levels inside the ball (TinyRenderer shades the sphere's facets, not a smooth normal)
@@ -67,7 +76,9 @@ class Reaching(Schema):
     wall_height_m: float = 4.0
     ball_radius_m: float = 2.0
     goal_radius_m: float = 2.0
-    reset_min_distance_m: float = 4.0  # a reset puts the ball this far from the centre at least
+    reach: str = "overlap"  # overlap: the ball touches the goal disc; centre: its centre is inside
+    reset_min_distance_m: float = 6.0  # a reset puts the ball's centre this far from the centre at least
+    max_speed_mps: float = 6.0  # the ball's velocity command is clipped to this speed (0: no limit)
     resolution: int = 16
     physics_dt: float = 0.01  # s per pybullet step; a control interval must be a multiple
     beta_lim_deg: float = 45.0
@@ -77,17 +88,24 @@ class Reaching(Schema):
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "arena_m", "wall_height_m", "ball_radius_m", "goal_radius_m", "resolution")
         yield from positive(self, "physics_dt", "beta_lim_deg")
-        yield from nonnegative(self, "v_lim_mps")
+        yield from nonnegative(self, "v_lim_mps", "max_speed_mps")
         if self.renderer not in RENDERERS:
             yield choice_error("renderer", self.renderer, RENDERERS)
+        if self.reach not in REACH:
+            yield choice_error("reach", self.reach, REACH)
         if self.wall_height_m <= self.ball_radius_m:
             yield Violation("wall_height_m", self.wall_height_m, "must exceed ball_radius_m (a pushed ball climbs low walls)")
         free = self.arena_m / 2 - self.ball_radius_m
-        if not self.goal_radius_m < self.reset_min_distance_m <= free:
+        if self.reach in REACH and not self.reach_distance_m < self.reset_min_distance_m <= free:
             yield Violation(
                 "reset_min_distance_m", self.reset_min_distance_m,
-                f"must be in (goal_radius_m, arena_m/2 - ball_radius_m] = ({self.goal_radius_m}, {free}]",
+                f"must be in (reach distance, arena_m/2 - ball_radius_m] = ({self.reach_distance_m}, {free}]",
             )  # fmt: skip
+
+    @property
+    def reach_distance_m(self) -> float:
+        """A reach: the ball's centre closer than this to the goal's centre."""
+        return self.goal_radius_m + (self.ball_radius_m if self.reach == "overlap" else 0.0)
 
     @property
     def frame_shape(self) -> tuple[int, int]:
@@ -154,6 +172,17 @@ class ReachingTask(Task):
         rays = np.stack(np.broadcast_arrays(ndc[None, :] * tan, -(ndc[:, None] + 2 / n) * tan, -1.0), axis=-1)
         self.rays = (rays / np.linalg.norm(rays, axis=-1, keepdims=True)).reshape(-1, 3)
         self.eye = np.array([0.0, 0.0, height])
+        self.ground_extent = tan * (height - cfg.ball_radius_m)  # half-width seen at the ball centres' height
+
+    def desired_action(self, region: np.ndarray) -> np.ndarray:
+        """The unit velocity towards the goal from the mean position of the pixels `region`
+        (bool, frame-shaped) at the ball centres' height: what a hand-set policy pushes for."""
+        rows, cols = np.nonzero(region)
+        n = self.cfg.resolution
+        x = np.mean((2 * (cols + 0.5) / n - 1) * self.ground_extent)
+        y = np.mean((1 - 2 * (rows + 0.5) / n) * self.ground_extent)
+        norm = math.hypot(x, y)
+        return np.array([-x / norm, -y / norm]) if norm > 1e-9 else np.zeros(2)
 
     def position(self) -> tuple[float, float]:
         """Ball centre (x, y) in m."""
@@ -220,13 +249,16 @@ class ReachingTask(Task):
         n_steps = int(round(duration_s / cfg.physics_dt))
         start = self.position()
         vx, vy = float(action[0]), float(action[1])
+        speed = math.hypot(vx, vy)
+        if cfg.max_speed_mps > 0 and speed > cfg.max_speed_mps:
+            vx, vy = vx * cfg.max_speed_mps / speed, vy * cfg.max_speed_mps / speed
         for _ in range(n_steps):
             pybullet.resetBaseVelocity(self.ball, [vx, vy, 0.0], [0, 0, 0], physicsClientId=c)
             pybullet.stepSimulation(physicsClientId=c)
         x, y = end = self.position()
         velocity = ((x - start[0]) / duration_s, (y - start[1]) / duration_s)
         reward = reaching_reward(velocity, (-start[0], -start[1]), cfg.beta_lim_deg, cfg.v_lim_mps)
-        reached = math.hypot(x, y) < cfg.goal_radius_m
+        reached = math.hypot(x, y) < cfg.reach_distance_m
         if reached:
             self._place(self._random_position())
         return StepResult(self.render(None if reached else end), reward, {"reaches": int(reached)}, {"x_m": x, "y_m": y})

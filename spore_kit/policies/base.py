@@ -1,0 +1,46 @@
+"""The contract of a policy: the initial theta of every plastic synapse, and whether it learns.
+
+A policy is a config group (`policy=learn|random|ideal|file`). `learns = False` freezes the
+synapses (the experiment runs the rule with beta = 0, so theta, and thus w, never change: no
+drift, no prior, no sampling noise), which gives the reference policies of calibration.
+`theta(context)` returns theta per synapse as an (n_pairs, n_parallel) array, pairs ordered
+pre-major (pair = pre*n_motor + post), or None for the network's own seeded random draw.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import ClassVar
+
+import numpy as np
+
+from spore_kit.schema import Schema
+
+__all__ = ["Policy", "PolicyContext"]
+
+
+@dataclasses.dataclass(frozen=True)
+class PolicyContext:
+    """What a policy may look at: the built task, encoder and decoder, and the network's sizes."""
+
+    task: object  # tasks.base.Task, built
+    encoder: object  # built encoder (`regions()`: the pixels each input neuron covers)
+    decoder: object  # built decoder (`motors_for(action)`: the motor pattern of an action)
+    n_input: int
+    n_motor: int
+    n_parallel: int  # synapses per pair
+
+    @property
+    def n_pairs(self) -> int:
+        return self.n_input * self.n_motor
+
+
+@dataclasses.dataclass(frozen=True)
+class Policy(Schema):
+    """Base of the policy schemas."""
+
+    learns: ClassVar[bool] = True
+
+    def theta(self, context: PolicyContext) -> np.ndarray | None:
+        """theta (n_pairs, n_parallel), or None: the network's seeded N(mean, std) draw."""
+        return None

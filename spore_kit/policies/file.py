@@ -1,0 +1,65 @@
+"""Replay a policy from a run's `synapses.parquet` snapshot, frozen (or learning on from it)."""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Iterator
+from pathlib import Path
+from typing import ClassVar
+
+import numpy as np
+import pandas as pd
+import pyarrow.parquet as pq
+
+from spore_kit.errors import ConfigError, Violation
+from spore_kit.policies.base import Policy, PolicyContext
+from spore_kit.registry import register
+
+__all__ = ["File"]
+
+COLUMNS = ("t_s", "pre", "post", "k", "theta")
+
+
+@register("policy", "file")
+@dataclasses.dataclass(frozen=True)
+class File(Policy):
+    """theta of the snapshot at `t_s` (None: the last one) in the table at `path`."""
+
+    learns: ClassVar[bool] = False
+
+    path: str = ""  # a synapses.parquet written by spore-kit
+    t_s: float | None = None  # snapshot time (s); None: the last snapshot
+
+    def check(self) -> Iterator[Violation]:
+        path = Path(self.path).expanduser()
+        if not path.is_file():
+            yield Violation("path", self.path, "must be an existing synapses.parquet (policy=file)")
+            return
+        try:
+            names = pq.read_schema(path).names
+        except Exception as err:  # not Parquet at all
+            yield Violation("path", self.path, f"is not a Parquet table ({type(err).__name__})")
+            return
+        missing = [c for c in COLUMNS if c not in names]
+        if missing:
+            yield Violation("path", self.path, f"has no column {', '.join(missing)} (not a synapses.parquet)")
+            return
+        times = pd.read_parquet(path, columns=["t_s"]).t_s.unique()
+        if self.t_s is not None and not np.isclose(times, self.t_s, rtol=0, atol=1e-6).any():
+            shown = ", ".join(f"{t:g}" for t in sorted(times)[:8]) + (", ..." if times.size > 8 else "")
+            yield Violation("t_s", self.t_s, f"is not a snapshot time of {self.path} ({shown})")
+
+    def snapshot(self) -> pd.DataFrame:
+        """The rows of the chosen snapshot, sorted by pair (pre, post), then k."""
+        table = pd.read_parquet(Path(self.path).expanduser(), columns=list(COLUMNS))
+        t = table.t_s.max() if self.t_s is None else table.t_s[np.isclose(table.t_s, self.t_s, atol=1e-6)].iloc[0]
+        return table[table.t_s == t].sort_values(["pre", "post", "k"])
+
+    def theta(self, context: PolicyContext) -> np.ndarray:
+        rows = self.snapshot()
+        shape = (context.n_pairs, context.n_parallel)
+        if len(rows) != shape[0] * shape[1] or rows.pre.max() >= context.n_input or rows.post.max() >= context.n_motor:
+            found = f"{rows.pre.max() + 1} inputs x {rows.post.max() + 1} motors x {rows.k.max() + 1} parallel"
+            want = f"{context.n_input} x {context.n_motor} x {context.n_parallel}"
+            raise ConfigError([Violation("policy.path", self.path, f"holds {found} synapses; this network has {want}")])
+        return rows.theta.to_numpy().reshape(shape)
