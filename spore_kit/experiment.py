@@ -181,8 +181,7 @@ def run_experiment(
         coder = encoder.build(env.frame_shape)
         slots = int(round(run.control_dt / run.dt))
         motor_decoder = decoder.build(network.n_motor, run.dt * 1e-3, slots)
-        theta = policy.theta(PolicyContext(env, coder, motor_decoder, coder.n_neurons, network.n_motor,
-                                           network.synapses_per_pair))  # fmt: skip
+        theta = policy.theta(PolicyContext(env, coder, motor_decoder, network))
         net = SporeNetwork(coder.n_neurons, network, synapse, run.dt, slots, shared, _export_every_ms(run),
                            visual_inputs=getattr(coder, "pixel_neurons", None), theta=theta)  # fmt: skip
         paths = {"metrics": out / "metrics.parquet", "synapses": out / "synapses.parquet"}

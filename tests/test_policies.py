@@ -9,6 +9,7 @@ import pytest
 from hydra.errors import HydraException
 
 from spore_kit import plots
+from spore_kit.decoders.circular import directions
 from spore_kit.errors import ConfigError
 from spore_kit.experiment import run_experiment
 from spore_kit.policies.base import PolicyContext
@@ -21,8 +22,7 @@ def _theta(compose_config, overrides):
     try:
         encoder = g["encoder"].build(task.frame_shape)
         decoder = g["decoder"].build(g["network"].n_motor, 1e-3, 10)
-        ctx = PolicyContext(task, encoder, decoder, encoder.n_neurons, g["network"].n_motor, g["network"].synapses_per_pair)
-        return g["policy"].theta(ctx), encoder
+        return g["policy"].theta(PolicyContext(task, encoder, decoder, g["network"])), encoder
     finally:
         task.close()
 
@@ -37,8 +37,8 @@ def test_ideal_reaching_map_points_every_pixel_at_the_centre(compose_config):
     assert (field.cos_to_goal > 0.9).all(), field.cos_to_goal.min()
     # axis neurons push along their own axis only: row y (above the centre) pushes -y
     top_row = w.sum(1).reshape(288, 8)[256]
-    assert top_row @ np.sin(2 * np.pi * np.arange(1, 9) / 8) < 0
-    assert abs(top_row @ np.cos(2 * np.pi * np.arange(1, 9) / 8)) < 1e-9
+    push_x, push_y = directions(8) @ top_row
+    assert push_y < 0 and abs(push_x) < 1e-9
 
 
 def test_ideal_lane_map_steers_away_from_events_near_the_lane_centre(compose_config):

@@ -21,14 +21,25 @@ __all__ = ["Policy", "PolicyContext"]
 
 @dataclasses.dataclass(frozen=True)
 class PolicyContext:
-    """What a policy may look at: the built task, encoder and decoder, and the network's sizes."""
+    """What a policy may look at: the built task, encoder and decoder, and the network's config."""
 
     task: object  # tasks.base.Task, built
     encoder: object  # built encoder (`regions()`: the pixels each input neuron covers)
     decoder: object  # built decoder (`motors_for(action)`: the motor pattern of an action)
-    n_input: int
-    n_motor: int
-    n_parallel: int  # synapses per pair
+    network: object  # network.FeedforwardNetwork
+
+    @property
+    def n_input(self) -> int:
+        return self.encoder.n_neurons
+
+    @property
+    def n_motor(self) -> int:
+        return self.network.n_motor
+
+    @property
+    def n_parallel(self) -> int:
+        """Synapses per pair."""
+        return self.network.synapses_per_pair
 
     @property
     def n_pairs(self) -> int:

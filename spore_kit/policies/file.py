@@ -45,15 +45,23 @@ class File(Policy):
             yield Violation("path", self.path, f"has no column {', '.join(missing)} (not a synapses.parquet)")
             return
         times = pd.read_parquet(path, columns=["t_s"]).t_s.unique()
-        if self.t_s is not None and not np.isclose(times, self.t_s, rtol=0, atol=1e-6).any():
+        if self._chosen(times) is None:
             shown = ", ".join(f"{t:g}" for t in sorted(times)[:8]) + (", ..." if times.size > 8 else "")
             yield Violation("t_s", self.t_s, f"is not a snapshot time of {self.path} ({shown})")
 
+    def _chosen(self, times: np.ndarray) -> float | None:
+        """The snapshot time among `times` that `t_s` selects (the last if None), or None."""
+        if self.t_s is None:
+            return float(np.max(times))
+        close = times[np.isclose(times, self.t_s, rtol=0, atol=1e-6)]
+        return float(close[0]) if close.size else None
+
     def snapshot(self) -> pd.DataFrame:
-        """The rows of the chosen snapshot, sorted by pair (pre, post), then k."""
-        table = pd.read_parquet(Path(self.path).expanduser(), columns=list(COLUMNS))
-        t = table.t_s.max() if self.t_s is None else table.t_s[np.isclose(table.t_s, self.t_s, atol=1e-6)].iloc[0]
-        return table[table.t_s == t].sort_values(["pre", "post", "k"])
+        """The rows of the chosen snapshot (only those are read), sorted by pair (pre, post), then k."""
+        path = Path(self.path).expanduser()
+        t = self._chosen(pd.read_parquet(path, columns=["t_s"]).t_s.unique())
+        table = pd.read_parquet(path, columns=list(COLUMNS), filters=[("t_s", "==", t)])
+        return table.sort_values(["pre", "post", "k"])
 
     def theta(self, context: PolicyContext) -> np.ndarray:
         rows = self.snapshot()
