@@ -4,6 +4,7 @@
 # hydra/launcher=joblib, on a Slurm cluster with hydra/launcher=slurm (extra [sweep]).
 defaults:
   - root_schema
+  - _self_                # first: a task's config may set top-level keys (reward_tau, ...)
   - sensor: dvs
   - encoder: pixel_axis
   - decoder: circular
@@ -11,7 +12,6 @@ defaults:
   - synapse: spore
   - policy: learn         # or random / ideal (frozen reference policies) / file (a snapshot)
   - task: reaching        # selects the paper's settings of the groups above for this task
-  - _self_
 
 duration: 500.0       # simulated seconds (the default job: about a minute of wall time)
 device: runtime       # runtime (Cython in process) or standalone (a C++ binary, faster)

@@ -46,6 +46,7 @@ class ClosedLoop:
 
     Args:
         task, camera, encoder, decoder: built components (see their modules).
+        rng: the task's generator; the sensor gets its own, spawned from it.
         network: the SporeNetwork, built with `slots` = steps per control interval.
         dt_ms, control_dt_ms: network step and control interval.
         reward_tau_s, reward_norm_tau_s: smoothing and normalisation time constants of the
@@ -72,14 +73,14 @@ class ClosedLoop:
         self.recorder = recorder
         self.snapshots: list[pd.DataFrame] = []
         self.n = 0  # control intervals done
-        self.camera.reset(task.reset(rng))
+        self.camera.reset(task.reset(rng), rng.spawn(1)[0])  # the sensor's own stream (noisy sensors)
 
     def _close_bin(self, t_s: float, live: bool = False) -> None:
         """End a metrics bin (weights exported during the run, or `live` after it), save."""
         weights = self.network.weights(live)
         if not np.all(np.isfinite(weights)):
             raise NumericalError(f"non-finite synaptic weights at t = {t_s:g} s")
-        self.metrics.close_bin(t_s, weights, self.extra_metrics(t_s))
+        self.metrics.close_bin(t_s, weights, {**self.network.rule_metrics(live), **self.extra_metrics(t_s)})
         self.save(self.metrics.table(), self.synapse_table())
 
     def _snapshot(self, t_s: float, live: bool = False) -> None:
@@ -99,6 +100,7 @@ class ClosedLoop:
             "n": self.n, "camera": self.camera, "decoder": self.decoder, "reward": self.reward,
             "metrics": self.metrics, "snapshots": self.snapshots, "task": self.task.state(),
             "shared": {name: np.array(a) for name, a in self.network.shared.arrays.items()},
+            "counters_at_bin": self.network.counters_at_bin.copy(),
         }  # fmt: skip
 
     def restore(self, state: dict) -> None:
@@ -108,6 +110,7 @@ class ClosedLoop:
         self.task.restore(state["task"])
         for name, values in state["shared"].items():
             self.network.shared.arrays[name][:] = values
+        self.network.counters_at_bin = state["counters_at_bin"].copy()
 
     def control(self) -> None:
         """One control interval, at t_n (before the network's step n*steps)."""

@@ -3,7 +3,8 @@
 A bin's row time t_s is its end. Metrics: reward_mean (task reward, mean over control
 intervals), reward_delivered_mean (after smoothing), every task count (reaches, resets, ...)
 summed, events (DVS events), motor_rate_hz, and, from the weights at the bin's end,
-weak_synapses (count with w < weak_threshold, the paper's 0.07) and active_fraction (w > 0).
+weak_synapses (count with w < weak_threshold, the paper's 0.07) and active_fraction (w > 0);
+the rule's diagnostics and the task's metrics come in through `close_bin(extra=...)`.
 """
 
 from __future__ import annotations

@@ -121,10 +121,17 @@ class SporeNetwork:
         self.exported = {v: shared.array(f"sk_export_{v}", (self.n_parallel, n_pairs), np.float64) for v in ("theta", "w")}
         self.synapses.namespace.update({f"sk_export_{v}": shared.writer(f"sk_export_{v}") for v in self.exported})
         export = [f"_x{k}{v} = sk_export_{v}(pair, {k}, N, {v}_{k})" for k in range(self.n_parallel) for v in self.exported]
+        # the rule's per-pair counters, summed per bin by `rule_metrics`
+        counters = rule.counters
+        self.exported["counters"] = shared.array("sk_export_counters", (len(counters), n_pairs), np.float64)
+        self.synapses.namespace["sk_export_counters"] = shared.writer("sk_export_counters")
+        export += [f"_xc{i} = sk_export_counters(pair, {i}, N, {c})" for i, c in enumerate(counters)]
+        self.counters_at_bin = np.zeros(len(counters))  # their sums at the last bin end
         self.synapses.run_regularly("\n".join(export), dt=export_every_ms * ms, when="start", order=1, name="sk_export")
         # the reward written by the control step (order 2) reaches the synapses right after it
         self.synapses.namespace["sk_reward"] = shared.reader("sk_reward")
-        self.synapses.run_regularly("r = sk_reward(0, 0, 1)", dt=slots * dt_ms * ms, when="start", order=3, name="sk_reward_in")
+        reward_in = rule.reward_code("sk_reward(0, 0, 1)", slots * dt_ms)
+        self.synapses.run_regularly(reward_in, dt=slots * dt_ms * ms, when="start", order=3, name="sk_reward_in")
         self.network = Network(self.inputs, self.motor, self.synapses, name="sk_network")
         if cfg.exploration.enabled:
             visual = np.arange(n_input) if visual_inputs is None else np.asarray(visual_inputs)
@@ -158,6 +165,16 @@ class SporeNetwork:
             return np.array(self.exported[name].T).ravel()
         get = self.synapses.variables
         return np.stack([get[f"{name}_{k}"].get_value() for k in range(self.n_parallel)], axis=1).ravel()
+
+    def rule_metrics(self, live: bool = False) -> dict[str, float]:
+        """The rule's diagnostics of the bin ending now (see `SporeRule.bin_metrics`)."""
+        names = self.rule.counters
+        if live:
+            sums = np.array([self.synapses.variables[c].get_value().sum() for c in names])
+        else:
+            sums = np.array(self.exported["counters"]).sum(axis=1)
+        delta, self.counters_at_bin = sums - self.counters_at_bin, sums
+        return self.rule.bin_metrics(dict(zip(names, delta)))
 
     def weights(self, live: bool = False) -> np.ndarray:
         """The weights w of all synapses (a copy)."""

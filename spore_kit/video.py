@@ -14,7 +14,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from spore_kit.sensors.dvs import Events
+from spore_kit.sensors.base import Events
 
 __all__ = ["VideoRecorder"]
 

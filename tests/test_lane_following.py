@@ -11,7 +11,8 @@ import pytest
 from spore_kit.decoders.steering import Steering
 from spore_kit.encoders.pooled import Pooled
 from spore_kit.experiment import run_experiment
-from spore_kit.sensors.dvs import DVS, Events
+from spore_kit.sensors.base import Events
+from spore_kit.sensors.dvs import DVS
 from spore_kit.tasks.lane_following import LaneFollowing, lane_reward
 from spore_kit.tasks.track import Track, TrackGeometry
 
@@ -146,7 +147,7 @@ def test_reward_halves_at_a_tenth_of_a_metre_or_five_degrees():
 
 
 def test_racecar_drives_with_physics():
-    task = LaneFollowing(vehicle="racecar").build()
+    task = LaneFollowing(vehicle="racecar", speed_mps=1.0).build()
     try:
         task.reset(np.random.default_rng(0))
         start = task.vehicle.pose.copy()

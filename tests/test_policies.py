@@ -98,12 +98,13 @@ def test_reaching_ideal_beats_random_and_never_stalls(compose_config, tmp_path):
 
 @pytest.mark.slow
 def test_lane_hand_wired_policy_stays_on_the_lane_random_does_not(compose_config, tmp_path):
-    """60 s, learning off: the hand-wired map never leaves the road (calibration: 0 resets in
-    1000 s); the frozen random weights leave it every few seconds (calibration: ~5 s)."""
-    common = ["task=lane_following", "duration=60", "metrics_bin=60", "snapshot_every=60", "seed=0"]
+    """100 s, learning off: the hand-wired map never leaves the road (calibration: 0 resets in
+    4 x 1000 s); the frozen random weights leave it every ~10 s (calibration, seed 0: 23-25
+    resets per 250 s, so ~9.5 expected here; fewer than 4 has Poisson probability 1.5%)."""
+    common = ["task=lane_following", "duration=100", "metrics_bin=100", "snapshot_every=100", "seed=0"]
     ideal = _per_bin(compose_config, tmp_path / "ideal", [*common, "policy=ideal"], "resets")
     random = _per_bin(compose_config, tmp_path / "random", [*common, "policy=random"], "resets")
-    assert ideal.sum() == 0 and random.sum() >= 5, (ideal.sum(), random.sum())
+    assert ideal.sum() == 0 and random.sum() >= 4, (ideal.sum(), random.sum())
 
 
 def test_a_motionless_ball_moves_again_within_seconds(compose_config, tmp_path):

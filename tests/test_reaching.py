@@ -13,7 +13,8 @@ from spore_kit.decoders.circular import Circular
 from spore_kit.encoders.pixel_axis import PixelAxisEncoder
 from spore_kit.errors import NumericalError
 from spore_kit.experiment import run_experiment
-from spore_kit.sensors.dvs import DVS, Events
+from spore_kit.sensors.base import Events
+from spore_kit.sensors.dvs import DVS
 from spore_kit.tasks.reaching import Reaching, ReachingTask, reaching_reward
 
 

@@ -69,6 +69,21 @@ def test_stdp_scenario_matches_numpy_oracle():
     assert got[:, 1].max() == pytest.approx(5.0)  # theta_max is reached and holds
 
 
+def test_reward_baseline_feeds_the_synapse_r_minus_its_running_mean():
+    """baseline_tau: the synapse sees r_k - b_k, b_{k+1} = b_k + (1 - exp(-h/tau))(r_k - b_k)."""
+    params = dict(MODULE_TEST, tau_e=100.0, tau_g=10000.0)
+    n, tau_s = 6000, 0.5
+    reward = 1.0 + 0.5 * np.sin(np.arange(n) / 300.0)
+    alpha, b, seen = 1 - math.exp(-1e-3 / tau_s), 0.0, np.empty(n)
+    for k in range(n):
+        seen[k], b = reward[k] - b, b + alpha * (reward[k] - b)
+    spikes_ms = list(range(5, n, 9))
+    with_baseline = probe(spikes_ms, np.full(n, -0.2), reward, float(n), theta_init=1.0, baseline_tau=tau_s, **params)
+    given = probe(spikes_ms, np.full(n, -0.2), seen, float(n), theta_init=1.0, **params)
+    cols = ["theta", "w", "e", "g"]
+    np.testing.assert_allclose(with_baseline[cols].to_numpy(), given[cols].to_numpy(), rtol=1e-9, atol=1e-12)
+
+
 def test_module_stored_table_reproduced_with_its_artefacts():
     """The module's stored reference table, with artefact (b) of the reference doc modelled.
 
@@ -104,6 +119,22 @@ def test_gradient_is_clipped_at_max_param_change():
     df = probe(spikes, np.full(n, 1.0), np.full(n, 1.0), float(n), theta_init=1.0, **rule)
     assert (df.g.iloc[2:] > 2.0).all()
     np.testing.assert_allclose(np.diff(df.theta.iloc[2:]), 100 * 1e-4 * 2.0, rtol=1e-12)
+
+
+def test_counters_count_the_clipped_updates_and_sum_the_gradient():
+    """n_upd, n_clip, g_abs after each update equal the counts and sums over the recorded g."""
+    n = 3000
+    rule = dict(T=0.0, cp=0.0, beta=1e-12, max_param_change=6e5, tau_e=200.0, tau_g=500.0)
+    reward = np.where(np.arange(n) < 1500, 1.0, -1.0)  # g rises, then falls through 0
+    df = probe(list(range(0, n, 4)), np.full(n, 1.0), reward, float(n), theta_init=4.0, **rule)
+    updated = df.t_ms > 0
+    g = np.where(updated, df.g, 0.0)  # a synapse that never retracts: g0 is the g it was clipped on
+    assert (df.w > 0).all() and 5 < (np.abs(g) > 6e5).sum() < updated.sum() - 5
+    np.testing.assert_array_equal(df.n_upd, np.cumsum(updated))
+    np.testing.assert_array_equal(df.n_clip, np.cumsum(np.abs(g) > 6e5))
+    np.testing.assert_allclose(df.g_abs, np.cumsum(np.abs(g)), rtol=1e-12)
+    assert SporeRule.bin_metrics({"n_upd": 4.0, "n_clip": 1.0, "g_abs": 6.0}) == {
+        "clipped_fraction": 0.25, "gradient_mean": 1.5}  # fmt: skip
 
 
 def test_retraction_resets_and_freezes_e_and_g():

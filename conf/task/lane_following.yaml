@@ -10,11 +10,13 @@ defaults:
   - _self_
 
 # Calibration (docs/calibration.md), learning off: the hand-wired map (policy=ideal) never
-# leaves the road; the frozen random weights leave it every ~5 s (paper: ~10 s). The log DVS
-# gives ~75 000 events/s here; the Gazebo plugin model fewer, but a worse random policy.
+# leaves the road. The paper gives no speed; at 1 m/s the frozen random weights left the road
+# every 3.9 s (4 seeds x 1000 s; paper ~10 s), at 0.5 m/s every 21 s, at 0.7 m/s every 8.8 s
+# (4 seeds x 300 s): 0.7 is kept. The log DVS gives ~75 000 events/s at 1 m/s; the Gazebo
+# plugin model fewer, but a worse random policy.
 task:
   vehicle: bicycle       # or racecar: pybullet's racecar with physics
-  speed_mps: 1.0
+  speed_mps: 0.7         # m/s, calibrated (above)
   width: 128
   height: 32
   renderer: homography   # the flat ground warped (~10x cheaper); tiny: pybullet's TinyRenderer

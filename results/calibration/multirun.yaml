@@ -2,7 +2,7 @@ hydra:
   run:
     dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}
   sweep:
-    dir: /tmp/sk/baseline
+    dir: /work/runs/baseline
     subdir: ${hydra.job.num}
   launcher:
     _target_: hydra_plugins.hydra_joblib_launcher.joblib_launcher.JoblibLauncher
@@ -125,7 +125,7 @@ hydra:
     hydra:
     - hydra/launcher=joblib
     - hydra.launcher.n_jobs=2
-    - hydra.sweep.dir=/tmp/sk/baseline
+    - hydra.sweep.dir=/work/runs/baseline
     - hydra.mode=MULTIRUN
     task:
     - task=reaching,lane_following
@@ -254,12 +254,12 @@ decoder:
   tau_ms: 100.0
   gain: 1.6
 policy: {}
+encoder: {}
 sensor:
   model: log
   contrast_threshold: 0.2
   log_eps: 1.0
   intensity_threshold: 10
-encoder: {}
 task:
   arena_m: 20.0
   wall_height_m: 4.0

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from spore_kit.sensors.dvs import Events
+from spore_kit.sensors.base import Events
 
 __all__ = ["event_steps", "add_spikes"]
 

@@ -15,7 +15,7 @@ import numpy as np
 from spore_kit.encoders.base import add_spikes, event_steps
 from spore_kit.registry import register
 from spore_kit.schema import Schema
-from spore_kit.sensors.dvs import Events
+from spore_kit.sensors.base import Events
 
 __all__ = ["PixelAxis", "PixelAxisEncoder"]
 

@@ -16,7 +16,7 @@ from spore_kit.encoders.base import add_spikes, event_steps
 from spore_kit.errors import Violation
 from spore_kit.registry import register
 from spore_kit.schema import Schema, positive
-from spore_kit.sensors.dvs import Events
+from spore_kit.sensors.base import Events
 
 __all__ = ["Pooled", "PooledEncoder"]
 

@@ -25,6 +25,8 @@ Choices where the module and the paper differ or the module has artefacts:
   psp_cutoff_amplitude (f < cutoff after decay sets f = d = 0) applies to the shared trace.
 - Learning-rate annealing (paper, Sec. 2.3): beta(t) = beta * exp(-lambda * I * floor(t / I)),
   I = anneal_interval, i.e. d beta/dt = -lambda*beta applied every I. The module has none.
+- Reward baseline (`baseline_tau` > 0, off by default; not in the module): the synapses see
+  r - r_bar with r_bar a running mean of the delivered reward (`reward_code`).
 - NEST plumbing (bap/dopa trace ids, reward_transmitter) has no counterpart: the reward is the
   shared variable `r` of the synapses, the post trace the variable `bap` of the post group.
 """
@@ -83,11 +85,12 @@ class SporeRule(Schema):
     anneal: bool = False  # learning-rate annealing (paper Sec. 2.3)
     anneal_lambda: float = 8.5e-5  # lambda, per second
     anneal_interval: float = 600.0  # I, seconds between annealing steps
+    baseline_tau: float = 0.0  # s; > 0: learn from r - r_bar, r_bar the running mean of r (off: the module)
 
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "tau_e", "tau_g", "tau_r", "tau_m", "T_u", "w0", "anneal_interval")
         yield from nonnegative(self, "beta", "psp_cutoff", "T", "T_g", "max_param_change", "cp")
-        yield from nonnegative(self, "anneal_lambda")
+        yield from nonnegative(self, "anneal_lambda", "baseline_tau")
         yield from finite(self, "c_e", "theta0", "c_g", "mu", "theta_min", "theta_max")
         yield from ordered(self, "theta_min", "theta_max")
         if self.tau_r == self.tau_m:
@@ -99,6 +102,32 @@ class SporeRule(Schema):
             return self.beta + 0 * np.asarray(t_s)
         steps = np.floor(np.asarray(t_s) / self.anneal_interval + 1e-9)
         return self.beta * np.exp(-self.anneal_lambda * self.anneal_interval * steps)
+
+    def reward_code(self, source: str, interval_ms: float) -> str:
+        """Set the synapses' r from the delivered reward `source`, read every `interval_ms`.
+
+        With `baseline_tau` > 0, r = r_in - r_bar and r_bar <- r_bar + (1 - exp(-T_c/tau))*(r_in -
+        r_bar), r_bar starting at 0: a running-mean critic (Williams 1992), the reward baseline
+        Kaiser et al. 2019 name as future work. It leaves the expected gradient unchanged and
+        removes the part of g that only tracks the reward's mean (g sums r*e).
+        """
+        if self.baseline_tau <= 0:
+            return f"r = {source}"
+        alpha = 1.0 - math.exp(-interval_ms * 1e-3 / self.baseline_tau)
+        return f"r = {source} - r_bar\nr_bar = r_bar + {alpha!r}*r"  # r_in - r_bar is the new r
+
+    # --- per-bin diagnostics: how often the gradient term is clipped -------------------------
+
+    counters = ("n_upd", "n_clip", "g_abs")  # per pair, summed over its synapses, never reset
+
+    @staticmethod
+    def bin_metrics(delta: dict[str, float]) -> dict[str, float]:
+        """From the counters' increase over a bin: clipped_fraction (theta updates with
+        |c_g g| > max_param_change, of all updates) and gradient_mean (mean |c_g g|)."""
+        n = delta["n_upd"]
+        if n <= 0:
+            return {}
+        return {"clipped_fraction": delta["n_clip"] / n, "gradient_mean": delta["g_abs"] / n}
 
     # --- presynaptic side: the shared PSP trace y -------------------------------------------
 
@@ -141,6 +170,9 @@ class SporeRule(Schema):
 
     def synapse_equations(self, n: int) -> str:
         lines = ["E : 1", "A : 1", "B : 1", "P : 1", "W : 1", "r : 1 (shared)", "pair : integer (constant)"]
+        lines += [f"{c} : 1" for c in self.counters]
+        if self.baseline_tau > 0:
+            lines.append("r_bar : 1 (shared)")
         if self.c_e != 0:
             lines += ["Ad : 1", "Bd : 1"]  # undecayed sums of r*P and r*E for the direct term
         per = ["theta", "w", "e0", "g0"] + (["deleted"] if self.delete_retracted else [])
@@ -170,6 +202,8 @@ class SporeRule(Schema):
         lines = [f"e_now = P*{e0} + {w}*E", f"g_now = {g_new}"]
         if self.T_g > 0:
             lines.append(f"g_now = g_now + {upd}*sqrt(2*sk_T_g*lr)*sk_randn()")
+        lines += ["n_upd = n_upd + upd", "n_clip = n_clip + upd*int(abs(sk_c_g*g_now) > sk_dmax)",
+                  "g_abs = g_abs + upd*abs(sk_c_g*g_now)"]
         drift = "lr*(sk_cp*(sk_mu - th_old) + clip(sk_c_g*g_now, -sk_dmax, sk_dmax))"
         if self.c_e != 0:
             drift += f" + beta_t*sk_c_e*({e0}*Ad + {w}*Bd)"
@@ -293,7 +327,8 @@ def probe(
         **params: `SporeRule` fields.
 
     Returns:
-        DataFrame with one row per weight update: t_ms, theta, w, e, g.
+        DataFrame with one row per weight update: t_ms, theta, w, e, g and the rule's
+        counters (`SporeRule.counters`) after it.
     """
     from spore_kit.neurons.spike_source import spike_source
 
@@ -316,8 +351,9 @@ def probe(
     syn.namespace["sk_probe_reward"] = rew
     syn.connect(i=0, j=0)
     syn.theta_0 = theta_init
-    syn.run_regularly("r = sk_probe_reward(0, t_in_timesteps, 1)", when="groups", order=5)
-    mon = StateMonitor(syn, ["theta_0", "w_0", "e0_0", "g0_0"], record=0, dt=rule.T_u * ms, when="start", order=1)
+    syn.run_regularly(rule.reward_code("sk_probe_reward(0, t_in_timesteps, 1)", dt_ms), when="groups", order=5)
+    names = ["theta_0", "w_0", "e0_0", "g0_0", *rule.counters]
+    mon = StateMonitor(syn, names, record=0, dt=rule.T_u * ms, when="start", order=1)
     net = Network(pre, target, syn, mon)
     net.run(n_steps * dt_ms * ms, namespace={})
     return pd.DataFrame(
@@ -327,5 +363,6 @@ def probe(
             "w": mon.w_0[0],
             "e": mon.e0_0[0],
             "g": mon.g0_0[0],
+            **{c: getattr(mon, c)[0] for c in rule.counters},
         }
     )

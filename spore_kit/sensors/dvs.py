@@ -25,29 +25,11 @@ import numpy as np
 from spore_kit.errors import Violation, choice_error
 from spore_kit.registry import register
 from spore_kit.schema import Schema, positive
+from spore_kit.sensors.base import NO_EVENTS, Events, Sensor
 
-__all__ = ["DVS", "EventCamera", "Events"]
+__all__ = ["DVS", "EventCamera"]
 
 MODELS = ("log", "gazebo_plugin")
-
-
-@dataclasses.dataclass(frozen=True)
-class Events:
-    """Address events of one frame interval: pixel column x, row y, polarity, time (s).
-
-    Not sorted by time: the encoders bin them into network steps.
-    """
-
-    x: np.ndarray
-    y: np.ndarray
-    polarity: np.ndarray
-    t_s: np.ndarray
-
-    def __len__(self) -> int:
-        return int(self.x.size)
-
-
-_NO_EVENTS = Events(np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0, np.int8), np.zeros(0))
 
 
 @register("sensor", "dvs")
@@ -71,7 +53,7 @@ class DVS(Schema):
         return EventCamera(self)
 
 
-class EventCamera:
+class EventCamera(Sensor):
     """Stateful DVS emulator: `reset(frame)`, then `events(frame, t0, t1)` per frame."""
 
     def __init__(self, cfg: DVS):
@@ -84,8 +66,8 @@ class EventCamera:
             return np.log(frame.astype(np.float64) + self.cfg.log_eps)
         return np.clip(np.rint(frame), 0, 255).astype(np.int16)  # uint8 image, signed to subtract
 
-    def reset(self, frame: np.ndarray) -> None:
-        """The first frame only initialises the per-pixel reference."""
+    def reset(self, frame: np.ndarray, rng: np.random.Generator | None = None) -> None:
+        """The first frame only initialises the per-pixel reference (no noise: `rng` unused)."""
         self.reference = self._level(frame)
         self.previous = self.reference.copy()
 
@@ -109,7 +91,7 @@ class EventCamera:
         n = (np.abs(delta) / c).astype(np.int64)  # floor: the argument is >= 0
         pixels = np.flatnonzero(n)
         if pixels.size == 0:  # the common case of a still or slow scene
-            return _NO_EVENTS
+            return NO_EVENTS
         counts, sign = n[pixels], np.sign(delta[pixels])
         ref0 = ref[pixels]  # the reference before this frame
         ref[pixels] = ref0 + sign * counts * c

@@ -7,7 +7,9 @@ texture. Ground truth comes from the parametric centre line (`tasks/track.py`).
 
 ## Action
 A front steering angle in degrees (positive = left), held for the control interval; the
-speed is constant. `vehicle=bicycle` (default) is an exact kinematic bicycle;
+speed is constant, 0.7 m/s: the paper gives none, and at 0.7 m/s the frozen random weights
+stay on the road ~9 s, as the paper's random policy (~10 s; 1 m/s: 3.9 s, 0.5 m/s: 21 s;
+docs/calibration.md). `vehicle=bicycle` (default) is an exact kinematic bicycle;
 `vehicle=racecar` drives pybullet's racecar with physics (steps of `physics_dt`).
 
 ## Sensor
@@ -25,6 +27,7 @@ Leaving the road (|lateral offset| > lane_width_m from the centre line) puts the
 the fixed start (s = 0, right lane centre, along the lane); the agent is not told.
 
 ## Version history
+- v1: speed 0.7 m/s (was 1 m/s), calibrated against the paper's random policy.
 - v0: first version.
 """
 
@@ -64,7 +67,7 @@ class LaneFollowing(Schema):
 
     track: Track = dataclasses.field(default_factory=Track)
     vehicle: str = "bicycle"
-    speed_mps: float = 1.0
+    speed_mps: float = 0.7  # the paper gives none; calibrated against its random policy (~10 s)
     wheelbase_m: float = 0.325  # pybullet's racecar
     physics_dt: float = 0.002  # s per racecar physics step (the bicycle integrates exactly)
     width: int = 128

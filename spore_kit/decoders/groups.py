@@ -1,0 +1,48 @@
+"""Readout by groups (the SPORE showcases): motor neuron i belongs to group i mod n_groups.
+
+The action is each group's spike count in the control interval; the task turns counts into
+rates over its own window (the pattern-matching task: 0.5 s, as the showcase's readout).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Iterator
+
+import numpy as np
+
+from spore_kit.errors import Violation
+from spore_kit.registry import register
+from spore_kit.schema import Schema, positive
+
+__all__ = ["Groups", "GroupsDecoder"]
+
+
+@register("decoder", "groups")
+@dataclasses.dataclass(frozen=True)
+class Groups(Schema):
+    """Number of readout groups."""
+
+    n_groups: int = 2
+
+    def check(self) -> Iterator[Violation]:
+        yield from positive(self, "n_groups")
+
+    def build(self, n_motor: int, dt_s: float, steps: int) -> "GroupsDecoder":
+        if n_motor < self.n_groups:
+            raise ValueError(f"decoder.n_groups={self.n_groups} needs at least as many motor neurons; network.n_motor={n_motor}")
+        return GroupsDecoder(self.n_groups, n_motor)
+
+
+class GroupsDecoder:
+    """Motor spikes of one interval (steps, n_motor) -> spike counts per group."""
+
+    def __init__(self, n_groups: int, n_motor: int):
+        self.n_groups, self.group = n_groups, np.arange(n_motor) % n_groups
+
+    def decode(self, spikes: np.ndarray) -> np.ndarray:
+        return np.bincount(self.group, weights=np.asarray(spikes).sum(axis=0), minlength=self.n_groups)
+
+    def motors_for(self, action: np.ndarray) -> np.ndarray:
+        """How much each motor neuron serves `action` (a share per group, in [0, 1])."""
+        return np.clip(np.asarray(action, float)[self.group], 0.0, 1.0)
