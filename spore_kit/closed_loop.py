@@ -53,8 +53,9 @@ class ClosedLoop:
             delivered reward (`reward.RewardFilter`).
         bin_s, snapshot_every_s: metric bin and synapse snapshot intervals (multiples of T_c).
         extra_metrics: called at each bin end, returns more metrics (e.g. learning rate).
-        save: called with the tables so far (metrics, synapse snapshots) at every bin end and
-            at the end, so that a run that dies keeps what it had measured.
+        save: called as save(metrics, snapshots, first) at every bin end and at the end, with
+            the metrics table so far and the synapse snapshots not saved before, from position
+            `first` of the run's snapshot sequence, so that a run that dies keeps what it had.
         recorder: sees every control interval (e.g. `video.VideoRecorder`), or None.
     """
 
@@ -69,9 +70,10 @@ class ClosedLoop:
         self.reward = RewardFilter(reward_tau_s, self.interval_s, reward_norm_tau_s)
         self.metrics = BinnedMetrics(task.count_names, network.cfg.n_motor, self.interval_s)
         self.extra_metrics = extra_metrics or (lambda t_s: {})
-        self.save = save or (lambda metrics, synapses: None)
+        self.save = save or (lambda metrics, snapshots, first: None)
         self.recorder = recorder
         self.snapshots: list[pd.DataFrame] = []
+        self.saved = 0  # snapshots handed to `save` so far
         self.n = 0  # control intervals done
         self.camera.reset(task.reset(rng), rng.spawn(1)[0])  # the sensor's own stream (noisy sensors)
 
@@ -81,7 +83,9 @@ class ClosedLoop:
         if not np.all(np.isfinite(weights)):
             raise NumericalError(f"non-finite synaptic weights at t = {t_s:g} s")
         self.metrics.close_bin(t_s, weights, {**self.network.rule_metrics(live), **self.extra_metrics(t_s)})
-        self.save(self.metrics.table(), self.synapse_table())
+        new = self.snapshots[self.saved :]
+        self.save(self.metrics.table(), pd.concat(new, ignore_index=True) if new else None, self.saved)
+        self.saved = len(self.snapshots)
 
     def _snapshot(self, t_s: float, live: bool = False) -> None:
         self.snapshots.append(pd.DataFrame({"t_s": t_s, **self.network.state(live)}))
@@ -98,7 +102,7 @@ class ClosedLoop:
         """The loop's state between control steps (for checkpoints; the network's is Brian2's)."""
         return {
             "n": self.n, "camera": self.camera, "decoder": self.decoder, "reward": self.reward,
-            "metrics": self.metrics, "snapshots": self.snapshots, "task": self.task.state(),
+            "metrics": self.metrics, "snapshots": self.snapshots, "saved": self.saved, "task": self.task.state(),
             "shared": {name: np.array(a) for name, a in self.network.shared.arrays.items()},
             "counters_at_bin": self.network.counters_at_bin.copy(),
         }  # fmt: skip
@@ -107,6 +111,7 @@ class ClosedLoop:
         """Continue from `state()` of a loop built with the same configuration."""
         self.n, self.camera, self.decoder = state["n"], state["camera"], state["decoder"]
         self.reward, self.metrics, self.snapshots = state["reward"], state["metrics"], state["snapshots"]
+        self.saved = state["saved"]
         self.task.restore(state["task"])
         for name, values in state["shared"].items():
             self.network.shared.arrays[name][:] = values

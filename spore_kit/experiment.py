@@ -2,7 +2,8 @@
 
 `Run` holds the top-level keys (duration, seed, time steps, sampling, back end);
 `run_experiment` takes it with the built config groups and writes, into an output directory,
-`metrics.parquet` (t_s, metric, value), `synapses.parquet` (t_s, pre, post, k, theta, w),
+`metrics.parquet` (t_s, metric, value), `synapses.parquet` (t_s, pre, post, k, theta, w; a
+directory of part files, one per bin, that `pd.read_parquet` reads as one table),
 `summary.png`, `timing.json` and, with `video`, `run.mp4`. Usable from Python without Hydra; the CLI only composes.
 """
 
@@ -32,7 +33,7 @@ from spore_kit.policies.base import Policy, PolicyContext
 from spore_kit.policies.learn import Learn
 from spore_kit.rules.spore import SporeRule
 from spore_kit.schema import Schema, nonnegative, positive
-from spore_kit.tables import write_table, write_text
+from spore_kit.tables import PartedTable, write_table, write_text
 from spore_kit.video import VideoRecorder
 
 __all__ = ["Run", "run_experiment"]
@@ -185,10 +186,13 @@ def run_experiment(
         net = SporeNetwork(coder.n_neurons, network, synapse, run.dt, slots, shared, _export_every_ms(run),
                            visual_inputs=getattr(coder, "pixel_neurons", None), theta=theta)  # fmt: skip
         paths = {"metrics": out / "metrics.parquet", "synapses": out / "synapses.parquet"}
+        snapshots = PartedTable(paths["synapses"])
+        snapshots.keep(below=resume_from["loop"]["saved"] if resume_from else 0)  # no stale parts
 
-        def save(metrics, synapses):  # atomically, at every bin end: a killed run keeps its bins
+        def save(metrics, new_snapshots, first):  # atomically, at every bin end: a killed run keeps its bins
             write_table(metrics, paths["metrics"])
-            write_table(synapses, paths["synapses"])
+            if new_snapshots is not None:
+                snapshots.append(new_snapshots, first)
 
         recorder = None
         if run.video:

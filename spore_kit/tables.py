@@ -1,5 +1,10 @@
 """Result files written atomically (temp file, then rename): tidy pandas frames as Parquet,
-and small text files (markers, JSON). A reader or a kill never sees a partial file."""
+and small text files (markers, JSON). A reader or a kill never sees a partial file.
+
+A table that only grows (synapse snapshots) is a `PartedTable`: a directory of Parquet part
+files that `pd.read_parquet(directory)` reads as one table, so that saving after every bin
+costs the new rows, not the whole table again (which grows with the square of the run).
+"""
 
 from __future__ import annotations
 
@@ -11,7 +16,7 @@ from pathlib import Path
 
 import pandas as pd
 
-__all__ = ["write_table", "write_text", "replacing"]
+__all__ = ["PartedTable", "write_table", "write_text", "replacing"]
 
 
 @contextlib.contextmanager
@@ -34,9 +39,14 @@ def replacing(path: str | os.PathLike) -> Iterator[str]:
 
 
 def write_table(df: pd.DataFrame, path: str | os.PathLike) -> Path:
-    """Write `df` to `path` as Parquet, atomically."""
+    """Write `df` to `path` as Parquet, atomically.
+
+    Float columns are not dictionary-encoded: for theta and w (nearly all values distinct)
+    pyarrow's dictionary attempt made a snapshot 4x slower to write and 10% larger.
+    """
+    coded = [c for c in df.columns if not pd.api.types.is_float_dtype(df[c])]
     with replacing(path) as tmp:
-        df.to_parquet(tmp, index=False)
+        df.to_parquet(tmp, index=False, use_dictionary=coded)
     return Path(path)
 
 
@@ -45,3 +55,31 @@ def write_text(path: str | os.PathLike, text: str) -> Path:
     with replacing(path) as tmp:
         Path(tmp).write_text(text)
     return Path(path)
+
+
+class PartedTable:
+    """A directory `path` of parts `part-<index>.parquet`, read in index order as one table.
+
+    `index` is the position of the part's first row block in the writer's sequence, so that
+    a run resumed from a checkpoint rewrites exactly the parts it wrote before.
+    """
+
+    def __init__(self, path: str | os.PathLike):
+        self.path = Path(path)
+
+    def part(self, index: int) -> Path:
+        return self.path / f"part-{index:08d}.parquet"  # zero-padded: names sort as indices
+
+    def keep(self, below: int) -> None:
+        """Remove every part from `index` = `below` on (all with 0; a whole-file table of the
+        old layout too), so that no stale rows of an earlier run remain; make the directory."""
+        if self.path.is_file():
+            self.path.unlink()
+        self.path.mkdir(parents=True, exist_ok=True)
+        for part in self.path.glob("part-*.parquet"):
+            if int(part.stem.split("-")[1]) >= below:
+                part.unlink()
+
+    def append(self, df: pd.DataFrame, index: int) -> Path:
+        """Write the rows `df` as part `index`, atomically."""
+        return write_table(df, self.part(index))

@@ -57,6 +57,8 @@ def test_resume_after_sigkill_equals_the_uninterrupted_run(killed_and_resumed):
     pd.testing.assert_frame_equal(reference[0], resumed[0], check_exact=True)
     pd.testing.assert_frame_equal(reference[1], resumed[1], check_exact=True)
     assert sorted(resumed[0].t_s.unique()) == list(range(2, 32, 2))
+    parts = [sorted(p.name for p in (d / "synapses.parquet").iterdir()) for d in (root / "reference", killed)]
+    assert parts[0] == parts[1] and len(parts[0]) == 15  # one part per bin, the first with t = 0
 
 
 def test_a_truncated_checkpoint_is_refused_clearly(killed_and_resumed, tmp_path):

@@ -6,10 +6,12 @@ import math
 import pickle
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from spore_kit.decoders.groups import Groups
 from spore_kit.errors import ConfigError
+from spore_kit.experiment import run_experiment
 from spore_kit.sensors.poisson import Poisson
 from spore_kit.tasks.pattern_matching import PatternMatching, pattern_reward
 
@@ -113,3 +115,21 @@ def test_the_composed_task_is_the_showcase(compose_config):
     assert type(g["sensor"]).__name__ == "Poisson" and g["encoder"].window == 1
     with pytest.raises(ConfigError, match=r"task.phase_max_s=0.1: must be >= phase_min_s"):
         compose_config(["task=pattern_matching", "task.phase_max_s=0.1"])
+
+
+@pytest.mark.slow
+def test_spore_learns_pattern_matching_within_minutes(compose_config, tmp_path):
+    """750 s of learning, seed 0: the right group leads more often and the reward doubles.
+
+    Measured (2 h runs, seeds 0-2, `results/pattern_matching/`): the correct fraction climbs
+    from 0.49-0.53 in the first 250 s bin to 0.64-0.65 in the third, the reward from 0.025-0.028
+    to 0.059-0.063. A bin holds ~165 pattern phases, so chance moves the fraction by ~0.04
+    (s.d.); the thresholds keep about half of the measured gain.
+    """
+    overrides = ["task=pattern_matching", "duration=750", "metrics_bin=250", "snapshot_every=750", "progress=false", "seed=0"]
+    run, g = compose_config(overrides)
+    metrics = pd.read_parquet(run_experiment(run, out_dir=tmp_path, **g)["metrics"])
+    wide = metrics.pivot(index="t_s", columns="metric", values="value")
+    first, last = wide.iloc[0], wide.iloc[-1]
+    assert last.correct_fraction - first.correct_fraction >= 0.08, wide.correct_fraction
+    assert last.reward_mean >= 1.5 * first.reward_mean, wide.reward_mean

@@ -74,6 +74,12 @@ def test_a_replayed_snapshot_has_the_snapshots_weights_and_stays_frozen(compose_
     for t in (0.0, 1.0):
         rows = replay[replay.t_s == t].reset_index(drop=True)
         pd.testing.assert_frame_equal(rows.drop(columns="t_s"), after.drop(columns="t_s"))
+    run, g = compose_config(["duration=1", "metrics_bin=1", "snapshot_every=1", "progress=false", "seed=9", "policy=file",
+                             f"policy.path={tmp_path / 'learn' / 'synapses.parquet'}", "policy.t_s=2", "policy.learn=true"])  # fmt: skip
+    tuned = pd.read_parquet(run_experiment(run, out_dir=tmp_path / "tuned", **g)["synapses"])
+    start, end = (tuned[tuned.t_s == t].reset_index(drop=True) for t in (0.0, 1.0))
+    pd.testing.assert_frame_equal(start.drop(columns="t_s"), after.drop(columns="t_s"))
+    assert not np.array_equal(end.theta, after.theta)  # policy.learn=true: learning on from the snapshot
 
 
 def _per_bin(compose_config, tmp_path, overrides, metric):

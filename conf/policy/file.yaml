@@ -1,4 +1,4 @@
-# Replay a snapshot of a run's synapses.parquet, frozen:
+# Replay a snapshot of a run's synapses.parquet, frozen (policy.learn=true: learning on from it):
 #   spore-kit policy=file policy.path=outputs/.../synapses.parquet policy.t_s=18000
 defaults:
   - /schema/policy/file@_here_
@@ -6,3 +6,4 @@ defaults:
 
 path: ""         # required: a synapses.parquet
 t_s: null        # snapshot time in s; null: the last snapshot
+learn: false     # true: learning on from the snapshot

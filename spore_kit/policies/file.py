@@ -1,15 +1,14 @@
-"""Replay a policy from a run's `synapses.parquet` snapshot, frozen (or learning on from it)."""
+"""Replay a policy from a run's `synapses.parquet` snapshot, frozen, or learning on from it (`learn`)."""
 
 from __future__ import annotations
 
 import dataclasses
 from collections.abc import Iterator
 from pathlib import Path
-from typing import ClassVar
 
 import numpy as np
 import pandas as pd
-import pyarrow.parquet as pq
+import pyarrow.dataset as pq_dataset
 
 from spore_kit.errors import ConfigError, Violation
 from spore_kit.policies.base import Policy, PolicyContext
@@ -25,18 +24,21 @@ COLUMNS = ("t_s", "pre", "post", "k", "theta")
 class File(Policy):
     """theta of the snapshot at `t_s` (None: the last one) in the table at `path`."""
 
-    learns: ClassVar[bool] = False
-
     path: str = ""  # a synapses.parquet written by spore-kit
     t_s: float | None = None  # snapshot time (s); None: the last snapshot
+    learn: bool = False  # true: learning on from the snapshot (does learning keep a good policy?)
+
+    @property
+    def learns(self) -> bool:
+        return self.learn
 
     def check(self) -> Iterator[Violation]:
         path = Path(self.path).expanduser()
-        if not path.is_file():
+        if not path.exists():
             yield Violation("path", self.path, "must be an existing synapses.parquet (policy=file)")
             return
         try:
-            names = pq.read_schema(path).names
+            names = pq_dataset.dataset(path, format="parquet").schema.names  # a part-file directory or one file
         except Exception as err:  # not Parquet at all
             yield Violation("path", self.path, f"is not a Parquet table ({type(err).__name__})")
             return
