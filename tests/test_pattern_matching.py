@@ -133,3 +133,14 @@ def test_spore_learns_pattern_matching_within_minutes(compose_config, tmp_path):
     first, last = wide.iloc[0], wide.iloc[-1]
     assert last.correct_fraction - first.correct_fraction >= 0.08, wide.correct_fraction
     assert last.reward_mean >= 1.5 * first.reward_mean, wide.reward_mean
+
+
+def test_the_hand_wired_map_needs_the_drawn_patterns():
+    task = PatternMatching().build()
+    with pytest.raises(RuntimeError, match="drawn at reset"):
+        task.desired_action(np.ones((1, 50), bool))
+    task.reset(np.random.default_rng(0))
+    one = np.zeros((1, 50), bool)
+    one[0, int(np.argmax(task.patterns[0] - task.patterns[1]))] = True
+    share = task.desired_action(one)
+    assert share[0] > 0 and share[1] == 0

@@ -142,7 +142,10 @@ class PatternMatchingTask(Task):
     def desired_action(self, region: np.ndarray) -> np.ndarray:
         """The groups an input (pixels `region` of the 1 x n_inputs frame) should drive: each
         group by how much its pattern's rate there exceeds every other pattern's, as a share
-        of the rate range (a hand-wired discriminator)."""
+        of the rate range (a hand-wired discriminator). Needs the patterns, drawn at reset."""
+        if not hasattr(self, "rng"):
+            raise RuntimeError("the patterns are drawn at reset: no hand-wired map before it (policy=ideal "
+                               "is not available for task=pattern_matching)")
         rates = self.patterns[:, np.nonzero(region.reshape(-1))[0]].mean(axis=1)
         span = max(self.cfg.max_rate_hz - self.cfg.background_rate_hz, 1e-12)
         lead = np.array([rates[g] - np.max(np.delete(rates, g), initial=self.cfg.background_rate_hz) for g in range(rates.size)])
