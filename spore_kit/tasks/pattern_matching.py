@@ -92,6 +92,7 @@ class PatternMatchingTask(Task):
         self.cfg = cfg
         self.frame_shape = cfg.frame_shape
         self.patterns = np.zeros((cfg.n_patterns, cfg.n_inputs))
+        self.rng: np.random.Generator | None = None  # set, and the patterns drawn, at reset
 
     def _duration(self) -> float:
         return float(self.rng.uniform(self.cfg.phase_min_s, self.cfg.phase_max_s))
@@ -143,7 +144,7 @@ class PatternMatchingTask(Task):
         """The groups an input (pixels `region` of the 1 x n_inputs frame) should drive: each
         group by how much its pattern's rate there exceeds every other pattern's, as a share
         of the rate range (a hand-wired discriminator). Needs the patterns, drawn at reset."""
-        if not hasattr(self, "rng"):
+        if self.rng is None:
             raise RuntimeError("the patterns are drawn at reset: no hand-wired map before it (policy=ideal "
                                "is not available for task=pattern_matching)")
         rates = self.patterns[:, np.nonzero(region.reshape(-1))[0]].mean(axis=1)
