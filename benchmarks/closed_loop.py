@@ -137,13 +137,19 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--tasks", nargs="+", default=["reaching", "reaching,task.renderer=tiny", "lane_following", "lane_following,task.renderer=tiny"],
                     help='task names, optionally with overrides: "lane_following,task.renderer=tiny"')
     ap.add_argument("--skip-runtime", action="store_true", help="skip the (slower) runtime device")
+    ap.add_argument("--skip-cold", action="store_true", help="skip the cold (empty cache) standalone build")
     args = ap.parse_args(argv)
     for task in args.tasks:
         print(f"== {task} ({args.seconds:g} simulated s per measurement)", flush=True)
-        with tempfile.TemporaryDirectory() as cold:
-            first = closed_loop(task, args.seconds, "standalone", cold)
-            warm = closed_loop(task, args.seconds, "standalone", cold)
-        print(f"  standalone compile: cold {first['build_s']:.1f} s, warm {warm['build_s']:.1f} s")
+        if args.skip_cold:
+            closed_loop(task, args.seconds, "standalone")  # builds or reuses the user cache's project
+            warm = closed_loop(task, args.seconds, "standalone")
+            print(f"  standalone compile: warm {warm['build_s']:.1f} s (cold build skipped)")
+        else:
+            with tempfile.TemporaryDirectory() as cold:
+                first = closed_loop(task, args.seconds, "standalone", cold)
+                warm = closed_loop(task, args.seconds, "standalone", cold)
+            print(f"  standalone compile: cold {first['build_s']:.1f} s, warm {warm['build_s']:.1f} s")
         print(f"  closed loop, standalone      RTF {warm['rtf']:8.1f}x")
         if not args.skip_runtime:
             print(f"  closed loop, runtime         RTF {closed_loop(task, args.seconds, 'runtime')['rtf']:8.1f}x")

@@ -6,6 +6,11 @@ next to `job`, `t_s`, `metric`, `value`. Jobs that failed, were killed or are un
 (no done marker), have no metrics, or are missing from the numbering are listed and the
 exit status is 1; they are never dropped silently (the bins a killed job wrote are kept).
 It also runs by itself at the end of every multirun (`spore_kit_cli.callbacks`).
+
+Beside it (or in `--into OUT`), `snapshots.parquet` holds every job's synapse snapshots at a few times
+(`--snapshots`, default: up to 4 spread from the first to the last; theta and w as float32)
+and `jobs.yaml` each job's composed config and group choices: the three files are the
+whole sweep for `spore-kit-report` and the notebooks, small enough to keep in `results/`.
 """
 
 from __future__ import annotations
@@ -17,8 +22,9 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
-from spore_kit.sweeps import job_choices
-from spore_kit.tables import write_table
+from spore_kit.plots import spread_times
+from spore_kit.sweeps import JOBS, SNAPSHOTS, hydra_choices
+from spore_kit.tables import write_table, write_text
 from spore_kit_cli import jobs
 
 __all__ = ["collect", "collect_into", "main"]
@@ -31,7 +37,7 @@ def _swept(job: Path) -> dict[str, object]:
     for item in overrides:
         key, _, value = str(item).partition("=")
         values[key.lstrip("+~")] = yaml.safe_load(value)
-    values.setdefault("task", job_choices(job.parent, job.name).get("task"))
+    values.setdefault("task", hydra_choices(job).get("task"))
     return values
 
 
@@ -76,11 +82,46 @@ def collect(directory: str | Path) -> tuple[pd.DataFrame, list[str]]:
     return joined, sorted(problems, key=lambda line: int(line.split(":")[0]))
 
 
-def collect_into(directory: str | Path) -> list[str]:
-    """Write `directory/sweep.parquet`, print a summary and the problems; return the problems."""
+def snapshots(directory: Path, jobs: list[int], times: list[float] | None = None) -> pd.DataFrame:
+    """The jobs' synapse snapshots at `times` (None: up to 4 of the first job's, spread), one
+    table with a `job` column; theta and w as float32 (the figures need no more)."""
+    frames = []
+    for job in jobs:
+        path = directory / str(job) / "synapses.parquet"
+        if not path.exists():
+            continue
+        if times is None:
+            times = spread_times(pd.read_parquet(path, columns=["t_s"]).t_s)
+        table = pd.read_parquet(path, filters=[("t_s", "in", list(times))])
+        table.insert(0, "job", job)
+        frames.append(table.astype({"theta": "float32", "w": "float32"}))
+    return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=["job", "t_s", "pre", "post", "k", "theta", "w"])
+
+
+def job_records(directory: Path, jobs: list[int]) -> dict[int, dict]:
+    """{job: {config, choices}} from each job's `.hydra/` (what `jobs.yaml` holds)."""
+    records = {}
+    for job in jobs:
+        hydra = directory / str(job) / ".hydra"
+        records[job] = {"config": yaml.safe_load((hydra / "config.yaml").read_text()),
+                        "choices": hydra_choices(directory / str(job))}  # fmt: skip
+    return records
+
+
+def collect_into(directory: str | Path, times: list[float] | None = None, into: str | Path | None = None) -> list[str]:
+    """Write `sweep.parquet`, `snapshots.parquet` (at `times`) and `jobs.yaml` into `into`
+    (default: `directory`; elsewhere, with a copy of `multirun.yaml`), print a summary and the
+    problems; return the problems."""
+    directory = Path(directory)
+    out = Path(into) if into is not None else directory
     table, problems = collect(directory)
-    path = write_table(table, Path(directory) / "sweep.parquet")
-    print(f"spore-kit-collect: {table['job'].nunique()} jobs, {len(table)} rows -> {path}")
+    path = write_table(table, out / "sweep.parquet")
+    jobs = sorted(int(j) for j in table["job"].unique())
+    write_table(snapshots(directory, jobs, times), out / SNAPSHOTS)
+    write_text(out / JOBS, yaml.safe_dump(job_records(directory, jobs), sort_keys=False))
+    if out != directory and (directory / "multirun.yaml").exists():
+        write_text(out / "multirun.yaml", (directory / "multirun.yaml").read_text())
+    print(f"spore-kit-collect: {len(jobs)} jobs, {len(table)} rows -> {path} (+ {SNAPSHOTS}, {JOBS})")
     for line in problems:
         print(f"spore-kit-collect: job {line}", file=sys.stderr)
     return problems
@@ -89,8 +130,18 @@ def collect_into(directory: str | Path) -> list[str]:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="spore-kit-collect", description=__doc__.splitlines()[0])
     ap.add_argument("directory", help="a multirun directory (multirun/<date>/<time>)")
+    ap.add_argument("--snapshots", metavar="T1,T2,...", type=_times,
+                    help="snapshot times (s) to keep in snapshots.parquet (default: up to 4, first to last)")
+    ap.add_argument("--into", metavar="OUT", help="write the collected files into OUT (e.g. results/...) instead")
     args = ap.parse_args(argv)
-    return 1 if collect_into(args.directory) else 0
+    return 1 if collect_into(args.directory, args.snapshots, args.into) else 0
+
+
+def _times(text: str) -> list[float]:
+    try:
+        return [float(t) for t in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--snapshots={text!r}: must be times in s, comma-separated") from None
 
 
 if __name__ == "__main__":

@@ -1,8 +1,9 @@
 """`spore-kit-report DIR`: the paper's figures from a collected sweep (collects it first if needed).
 
 Per task in the sweep: `<task>_learning.png` (its performance metric, e.g. reaches per bin or
-time on lane, and the active-synapse fraction: mean +- s.e.m. over seeds, one line per
-condition), `<task>_weights.png` (weight histograms over time, per condition) and, for runs
+time on lane, the weak-synapse count (w < 0.07) and the active-synapse fraction: mean +- s.e.m.
+over seeds, one line per condition; with `--reference R`, the level of each condition of the
+collected sweep R, e.g. `policy=random,ideal`, as a grey band), `<task>_weights.png` (weight histograms over time, per condition) and, for runs
 with the pixel encoder and the circular decoder, `<task>_policy.png` (the policy field at the
 first and the last snapshot, per condition). `performance.csv` and `performance.md`: per task
 and condition, the performance metric averaged over each job's bins, mean +- s.e.m. over jobs
@@ -19,7 +20,8 @@ from matplotlib.figure import Figure
 import pandas as pd
 
 from spore_kit import plots, registry
-from spore_kit.sweeps import conditions, job_choices, job_config, load_sweep, load_synapses, performance_table
+from spore_kit.sweeps import (conditions, job_choices, job_config, load_sweep, load_synapses, performance_table,
+                              reference_level, snapshot_times)
 from spore_kit_cli.collect import collect_into
 
 __all__ = ["report", "main"]
@@ -31,20 +33,28 @@ def _save(fig, path: Path) -> Path:
     return path
 
 
-def _task_figures(directory: Path, sweep: pd.DataFrame, task: str, out: Path) -> list[Path]:
+def _task_figures(directory: Path, sweep: pd.DataFrame, task: str, out: Path,
+                  reference: pd.DataFrame | None = None) -> list[Path]:
     registry.import_all()
     performance = registry.lookup("task", task).performance
     by = conditions(sweep)
-    fig = Figure(figsize=(11, 4))
-    axes = fig.subplots(1, 2)
+    fig = Figure(figsize=(15, 4))
+    axes = fig.subplots(1, 3)
     plots.learning_curves(axes[0], sweep, performance, by)
+    if reference is not None and task in set(reference.task):
+        levels = reference[reference.task == task]
+        for i, (label, rows) in enumerate(plots.by_condition(levels, conditions(levels))):
+            mean, sem, n = reference_level(rows, task, performance)
+            plots.reference_band(axes[0], mean, sem, f"{label} (n={n})", shade=f"{0.25 + 0.3 * (i % 2):.2f}")
     axes[0].set_title(f"{task}: {performance}")
-    plots.learning_curves(axes[1], sweep, "active_fraction", by)
-    axes[1].set_title("active synapses (w > 0)")
+    plots.learning_curves(axes[1], sweep, "weak_synapses", by)
+    axes[1].set_title("weak synapses (w < 0.07)")
+    plots.learning_curves(axes[2], sweep, "active_fraction", by)
+    axes[2].set_title("active synapses (w > 0)")
     written = [_save(fig, out / f"{task}_learning.png")]
 
     first = int(sweep.job.min())
-    times = plots.spread_times(pd.read_parquet(directory / str(first) / "synapses.parquet", columns=["t_s"]).t_s)
+    times = plots.spread_times(snapshot_times(directory, first))
     groups = list(plots.by_condition(load_synapses(directory, sweep, times), by))
     fig = Figure(figsize=(4.5 * len(groups), 3.8))
     axes = fig.subplots(1, len(groups), squeeze=False)
@@ -68,9 +78,11 @@ def _task_figures(directory: Path, sweep: pd.DataFrame, task: str, out: Path) ->
     return written
 
 
-def report(directory: str | Path) -> list[Path]:
-    """Draw every figure of the sweep in `directory`; return the files written."""
+def report(directory: str | Path, reference: str | Path | None = None) -> list[Path]:
+    """Draw every figure of the sweep in `directory` (with the level of the collected sweep
+    `reference` in the learning curves); return the files written."""
     directory = Path(directory)
+    reference_sweep = load_sweep(reference) if reference is not None else None
     if not (directory / "sweep.parquet").exists():
         collect_into(directory)
     sweep = load_sweep(directory)
@@ -80,7 +92,7 @@ def report(directory: str | Path) -> list[Path]:
     out.mkdir(exist_ok=True)
     written = []
     for task, rows in sweep.groupby("task"):
-        written += _task_figures(directory, rows, str(task), out)
+        written += _task_figures(directory, rows, str(task), out, reference_sweep)
     registry.import_all()
     table = performance_table(sweep, {str(t): registry.lookup("task", str(t)).performance for t in sweep.task.unique()})
     table.to_csv(out / "performance.csv", index=False)
@@ -102,8 +114,12 @@ def _markdown(table: pd.DataFrame) -> str:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="spore-kit-report", description=__doc__.splitlines()[0])
     ap.add_argument("directory", help="a multirun directory (multirun/<date>/<time>)")
+    ap.add_argument("--reference", metavar="DIR", help="a collected sweep whose level (e.g. policy=random) "
+                                                       "is drawn in the learning curves")
     args = ap.parse_args(argv)
-    for path in report(args.directory):
+    if args.reference is not None and not (Path(args.reference) / "sweep.parquet").exists():
+        ap.error(f"--reference={args.reference}: no sweep.parquet there (run spore-kit-collect on it first)")
+    for path in report(args.directory, args.reference):
         print(f"spore-kit-report: {path}")
     return 0
 

@@ -170,10 +170,14 @@ def run_experiment(
         cache = cache_root(run.cache_dir)
         if run.device == "standalone":
             backend.configure(run.target, None, run.seed)
-            model = _config_key(run, groups, _NOT_DYNAMICS + ("seed",))  # seeds share a project
-            directory = str(stack.enter_context(locked_slot(cache / "standalone", model)))
+            # seeds and policies share a project: a policy's theta is an array that the binary
+            # reads at start (Brian2's static arrays), so it never changes the compiled code
+            model = _config_key(run, {k: v for k, v in groups.items() if k != "policy"}, _NOT_DYNAMICS + ("seed",))
+            directory = str(stack.enter_context(locked_slot(cache / "standalone", model, seed_from="*-*")))
         else:
-            backend.configure(run.target, str(stack.enter_context(locked_slot(cache, "cython"))), run.seed)
+            # one Cython cache for all jobs: Brian2 compiles each module under a file lock
+            # (codegen.runtime.cython.multiprocess_safe), so parallel jobs compile it once
+            backend.configure(run.target, str(cache / "cython"), run.seed)
             directory = None
         stack.enter_context(backend.use_device(run.device, directory))
         brian2.seed(run.seed)  # again: the standalone device records its own seed

@@ -15,7 +15,7 @@ from matplotlib.figure import Figure
 from spore_kit.decoders.circular import directions
 from spore_kit.sweeps import condition_label, conditions
 
-__all__ = ["summary_figure", "by_condition", "spread_times", "learning_curves", "weight_histograms",
+__all__ = ["summary_figure", "by_condition", "spread_times", "learning_curves", "reference_band", "weight_histograms",
            "policy_vectors", "policy_field"]
 
 
@@ -48,6 +48,14 @@ def learning_curves(ax, sweep: pd.DataFrame, metric: str, by: list[str] | None =
         ax.fill_between(mean.index, mean - sem.fillna(0), mean + sem.fillna(0), color=color, alpha=0.25, lw=0)
     ax.set_xlabel("simulated time (s)")
     ax.set_ylabel(f"{metric} per bin")
+    ax.legend(fontsize="small")
+
+
+def reference_band(ax, mean: float, sem: float, label: str, shade: str = "0.4") -> None:
+    """A reference level (e.g. the random policy's mean +- s.e.m.) as a dashed grey line and band."""
+    ax.axhline(mean, color=shade, ls="--", lw=1, label=label)
+    if sem == sem:  # not NaN
+        ax.axhspan(mean - sem, mean + sem, color=shade, alpha=0.2, lw=0)
     ax.legend(fontsize="small")
 
 

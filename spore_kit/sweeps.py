@@ -1,4 +1,9 @@
-"""Reading a collected sweep (`sweep.parquet` and its job directories) for figures and notebooks.
+"""Reading a collected sweep for figures and notebooks.
+
+A collected sweep directory holds `sweep.parquet` (every job's metrics), `snapshots.parquet`
+(the jobs' synapse snapshots at a few times) and `jobs.yaml` (each job's composed config and
+group choices), so it can be copied into `results/` without its job directories. Older or
+uncollected directories are read from the job directories instead.
 
 A condition is one combination of the swept values other than the seed: curves are averaged
 over the seeds of a condition.
@@ -11,15 +16,25 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
-__all__ = ["conditions", "condition_label", "load_sweep", "load_synapses", "job_config", "job_choices",
-           "performance_table"]
+__all__ = ["SNAPSHOTS", "JOBS", "conditions", "condition_label", "load_sweep", "load_synapses", "snapshot_times",
+           "job_config", "job_choices", "hydra_choices", "performance_table", "reference_level"]
+
+SNAPSHOTS, JOBS = "snapshots.parquet", "jobs.yaml"
 
 _NOT_SWEPT = ("job", "t_s", "metric", "value", "seed", "task")
 
 
 def load_sweep(directory: str | Path) -> pd.DataFrame:
-    """The tidy table `spore-kit-collect` wrote: job, t_s, metric, value, swept values, task."""
-    return pd.read_parquet(Path(directory) / "sweep.parquet")
+    """The tidy table `spore-kit-collect` wrote: job, t_s, metric, value, swept values, task.
+
+    Raises:
+        FileNotFoundError: naming the absolute path and what makes the table.
+    """
+    path = Path(directory) / "sweep.parquet"
+    if not path.exists():
+        raise FileNotFoundError(f"no collected sweep at {path.resolve()}: run `spore-kit-collect "
+                                f"{Path(directory).resolve()}` after its multirun (results/kaiser2019/reproduce.md)")
+    return pd.read_parquet(path)
 
 
 def conditions(sweep: pd.DataFrame) -> list[str]:
@@ -33,25 +48,57 @@ def condition_label(keys: list[str], values) -> str:
     return ", ".join(f"{k}={v}" for k, v in zip(keys, values)) or "all runs"
 
 
-def job_config(directory: str | Path, job: int) -> dict:
-    """The composed config a job ran (its `.hydra/config.yaml`)."""
+def _collected_job(directory: Path, job: int | str) -> dict | None:
+    """The job's entry of `jobs.yaml` ({config, choices}), or None without that file."""
+    path = directory / JOBS
+    return yaml.safe_load(path.read_text())[int(job)] if path.exists() else None
+
+
+def job_config(directory: str | Path, job: int | str) -> dict:
+    """The composed config a job ran (`jobs.yaml`, or its `.hydra/config.yaml`)."""
+    entry = _collected_job(Path(directory), job)
+    if entry is not None:
+        return entry["config"]
     return yaml.safe_load((Path(directory) / str(job) / ".hydra" / "config.yaml").read_text())
 
 
 def job_choices(directory: str | Path, job: int | str) -> dict[str, str]:
     """The config group options a job ran with (task, encoder, ...: Hydra's runtime choices)."""
-    hydra = yaml.safe_load((Path(directory) / str(job) / ".hydra" / "hydra.yaml").read_text())
+    entry = _collected_job(Path(directory), job)
+    return entry["choices"] if entry is not None else hydra_choices(Path(directory) / str(job))
+
+
+def hydra_choices(job_dir: str | Path) -> dict[str, str]:
+    """The group options recorded in a job directory's `.hydra/hydra.yaml`."""
+    hydra = yaml.safe_load((Path(job_dir) / ".hydra" / "hydra.yaml").read_text())
     return hydra["hydra"]["runtime"]["choices"]
+
+
+def snapshot_times(directory: str | Path, job: int | str) -> list[float]:
+    """The sorted times (s) of the job's synapse snapshots that the directory holds."""
+    directory = Path(directory)
+    if (directory / SNAPSHOTS).exists():
+        table = pd.read_parquet(directory / SNAPSHOTS, columns=["t_s"], filters=[("job", "==", int(job))])
+    else:
+        table = pd.read_parquet(directory / str(job) / "synapses.parquet", columns=["t_s"])
+    return sorted(table.t_s.unique())
 
 
 def load_synapses(directory: str | Path, sweep: pd.DataFrame, times: list[float] | None = None) -> pd.DataFrame:
     """Every collected job's synapse snapshots (only at `times` if given), with the job's
-    swept values as columns, like `sweep`."""
+    swept values as columns, like `sweep`: from `snapshots.parquet` where the directory has
+    one, else from the job directories."""
+    directory = Path(directory)
     keys = [c for c in ("job", "task", "seed") if c in sweep] + conditions(sweep)
+    collected = (directory / SNAPSHOTS).exists()
     frames = []
     for row in sweep[keys].drop_duplicates("job").itertuples(index=False):
-        filters = [("t_s", "in", list(times))] if times is not None else None
-        table = pd.read_parquet(Path(directory) / str(row.job) / "synapses.parquet", filters=filters)
+        filters = [("t_s", "in", list(times))] if times is not None else []
+        if collected:
+            table = pd.read_parquet(directory / SNAPSHOTS, filters=[("job", "==", int(row.job)), *filters])
+            table = table.drop(columns="job").astype({"theta": "float64", "w": "float64"})
+        else:
+            table = pd.read_parquet(directory / str(row.job) / "synapses.parquet", filters=filters or None)
         for key, value in zip(keys, row):
             table[key] = value
         frames.append(table)
@@ -75,3 +122,14 @@ def performance_table(sweep: pd.DataFrame, metric_of_task: dict[str, str]) -> pd
                          "sem": jobs.value.std(ddof=1) / n**0.5 if n > 1 else float("nan"), "n": n,
                          "per_job": ", ".join(f"{v:.3g}" for v in jobs.value)})  # fmt: skip
     return pd.DataFrame(rows)
+
+
+def reference_level(sweep: pd.DataFrame, task: str, metric: str) -> tuple[float, float, int]:
+    """A reference sweep's (e.g. `policy=random`) level of `metric` for `task`: each job's
+    mean over its bins, then (mean, s.e.m., number of jobs) over jobs."""
+    rows = sweep[(sweep.task == task) & (sweep.metric == metric)]
+    per_job = rows.groupby("job").value.mean()
+    n = len(per_job)
+    if n == 0:
+        raise ValueError(f"the reference sweep has no {metric!r} for task {task!r}")
+    return float(per_job.mean()), float(per_job.std(ddof=1) / n**0.5) if n > 1 else float("nan"), n

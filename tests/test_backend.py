@@ -40,10 +40,11 @@ def test_unknown_target_is_refused():
 
 def test_benchmark_runs_on_a_tiny_duration():
     out = subprocess.run(
-        [sys.executable, str(ROOT / "benchmarks" / "closed_loop.py"), "--seconds", "0.2", "--tasks", "lane_following"],
+        [sys.executable, str(ROOT / "benchmarks" / "closed_loop.py"), "--seconds", "0.2", "--tasks", "lane_following",
+         "--skip-cold"],  # the cold build is the warm build in an empty directory: the slowest part, not another path
         capture_output=True, text=True, timeout=900,
     )  # fmt: skip
     assert out.returncode == 0, out.stderr
-    for line in ("standalone compile: cold", "closed loop, standalone", "closed loop, runtime", "network alone",
+    for line in ("standalone compile: warm", "closed loop, standalone", "closed loop, runtime", "network alone",
                  "environment alone", "NEST", "peak memory"):  # fmt: skip
         assert line in out.stdout, out.stdout

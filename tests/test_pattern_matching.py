@@ -126,7 +126,8 @@ def test_spore_learns_pattern_matching_within_minutes(compose_config, tmp_path):
     to 0.059-0.063. A bin holds ~165 pattern phases, so chance moves the fraction by ~0.04
     (s.d.); the thresholds keep about half of the measured gain.
     """
-    overrides = ["task=pattern_matching", "duration=750", "metrics_bin=250", "snapshot_every=750", "progress=false", "seed=0"]
+    overrides = ["task=pattern_matching", "duration=750", "metrics_bin=250", "snapshot_every=750", "progress=false", "seed=0",
+                 "device=standalone"]  # the sweep's device: these are its job 0's first three bins
     run, g = compose_config(overrides)
     metrics = pd.read_parquet(run_experiment(run, out_dir=tmp_path, **g)["metrics"])
     wide = metrics.pivot(index="t_s", columns="metric", values="value")

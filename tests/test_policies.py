@@ -94,7 +94,7 @@ def test_reaching_ideal_beats_random_and_never_stalls(compose_config, tmp_path):
     motor neurons hard: with the examples' adaptive threshold they fell silent for good after
     ~30 s; now every 2 s bin has DVS events and motor spikes. Calibration measured ~330 ideal
     and ~5 random reaches per 250 s (docs/calibration.md); the bounds leave 3x margins."""
-    common = ["duration=100", "metrics_bin=2", "snapshot_every=100", "seed=0"]
+    common = ["duration=100", "metrics_bin=2", "snapshot_every=100", "seed=0", "device=standalone"]
     ideal = _per_bin(compose_config, tmp_path / "ideal", [*common, "policy=ideal", "policy.theta_on=5"], "reaches")
     random = _per_bin(compose_config, tmp_path / "random", [*common, "policy=random"], "reaches")
     assert ideal.sum() > 40 and ideal.sum() > 10 * (random.sum() + 1), (ideal.sum(), random.sum())
@@ -107,7 +107,8 @@ def test_lane_hand_wired_policy_stays_on_the_lane_random_does_not(compose_config
     """100 s, learning off: the hand-wired map never leaves the road (calibration: 0 resets in
     4 x 1000 s); the frozen random weights leave it every ~10 s (calibration, seed 0: 23-25
     resets per 250 s, so ~9.5 expected here; fewer than 4 has Poisson probability 1.5%)."""
-    common = ["task=lane_following", "duration=100", "metrics_bin=100", "snapshot_every=100", "seed=0"]
+    common = ["task=lane_following", "duration=100", "metrics_bin=100", "snapshot_every=100", "seed=0",
+              "device=standalone"]
     ideal = _per_bin(compose_config, tmp_path / "ideal", [*common, "policy=ideal"], "resets")
     random = _per_bin(compose_config, tmp_path / "random", [*common, "policy=random"], "resets")
     assert ideal.sum() == 0 and random.sum() >= 4, (ideal.sum(), random.sum())

@@ -14,6 +14,7 @@ import pandas as pd
 import pytest
 from nbclient import NotebookClient
 
+from spore_kit_cli.collect import main as collect_main
 from spore_kit_cli.report import main as report_main
 
 NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
@@ -101,6 +102,44 @@ def test_report_writes_the_figures(reaching_sweep, lane_sweep):
     table = pd.read_csv(sweep / "report" / "performance.csv")
     assert set(table.task) == {"reaching"} and (table.metric == "reaches").all() and (table.n >= 1).all()
     assert "| reaching |" in (sweep / "report" / "performance.md").read_text()
+
+
+def test_a_collected_sweep_is_whole_without_its_job_directories(reaching_sweep, lane_sweep, tmp_path):
+    """sweep.parquet, snapshots.parquet and jobs.yaml are all the report needs (results/)."""
+    sweep, _, _ = reaching_sweep
+    assert collect_main([str(sweep), "--into", str(tmp_path / "reaching"), "--snapshots", "0,2"]) == 0
+    assert collect_main([str(lane_sweep), "--into", str(tmp_path / "lane")]) == 0
+    assert sorted(p.name for p in (tmp_path / "reaching").iterdir()) == ["jobs.yaml", "multirun.yaml", "snapshots.parquet",
+                                                                        "sweep.parquet"]  # fmt: skip
+    snapshots = pd.read_parquet(tmp_path / "reaching" / "snapshots.parquet")
+    assert set(snapshots.job) == {0, 1, 2, 3} and sorted(snapshots.t_s.unique()) == [0.0, 2.0]
+    assert sorted(pd.read_parquet(tmp_path / "lane" / "snapshots.parquet").t_s.unique()) == [0.0, 1.0, 2.0]
+    whole = pd.read_parquet(sweep / "0" / "synapses.parquet", filters=[("t_s", "in", [0.0, 2.0])])
+    np.testing.assert_allclose(snapshots[snapshots.job == 0].w, whole.w, rtol=1e-6)  # float32
+    assert report_main([str(tmp_path / "reaching"), "--reference", str(tmp_path / "lane")]) == 0
+    assert report_main([str(tmp_path / "lane"), "--reference", str(tmp_path / "reaching")]) == 0
+    assert _is_figure(tmp_path / "reaching" / "report" / "reaching_policy.png")
+    assert _is_figure(tmp_path / "lane" / "report" / "lane_following_learning.png")
+
+
+def test_the_report_draws_the_reference_level(reaching_sweep):
+    """--reference draws one dashed line per condition of the reference sweep at its level."""
+    from matplotlib.figure import Figure
+
+    from spore_kit import plots
+    from spore_kit.sweeps import load_sweep, reference_level
+
+    sweep = load_sweep(reaching_sweep[0])
+    mean, sem, n = reference_level(sweep[sweep["synapse.cp"] == 1], "reaching", "reaches")
+    per_job = sweep[(sweep["synapse.cp"] == 1) & (sweep.metric == "reaches")].groupby("job").value.mean()
+    assert n == 2 and mean == pytest.approx(per_job.mean()) and sem == pytest.approx(per_job.sem())
+    ax = Figure().subplots()
+    plots.reference_band(ax, mean, sem, "policy=random (n=2)")
+    line, = ax.get_lines()
+    assert line.get_label() == "policy=random (n=2)" and list(line.get_ydata()) == [mean, mean]
+    with pytest.raises(SystemExit) as refused:
+        report_main([str(reaching_sweep[0]), "--reference", str(reaching_sweep[2] / "no-such-sweep")])
+    assert refused.value.code == 2
 
 
 @pytest.mark.parametrize("notebook", ["reaching_prior", "lane_annealing"])

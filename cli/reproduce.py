@@ -1,0 +1,51 @@
+"""`spore-kit-reproduce RESULTS`: the paper's figures and side-by-side table from collected sweeps.
+
+RESULTS holds one collected sweep per sub-directory (`reaching/`, `lane_following/`, the
+reference `random/`; `spore-kit-collect` output: sweep.parquet, snapshots.parquet, jobs.yaml).
+Every sweep but the reference gets `spore-kit-report`'s figures with the random policy's level
+drawn in; `RESULTS/comparison.md` sets each number of Kaiser et al. 2019 beside spore-kit's
+(`spore_kit.reproduction`). Nothing is simulated: this redraws from the tables.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from spore_kit.reproduction import compare, markdown
+from spore_kit_cli.report import report
+
+__all__ = ["reproduce", "main"]
+
+REFERENCE = "random"
+
+
+def reproduce(results: str | Path) -> list[Path]:
+    """Draw every sweep's figures in `results` and write `comparison.md`; return the files."""
+    results = Path(results)
+    reference = results / REFERENCE
+    written = []
+    for sweep in sorted(p for p in results.iterdir() if (p / "sweep.parquet").exists()):
+        written += report(sweep, reference if sweep != reference and reference.is_dir() else None)
+    table = markdown(compare(results))
+    (results / "comparison.md").write_text(
+        "# Kaiser et al. 2019 beside spore-kit\n\nWritten by `spore-kit-reproduce " + results.name + "` from the "
+        "collected sweeps in this folder; the commands that ran them are in `reproduce.md`.\n\n" + table)
+    print(table, end="")
+    return written + [results / "comparison.md"]
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="spore-kit-reproduce", description=__doc__.splitlines()[0])
+    ap.add_argument("results", help="a folder of collected sweeps, e.g. results/kaiser2019")
+    args = ap.parse_args(argv)
+    if not Path(args.results).is_dir():
+        ap.error(f"results={args.results}: no such folder")
+    for path in reproduce(args.results):
+        print(f"spore-kit-reproduce: {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

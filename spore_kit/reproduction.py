@@ -1,0 +1,136 @@
+"""The paper's numbers beside spore-kit's: Kaiser et al. 2019, measured from collected sweeps.
+
+Each `PaperNumber` names a quantity the paper reports (its value read from the text or the
+figures, "~" where read off a curve), the sweep directory under the results folder that
+measures it, the condition, and issue 12's target for it. `compare` measures every one from
+the collected tables (`sweep.parquet`) as mean +- s.e.m. over seeds: a window's mean of a
+per-bin metric per seed, or the metric in the bin ending at a time point.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Callable
+from pathlib import Path
+
+import pandas as pd
+
+from spore_kit.sweeps import load_sweep
+
+__all__ = ["PaperNumber", "KAISER2019", "measure", "compare", "markdown"]
+
+HOUR = 3600.0
+
+
+@dataclasses.dataclass(frozen=True)
+class PaperNumber:
+    """One number of the paper and how spore-kit measures it.
+
+    `window` (t0, t1) averages the bins ending in (t0, t1]; a time point is the window
+    (t - bin, t]. `target(measured, reference)` says whether issue 12's target is met, given
+    the measured mean and the same quantity's mean on the `reference` row (or None)."""
+
+    label: str
+    paper: str  # as the paper gives it
+    sweep: str  # sub-directory of the results folder
+    task: str
+    metric: str
+    window: tuple[float, float]
+    condition: dict = dataclasses.field(default_factory=dict)
+    target: str = ""
+    met: Callable[[float, float | None], bool] | None = None
+    reference: str | None = None  # label of the row `met` compares with
+
+
+_REACH_LAST_HOUR = (4 * HOUR, 5 * HOUR)
+_LANE_LAST_HOUR = (4 * HOUR, 5 * HOUR)
+
+
+def _within(value: float, fraction: float) -> Callable[[float, float | None], bool]:
+    return lambda m, _: abs(m - value) <= fraction * value
+
+
+KAISER2019 = [
+    PaperNumber("reaching, random policy: reaches per 250 s", "~10 (implied)", "random", "reaching", "reaches",
+                (0, 5 * HOUR), {"policy": "random"}, "10 +- 5", lambda m, _: 5 <= m <= 15),
+    PaperNumber("reaching, c_p = 0: reaches per 250 s, last hour of 5 h", "~90", "reaching", "reaching", "reaches",
+                _REACH_LAST_HOUR, {"synapse.cp": 0.0}, ">= 60 and >= 5x random",
+                lambda m, r: m >= 60 and r is not None and m >= 5 * r, "reaching, random policy: reaches per 250 s"),
+    PaperNumber("reaching, c_p = 0.25: reaches per 250 s, last hour of 5 h", "~60", "reaching", "reaching", "reaches",
+                _REACH_LAST_HOUR, {"synapse.cp": 0.25}, "above random",
+                lambda m, r: r is not None and m > r, "reaching, random policy: reaches per 250 s"),
+    PaperNumber("reaching, c_p = 1: reaches per 250 s, last hour of 5 h", "~10", "reaching", "reaching", "reaches",
+                _REACH_LAST_HOUR, {"synapse.cp": 1.0}, "(13 h: within 2x of random)"),
+    PaperNumber("reaching, c_p = 0: weak synapses (w < 0.07) at 0 h", "3329 of 23040", "reaching", "reaching",
+                "weak_synapses", (0, 250), {"synapse.cp": 0.0}),
+    PaperNumber("reaching, c_p = 0: weak synapses at 1 h", "7557", "reaching", "reaching", "weak_synapses",
+                (HOUR - 250, HOUR), {"synapse.cp": 0.0}, "7557 +- 30%", _within(7557, 0.3)),
+    PaperNumber("reaching, c_p = 0: weak synapses at 5 h", "14753", "reaching", "reaching", "weak_synapses",
+                (5 * HOUR - 250, 5 * HOUR), {"synapse.cp": 0.0}, "14753 +- 30%", _within(14753, 0.3)),
+    PaperNumber("lane, random policy: time on lane (s)", "~10", "random", "lane_following", "time_on_lane_s",
+                (0, 5 * HOUR), {"policy": "random"}, "10 +- 5", lambda m, _: 5 <= m <= 15),
+    PaperNumber("lane, annealing off: time on lane (s), last hour of 5 h", "~10", "lane_following", "lane_following",
+                "time_on_lane_s", _LANE_LAST_HOUR, {"synapse.anneal": False}, "within 2x of random",
+                lambda m, r: r is not None and r / 2 <= m <= 2 * r, "lane, random policy: time on lane (s)"),
+    PaperNumber("lane, annealing on: time on lane (s), last hour of 5 h", "~60", "lane_following", "lane_following",
+                "time_on_lane_s", _LANE_LAST_HOUR, {"synapse.anneal": True}, ">= 40 and >= 3x annealing off",
+                lambda m, r: m >= 40 and r is not None and m >= 3 * r,
+                "lane, annealing off: time on lane (s), last hour of 5 h"),
+    PaperNumber("lane, annealing on: weak synapses at 0 h", "41 of 512", "lane_following", "lane_following",
+                "weak_synapses", (0, 250), {"synapse.anneal": True}),
+    PaperNumber("lane, annealing on: weak synapses at 1 h", "231", "lane_following", "lane_following",
+                "weak_synapses", (HOUR - 250, HOUR), {"synapse.anneal": True}, "231 +- 30%", _within(231, 0.3)),
+    PaperNumber("lane, annealing on: weak synapses at 4 h", "342", "lane_following", "lane_following",
+                "weak_synapses", (4 * HOUR - 250, 4 * HOUR), {"synapse.anneal": True}, "342 +- 30%",
+                _within(342, 0.3)),
+]
+
+
+def measure(sweep: pd.DataFrame, number: PaperNumber) -> pd.Series:
+    """Per job of `number`'s task and condition: the mean of its metric over the window."""
+    rows = sweep[(sweep.task == number.task) & (sweep.metric == number.metric)]
+    for key, value in number.condition.items():
+        if key not in rows:
+            return pd.Series(dtype=float)
+        rows = rows[rows[key] == value]
+    t0, t1 = number.window
+    rows = rows[(rows.t_s > t0 + 1e-9) & (rows.t_s <= t1 + 1e-9)]
+    return rows.groupby("job").value.mean()
+
+
+def compare(results: str | Path, numbers: list[PaperNumber] = KAISER2019) -> pd.DataFrame:
+    """One row per paper number: the paper's value, spore-kit's mean, s.e.m., n, per-seed
+    values, the target and whether it is met (None where there is no target or no data)."""
+    results = Path(results)
+    sweeps: dict[str, pd.DataFrame | None] = {}
+    rows = []
+    for number in numbers:
+        if number.sweep not in sweeps:
+            path = results / number.sweep
+            sweeps[number.sweep] = load_sweep(path) if (path / "sweep.parquet").exists() else None
+        sweep = sweeps[number.sweep]
+        per_job = measure(sweep, number) if sweep is not None else pd.Series(dtype=float)
+        n = len(per_job)
+        mean = float(per_job.mean()) if n else float("nan")
+        rows.append({"quantity": number.label, "paper": number.paper, "mean": mean,
+                     "sem": float(per_job.std(ddof=1) / n**0.5) if n > 1 else float("nan"), "n": n,
+                     "per_seed": ", ".join(f"{v:.3g}" for v in per_job), "target": number.target})  # fmt: skip
+    table = pd.DataFrame(rows)
+    means = dict(zip(table.quantity, table["mean"]))
+    met = []
+    for number, mean in zip(numbers, table["mean"]):
+        reference = means.get(number.reference) if number.reference else None
+        ok = None if number.met is None or mean != mean or reference != reference else bool(number.met(mean, reference))
+        met.append(ok)
+    table["met"] = met
+    return table
+
+
+def markdown(table: pd.DataFrame) -> str:
+    """The comparison as a Markdown table."""
+    lines = ["| quantity | paper | spore-kit: mean +- s.e.m. (n) | per seed | target | met |", "|---|---|---|---|---|---|"]
+    for d in table.to_dict("records"):
+        measured = "no data" if d["n"] == 0 else f"{d['mean']:.3g} +- {d['sem']:.2g} ({d['n']})"
+        met = {True: "yes", False: "**no**", None: ""}[d["met"]]
+        lines.append(f"| {d['quantity']} | {d['paper']} | {measured} | {d['per_seed']} | {d['target']} | {met} |")
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,48 @@
+"""Compiled-code slots on the real file system: exclusive, and a new slot starts as a copy of
+the latest idle one (file times kept, a run's outputs left out), never of one in use."""
+
+from __future__ import annotations
+
+import os
+
+from spore_kit.cache import locked_slot
+
+
+def _fill(directory, name, text, mtime):
+    path = directory / name
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(text)
+    os.utime(path, (mtime, mtime))
+    return path
+
+
+def test_a_held_slot_is_not_given_twice(tmp_path):
+    with locked_slot(tmp_path, "m") as first, locked_slot(tmp_path, "m") as second:
+        assert (first.name, second.name) == ("m-0", "m-1")
+    with locked_slot(tmp_path, "m") as again:
+        assert again.name == "m-0"
+
+
+def test_a_new_slot_is_seeded_from_the_latest_idle_one_with_file_times(tmp_path):
+    with locked_slot(tmp_path, "old") as old:
+        _fill(old, "objects.o", "old model", 1_000_000)
+    with locked_slot(tmp_path, "recent") as recent:
+        _fill(recent, "objects.o", "recent model", 2_000_000)
+        _fill(recent, "code_objects/a.cpp", "source", 2_000_000)
+        _fill(recent, "results/last_run", "a run's output", 2_000_000)
+        _fill(recent, "make.deps", "header dependencies", 2_000_000)
+    with locked_slot(tmp_path, "new", seed_from="*-*") as new:
+        assert (new / "objects.o").read_text() == "recent model"
+        assert (new / "code_objects" / "a.cpp").stat().st_mtime == 2_000_000  # make sees it as built
+        assert not (new / "results").exists() and not (new / "make.deps").exists()
+    with locked_slot(tmp_path, "new", seed_from="*-*") as reused:  # an existing slot is not refilled
+        (reused / "objects.o").write_text("compiled here")
+    with locked_slot(tmp_path, "new", seed_from="*-*") as reused:
+        assert (reused / "objects.o").read_text() == "compiled here"
+
+
+def test_a_slot_in_use_is_never_copied(tmp_path):
+    with locked_slot(tmp_path, "busy") as busy:
+        _fill(busy, "objects.o", "being written", 1_000_000)
+        with locked_slot(tmp_path, "new", seed_from="*-*") as new:
+            assert [p.name for p in new.iterdir()] == [".lock"]
