@@ -5,6 +5,7 @@ Examples:
     spore-kit synapse.cp=0.25 duration=60  # override anything
     spore-kit -m synapse.cp=0,1 seed=0,1   # a sweep (hydra/launcher=joblib: in parallel)
     spore-kit --cfg job                    # print the composed config and exit
+    spore-kit task=lane_following --help   # this page for that command's config
 
 In a sweep a job that raises is recorded (`failed.txt`) and the others go on; a job that
 finished (`done.json`) is skipped when the same sweep runs again into the same directory.
@@ -25,6 +26,8 @@ from spore_kit.errors import ConfigError, Violation
 from spore_kit.experiment import run_experiment
 from spore_kit_cli import jobs
 from spore_kit_cli.compose import build_config, store_schemas
+from spore_kit_cli.help import help_text
+from spore_kit_cli.overrides import check, command_line_overrides
 
 log = logging.getLogger("spore_kit")
 
@@ -68,5 +71,13 @@ def _main(cfg: DictConfig) -> None:
 
 
 def main() -> None:
-    """Console entry point."""
+    """Console entry point: overrides that Hydra cannot compose are refused in spore-kit's form."""
+    overrides = command_line_overrides(sys.argv[1:])
+    bad = check(overrides)
+    if bad:
+        print(f"spore-kit: {ConfigError(bad)}", file=sys.stderr)
+        sys.exit(2)
+    if {"--help", "-h"} & set(sys.argv[1:]):
+        print(help_text(overrides, __doc__), end="")
+        return
     _main()

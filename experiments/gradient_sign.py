@@ -30,7 +30,8 @@ from spore_kit.tables import write_table, write_text
 from spore_kit_cli.compose import compose
 
 BASE = ["task=reaching", "synapse.cp=0", "reward_norm_tau=750", "device=standalone", "progress=false"]
-ARMS = {"baseline_tau=25": ["synapse.baseline_tau=25"], "no baseline": ["synapse.baseline_tau=0"]}
+ARMS = {"baseline_tau_25": ["synapse.baseline_tau=25"], "no_baseline": ["synapse.baseline_tau=0"]}
+_SIGN = {1: "plus", -1: "minus"}
 
 
 def run(overrides: list[str], out: Path) -> Path:
@@ -49,7 +50,7 @@ def pixel_groups(width: int, n_motor: int) -> pd.DataFrame:
     for k, d in enumerate(directions(n_motor).T):
         cos = d @ to_goal
         for side, chosen in (("towards", cos > 0.5), ("away", cos < -0.5)):
-            rows.append(pd.DataFrame({"pre": pre[chosen], "post": k, "group": f"k={k} {side}", "side": side}))
+            rows.append(pd.DataFrame({"pre": pre[chosen], "post": k, "group": f"k{k}_{side}", "side": side}))
     return pd.concat(rows, ignore_index=True)
 
 
@@ -74,7 +75,7 @@ def main(argv: list[str] | None = None) -> int:
     t0 = args.snapshot_at
     source = out / "source"
     if not (source / "synapses.parquet").exists():
-        run([*BASE, *ARMS["baseline_tau=25"], "seed=0", f"duration={t0}", f"metrics_bin={t0}", f"snapshot_every={t0}"],
+        run([*BASE, *ARMS["baseline_tau_25"], "seed=0", f"duration={t0}", f"metrics_bin={t0}", f"snapshot_every={t0}"],
             source)  # fmt: skip
     snapshot = pd.read_parquet(source / "synapses.parquet", filters=[("t_s", "==", t0)])
     _, groups_cfg = compose(BASE)
@@ -86,9 +87,9 @@ def main(argv: list[str] | None = None) -> int:
     fd_rows = []
     for name, group in members.groupby("group", sort=False):
         for sign in (+1, -1):
-            path = perturbed(snapshot, group, sign * args.delta, out / "theta" / f"{name} {sign:+d}.parquet")
+            path = perturbed(snapshot, group, sign * args.delta, out / "theta" / f"{name}_{_SIGN[sign]}.parquet")
             for seed in range(args.seeds):
-                job = out / "fd" / f"{name} {sign:+d} {seed}"
+                job = out / "fd" / f"{name}_{_SIGN[sign]}_{seed}"
                 run([*BASE, *policy(path, False), f"seed={seed}", f"duration={args.fd_s}", f"metrics_bin={args.fd_s}",
                      f"snapshot_every={args.fd_s}"], job)  # fmt: skip
                 metrics = pd.read_parquet(job / "metrics.parquet")
@@ -102,7 +103,7 @@ def main(argv: list[str] | None = None) -> int:
     drift_rows = []
     for arm, extra in ARMS.items():
         for seed in range(args.seeds):
-            job = out / "learn" / f"{arm} {seed}"
+            job = out / "learn" / f"{arm}_{seed}"
             run([*BASE, *extra, *policy(own, True), f"seed={seed}", f"duration={args.learn_s}",
                  f"metrics_bin={args.learn_s}", f"snapshot_every={args.learn_s}"], job)  # fmt: skip
             end = pd.read_parquet(job / "synapses.parquet", filters=[("t_s", "==", args.learn_s)])

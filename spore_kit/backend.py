@@ -20,7 +20,7 @@ from brian2.devices.device import RuntimeDevice
 from spore_kit import standalone
 from spore_kit.errors import BackendError
 
-__all__ = ["configure", "require_runtime_device", "use_device", "build_standalone"]
+__all__ = ["configure", "require_runtime_device", "use_device", "standalone_dir", "build_standalone"]
 
 logger = logging.getLogger(__name__)
 
@@ -105,11 +105,16 @@ def use_device(name: str, directory: str | None = None):
 _standalone_dirs: list[str] = []
 
 
+def standalone_dir() -> str:
+    """The project directory of the standalone device `use_device` selected."""
+    return _standalone_dirs[-1]
+
+
 def build_standalone(run: bool, environ: dict[str, str] | None = None) -> None:
     """Generate and compile the standalone project into the directory `use_device` was given
     (Brian2's `build` would otherwise write to ./output); run it in process too if `run`,
     with `environ` set (see `standalone.run_library`)."""
-    directory = _standalone_dirs[-1]
+    directory = standalone_dir()
     make_args = brian2.prefs.devices.cpp_standalone.extra_make_args_unix
     if os.path.exists(os.path.join(directory, "make.deps")):
         # Brian2's makefile regenerates its header dependencies (g++ -MM over every source,

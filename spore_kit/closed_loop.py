@@ -15,7 +15,9 @@ it (`standalone.run_library`). Both exchange data through the same shared arrays
 
 from __future__ import annotations
 
+import logging
 import math
+import os
 import time
 from dataclasses import dataclass
 
@@ -30,6 +32,8 @@ from spore_kit.errors import BackendError, NumericalError
 from spore_kit.metrics import BinnedMetrics
 from spore_kit.network import SporeNetwork
 from spore_kit.reward import RewardFilter
+
+logger = logging.getLogger(__name__)
 
 __all__ = ["ClosedLoop", "LoopResult"]
 
@@ -159,23 +163,36 @@ class ClosedLoop:
         """
         t0 = time.perf_counter()
         defaultclock.dt = self.dt_s * second
-        bar = tqdm(total=round(duration_s, 3), unit="s", desc="simulated", disable=not progress, leave=False)
+        bar = None
+
+        def start_bar(start: float) -> None:  # when the simulation starts: its rate, ETA and rtf agree
+            nonlocal bar, t_run
+            logger.info("built in %.1f s; simulating %g s", time.perf_counter() - t0, duration_s - start)
+            bar = tqdm(total=round(duration_s, 3), initial=round(start, 3), unit="s", desc="simulated",
+                       disable=not progress, leave=False)  # fmt: skip
+            t_run = time.perf_counter()
 
         def show(simulated_s: float) -> None:
             bar.n = round(simulated_s, 3)
             wall = time.perf_counter() - t_run
-            rtf = f"{(simulated_s - start_s) / wall:.1f}x" if wall > 0 else "-"
-            bar.set_postfix(rtf=rtf, reward=f"{self.metrics.recent_reward:.3g}")
+            reward = self.metrics.recent_reward
+            postfix = {"rtf": f"{(simulated_s - start_s) / wall:.1f}x" if wall > 0 else "-"}
+            if reward == reward:  # none yet in a new bin's first interval
+                postfix["reward"] = f"{reward:.3g}"
+            bar.set_postfix(postfix)
 
         net = self.network.network
+        t_run = t0
         if device == "runtime":
             net.add(network_operation(dt=self.interval_s * second, when="start", order=2, name="sk_control")(self.control))
+            logger.info("compiling the network's Cython code (cached in %s; a model's first run takes 1-2 min, "
+                        "later ones seconds)", brian2.prefs.codegen.runtime.cython.cache_dir or "~/.cython")  # fmt: skip
             net.run(0 * ms, namespace={})  # compile now, so that timing is the run's
             if resume_from is not None:
                 checkpoint.restore(resume_from, net, self)
             start_s = self.time_s
             build_s = time.perf_counter() - t0
-            t_run = time.perf_counter()
+            start_bar(start_s)
             while self.time_s < duration_s - 1e-9:
                 chunk_start = self.time_s
                 chunk = min(checkpoint_every_s or duration_s, duration_s - chunk_start)
@@ -187,9 +204,13 @@ class ClosedLoop:
             start_s = 0.0
             net.add(standalone.controller(self.interval_s * 1e3, order=2))
             net.run(duration_s * second, namespace={})
+            project = backend.standalone_dir()
+            first = not os.path.exists(os.path.join(project, "main"))
+            logger.info("compiling the network's C++ code in %s (%s)", project,
+                        "first build of this project: 15-60 s" if first else "cached: recompiles what changed")  # fmt: skip
             backend.build_standalone(run=False)
             build_s = time.perf_counter() - t0
-            t_run = time.perf_counter()
+            start_bar(start_s)
             every = max(1, int(round(1.0 / self.interval_s)))
 
             def handle(step: int) -> None:
@@ -203,7 +224,8 @@ class ClosedLoop:
             if self.time_s < duration_s - 1e-9:
                 raise KeyboardInterrupt(f"the simulation stopped at t = {self.time_s:g} s")
         run_s = time.perf_counter() - t_run
-        bar.close()
+        if bar is not None:
+            bar.close()
         self._finish()
         return LoopResult(
             self.metrics.table(),

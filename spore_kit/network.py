@@ -39,12 +39,12 @@ __all__ = ["Exploration", "FeedforwardNetwork", "SporeNetwork"]
 class Exploration(Schema):
     """The exploration neuron that keeps a motionless agent moving (paper Table 1)."""
 
-    enabled: bool = False
-    noise_rate_hz: float = 35.0
-    w_noise: float = 750.0
-    w_inhibit_mean: float = -500.0
-    w_inhibit_std: float = 50.0
-    w_motor: float = 10.0
+    enabled: bool = False  # an exploration neuron drives the motor neurons while nothing moves
+    noise_rate_hz: float = 35.0  # Hz, Poisson noise input of the exploration neuron
+    w_noise: float = 750.0  # weight noise -> exploration neuron
+    w_inhibit_mean: float = -500.0  # weight visual input -> exploration neuron (inhibits it when events arrive)
+    w_inhibit_std: float = 50.0  # s.d. of those inhibitory weights
+    w_motor: float = 10.0  # weight exploration neuron -> each motor neuron
 
     def check(self) -> Iterator[Violation]:
         yield from nonnegative(self, "noise_rate_hz", "w_noise", "w_inhibit_std", "w_motor")
@@ -55,11 +55,11 @@ class Exploration(Schema):
 class FeedforwardNetwork(Schema):
     """Sizes, initial parameters and neuron models of the feed-forward SPORE network."""
 
-    n_motor: int = 8
-    synapses_per_pair: int = 10
-    theta_init_mean: float = 0.8
-    theta_init_std: float = 0.6
-    theta_init_min: float = 0.0
+    n_motor: int = 8  # motor neurons (reaching: 8 directions; lane: 2 x 4 steering)
+    synapses_per_pair: int = 10  # parallel SPORE synapses per input-motor pair (the paper's "mul. 10")
+    theta_init_mean: float = 0.8  # initial theta ~ N(mean, std), clipped from below at theta_init_min
+    theta_init_std: float = 0.6  # s.d. of the initial theta
+    theta_init_min: float = 0.0  # lower clip of the initial theta
     motor: PoissonDblExp = dataclasses.field(default_factory=PoissonDblExp)
     exploration: Exploration = dataclasses.field(default_factory=Exploration)
 

@@ -29,8 +29,20 @@ def test_installed_under_project_names_only(tmp_path):
 def test_help_lists_the_config_groups(tmp_path):
     out = _spore_kit("--help", cwd=tmp_path)
     assert out.returncode == 0, out.stderr
+    assert "powered by Hydra" not in out.stdout and "schema/" not in out.stdout
     for group in ("synapse", "network", "task", "sensor", "encoder", "decoder", "policy"):
-        assert group in out.stdout
+        assert f"\n  {group}: " in out.stdout
+    assert "  task: lane_following | pattern_matching | reaching*" in out.stdout
+    assert "sensor.model = 'log'    # [gazebo_plugin | log]" in out.stdout  # a key's options
+    assert "duration = 500.0    # simulated seconds" in out.stdout  # its unit, from the schema's comment
+    assert "spore-kit -m synapse.cp=0,1 seed=0,1" in out.stdout
+
+
+def test_help_shows_the_keys_of_the_command_it_follows(tmp_path):
+    out = _spore_kit("task=lane_following", "--help", cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    assert "task.vehicle = 'bicycle'    # [bicycle | racecar]" in out.stdout
+    assert "encoder: pixel_axis | pooled*" in out.stdout and "synapse.anneal = True" in out.stdout
 
 
 
@@ -128,3 +140,37 @@ def test_same_seed_same_tables_across_processes(tmp_path):
         tables.append([pd.read_parquet(tmp_path / name / f) for f in ("metrics.parquet", "synapses.parquet")])
     for first, second in zip(*tables):
         pd.testing.assert_frame_equal(first, second)
+
+
+@pytest.mark.parametrize("override, line", [
+    ("task=lane_folowing", "task='lane_folowing': must be one of 'lane_following', 'pattern_matching', 'reaching'. "
+                           "Did you mean 'lane_following'?"),
+    ("duration=abc", "duration='abc': must be a number"),
+    ("seed=1.5", "seed='1.5': must be an integer"),
+    ("synapse.foo=1", "synapse.foo='1': is not a key of synapse=spore"),
+    ("task.vehicle=racecar", "task.vehicle='racecar': belongs to task=lane_following, not task=reaching"),
+    ("synapse.cp=0,abc", "synapse.cp='abc': must be a number"),  # every value of a sweep is checked
+])  # fmt: skip
+def test_hydra_composition_errors_are_one_line_naming_key_and_value(override, line, tmp_path):
+    out = _spore_kit(*(["-m"] if "," in override else []), override, cwd=tmp_path)
+    assert out.returncode == 2
+    lines = [text for text in out.stderr.splitlines() if text.strip() and not text.startswith("pybullet build")]
+    assert lines == ["spore-kit: invalid configuration:", f"  {line}"], out.stderr
+    assert not (tmp_path / "outputs").exists() and not (tmp_path / "multirun").exists()
+
+
+def test_a_first_run_says_it_is_compiling_before_the_bar_starts(tmp_path):
+    """An empty cache: a line names the compile step and where it is cached before the
+    progress bar appears; the bar never shows a NaN reward."""
+    out = subprocess.run(
+        [sys.executable, "-c", "from spore_kit_cli.main import main; main()", "task=pattern_matching", "duration=2",
+         "metrics_bin=1", "snapshot_every=1", "device=standalone", f"cache_dir={tmp_path / 'cache'}",
+         f"hydra.run.dir={tmp_path / 'run'}"],
+        cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=600,
+    )  # fmt: skip
+    assert out.returncode == 0, out.stdout[-3000:]
+    log = out.stdout
+    compiling = log.index(f"compiling the network's C++ code in {tmp_path / 'cache'}")
+    assert "first build of this project" in log[compiling:compiling + 300]
+    assert compiling < log.index("built in") < log.index("simulated:"), log
+    assert "reward=nan" not in log
