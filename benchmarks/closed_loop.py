@@ -28,7 +28,7 @@ import numpy as np
 
 def compose(spec: str, overrides: list[str]):
     """The packaged conf/ for `spec` ("task" or "task,key=value,...") with `overrides`."""
-    from spore_kit_cli.compose import compose as compose_overrides
+    from spore_kit.compose import compose as compose_overrides
 
     task, *extra = spec.split(",")
     return compose_overrides([f"task={task}", "progress=false", *extra, *overrides])

@@ -9,10 +9,13 @@ Examples:
 
 In a sweep a job that raises is recorded (`failed.txt`) and the others go on; a job that
 finished (`done.json`) is skipped when the same sweep runs again into the same directory.
+Sweep jobs show no progress bar (parallel jobs' bars would overwrite each other): Hydra logs
+each job's start, spore-kit its end.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import sys
 
@@ -25,7 +28,7 @@ from spore_kit.checkpoint import CheckpointError
 from spore_kit.errors import ConfigError, Violation
 from spore_kit.experiment import run_experiment
 from spore_kit_cli import jobs
-from spore_kit_cli.compose import build_config, store_schemas
+from spore_kit.compose import build_config, store_schemas
 from spore_kit_cli.help import help_text
 from spore_kit_cli.overrides import check, command_line_overrides
 
@@ -34,8 +37,10 @@ log = logging.getLogger("spore_kit")
 store_schemas()
 
 
-def _run(cfg: DictConfig, out_dir: str) -> None:
+def _run(cfg: DictConfig, out_dir: str, sweep: bool = False) -> None:
     run, groups = build_config(cfg, dict(HydraConfig.get().runtime.choices))
+    if sweep:  # parallel jobs' bars would overwrite each other: jobs log their start and end
+        run = dataclasses.replace(run, progress=False)
     run_experiment(run, out_dir=out_dir, **groups)
 
 
@@ -61,7 +66,7 @@ def _main(cfg: DictConfig) -> None:
         print(f"spore-kit: job {hc.job.num} already done in {out_dir}, skipped")
         return
     try:
-        _run(cfg, out_dir)
+        _run(cfg, out_dir, sweep=True)
     except Exception as err:  # one job's failure must not stop the sweep; collection reports it
         jobs.mark_failed(out_dir, err)
         log.error("job %s failed: %s", hc.job.num, err)

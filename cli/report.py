@@ -5,7 +5,7 @@ time on lane, the weak-synapse count (w < 0.07) and the active-synapse fraction:
 over seeds, one line per condition; with `--reference R`, the level of each condition of the
 collected sweep R, e.g. `policy=random,ideal`, as a grey band), `<task>_weights.png` (weight histograms over time, per condition) and, for runs
 with the pixel encoder and the circular decoder, `<task>_policy.png` (the policy field at the
-first and the last snapshot, per condition). `performance.csv` and `performance.md`: per task
+snapshot times of the weights figure, per condition, with its colour key). `performance.csv` and `performance.md`: per task
 and condition, the performance metric averaged over each job's bins, mean +- s.e.m. over jobs
 (the baseline table of `policy=random,ideal` sweeps). Written into DIR/report/.
 """
@@ -27,8 +27,9 @@ from spore_kit_cli.collect import collect_into
 __all__ = ["report", "main"]
 
 
-def _save(fig, path: Path) -> Path:
-    fig.tight_layout()
+def _save(fig, path: Path, tight: bool = True) -> Path:
+    if tight:
+        fig.tight_layout()
     fig.savefig(path, dpi=110)
     return path
 
@@ -67,14 +68,15 @@ def _task_figures(directory: Path, sweep: pd.DataFrame, task: str, out: Path,
     if choices.get("encoder") == "pixel_axis" and choices.get("decoder") == "circular":
         cfg = job_config(directory, first)
         size, n_motor = cfg["task"]["resolution"], cfg["network"]["n_motor"]
-        ends = [times[0], times[-1]]
-        fig = Figure(figsize=(7, 3.5 * len(groups)))
-        axes = fig.subplots(len(groups), 2, squeeze=False)
+        fig = Figure(figsize=(3.6 * len(times) + 1.5, 3.6 * len(groups)))
+        axes = fig.subplots(len(groups), len(times), squeeze=False)
         for row, (label, rows) in zip(axes, groups):
-            for ax, t in zip(row, ends):
+            for ax, t in zip(row, times):
                 plots.policy_field(ax, rows[rows.t_s == t], size, size, n_motor)
                 ax.set_title(f"{label}\nt = {t:g} s", fontsize="medium")
-        written.append(_save(fig, out / f"{task}_policy.png"))
+        fig.tight_layout()
+        plots.policy_colorbar(fig, axes)
+        written.append(_save(fig, out / f"{task}_policy.png", tight=False))
     return written
 
 

@@ -156,6 +156,9 @@ def run_experiment(
     bad = check_compatible(run, task, encoder, synapse)
     if bad:
         raise ConfigError(bad)
+    if run.duration < run.metrics_bin:
+        logger.warning("duration=%g s is shorter than metrics_bin=%g s: the tables get one partial bin "
+                       "(set metrics_bin=%g or less for a curve)", run.duration, run.metrics_bin, run.duration / 4)  # fmt: skip
     if not policy.learns:
         synapse = dataclasses.replace(synapse, beta=0.0)
     out = Path(out_dir).resolve()  # the standalone library runs with its project as the cwd
@@ -218,7 +221,8 @@ def run_experiment(
             if checkpoint is not None and checkpoint.exists():
                 raise NumericalError(f"{err}; the last checkpoint before it is kept: {checkpoint.path}") from err
             raise
-    paths["summary"] = summary_figure(result.metrics, result.synapses, out / "summary.png", task.performance)
+    paths["summary"] = summary_figure(result.metrics, result.synapses, out / "summary.png", task.performance,
+                                      run.metrics_bin, run.control_dt)  # fmt: skip
     write_text(out / "timing.json", json.dumps(result.timing, indent=2))
     logger.info("simulated %.1f s at %.1fx real time", run.duration, result.timing["rtf"])
     return paths

@@ -16,7 +16,7 @@ from spore_kit.decoders.circular import directions
 from spore_kit.sweeps import condition_label, conditions
 
 __all__ = ["summary_figure", "by_condition", "spread_times", "learning_curves", "reference_band", "weight_histograms",
-           "policy_vectors", "policy_field"]
+           "policy_vectors", "policy_field", "policy_colorbar"]
 
 
 def by_condition(table: pd.DataFrame, by: list[str] | None = None):
@@ -104,27 +104,50 @@ def policy_field(ax, synapses: pd.DataFrame, width: int, height: int, n_motor: i
                c=field.cos_to_goal, cmap="RdYlGn", vmin=-1, vmax=1, marker="s")  # fmt: skip
     unit = field[["vx", "vy"]].to_numpy() / (field.magnitude.to_numpy()[:, None] + 1e-12)
     ax.quiver(field.x, field.y, unit[:, 0], unit[:, 1], angles="xy", scale_units="xy", scale=2.2, width=0.004)
-    ax.plot(0, 0, marker="*", color="k", ms=10)
+    ax.plot(0, 0, marker="*", color="k", ms=10, label="goal (image centre)")
     ax.set_aspect("equal")
     ax.set_xlim(-width / 2, width / 2)
     ax.set_ylim(-height / 2, height / 2)
-    ax.set_xticks([])
-    ax.set_yticks([])
+    ax.set_xticks([-width / 2, 0, width / 2])
+    ax.set_yticks([-height / 2, 0, height / 2])
+    ax.set_xlabel("pixel x from the centre")
+    ax.set_ylabel("pixel y")
 
 
-def summary_figure(metrics: pd.DataFrame, synapses: pd.DataFrame, path: str | Path, performance: str) -> Path:
-    """Learning curve (`performance` per bin, and mean reward) beside the weight histograms."""
+def policy_colorbar(fig, axes) -> None:
+    """The key of `policy_field`'s colours: cosine between the pushed direction and the goal's."""
+    from matplotlib.cm import ScalarMappable
+    from matplotlib.colors import Normalize
+
+    bar = fig.colorbar(ScalarMappable(Normalize(-1, 1), "RdYlGn"), ax=axes, shrink=0.8)
+    bar.set_label("cos(push, goal direction); area: strength")
+
+
+def summary_figure(metrics: pd.DataFrame, synapses: pd.DataFrame, path: str | Path, performance: str,
+                   bin_s: float, control_dt_ms: float) -> Path:
+    """Learning curve (`performance` per bin, and mean reward) beside the weight histograms.
+
+    A last bin shorter than `bin_s` is drawn as an open marker and named: its count is not
+    comparable with a full bin's. Few bins are said in the title (set metrics_bin smaller)."""
     fig = Figure(figsize=(10, 3.8))
     ax_perf, ax_w = fig.subplots(1, 2)
     wide = metrics.pivot_table(index="t_s", columns="metric", values="value")
+    ends = wide.index.to_numpy()
+    starts = np.concatenate([[0.0], ends[:-1]])
+    partial = ends - starts < bin_s - 1e-6
     if performance in wide:
-        ax_perf.plot(wide.index, wide[performance], marker="o", color="C0")
-        ax_perf.set_ylabel(f"{performance} per bin", color="C0")
+        ax_perf.plot(ends[~partial], wide[performance][~partial], marker="o", color="C0")
+        if partial.any():
+            ax_perf.plot(ends[partial], wide[performance][partial], marker="o", mfc="none", ls="none", color="C0",
+                         label=f"partial bin ({ends[-1] - starts[-1]:g} s)")  # fmt: skip
+            ax_perf.legend(fontsize="small")
+        ax_perf.set_ylabel(f"{performance} per {bin_s:g} s bin", color="C0")
     ax_r = ax_perf.twinx()
-    ax_r.plot(wide.index, wide["reward_mean"], color="C1", alpha=0.7)
-    ax_r.set_ylabel("mean reward", color="C1")
-    ax_perf.set_xlabel("simulated time (s)")
-    ax_perf.set_title("learning curve")
+    ax_r.plot(ends, wide["reward_mean"], color="C1", alpha=0.7)
+    ax_r.set_ylabel(f"mean task reward per {control_dt_ms:g} ms step", color="C1")
+    ax_perf.set_xlabel("simulated time (s), end of bin")
+    few = f"; only {len(ends)} bins: metrics_bin={bin_s:g} (s) is coarse for this run" if len(ends) < 4 else ""
+    ax_perf.set_title(f"learning curve{few}", fontsize="medium" if few else None)
     times = np.sort(synapses.t_s.unique())
     w_max = max(float(synapses.w.max()), 1e-3)
     bins = np.linspace(0, w_max, 40)

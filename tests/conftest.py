@@ -5,7 +5,11 @@ from __future__ import annotations
 import pytest
 
 from spore_kit import backend
-from spore_kit_cli.compose import compose
+from spore_kit.compose import compose
+
+# statistical checks on both devices: the runtime (Cython) variant compiles for a minute and
+# runs longer, so it is left out of the quick subset (-m "not slow"); the full suite runs both
+BOTH_DEVICES = [pytest.param("runtime", marks=pytest.mark.slow), "standalone"]
 
 
 @pytest.fixture(autouse=True)

@@ -38,6 +38,7 @@ def test_unknown_target_is_refused():
         backend.configure("gpu")
 
 
+@pytest.mark.slow
 def test_benchmark_runs_on_a_tiny_duration():
     out = subprocess.run(
         [sys.executable, str(ROOT / "benchmarks" / "closed_loop.py"), "--seconds", "0.2", "--tasks", "lane_following",

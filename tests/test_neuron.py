@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from brian2 import Network, SpikeMonitor, StateMonitor, Synapses, defaultclock, ms
 
-from spore_kit.backend import DEVICES
+from conftest import BOTH_DEVICES
 from spore_kit.buffers import ring_buffer_function
 from spore_kit.neurons.poisson_dbl_exp import PoissonDblExp
 from spore_kit.neurons.spike_source import spike_source
@@ -19,7 +19,7 @@ def _run(group, duration_ms, *extra):
     Network(group, *extra).run(duration_ms * ms, namespace={})
 
 
-@pytest.mark.parametrize("device", DEVICES)
+@pytest.mark.parametrize("device", BOTH_DEVICES)
 def test_rate_matches_renewal_theory(device, on_device):
     """Constant I_e: each live step spikes with p = 1 - exp(-rate*h), then D dead steps.
 

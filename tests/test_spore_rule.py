@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from brian2 import Network, NeuronGroup, StateMonitor, defaultclock, ms
 
-from spore_kit.backend import DEVICES
+from conftest import BOTH_DEVICES
 from spore_kit.buffers import SharedArrays
 from spore_kit.errors import ConfigError
 from spore_kit.neurons.spike_source import spike_source
@@ -164,7 +164,7 @@ def test_annealing_schedule():
     assert SporeRule(**rule).beta_at(2.5) == pytest.approx(1e-4 * math.exp(-1.0))
 
 
-@pytest.mark.parametrize("device", DEVICES)
+@pytest.mark.parametrize("device", BOTH_DEVICES)
 def test_stationary_distribution_is_the_prior(device, on_device):
     """r = 0: theta is the AR(1) theta' = theta + a*(mu - theta) + sqrt(2*T*l)*N(0,1), a = l*c_p.
 
@@ -219,7 +219,7 @@ def test_bad_parameters_are_refused_naming_the_key(bad, key):
     assert err.value.violations[0][0] == key
 
 
-@pytest.mark.parametrize("device", DEVICES)
+@pytest.mark.parametrize("device", BOTH_DEVICES)
 def test_parallel_synapses_match_per_synapse_oracle(device, on_device):
     """10 parallel synapses per pair from pair accumulators equal 10 independent synapses.
 
