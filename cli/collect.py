@@ -1,4 +1,4 @@
-"""`spore-kit-collect DIR`: join every job's metrics of a multirun into one tidy table.
+"""`spore-kit-collect DIR [DIR ...]`: join every job's metrics of a multirun into one tidy table.
 
 Each job directory of a Hydra multirun (`DIR/<n>/`) holds `metrics.parquet` and `.hydra/`;
 the swept values (the job's overrides) and the task become columns of `DIR/sweep.parquet`
@@ -11,6 +11,7 @@ Beside it (or in `--into OUT`), `snapshots.parquet` holds every job's synapse sn
 (`--snapshots`, default: up to 4 spread from the first to the last; theta and w as float32)
 and `jobs.yaml` each job's composed config and group choices: the three files are the
 whole sweep for `spore-kit-report` and the notebooks, small enough to keep in `results/`.
+Several sweep directories with `--into OUT` are joined into one (e.g. seeds run later).
 """
 
 from __future__ import annotations
@@ -24,7 +25,7 @@ import yaml
 
 from spore_kit.plots import spread_times
 from spore_kit.sweeps import JOBS, SNAPSHOTS, hydra_choices
-from spore_kit.tables import write_table, write_text
+from spore_kit.tables import at_times, write_table, write_text
 from spore_kit_cli import jobs
 
 __all__ = ["collect", "collect_into", "main"]
@@ -92,7 +93,7 @@ def snapshots(directory: Path, jobs: list[int], times: list[float] | None = None
             continue
         if times is None:
             times = spread_times(pd.read_parquet(path, columns=["t_s"]).t_s)
-        table = pd.read_parquet(path, filters=[("t_s", "in", list(times))])
+        table = pd.read_parquet(path, filters=at_times(times))
         table.insert(0, "job", job)
         frames.append(table.astype({"theta": "float32", "w": "float32"}))
     return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=["job", "t_s", "pre", "post", "k", "theta", "w"])
@@ -108,20 +109,35 @@ def job_records(directory: Path, jobs: list[int]) -> dict[int, dict]:
     return records
 
 
-def collect_into(directory: str | Path, times: list[float] | None = None, into: str | Path | None = None) -> list[str]:
-    """Write `sweep.parquet`, `snapshots.parquet` (at `times`) and `jobs.yaml` into `into`
-    (default: `directory`; elsewhere, with a copy of `multirun.yaml`), print a summary and the
-    problems; return the problems."""
-    directory = Path(directory)
-    out = Path(into) if into is not None else directory
-    table, problems = collect(directory)
+def collect_into(directories, times: list[float] | None = None, into: str | Path | None = None) -> list[str]:
+    """Write `sweep.parquet`, `snapshots.parquet` (at `times`) and `jobs.yaml` of one sweep
+    directory, or of several joined (jobs numbered on: the second sweep's job 0 follows the
+    first's last), into `into` (default: the one directory; elsewhere with a copy of each
+    `multirun.yaml`); print a summary and the problems; return the problems."""
+    directories = [Path(directories)] if isinstance(directories, (str, Path)) else [Path(d) for d in directories]
+    if into is None and len(directories) > 1:
+        raise ValueError("several sweep directories are joined into one output directory: give `into`")
+    out = Path(into) if into is not None else directories[0]
+    tables, shots, records, problems, offset = [], [], {}, [], 0
+    for n, directory in enumerate(directories):
+        table, bad = collect(directory)
+        jobs = sorted(int(j) for j in table["job"].unique())
+        shot = snapshots(directory, jobs, times)
+        table["job"] += offset
+        shot["job"] += offset
+        records.update({job + offset: record for job, record in job_records(directory, jobs).items()})
+        tables.append(table)
+        shots.append(shot)
+        problems += [f"{int(line.split(':')[0]) + offset}:{line.split(':', 1)[1]} ({directory})" for line in bad]
+        if out != directory and (directory / "multirun.yaml").exists():
+            name = "multirun.yaml" if len(directories) == 1 else f"multirun-{n}.yaml"
+            write_text(out / name, (directory / "multirun.yaml").read_text())
+        offset += max(_expected_jobs(directory), max(jobs, default=-1) + 1)
+    table = pd.concat(tables, ignore_index=True)
     path = write_table(table, out / "sweep.parquet")
-    jobs = sorted(int(j) for j in table["job"].unique())
-    write_table(snapshots(directory, jobs, times), out / SNAPSHOTS)
-    write_text(out / JOBS, yaml.safe_dump(job_records(directory, jobs), sort_keys=False))
-    if out != directory and (directory / "multirun.yaml").exists():
-        write_text(out / "multirun.yaml", (directory / "multirun.yaml").read_text())
-    print(f"spore-kit-collect: {len(jobs)} jobs, {len(table)} rows -> {path} (+ {SNAPSHOTS}, {JOBS})")
+    write_table(pd.concat(shots, ignore_index=True), out / SNAPSHOTS)
+    write_text(out / JOBS, yaml.safe_dump(records, sort_keys=False))
+    print(f"spore-kit-collect: {len(records)} jobs, {len(table)} rows -> {path} (+ {SNAPSHOTS}, {JOBS})")
     for line in problems:
         print(f"spore-kit-collect: job {line}", file=sys.stderr)
     return problems
@@ -129,11 +145,14 @@ def collect_into(directory: str | Path, times: list[float] | None = None, into: 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="spore-kit-collect", description=__doc__.splitlines()[0])
-    ap.add_argument("directory", help="a multirun directory (multirun/<date>/<time>)")
+    ap.add_argument("directory", nargs="+", help="a multirun directory (multirun/<date>/<time>); several: "
+                                                  "joined (with --into)")
     ap.add_argument("--snapshots", metavar="T1,T2,...", type=_times,
                     help="snapshot times (s) to keep in snapshots.parquet (default: up to 4, first to last)")
     ap.add_argument("--into", metavar="OUT", help="write the collected files into OUT (e.g. results/...) instead")
     args = ap.parse_args(argv)
+    if len(args.directory) > 1 and args.into is None:
+        ap.error("several sweep directories are joined into one: give --into OUT")
     return 1 if collect_into(args.directory, args.snapshots, args.into) else 0
 
 

@@ -12,6 +12,7 @@ import inspect
 import re
 
 from spore_kit import registry
+from spore_kit.compose import SCHEMA_KEY, schema_name
 from spore_kit.errors import ConfigError
 from spore_kit.experiment import Run
 
@@ -84,8 +85,10 @@ def help_text(overrides: list[str], usage: str) -> str:
     lines += ["", "Keys of this command's config (key = value  # unit, meaning [choices]):", "  top level:"]
     lines += _keys(Run, {k: v for k, v in data.items() if k not in groups and k != "hydra"}, "")
     for group in sorted(groups):
-        name = choices.get(group)
+        name = schema_name(data, group, choices.get(group))
         if name in groups[group]:
-            lines += [f"  {group}={name}:"] + _keys(groups[group][name], data.get(group) or {}, f"{group}.")
+            values = {k: v for k, v in (data.get(group) or {}).items() if k != SCHEMA_KEY}
+            label = choices.get(group) if choices.get(group) == name else f"{choices.get(group)} (schema {name})"
+            lines += [f"  {group}={label}:"] + _keys(groups[group][name], values, f"{group}.")
     lines += ["", "Also: --cfg job (the composed config), --hydra-help (Hydra's own options)."]
     return "\n".join(lines) + "\n"

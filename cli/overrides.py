@@ -18,6 +18,7 @@ from hydra.core.override_parser.overrides_parser import OverridesParser
 from hydra.errors import ConfigCompositionException, MissingConfigException
 
 from spore_kit import registry
+from spore_kit.compose import schema_name
 from spore_kit.errors import Violation, choice_error
 
 __all__ = ["check", "command_line_overrides"]
@@ -78,7 +79,8 @@ def _unknown_key(key: str, overrides: list[str]) -> Violation:
         return Violation(key, value, "is not a key of spore-kit's config")
     others = [o for o in overrides if o.split("=", 1)[0].lstrip("+~") != key]
     try:
-        chosen = str(_compose(others).hydra.runtime.choices.get(group))
+        composed = _compose(others)
+        chosen = schema_name({group: dict(composed.get(group) or {})}, group, composed.hydra.runtime.choices.get(group))
     except Exception:  # the rest fails too: name the key only
         chosen = None
     owners = sorted(name for name, cls in options.items() if field in {f.name for f in dataclasses.fields(cls)})

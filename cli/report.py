@@ -20,6 +20,7 @@ from matplotlib.figure import Figure
 import pandas as pd
 
 from spore_kit import plots, registry
+from spore_kit.compose import schema_name
 from spore_kit.sweeps import (conditions, job_choices, job_config, load_sweep, load_synapses, performance_table,
                               reference_level, snapshot_times)
 from spore_kit_cli.collect import collect_into
@@ -36,8 +37,7 @@ def _save(fig, path: Path, tight: bool = True) -> Path:
 
 def _task_figures(directory: Path, sweep: pd.DataFrame, task: str, out: Path,
                   reference: pd.DataFrame | None = None) -> list[Path]:
-    registry.import_all()
-    performance = registry.lookup("task", task).performance
+    performance = _performance(directory, sweep, task)
     by = conditions(sweep)
     fig = Figure(figsize=(15, 4))
     axes = fig.subplots(1, 3)
@@ -80,6 +80,13 @@ def _task_figures(directory: Path, sweep: pd.DataFrame, task: str, out: Path,
     return written
 
 
+def _performance(directory: Path, sweep: pd.DataFrame, task: str) -> str:
+    """The performance metric of the task class `task`'s jobs ran (a preset names its schema)."""
+    registry.import_all()
+    first = int(sweep[sweep.task == task].job.min())
+    return registry.lookup("task", schema_name(job_config(directory, first), "task", task)).performance
+
+
 def report(directory: str | Path, reference: str | Path | None = None) -> list[Path]:
     """Draw every figure of the sweep in `directory` (with the level of the collected sweep
     `reference` in the learning curves); return the files written."""
@@ -95,8 +102,7 @@ def report(directory: str | Path, reference: str | Path | None = None) -> list[P
     written = []
     for task, rows in sweep.groupby("task"):
         written += _task_figures(directory, rows, str(task), out, reference_sweep)
-    registry.import_all()
-    table = performance_table(sweep, {str(t): registry.lookup("task", str(t)).performance for t in sweep.task.unique()})
+    table = performance_table(sweep, {str(t): _performance(directory, sweep, str(t)) for t in sweep.task.unique()})
     table.to_csv(out / "performance.csv", index=False)
     (out / "performance.md").write_text(_markdown(table))
     print(_markdown(table), end="")

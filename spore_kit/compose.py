@@ -20,11 +20,16 @@ from spore_kit.errors import ConfigError, Violation
 from spore_kit.experiment import Run, check_compatible
 from spore_kit.schema import Schema, build
 
-__all__ = ["store_schemas", "build_config", "compose"]
+__all__ = ["SCHEMA_KEY", "store_schemas", "build_config", "compose", "schema_name"]
 
 
-def _editable(cls: type) -> DictConfig:
-    """The schema as a DictConfig Hydra can merge into (the library's dataclasses are frozen)."""
+SCHEMA_KEY = "_schema_"  # in every group's node: the registered name of the dataclass it builds
+
+
+def _editable(cls: type, name: str | None = None) -> DictConfig:
+    """The schema as a DictConfig Hydra can merge into (the library's dataclasses are frozen),
+    carrying its registered `name` under `_schema_`: a preset YAML of any file name that
+    starts from `/schema/<group>/<name>` builds that class."""
     node = OmegaConf.structured(cls)
 
     def thaw(n: DictConfig) -> None:
@@ -35,6 +40,10 @@ def _editable(cls: type) -> DictConfig:
                 thaw(child)
 
     thaw(node)
+    if name is not None:
+        OmegaConf.set_struct(node, False)
+        node[SCHEMA_KEY] = name
+        OmegaConf.set_struct(node, True)
     return node
 
 
@@ -45,7 +54,7 @@ def store_schemas() -> None:
     cs = ConfigStore.instance()
     for group, names in groups.items():
         for name, cls in names.items():
-            cs.store(group=f"schema/{group}", name=name, node=_editable(cls))
+            cs.store(group=f"schema/{group}", name=name, node=_editable(cls, name))
     hints = typing.get_type_hints(Run)
     root_fields = [(f.name, hints[f.name], dataclasses.field(default=f.default)) for f in dataclasses.fields(Run)]
     root_fields += [(group, Any, dataclasses.field(default=None)) for group in groups]
@@ -68,7 +77,9 @@ def build_config(cfg: DictConfig, choices: dict[str, str]) -> tuple[Run, dict[st
             if key == "":
                 built[key] = build(Run, cls_data)
             else:
-                built[key] = build(registry.lookup(key, choices.get(key, "")), cls_data or {}, key + ".")
+                fields = dict(cls_data or {})
+                name = fields.pop(SCHEMA_KEY, None) or choices.get(key, "")
+                built[key] = build(registry.lookup(key, name), fields, key + ".")
         except ConfigError as err:
             bad.extend(err.violations)
     if not bad:
@@ -93,3 +104,9 @@ def compose(overrides: list[str]) -> tuple[Run, dict[str, Schema]]:
     with open_dict(cfg):
         del cfg["hydra"]
     return build_config(cfg, choices)
+
+
+def schema_name(config: dict, group: str, choice: str | None = None) -> str | None:
+    """The registered schema a composed `config`'s `group` builds (its `_schema_`, else `choice`)."""
+    node = config.get(group) or {}
+    return node.get(SCHEMA_KEY, choice) if isinstance(node, dict) else choice

@@ -15,7 +15,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from spore_kit.sweeps import load_sweep
+from spore_kit.sweeps import SNAPSHOTS, load_sweep
+from spore_kit.tables import at_times
 
 __all__ = ["PaperNumber", "KAISER2019", "measure", "compare", "markdown"]
 
@@ -27,8 +28,9 @@ class PaperNumber:
     """One number of the paper and how spore-kit measures it.
 
     `window` (t0, t1) averages the bins ending in (t0, t1]; a time point is the window
-    (t - bin, t]. `target(measured, reference)` says whether issue 12's target is met, given
-    the measured mean and the same quantity's mean on the `reference` row (or None)."""
+    (t - bin, t]; the window (0, 0) is the initial state, counted in the t = 0 snapshots
+    (`weak_synapses` only). `met(measured, reference)` says whether issue 12's target is met,
+    given the measured mean and the mean of the row labelled `reference` (or None)."""
 
     label: str
     paper: str  # as the paper gives it
@@ -52,7 +54,7 @@ def _within(value: float, fraction: float) -> Callable[[float, float | None], bo
 
 KAISER2019 = [
     PaperNumber("reaching, random policy: reaches per 250 s", "~10 (implied)", "random", "reaching", "reaches",
-                (0, 5 * HOUR), {"policy": "random"}, "10 +- 5", lambda m, _: 5 <= m <= 15),
+                (0, 5 * HOUR), {"policy": "random"}, "(issue 11) 10 +- 5", lambda m, _: 5 <= m <= 15),
     PaperNumber("reaching, c_p = 0: reaches per 250 s, last hour of 5 h", "~90", "reaching", "reaching", "reaches",
                 _REACH_LAST_HOUR, {"synapse.cp": 0.0}, ">= 60 and >= 5x random",
                 lambda m, r: m >= 60 and r is not None and m >= 5 * r, "reaching, random policy: reaches per 250 s"),
@@ -62,13 +64,13 @@ KAISER2019 = [
     PaperNumber("reaching, c_p = 1: reaches per 250 s, last hour of 5 h", "~10", "reaching", "reaching", "reaches",
                 _REACH_LAST_HOUR, {"synapse.cp": 1.0}, "(13 h: within 2x of random)"),
     PaperNumber("reaching, c_p = 0: weak synapses (w < 0.07) at 0 h", "3329 of 23040", "reaching", "reaching",
-                "weak_synapses", (0, 250), {"synapse.cp": 0.0}),
+                "weak_synapses", (0, 0), {"synapse.cp": 0.0}),
     PaperNumber("reaching, c_p = 0: weak synapses at 1 h", "7557", "reaching", "reaching", "weak_synapses",
                 (HOUR - 250, HOUR), {"synapse.cp": 0.0}, "7557 +- 30%", _within(7557, 0.3)),
     PaperNumber("reaching, c_p = 0: weak synapses at 5 h", "14753", "reaching", "reaching", "weak_synapses",
                 (5 * HOUR - 250, 5 * HOUR), {"synapse.cp": 0.0}, "14753 +- 30%", _within(14753, 0.3)),
     PaperNumber("lane, random policy: time on lane (s)", "~10", "random", "lane_following", "time_on_lane_s",
-                (0, 5 * HOUR), {"policy": "random"}, "10 +- 5", lambda m, _: 5 <= m <= 15),
+                (0, 5 * HOUR), {"policy": "random"}, "(issue 11) 10 +- 5", lambda m, _: 5 <= m <= 15),
     PaperNumber("lane, annealing off: time on lane (s), last hour of 5 h", "~10", "lane_following", "lane_following",
                 "time_on_lane_s", _LANE_LAST_HOUR, {"synapse.anneal": False}, "within 2x of random",
                 lambda m, r: r is not None and r / 2 <= m <= 2 * r, "lane, random policy: time on lane (s)"),
@@ -77,7 +79,7 @@ KAISER2019 = [
                 lambda m, r: m >= 40 and r is not None and m >= 3 * r,
                 "lane, annealing off: time on lane (s), last hour of 5 h"),
     PaperNumber("lane, annealing on: weak synapses at 0 h", "41 of 512", "lane_following", "lane_following",
-                "weak_synapses", (0, 250), {"synapse.anneal": True}),
+                "weak_synapses", (0, 0), {"synapse.anneal": True}),
     PaperNumber("lane, annealing on: weak synapses at 1 h", "231", "lane_following", "lane_following",
                 "weak_synapses", (HOUR - 250, HOUR), {"synapse.anneal": True}, "231 +- 30%", _within(231, 0.3)),
     PaperNumber("lane, annealing on: weak synapses at 4 h", "342", "lane_following", "lane_following",
@@ -86,14 +88,24 @@ KAISER2019 = [
 ]
 
 
-def measure(sweep: pd.DataFrame, number: PaperNumber) -> pd.Series:
-    """Per job of `number`'s task and condition: the mean of its metric over the window."""
+WEAK = 0.07  # the paper's weak-synapse threshold, as `metrics.BinnedMetrics`
+
+
+def measure(sweep: pd.DataFrame, number: PaperNumber, directory: Path | None = None) -> pd.Series:
+    """Per job of `number`'s task and condition: the mean of its metric over the window (the
+    initial weak-synapse count from the sweep's `snapshots.parquet` in `directory`)."""
     rows = sweep[(sweep.task == number.task) & (sweep.metric == number.metric)]
     for key, value in number.condition.items():
         if key not in rows:
             return pd.Series(dtype=float)
         rows = rows[rows[key] == value]
     t0, t1 = number.window
+    if (t0, t1) == (0, 0):
+        if directory is None or not (directory / SNAPSHOTS).exists():
+            return pd.Series(dtype=float)
+        start = pd.read_parquet(directory / SNAPSHOTS, columns=["job", "w"], filters=at_times([0.0]))
+        start = start[start.job.isin(rows.job.unique())]
+        return (start.w < WEAK).groupby(start.job).sum().astype(float)
     rows = rows[(rows.t_s > t0 + 1e-9) & (rows.t_s <= t1 + 1e-9)]
     return rows.groupby("job").value.mean()
 
@@ -109,12 +121,12 @@ def compare(results: str | Path, numbers: list[PaperNumber] = KAISER2019) -> pd.
             path = results / number.sweep
             sweeps[number.sweep] = load_sweep(path) if (path / "sweep.parquet").exists() else None
         sweep = sweeps[number.sweep]
-        per_job = measure(sweep, number) if sweep is not None else pd.Series(dtype=float)
+        per_job = measure(sweep, number, results / number.sweep) if sweep is not None else pd.Series(dtype=float)
         n = len(per_job)
         mean = float(per_job.mean()) if n else float("nan")
         rows.append({"quantity": number.label, "paper": number.paper, "mean": mean,
                      "sem": float(per_job.std(ddof=1) / n**0.5) if n > 1 else float("nan"), "n": n,
-                     "per_seed": ", ".join(f"{v:.3g}" for v in per_job), "target": number.target})  # fmt: skip
+                     "per_seed": ", ".join(_number(v) for v in per_job), "target": number.target})  # fmt: skip
     table = pd.DataFrame(rows)
     means = dict(zip(table.quantity, table["mean"]))
     met = []
@@ -130,7 +142,12 @@ def markdown(table: pd.DataFrame) -> str:
     """The comparison as a Markdown table."""
     lines = ["| quantity | paper | spore-kit: mean +- s.e.m. (n) | per seed | target | met |", "|---|---|---|---|---|---|"]
     for d in table.to_dict("records"):
-        measured = "no data" if d["n"] == 0 else f"{d['mean']:.3g} +- {d['sem']:.2g} ({d['n']})"
+        measured = "no data" if d["n"] == 0 else f"{_number(d['mean'])} +- {_number(d['sem'])} ({d['n']})"
         met = {True: "yes", False: "**no**", None: ""}[d["met"]]
         lines.append(f"| {d['quantity']} | {d['paper']} | {measured} | {d['per_seed']} | {d['target']} | {met} |")
     return "\n".join(lines) + "\n"
+
+
+def _number(value: float) -> str:
+    """3 significant digits, without exponents for counts in the thousands."""
+    return f"{value:.0f}" if abs(value) >= 100 else f"{value:.3g}"

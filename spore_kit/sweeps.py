@@ -16,6 +16,8 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
+from spore_kit.tables import at_times
+
 __all__ = ["SNAPSHOTS", "JOBS", "conditions", "condition_label", "load_sweep", "load_synapses", "snapshot_times",
            "job_config", "job_choices", "hydra_choices", "performance_table", "reference_level"]
 
@@ -93,12 +95,13 @@ def load_synapses(directory: str | Path, sweep: pd.DataFrame, times: list[float]
     collected = (directory / SNAPSHOTS).exists()
     frames = []
     for row in sweep[keys].drop_duplicates("job").itertuples(index=False):
-        filters = [("t_s", "in", list(times))] if times is not None else []
         if collected:
-            table = pd.read_parquet(directory / SNAPSHOTS, filters=[("job", "==", int(row.job)), *filters])
+            job = ("job", "==", int(row.job))
+            table = pd.read_parquet(directory / SNAPSHOTS, filters=at_times(times, job) if times is not None else [job])
             table = table.drop(columns="job").astype({"theta": "float64", "w": "float64"})
         else:
-            table = pd.read_parquet(directory / str(row.job) / "synapses.parquet", filters=filters or None)
+            table = pd.read_parquet(directory / str(row.job) / "synapses.parquet",
+                                    filters=at_times(times) if times is not None else None)  # fmt: skip
         for key, value in zip(keys, row):
             table[key] = value
         frames.append(table)

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import pandas as pd
 
-__all__ = ["PartedTable", "write_table", "write_text", "replacing"]
+__all__ = ["PartedTable", "write_table", "write_text", "replacing", "at_times"]
 
 
 @contextlib.contextmanager
@@ -48,6 +48,14 @@ def write_table(df: pd.DataFrame, path: str | os.PathLike) -> Path:
     with replacing(path) as tmp:
         df.to_parquet(tmp, index=False, use_dictionary=coded)
     return Path(path)
+
+
+def at_times(times, *also: tuple) -> list[list[tuple]]:
+    """A Parquet read filter: rows with t_s in `times` (and the conditions `also`).
+
+    Written as one equality per time (OR of ANDs): pyarrow 26's `("t_s", "in", [0.0, ...])`
+    drops the rows of a part file that holds only t = 0 (min = max = 0 in its statistics)."""
+    return [[*also, ("t_s", "==", float(t))] for t in times]
 
 
 def write_text(path: str | os.PathLike, text: str) -> Path:

@@ -19,6 +19,7 @@ from spore_kit.sensors.base import Events
 __all__ = ["VideoRecorder"]
 
 PANEL = 192  # pixels per panel side
+KEY = 18  # pixels of the key under the panels (DVS polarity colours, the raster's rows)
 
 
 def _fit(image: np.ndarray) -> np.ndarray:
@@ -75,10 +76,15 @@ class VideoRecorder:
             _fit(self.events),
             cv2.resize(cv2.applyColorMap(raster, cv2.COLORMAP_INFERNO), (PANEL, PANEL), interpolation=cv2.INTER_NEAREST),
         ]
-        image = np.vstack([np.zeros((24, PANEL * len(panels), 3), np.uint8), np.hstack(panels)])
+        key = np.zeros((KEY, PANEL * len(panels), 3), np.uint8)
+        image = np.vstack([np.zeros((24, PANEL * len(panels), 3), np.uint8), np.hstack(panels), key])
         for i, name in enumerate(("scene", "camera", "DVS events", "motor neurons, last 1 s")):
             cv2.putText(image, name, (i * PANEL + 4, 16), cv2.FONT_HERSHEY_SIMPLEX, 0.42, (255, 255, 255), 1)
         cv2.putText(image, f"t = {t_s:8.2f} s", (4, 24 + PANEL - 6), cv2.FONT_HERSHEY_SIMPLEX, 0.42, (255, 255, 0), 1)
+        bottom = 24 + PANEL + KEY - 6
+        for text, x, colour in (("ON (brighter)", 2 * PANEL + 4, (0, 255, 0)), ("OFF", 2 * PANEL + 112, (0, 0, 255)),
+                                (f"rows: neuron 0-{self.raster.shape[0] - 1}, top down", 3 * PANEL + 4, (255, 255, 255))):
+            cv2.putText(image, text, (x, bottom), cv2.FONT_HERSHEY_SIMPLEX, 0.38, colour, 1)  # fmt: skip
         if self.writer is None:
             self.writer = cv2.VideoWriter(str(self._tmp), cv2.VideoWriter_fourcc(*"mp4v"), self.fps,
                                           (image.shape[1], image.shape[0]))  # fmt: skip

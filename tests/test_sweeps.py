@@ -150,3 +150,19 @@ def test_notebook_executes_on_a_sweep(notebook, reaching_sweep, lane_sweep, monk
     NotebookClient(nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}).execute()
     figures = [o for cell in nb.cells if cell.cell_type == "code" for o in cell.outputs if "image/png" in o.get("data", {})]
     assert len(figures) >= 2
+
+
+def test_sweeps_are_joined_with_their_jobs_numbered_on(reaching_sweep, lane_sweep, tmp_path):
+    """Seeds run later, in another sweep, join the first: jobs 0-3 reaching, 4-5 lane following."""
+    sweep, _, _ = reaching_sweep
+    assert collect_main([str(sweep), str(lane_sweep), "--into", str(tmp_path / "both")]) == 0
+    table = pd.read_parquet(tmp_path / "both" / "sweep.parquet")
+    assert table.groupby("job").task.first().to_dict() == {0: "reaching", 1: "reaching", 2: "reaching", 3: "reaching",
+                                                          4: "lane_following", 5: "lane_following"}  # fmt: skip
+    lane = pd.read_parquet(lane_sweep / "sweep.parquet")
+    joined = table[table.job >= 4].assign(job=lambda t: t.job - 4)[lane.columns].reset_index(drop=True)
+    pd.testing.assert_frame_equal(joined, lane, check_dtype=False)
+    assert sorted(pd.read_parquet(tmp_path / "both" / "snapshots.parquet").job.unique()) == list(range(6))
+    assert (tmp_path / "both" / "multirun-0.yaml").exists() and (tmp_path / "both" / "multirun-1.yaml").exists()
+    with pytest.raises(SystemExit):
+        collect_main([str(sweep), str(lane_sweep)])

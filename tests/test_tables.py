@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from spore_kit.tables import PartedTable, write_table
+from spore_kit.tables import PartedTable, at_times, write_table
 
 
 def _block(t: float, n: int = 4) -> pd.DataFrame:
@@ -35,3 +35,15 @@ def test_keep_drops_later_parts_and_an_old_whole_file(tmp_path):
         table.append(_block(float(i)), i)
     table.keep(below=2)  # a resumed run had saved parts 0 and 1
     assert sorted(pd.read_parquet(path).t_s.unique()) == [0.0, 1.0]
+
+
+def test_reading_chosen_times_keeps_a_part_that_holds_only_t_zero(tmp_path):
+    """pyarrow's "in" filter drops the t = 0 part (its statistics: min = max = 0); `at_times` does not."""
+    table = PartedTable(tmp_path / "synapses.parquet")
+    table.keep(below=0)
+    for index, t in enumerate((0.0, 250.0, 500.0)):
+        table.append(pd.DataFrame({"t_s": [t, t], "pre": [0, 1], "theta": [0.5, -0.5]}), index)
+    chosen = pd.read_parquet(table.path, filters=at_times([0.0, 500.0]))
+    assert sorted(chosen.t_s) == [0.0, 0.0, 500.0, 500.0]
+    one = pd.read_parquet(table.path, filters=at_times([0.0], ("pre", "==", 1)))
+    assert list(one.theta) == [-0.5]

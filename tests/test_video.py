@@ -8,7 +8,7 @@ import pytest
 
 from spore_kit.errors import ConfigError
 from spore_kit.experiment import run_experiment, video_windows
-from spore_kit.video import PANEL
+from spore_kit.video import KEY, PANEL
 
 
 def _frames(path) -> list[np.ndarray]:
@@ -29,8 +29,8 @@ def test_video_films_the_first_and_last_window(tmp_path, compose_config, task):
     run_experiment(run, out_dir=tmp_path, **groups)
     frames = _frames(tmp_path / "run.mp4")
     assert len(frames) == 2 * 0.4 * run.video_fps  # one video frame per 1/fps s inside the windows
-    assert frames[0].shape == (24 + PANEL, 4 * PANEL, 3)
-    scene, camera = frames[-1][24:, :PANEL], frames[-1][24:, PANEL : 2 * PANEL]
+    assert frames[0].shape == (24 + PANEL + KEY, 4 * PANEL, 3)
+    scene, camera = frames[-1][24 : 24 + PANEL, :PANEL], frames[-1][24 : 24 + PANEL, PANEL : 2 * PANEL]
     assert scene.std() > 5 and camera.std() > 5  # rendered pictures, not blank panels
     assert not list(tmp_path.glob(".run.mp4*"))  # the temp file was renamed into place
 
