@@ -25,6 +25,10 @@ from pathlib import Path
 
 import numpy as np
 
+from spore_kit.experiment import Run
+
+DEFAULT_DEVICE = Run.device  # what `spore-kit` runs without a device flag
+
 
 def compose(spec: str, overrides: list[str]):
     """The packaged conf/ for `spec` ("task" or "task,key=value,...") with `overrides`."""
@@ -150,9 +154,12 @@ def main(argv: list[str] | None = None) -> None:
                 first = closed_loop(task, args.seconds, "standalone", cold)
                 warm = closed_loop(task, args.seconds, "standalone", cold)
             print(f"  standalone compile: cold {first['build_s']:.1f} s, warm {warm['build_s']:.1f} s")
-        print(f"  closed loop, standalone      RTF {warm['rtf']:8.1f}x")
+        rtf = {"standalone": warm["rtf"]}
         if not args.skip_runtime:
-            print(f"  closed loop, runtime         RTF {closed_loop(task, args.seconds, 'runtime')['rtf']:8.1f}x")
+            rtf["runtime"] = closed_loop(task, args.seconds, "runtime")["rtf"]
+        for device in sorted(rtf, key=lambda d: d != DEFAULT_DEVICE):  # the default device's figure first
+            label = f"closed loop, {device}{' (default)' if device == DEFAULT_DEVICE else ''}"
+            print(f"  {label:28s} RTF {rtf[device]:8.1f}x")
         print(f"  network alone, standalone    RTF {network_alone(task, args.seconds):8.1f}x")
         print(f"  environment alone            RTF {environment_alone(task, args.seconds):8.1f}x")
         nest_rtf = nest_baseline(task, args.seconds)

@@ -44,7 +44,8 @@ def _task_figures(directory: Path, sweep: pd.DataFrame, task: str, out: Path,
     plots.learning_curves(axes[0], sweep, performance, by)
     if reference is not None and task in set(reference.task):
         levels = reference[reference.task == task]
-        for i, (label, rows) in enumerate(plots.by_condition(levels, conditions(levels))):
+        named = conditions(levels) or [c for c in ("policy",) if c in levels]  # "policy=random", not "all runs"
+        for i, (label, rows) in enumerate(plots.by_condition(levels, named)):
             mean, sem, n = reference_level(rows, task, performance)
             plots.reference_band(axes[0], mean, sem, f"{label} (n={n})", shade=f"{0.25 + 0.3 * (i % 2):.2f}")
     axes[0].set_title(f"{task}: {performance}")

@@ -28,8 +28,8 @@ class PaperNumber:
     """One number of the paper and how spore-kit measures it.
 
     `window` (t0, t1) averages the bins ending in (t0, t1]; a time point is the window
-    (t - bin, t]; the window (0, 0) is the initial state, counted in the t = 0 snapshots
-    (`weak_synapses` only). `met(measured, reference)` says whether issue 12's target is met,
+    (t - bin, t]; a window (t, t) is the synapse snapshot at t (`weak_synapses` only: the
+    count with w < 0.07 in `snapshots.parquet`, exact where bins do not end at t). `met(measured, reference)` says whether issue 12's target is met,
     given the measured mean and the mean of the row labelled `reference` (or None)."""
 
     label: str
@@ -66,9 +66,9 @@ KAISER2019 = [
     PaperNumber("reaching, c_p = 0: weak synapses (w < 0.07) at 0 h", "3329 of 23040", "reaching", "reaching",
                 "weak_synapses", (0, 0), {"synapse.cp": 0.0}),
     PaperNumber("reaching, c_p = 0: weak synapses at 1 h", "7557", "reaching", "reaching", "weak_synapses",
-                (HOUR - 250, HOUR), {"synapse.cp": 0.0}, "7557 +- 30%", _within(7557, 0.3)),
+                (HOUR, HOUR), {"synapse.cp": 0.0}, "7557 +- 30%", _within(7557, 0.3)),
     PaperNumber("reaching, c_p = 0: weak synapses at 5 h", "14753", "reaching", "reaching", "weak_synapses",
-                (5 * HOUR - 250, 5 * HOUR), {"synapse.cp": 0.0}, "14753 +- 30%", _within(14753, 0.3)),
+                (5 * HOUR, 5 * HOUR), {"synapse.cp": 0.0}, "14753 +- 30%", _within(14753, 0.3)),
     PaperNumber("lane, random policy: time on lane (s)", "~10", "random", "lane_following", "time_on_lane_s",
                 (0, 5 * HOUR), {"policy": "random"}, "(issue 11) 10 +- 5", lambda m, _: 5 <= m <= 15),
     PaperNumber("lane, annealing off: time on lane (s), last hour of 5 h", "~10", "lane_following", "lane_following",
@@ -81,9 +81,9 @@ KAISER2019 = [
     PaperNumber("lane, annealing on: weak synapses at 0 h", "41 of 512", "lane_following", "lane_following",
                 "weak_synapses", (0, 0), {"synapse.anneal": True}),
     PaperNumber("lane, annealing on: weak synapses at 1 h", "231", "lane_following", "lane_following",
-                "weak_synapses", (HOUR - 250, HOUR), {"synapse.anneal": True}, "231 +- 30%", _within(231, 0.3)),
+                "weak_synapses", (HOUR, HOUR), {"synapse.anneal": True}, "231 +- 30%", _within(231, 0.3)),
     PaperNumber("lane, annealing on: weak synapses at 4 h", "342", "lane_following", "lane_following",
-                "weak_synapses", (4 * HOUR - 250, 4 * HOUR), {"synapse.anneal": True}, "342 +- 30%",
+                "weak_synapses", (4 * HOUR, 4 * HOUR), {"synapse.anneal": True}, "342 +- 30%",
                 _within(342, 0.3)),
 ]
 
@@ -100,12 +100,12 @@ def measure(sweep: pd.DataFrame, number: PaperNumber, directory: Path | None = N
             return pd.Series(dtype=float)
         rows = rows[rows[key] == value]
     t0, t1 = number.window
-    if (t0, t1) == (0, 0):
+    if t0 == t1:
         if directory is None or not (directory / SNAPSHOTS).exists():
             return pd.Series(dtype=float)
-        start = pd.read_parquet(directory / SNAPSHOTS, columns=["job", "w"], filters=at_times([0.0]))
-        start = start[start.job.isin(rows.job.unique())]
-        return (start.w < WEAK).groupby(start.job).sum().astype(float)
+        snapshot = pd.read_parquet(directory / SNAPSHOTS, columns=["job", "w"], filters=at_times([t0]))
+        snapshot = snapshot[snapshot.job.isin(rows.job.unique())]
+        return (snapshot.w < WEAK).groupby(snapshot.job).sum().astype(float)
     rows = rows[(rows.t_s > t0 + 1e-9) & (rows.t_s <= t1 + 1e-9)]
     return rows.groupby("job").value.mean()
 

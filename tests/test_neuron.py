@@ -82,40 +82,45 @@ def test_voltage_is_the_closed_form_double_exponential():
     np.testing.assert_allclose(mon.V[0], want, rtol=0, atol=1e-10)
 
 
-def test_dead_time_is_exact_and_silences_bap():
-    """Certain spikes (p = 1 to machine precision) with D = 5: ISIs are exactly D+1 steps."""
-    defaultclock.dt = 1 * ms
+def test_dead_time_is_exact_and_silences_bap(on_device):
+    """Certain spikes (p = 1 to machine precision) with D = 5: ISIs are exactly D+1 steps.
+    (Standalone: one C++ build instead of a minute of Cython modules; the rate test runs both.)"""
     neuron = PoissonDblExp(dead_time=5.0, I_e=60.0)
-    group = neuron.build(3, 1.0, name="sk_t_dead")
-    spikes = SpikeMonitor(group)
-    bap = StateMonitor(group, "bap", record=True, when="end")
-    _run(group, 200, spikes, bap)
+    with on_device("standalone") as run:
+        defaultclock.dt = 1 * ms
+        group = neuron.build(3, 1.0, name="sk_t_dead")
+        spikes = SpikeMonitor(group)
+        bap = StateMonitor(group, "bap", record=True, when="end")
+        run(Network(group, spikes, bap), 200 * ms)
+        spike_i, spike_t, baps = spikes.i[:], spikes.t[:], bap.bap[:]
     for i in range(3):
-        steps = np.round(spikes.t[spikes.i == i] / ms).astype(int)
+        steps = np.round(spike_t[spike_i == i] / ms).astype(int)
         assert set(np.diff(steps)) == {6}
         dead = np.ones(200, bool)
         dead[steps[0] :: 6] = False
         dead[: steps[0]] = False
-        assert np.all(bap.bap[i][dead] == 0)
-        assert np.all(bap.bap[i][steps] == pytest.approx(0.0, abs=1e-12))  # z - p = 1 - 1
+        assert np.all(baps[i][dead] == 0)
+        assert np.all(baps[i][steps] == pytest.approx(0.0, abs=1e-12))  # z - p = 1 - 1
 
 
-def test_adaptive_threshold_bookkeeping_and_reset():
+def test_adaptive_threshold_bookkeeping_and_reset(on_device):
     """E_sfa = tas*(spikes - target_rate*t) exactly; with_reset zeroes V on the spike step."""
     h, duration = 1.0, 5000
     neuron = PoissonDblExp(I_e=2.0, target_rate=5.0, target_adaptation_speed=0.1, with_reset=True)
-    defaultclock.dt = h * ms
-    group = neuron.build(4, h, name="sk_t_sfa")
-    spikes = SpikeMonitor(group)
-    volts = StateMonitor(group, "V", record=True, when="end")
-    _run(group, duration, spikes, volts)
-    n = np.bincount(spikes.i[:], minlength=4)
+    with on_device("standalone") as run:
+        defaultclock.dt = h * ms
+        group = neuron.build(4, h, name="sk_t_sfa")
+        spikes = SpikeMonitor(group)
+        volts = StateMonitor(group, "V", record=True, when="end")
+        run(Network(group, spikes, volts), duration * ms)
+        spike_i, spike_t, V, E_sfa = spikes.i[:], spikes.t[:], volts.V[:, :], group.E_sfa[:]
+    n = np.bincount(spike_i, minlength=4)
     assert n.min() > 0
     want = 0.1 * (n - 5.0 * duration * 1e-3)
-    np.testing.assert_allclose(group.E_sfa[:], want, atol=1e-9)
-    steps = np.round(spikes.t / ms).astype(int)
-    assert np.all(volts.V[spikes.i[:], steps] == 0)
-    assert np.all(np.isclose(volts.V[:, :], 2.0) | (volts.V[:, :] == 0))
+    np.testing.assert_allclose(E_sfa, want, atol=1e-9)
+    steps = np.round(spike_t / ms).astype(int)
+    assert np.all(V[spike_i, steps] == 0)
+    assert np.all(np.isclose(V, 2.0) | (V == 0))
 
 
 def test_rejects_equal_time_constants():

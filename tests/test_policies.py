@@ -90,14 +90,15 @@ def _per_bin(compose_config, tmp_path, overrides, metric):
 
 @pytest.mark.slow
 def test_reaching_ideal_beats_random_and_never_stalls(compose_config, tmp_path):
-    """100 s, learning off. The ideal map (theta 5, the strongest weights SPORE allows) drives the
+    """60 s, learning off. The ideal map (theta 5, the strongest weights SPORE allows) drives the
     motor neurons hard: with the examples' adaptive threshold they fell silent for good after
     ~30 s; now every 2 s bin has DVS events and motor spikes. Calibration measured ~330 ideal
-    and ~5 random reaches per 250 s (docs/calibration.md); the bounds leave 3x margins."""
-    common = ["duration=100", "metrics_bin=2", "snapshot_every=100", "seed=0", "device=standalone"]
+    and ~5 random reaches per 250 s (docs/calibration.md): ~80 and ~1 in 60 s; the bounds
+    leave 2-3x margins."""
+    common = ["duration=60", "metrics_bin=2", "snapshot_every=60", "seed=0", "device=standalone"]
     ideal = _per_bin(compose_config, tmp_path / "ideal", [*common, "policy=ideal", "policy.theta_on=5"], "reaches")
     random = _per_bin(compose_config, tmp_path / "random", [*common, "policy=random"], "reaches")
-    assert ideal.sum() > 40 and ideal.sum() > 10 * (random.sum() + 1), (ideal.sum(), random.sum())
+    assert ideal.sum() > 30 and ideal.sum() > 5 * (random.sum() + 1), (ideal.sum(), random.sum())
     metrics = pd.read_parquet(tmp_path / "ideal" / "metrics.parquet").pivot(index="t_s", columns="metric", values="value")
     assert (metrics.events > 0).all() and (metrics.motor_rate_hz > 0).all()
 

@@ -1,0 +1,61 @@
+"""The evidence in results/: every collected table loads, the Kaiser et al. 2019 comparison is
+what `spore-kit-reproduce` writes from those tables, and the notebooks redraw the figures
+from results/ with their default paths, simulating nothing."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import nbformat
+import pandas as pd
+import pytest
+from nbclient import NotebookClient
+
+from spore_kit.reproduction import KAISER2019, compare, markdown
+from spore_kit.sweeps import load_sweep
+
+ROOT = Path(__file__).resolve().parents[1]
+RESULTS = ROOT / "results"
+KAISER = RESULTS / "kaiser2019"
+
+
+@pytest.mark.parametrize("sweep", sorted(p.parent.relative_to(RESULTS).as_posix() for p in RESULTS.rglob("sweep.parquet")))
+def test_every_results_table_loads(sweep):
+    table = load_sweep(RESULTS / sweep)
+    assert {"job", "t_s", "metric", "value", "task"} <= set(table.columns) and len(table) > 0
+    assert table.value.notna().all() and (table.t_s > 0).all()
+
+
+def test_the_comparison_is_what_the_tables_give():
+    table = compare(KAISER)
+    assert list(table.quantity) == [n.label for n in KAISER2019]
+    assert (table.n >= 4).sum() >= 10, table[["quantity", "n"]]  # the sweeps of reproduce.md: >= 4 seeds
+    written = (KAISER / "comparison.md").read_text()
+    assert markdown(table) in written  # regenerate with: spore-kit-reproduce results/kaiser2019
+
+
+def test_the_random_reference_is_drawn_from_the_random_sweep():
+    random = load_sweep(KAISER / "random")
+    assert set(random["policy"]) == {"random"} and set(random.task) == {"reaching", "lane_following"}
+    table = compare(KAISER).set_index("quantity")
+    per_job = random[(random.task == "reaching") & (random.metric == "reaches")].groupby("job").value.mean()
+    assert table.loc["reaching, random policy: reaches per 250 s", "mean"] == pytest.approx(per_job.mean())
+
+
+@pytest.mark.parametrize("notebook", ["reaching_prior", "lane_annealing"])
+def test_notebooks_redraw_the_results(notebook, monkeypatch):
+    monkeypatch.delenv("SPORE_KIT_SWEEP", raising=False)
+    monkeypatch.delenv("SPORE_KIT_REFERENCE", raising=False)
+    nb = nbformat.read(ROOT / "notebooks" / f"{notebook}.ipynb", as_version=4)
+    NotebookClient(nb, timeout=600, kernel_name="python3",
+                   resources={"metadata": {"path": str(ROOT / "notebooks")}}).execute()  # fmt: skip
+    figures = [o for cell in nb.cells if cell.cell_type == "code" for o in cell.outputs if "image/png" in o.get("data", {})]
+    assert len(figures) >= 2
+    text = "".join(o.get("text", "") for cell in nb.cells if cell.cell_type == "code" for o in cell.outputs)
+    assert "runs in" in text and str(KAISER) in text
+
+
+def test_a_missing_sweep_says_what_to_run(tmp_path):
+    with pytest.raises(FileNotFoundError, match="spore-kit-collect"):
+        load_sweep(tmp_path / "nothing")
+    assert pd.read_parquet(KAISER / "reaching" / "snapshots.parquet").t_s.nunique() >= 3
