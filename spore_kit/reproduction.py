@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from spore_kit.sweeps import SNAPSHOTS, load_sweep
+from spore_kit.sweeps import SNAPSHOTS, load_sweep, mean_sem
 from spore_kit.tables import at_times
 
 __all__ = ["PaperNumber", "KAISER2019", "measure", "compare", "markdown"]
@@ -122,10 +122,8 @@ def compare(results: str | Path, numbers: list[PaperNumber] = KAISER2019) -> pd.
             sweeps[number.sweep] = load_sweep(path) if (path / "sweep.parquet").exists() else None
         sweep = sweeps[number.sweep]
         per_job = measure(sweep, number, results / number.sweep) if sweep is not None else pd.Series(dtype=float)
-        n = len(per_job)
-        mean = float(per_job.mean()) if n else float("nan")
-        rows.append({"quantity": number.label, "paper": number.paper, "mean": mean,
-                     "sem": float(per_job.std(ddof=1) / n**0.5) if n > 1 else float("nan"), "n": n,
+        mean, sem, n = mean_sem(per_job)
+        rows.append({"quantity": number.label, "paper": number.paper, "mean": mean, "sem": sem, "n": n,
                      "per_seed": ", ".join(_number(v) for v in per_job), "target": number.target})  # fmt: skip
     table = pd.DataFrame(rows)
     means = dict(zip(table.quantity, table["mean"]))

@@ -19,7 +19,7 @@ import yaml
 from spore_kit.tables import at_times
 
 __all__ = ["SNAPSHOTS", "JOBS", "conditions", "condition_label", "load_sweep", "load_synapses", "snapshot_times",
-           "job_config", "job_choices", "hydra_choices", "performance_table", "reference_level"]
+           "job_config", "job_choices", "hydra_choices", "performance_table", "reference_level", "mean_sem"]
 
 SNAPSHOTS, JOBS = "snapshots.parquet", "jobs.yaml"
 
@@ -120,9 +120,8 @@ def performance_table(sweep: pd.DataFrame, metric_of_task: dict[str, str]) -> pd
         groups = per_job.groupby(by, dropna=False) if by else [((), per_job)]
         for values, jobs in groups:
             values = values if isinstance(values, tuple) else (values,)
-            n = len(jobs)
-            rows.append({"task": task, **dict(zip(by, values)), "metric": metric, "mean": jobs.value.mean(),
-                         "sem": jobs.value.std(ddof=1) / n**0.5 if n > 1 else float("nan"), "n": n,
+            mean, sem, n = mean_sem(jobs.value)
+            rows.append({"task": task, **dict(zip(by, values)), "metric": metric, "mean": mean, "sem": sem, "n": n,
                          "per_job": ", ".join(f"{v:.3g}" for v in jobs.value)})  # fmt: skip
     return pd.DataFrame(rows)
 
@@ -131,8 +130,13 @@ def reference_level(sweep: pd.DataFrame, task: str, metric: str) -> tuple[float,
     """A reference sweep's (e.g. `policy=random`) level of `metric` for `task`: each job's
     mean over its bins, then (mean, s.e.m., number of jobs) over jobs."""
     rows = sweep[(sweep.task == task) & (sweep.metric == metric)]
-    per_job = rows.groupby("job").value.mean()
-    n = len(per_job)
-    if n == 0:
+    if rows.empty:
         raise ValueError(f"the reference sweep has no {metric!r} for task {task!r}")
-    return float(per_job.mean()), float(per_job.std(ddof=1) / n**0.5) if n > 1 else float("nan"), n
+    return mean_sem(rows.groupby("job").value.mean())
+
+
+def mean_sem(values: pd.Series) -> tuple[float, float, int]:
+    """(mean, s.e.m., count) of per-job values; NaN where there are too few for either."""
+    n = len(values)
+    mean = float(values.mean()) if n else float("nan")
+    return mean, float(values.std(ddof=1) / n**0.5) if n > 1 else float("nan"), n
