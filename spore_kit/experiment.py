@@ -33,7 +33,7 @@ from spore_kit.policies.base import Policy, PolicyContext
 from spore_kit.policies.learn import Learn
 from spore_kit.rules.spore import SporeRule
 from spore_kit.schema import Schema, nonnegative, positive
-from spore_kit.tables import PartedTable, write_table, write_text
+from spore_kit.tables import PartedTable, clear_interrupted_writes, write_table, write_text
 from spore_kit.video import VideoRecorder
 
 __all__ = ["Run", "run_experiment"]
@@ -194,6 +194,7 @@ def run_experiment(
                            visual_inputs=getattr(coder, "pixel_neurons", None), theta=theta)  # fmt: skip
         paths = {"metrics": out / "metrics.parquet", "synapses": out / "synapses.parquet"}
         snapshots = PartedTable(paths["synapses"])
+        clear_interrupted_writes(out)  # what a kill left half-written (metrics, checkpoint)
         snapshots.keep(below=resume_from["loop"]["saved"] if resume_from else 0)  # no stale parts
 
         def save(metrics, new_snapshots, first):  # atomically, at every bin end: a killed run keeps its bins

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import pandas as pd
 
-__all__ = ["PartedTable", "write_table", "write_text", "replacing", "at_times"]
+__all__ = ["PartedTable", "write_table", "write_text", "replacing", "at_times", "clear_interrupted_writes"]
 
 
 @contextlib.contextmanager
@@ -36,6 +36,12 @@ def replacing(path: str | os.PathLike) -> Iterator[str]:
     finally:
         if os.path.exists(tmp):
             os.unlink(tmp)
+
+
+def clear_interrupted_writes(directory: str | os.PathLike) -> None:
+    """Remove the temp files that `replacing` leaves when its process is killed mid-write."""
+    for tmp in Path(directory).glob(".*.tmp"):
+        tmp.unlink(missing_ok=True)
 
 
 def write_table(df: pd.DataFrame, path: str | os.PathLike) -> Path:
@@ -80,10 +86,12 @@ class PartedTable:
 
     def keep(self, below: int) -> None:
         """Remove every part from `index` = `below` on (all with 0; a whole-file table of the
-        old layout too), so that no stale rows of an earlier run remain; make the directory."""
+        old layout too) and any part a kill left half-written, so that no stale rows of an
+        earlier run remain; make the directory."""
         if self.path.is_file():
             self.path.unlink()
         self.path.mkdir(parents=True, exist_ok=True)
+        clear_interrupted_writes(self.path)
         for part in self.path.glob("part-*.parquet"):
             if int(part.stem.split("-")[1]) >= below:
                 part.unlink()

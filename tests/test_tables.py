@@ -33,8 +33,10 @@ def test_keep_drops_later_parts_and_an_old_whole_file(tmp_path):
     assert path.is_dir() and not any(path.iterdir())
     for i in range(4):
         table.append(_block(float(i)), i)
+    (path / ".part-00000002.parquet.k1ll3d.tmp").write_bytes(b"half a file")  # a kill mid-write
     table.keep(below=2)  # a resumed run had saved parts 0 and 1
     assert sorted(pd.read_parquet(path).t_s.unique()) == [0.0, 1.0]
+    assert sorted(p.name for p in path.iterdir()) == ["part-00000000.parquet", "part-00000001.parquet"]
 
 
 def test_reading_chosen_times_keeps_a_part_that_holds_only_t_zero(tmp_path):
