@@ -14,7 +14,7 @@ defaults:
   - task: reaching        # selects the paper's settings of the groups above for this task
 
 duration: 500.0       # simulated seconds (the default job: about a minute of wall time)
-device: runtime       # runtime (Cython in process) or standalone (a C++ binary, faster)
+device: standalone    # standalone (the whole loop in compiled C++, fast) or runtime (Cython in process, for debugging)
 seed: 0               # seeds every random number: Brian2, numpy, network init, the task
 dt: 1.0               # network time step, ms (the paper's NEST resolution)
 control_dt: 10.0      # ms per control step: frames, actions and reward at 100 Hz

@@ -1,10 +1,10 @@
 """Checkpoints: everything a run needs to continue exactly, in one file written atomically.
 
-At each checkpoint (a boundary between chunks of the runtime device's `run()`), the file holds
-the Brian2 network's full state including its random number generator (`Network.store`), the
-shared arrays the network and the loop exchange, the task's simulator state and generator, and
-the loop's own state (sensor references, decoder and reward filters, metrics and snapshots so
-far). Resuming rebuilds the same run, restores all of it and continues from the checkpoint's
+At each checkpoint (on the runtime device a boundary between chunks of `run()`, on the
+standalone device a control callback), the file holds the network's full state including its
+random number generators (runtime: `Network.store`; standalone: `library_state`), the shared
+arrays the network and the loop exchange, the task's simulator state and generator, and the
+loop's own state (sensor references, decoder and reward filters, metrics and snapshots so far). Resuming rebuilds the same run, restores all of it and continues from the checkpoint's
 time; the tables come out identical to an uninterrupted run's.
 
 The file is a pickle: loading it can execute code, so only resume from checkpoints you wrote.
@@ -26,9 +26,9 @@ from brian2.codegen.generators.cython_generator import _BUFFER_SIZE
 from spore_kit.errors import Error
 from spore_kit.tables import replacing
 
-__all__ = ["Checkpoint", "CheckpointError", "bytes_of", "from_bytes"]
+__all__ = ["Checkpoint", "CheckpointError", "bytes_of", "from_bytes", "runtime_state", "restore_runtime"]
 
-FORMAT = 1
+FORMAT = 2  # 2: the network state by device
 
 
 class CheckpointError(Error):
@@ -85,11 +85,17 @@ def from_bytes(blob: bytes, load: Callable[[str], object]) -> None:
         load(path)
 
 
-def _restore_network(net: brian2.Network, blob: bytes, buffers: dict) -> None:
+def runtime_state(net: brian2.Network) -> dict:
+    """The runtime device's network state: Brian2's store, and its random buffers by value."""
+    return {"network": bytes_of(lambda path: net.store("checkpoint", filename=path)), "random_buffers": _random_buffers()}
+
+
+def restore_runtime(net: brian2.Network, state: dict) -> None:
+    """Put `net` (built like the checkpointed run) into `runtime_state`'s state."""
     device = brian2.get_device()
     previous = {kind: int(getattr(device, f"{kind}_buffer")[0]) for kind in _KINDS}
-    from_bytes(blob, lambda path: net.restore("checkpoint", filename=path, restore_random_state=True))
-    _restore_random_buffers(buffers, previous)
+    from_bytes(state["network"], lambda path: net.restore("checkpoint", filename=path, restore_random_state=True))
+    _restore_random_buffers(state["random_buffers"], previous)
 
 
 class Checkpoint:
@@ -99,10 +105,10 @@ class Checkpoint:
     def __init__(self, path: str | Path, key: str):
         self.path, self.key = Path(path), key
 
-    def save(self, net: brian2.Network, loop) -> None:
-        """Write the state of `net` and of the closed `loop` (at a chunk boundary)."""
-        state = {"format": FORMAT, "key": self.key, "t_s": loop.time_s, "network": bytes_of(lambda path: net.store("checkpoint", filename=path)),
-                 "random_buffers": _random_buffers(), "loop": loop.state()}  # fmt: skip
+    def save(self, network: dict, loop) -> None:
+        """Write the `network` state (`runtime_state`, or `LibraryState.save` on the standalone
+        device) and the closed `loop`'s, taken before the control step at `loop.time_s`."""
+        state = {"format": FORMAT, "key": self.key, "t_s": loop.time_s, "network": network, "loop": loop.state()}
         with replacing(self.path) as tmp, open(tmp, "wb") as f:
             pickle.dump(state, f, protocol=pickle.HIGHEST_PROTOCOL)
 
@@ -132,8 +138,3 @@ class Checkpoint:
             )
         return state
 
-    @staticmethod
-    def restore(state: dict, net: brian2.Network, loop) -> None:
-        """Put `net` and `loop` (built like the checkpointed run) into the checkpointed state."""
-        _restore_network(net, state["network"], state["random_buffers"])
-        loop.restore(state["loop"])

@@ -28,6 +28,7 @@ from brian2 import defaultclock, ms, network_operation, second
 from tqdm import tqdm
 
 from spore_kit import backend, standalone
+from spore_kit.checkpoint import restore_runtime, runtime_state
 from spore_kit.errors import BackendError, NumericalError
 from spore_kit.metrics import BinnedMetrics
 from spore_kit.network import SporeNetwork
@@ -156,19 +157,22 @@ class ClosedLoop:
         """Simulate up to `duration_s` (a multiple of the control interval) in one `run()`.
 
         device: "runtime" or "standalone" (then Brian2's cpp_standalone device must be active).
-        checkpoint, checkpoint_every_s: on the runtime device, run in chunks of
-            `checkpoint_every_s` and `checkpoint.save` after each (Brian2 continues a run
-            exactly across `run()` calls).
-        resume_from: a loaded checkpoint to continue from (runtime device).
+        checkpoint, checkpoint_every_s: `checkpoint.save` every `checkpoint_every_s`, before the
+            control step then due. The runtime device runs in chunks of that length (Brian2
+            continues a run exactly across `run()` calls); the standalone library saves its
+            memory in the control callback (`library_state`).
+        resume_from: a loaded checkpoint to continue from (restored before the runtime device's
+            first chunk, or in the standalone library's first callback).
         """
         t0 = time.perf_counter()
         defaultclock.dt = self.dt_s * second
         bar = None
+        start_s = resume_from["t_s"] if resume_from is not None else 0.0
 
-        def start_bar(start: float) -> None:  # when the simulation starts: its rate, ETA and rtf agree
+        def start_bar() -> None:  # when the simulation starts: its rate, ETA and rtf agree
             nonlocal bar, t_run
-            logger.info("built in %.1f s; simulating %g s", time.perf_counter() - t0, duration_s - start)
-            bar = tqdm(total=round(duration_s, 3), initial=round(start, 3), unit="s", desc="simulated",
+            logger.info("built in %.1f s; simulating %g s", time.perf_counter() - t0, duration_s - start_s)
+            bar = tqdm(total=round(duration_s, 3), initial=round(start_s, 3), unit="s", desc="simulated",
                        disable=not progress, leave=False)  # fmt: skip
             t_run = time.perf_counter()
 
@@ -189,19 +193,18 @@ class ClosedLoop:
                         "later ones seconds)", brian2.prefs.codegen.runtime.cython.cache_dir or "~/.cython")  # fmt: skip
             net.run(0 * ms, namespace={})  # compile now, so that timing is the run's
             if resume_from is not None:
-                checkpoint.restore(resume_from, net, self)
-            start_s = self.time_s
+                restore_runtime(net, resume_from["network"])
+                self.restore(resume_from["loop"])
             build_s = time.perf_counter() - t0
-            start_bar(start_s)
+            start_bar()
             while self.time_s < duration_s - 1e-9:
                 chunk_start = self.time_s
                 chunk = min(checkpoint_every_s or duration_s, duration_s - chunk_start)
                 report = (lambda e, done, s, d, begin=chunk_start, span=chunk: show(begin + float(done) * span)) if progress else None
                 net.run(chunk * second, namespace={}, report=report, report_period=1 * second)
                 if checkpoint is not None:
-                    checkpoint.save(net, self)
+                    checkpoint.save(runtime_state(net), self)
         else:
-            start_s = 0.0
             net.add(standalone.controller(self.interval_s * 1e3, order=2))
             net.run(duration_s * second, namespace={})
             project = backend.standalone_dir()
@@ -210,12 +213,21 @@ class ClosedLoop:
                         "first build of this project: 15-60 s" if first else "cached: recompiles what changed")  # fmt: skip
             backend.build_standalone(run=False)
             build_s = time.perf_counter() - t0
-            start_bar(start_s)
+            start_bar()
             every = max(1, int(round(1.0 / self.interval_s)))
+            saving = int(round(checkpoint_every_s / self.interval_s)) if checkpoint is not None else 0
+            pending = resume_from
 
-            def handle(step: int) -> None:
-                if step != self.n * self.steps:  # the library and Python must stay in lockstep
+            def handle(step: int, state) -> None:
+                nonlocal pending
+                if pending is not None:  # the library starts at step 0: put it where the checkpoint was
+                    state.restore(pending["network"])
+                    self.restore(pending["loop"])
+                    pending = None
+                elif step != self.n * self.steps:  # the library and Python must stay in lockstep
                     raise BackendError(f"the simulation is at step {step}, the control loop at {self.n * self.steps}")
+                elif saving and self.n % saving == 0 and self.n > 0:
+                    checkpoint.save(state.save(), self)
                 self.control()
                 if progress and self.n % every == 0:
                     show(self.time_s)

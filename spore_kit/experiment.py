@@ -59,14 +59,14 @@ class Run(Schema):
     metrics_bin: float = 250.0  # s per metrics bin (the paper's 250 s)
     snapshot_every: float = 250.0  # s between synapse snapshots (t = 0 and the end included)
     progress: bool = True  # progress bar: simulated time, real-time factor, recent reward
-    device: str = "runtime"  # runtime (Cython, in process) or standalone (a C++ binary, faster)
+    device: str = "standalone"  # standalone (the whole loop in compiled C++, fast) or runtime (Cython, to debug)
     target: str = "cython"  # runtime code generation target: cython, or numpy to debug
     cache_dir: str | None = None  # compiled code, one locked slot per running job (None: ~/.cache/spore_kit)
     video: bool = False  # write run.mp4: scene, camera, DVS events, motor activity
     video_window: float = 30.0  # s filmed at the start and at the end of the run
     video_starts: list[float] | None = None  # or: the start times (s) of the filmed windows
     video_fps: int = 25  # video frames per simulated second
-    checkpoint_every: float | None = None  # s between checkpoints (runtime device); None: none
+    checkpoint_every: float | None = None  # s between checkpoints; None: none
     resume: bool = False  # continue from the output directory's checkpoint, if there is one
 
     def check(self) -> Iterator[Violation]:
@@ -85,9 +85,6 @@ class Run(Schema):
             yield Violation("control_dt", self.control_dt, f"must be a multiple of dt={self.dt} ms")
         if self.checkpoint_every is not None:
             yield from positive(self, "checkpoint_every")
-            if self.device != "runtime":
-                yield Violation("checkpoint_every", self.checkpoint_every,
-                                "needs device=runtime (the standalone binary runs the whole duration at once)")  # fmt: skip
         if self.resume and self.checkpoint_every is None:
             yield Violation("resume", self.resume, "needs checkpoint_every (the interval the run was checkpointed at)")
         for key in ("duration", "metrics_bin", "snapshot_every", "checkpoint_every"):
@@ -96,6 +93,15 @@ class Run(Schema):
                 continue
             if value > 0 and self.control_dt > 0 and not _multiple(value * 1e3, self.control_dt):
                 yield Violation(key, value, f"must be a multiple of control_dt={self.control_dt} ms")
+            elif key == "checkpoint_every" and value > 0 and self.device == "standalone" and self._exports():
+                export = _export_every_ms(self) * 1e-3
+                if not _multiple(value, export):  # the library saves where every clock is due
+                    yield Violation(key, value, f"must be a multiple of {export:g} s on the standalone device (the "
+                                    "synapse export interval, the common divisor of metrics_bin and snapshot_every)")  # fmt: skip
+
+    def _exports(self) -> bool:
+        """The synapse export interval is defined: bins and snapshots are whole control intervals."""
+        return self.control_dt > 0 and all(v > 0 and _multiple(v * 1e3, self.control_dt) for v in (self.metrics_bin, self.snapshot_every))
 
 
 def video_windows(run: Run) -> list[tuple[float, float]]:
@@ -112,6 +118,9 @@ def check_compatible(run: Run, task, encoder, synapse: SporeRule) -> list[Violat
         bad.append(Violation("task.physics_dt", physics, f"must divide control_dt={run.control_dt} ms"))
     if not _multiple(synapse.T_u, run.dt):
         bad.append(Violation("synapse.T_u", synapse.T_u, f"must be a multiple of dt={run.dt} ms"))
+    if run.device == "standalone" and run.checkpoint_every and not _multiple(run.checkpoint_every * 1e3, synapse.T_u):
+        bad.append(Violation("checkpoint_every", run.checkpoint_every,
+                             f"must be a multiple of synapse.T_u={synapse.T_u} ms on the standalone device"))  # fmt: skip
     return bad
 
 

@@ -19,10 +19,15 @@ __all__ = ["sk_randn"]
 _CPP = r"""
 #include <cmath>
 #include <cstdint>
+extern "C" {  // the generator's state, found by its symbol for checkpoints (library_state.py)
+struct sk_normal_state_t { uint64_t s[4]; int64_t seeded; };
+__attribute__((weak)) sk_normal_state_t sk_normal_state = {{0, 0, 0, 0}, 0};
+__attribute__((weak)) extern const int64_t sk_normal_state_size = sizeof(sk_normal_state_t);
+}
 namespace sk_normal {
-static uint64_t s[4];
+static uint64_t* const s = sk_normal_state.s;
 static double x[129], ratio[128];
-static bool ready = false;
+static bool ready = false;  // the ziggurat's tables
 static const double R = 3.442619855899, V = 9.91256303526217e-3;  // 128-layer ziggurat
 static inline uint64_t rotl(uint64_t v, int k) { return (v << k) | (v >> (64 - k)); }
 static inline uint64_t next() {  // xoshiro256++
@@ -32,11 +37,12 @@ static inline uint64_t next() {  // xoshiro256++
 }
 static inline double uniform() { return ((next() >> 11) + 0.5) * 1.1102230246251565e-16; }  // in (0, 1)
 static void init() {
-    for (int k = 0; k < 4; k++) {  // splitmix64 of draws from Brian2's seeded generator
+    for (int k = 0; k < 4 && !sk_normal_state.seeded; k++) {  // splitmix64 of draws from Brian2's seeded generator
         uint64_t z = (uint64_t)(brian::_random_generators[0].rand() * 9007199254740992.0) + 0x9E3779B97F4A7C15ULL * (k + 1);
         z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL; z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
         s[k] = z ^ (z >> 31);
     }
+    sk_normal_state.seeded = 1;
     double f = exp(-0.5 * R * R);
     x[0] = V / f; x[1] = R; x[128] = 0;
     for (int i = 2; i < 128; i++) { x[i] = sqrt(-2 * log(V / x[i - 1] + f)); f = exp(-0.5 * x[i] * x[i]); }

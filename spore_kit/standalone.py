@@ -25,6 +25,7 @@ import brian2
 from brian2 import Function, NeuronGroup, implementation, ms
 
 from spore_kit.errors import BackendError
+from spore_kit.library_state import LibraryState
 
 __all__ = ["controller", "run_library", "LINK_ARGS", "COMPILE_ARGS"]
 
@@ -60,9 +61,11 @@ def controller(control_dt_ms: float, order: int) -> NeuronGroup:
     return group
 
 
-def run_library(directory: str, handle: Callable[[int], None] | None = None, environ: dict[str, str] | None = None) -> None:
-    """Run the built project in `directory` in process, with `handle(step)` as the control step
-    and `environ` set for its duration; afterwards Brian2 reads the results as after `device.run`.
+def run_library(directory: str, handle: Callable[[int, LibraryState], None] | None = None,
+                environ: dict[str, str] | None = None) -> None:  # fmt: skip
+    """Run the built project in `directory` in process, with `handle(step, state)` as the control
+    step (`state`: the running library's memory, for checkpoints) and `environ` set for its
+    duration; afterwards Brian2 reads the results as after `device.run`.
 
     Raises:
         the exception `handle` raised (the simulation stopped there), or BackendError.
@@ -76,11 +79,12 @@ def run_library(directory: str, handle: Callable[[int], None] | None = None, env
     finally:
         copy.unlink()
     failure: list[BaseException] = []
+    state = LibraryState(library, device)
 
     def call(step: int) -> int:
         try:
             if handle is not None:
-                handle(step)
+                handle(step, state)
             return 0
         except BaseException as err:  # raised below, once the C++ loop has stopped
             failure.append(err)
