@@ -58,7 +58,7 @@ def network_alone(task: str, seconds: float) -> float:
 
     from spore_kit import backend, standalone
     from spore_kit.buffers import SharedArrays
-    from spore_kit.network import SporeNetwork
+    from spore_kit.network import PlasticNetwork
 
     run, groups = compose(task, [])
     n_in = groups["encoder"].build(groups["task"].frame_shape).n_neurons
@@ -69,7 +69,7 @@ def network_alone(task: str, seconds: float) -> float:
             brian2.seed(0)
             defaultclock.dt = run.dt * ms
             # 20 Hz per input neuron: closed-loop input rates are 1-60 Hz
-            net = SporeNetwork(n_in, groups["network"], groups["synapse"], run.dt, steps, shared, seconds * 1e3)
+            net = PlasticNetwork(n_in, groups["network"], groups["synapse"], run.dt, steps, shared, seconds * 1e3)
             net.counts[:] = np.random.default_rng(0).poisson(20.0 * run.dt * 1e-3, net.counts.shape)
             net.set_reward(1.0)
             Network(*net.network.objects).run(seconds * second, namespace={})

@@ -31,7 +31,7 @@ from spore_kit import backend, standalone
 from spore_kit.checkpoint import restore_runtime, runtime_state
 from spore_kit.errors import BackendError, NumericalError
 from spore_kit.metrics import BinnedMetrics
-from spore_kit.network import SporeNetwork
+from spore_kit.network import PlasticNetwork
 from spore_kit.reward import RewardFilter
 
 logger = logging.getLogger(__name__)
@@ -47,12 +47,12 @@ class LoopResult:
 
 
 class ClosedLoop:
-    """Couples one task, sensor, encoder, decoder and SPORE network for a run.
+    """Couples one task, sensor, encoder, decoder and plastic network for a run.
 
     Args:
         task, camera, encoder, decoder: built components (see their modules).
         rng: the task's generator; the sensor gets its own, spawned from it.
-        network: the SporeNetwork, built with `slots` = steps per control interval.
+        network: the PlasticNetwork, built with `slots` = steps per control interval.
         dt_ms, control_dt_ms: network step and control interval.
         reward_tau_s, reward_norm_tau_s: smoothing and normalisation time constants of the
             delivered reward (`reward.RewardFilter`).
@@ -64,7 +64,7 @@ class ClosedLoop:
         recorder: sees every control interval (e.g. `video.VideoRecorder`), or None.
     """
 
-    def __init__(self, task, camera, encoder, decoder, network: SporeNetwork, rng, *, dt_ms, control_dt_ms,
+    def __init__(self, task, camera, encoder, decoder, network: PlasticNetwork, rng, *, dt_ms, control_dt_ms,
                  reward_tau_s, bin_s, snapshot_every_s, reward_norm_tau_s=0.0, extra_metrics=None, save=None,
                  recorder=None):  # fmt: skip
         self.task, self.camera, self.encoder, self.decoder, self.network = task, camera, encoder, decoder, network

@@ -27,23 +27,18 @@ from spore_kit.cache import cache_root, locked_slot
 from spore_kit.checkpoint import Checkpoint
 from spore_kit.closed_loop import ClosedLoop
 from spore_kit.errors import ConfigError, NumericalError, Violation, choice_error
-from spore_kit.network import FeedforwardNetwork, SporeNetwork
+from spore_kit.network import FeedforwardNetwork, PlasticNetwork
 from spore_kit.plots import summary_figure
 from spore_kit.policies.base import Policy, PolicyContext
 from spore_kit.policies.learn import Learn
-from spore_kit.rules.spore import SporeRule
-from spore_kit.schema import Schema, nonnegative, positive
+from spore_kit.rules.base import Rule
+from spore_kit.schema import Schema, is_multiple, nonnegative, positive
 from spore_kit.tables import PartedTable, clear_interrupted_writes, write_table, write_text
 from spore_kit.video import VideoRecorder
 
 __all__ = ["Run", "run_experiment"]
 
 logger = logging.getLogger(__name__)
-
-
-def _multiple(value: float, of: float) -> bool:
-    ratio = value / of
-    return math.isclose(ratio, round(ratio), rel_tol=0, abs_tol=1e-9 * max(1.0, ratio))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -81,7 +76,7 @@ class Run(Schema):
             yield choice_error("target", self.target, ("cython", "numpy"))
         if self.device not in backend.DEVICES:
             yield choice_error("device", self.device, backend.DEVICES)
-        if self.dt > 0 and self.control_dt > 0 and not _multiple(self.control_dt, self.dt):
+        if self.dt > 0 and self.control_dt > 0 and not is_multiple(self.control_dt, self.dt):
             yield Violation("control_dt", self.control_dt, f"must be a multiple of dt={self.dt} ms")
         if self.checkpoint_every is not None:
             yield from positive(self, "checkpoint_every")
@@ -91,17 +86,17 @@ class Run(Schema):
             value = getattr(self, key)
             if value is None:
                 continue
-            if value > 0 and self.control_dt > 0 and not _multiple(value * 1e3, self.control_dt):
+            if value > 0 and self.control_dt > 0 and not is_multiple(value * 1e3, self.control_dt):
                 yield Violation(key, value, f"must be a multiple of control_dt={self.control_dt} ms")
             elif key == "checkpoint_every" and value > 0 and self.device == "standalone" and self._exports():
                 export = _export_every_ms(self) * 1e-3
-                if not _multiple(value, export):  # the library saves where every clock is due
+                if not is_multiple(value, export):  # the library saves where every clock is due
                     yield Violation(key, value, f"must be a multiple of {export:g} s on the standalone device (the "
                                     "synapse export interval, the common divisor of metrics_bin and snapshot_every)")  # fmt: skip
 
     def _exports(self) -> bool:
         """The synapse export interval is defined: bins and snapshots are whole control intervals."""
-        return self.control_dt > 0 and all(v > 0 and _multiple(v * 1e3, self.control_dt) for v in (self.metrics_bin, self.snapshot_every))
+        return self.control_dt > 0 and all(v > 0 and is_multiple(v * 1e3, self.control_dt) for v in (self.metrics_bin, self.snapshot_every))
 
 
 def video_windows(run: Run) -> list[tuple[float, float]]:
@@ -110,17 +105,13 @@ def video_windows(run: Run) -> list[tuple[float, float]]:
     return sorted({(float(s), min(run.duration, float(s) + run.video_window)) for s in starts})
 
 
-def check_compatible(run: Run, task, encoder, synapse: SporeRule) -> list[Violation]:
-    """Rules across groups: control interval vs physics step, T_u vs dt, sensor vs encoder."""
+def check_compatible(run: Run, task, encoder, synapse: Rule) -> list[Violation]:
+    """Rules across groups: control interval vs physics step, rule updates vs dt, sensor vs encoder."""
     bad = list(getattr(encoder, "check_frame", lambda shape: ())(task.frame_shape))
     physics = getattr(task, "physics_dt", None)
-    if physics and not _multiple(run.control_dt * 1e-3, physics):
+    if physics and not is_multiple(run.control_dt * 1e-3, physics):
         bad.append(Violation("task.physics_dt", physics, f"must divide control_dt={run.control_dt} ms"))
-    if not _multiple(synapse.T_u, run.dt):
-        bad.append(Violation("synapse.T_u", synapse.T_u, f"must be a multiple of dt={run.dt} ms"))
-    if run.device == "standalone" and run.checkpoint_every and not _multiple(run.checkpoint_every * 1e3, synapse.T_u):
-        bad.append(Violation("checkpoint_every", run.checkpoint_every,
-                             f"must be a multiple of synapse.T_u={synapse.T_u} ms on the standalone device"))  # fmt: skip
+    bad += synapse.check_timing(run.dt, run.checkpoint_every, run.device == "standalone")
     return bad
 
 
@@ -154,7 +145,7 @@ def _resume_state(run: Run, checkpoint: Checkpoint | None) -> dict | None:
 
 
 def run_experiment(
-    run: Run, *, task, sensor, encoder, decoder, network: FeedforwardNetwork, synapse: SporeRule,
+    run: Run, *, task, sensor, encoder, decoder, network: FeedforwardNetwork, synapse: Rule,
     policy: Policy = Learn(), out_dir: str | Path,
 ) -> dict[str, Path]:
     """Simulate one closed-loop run and write its tables and figure into `out_dir`.
@@ -169,7 +160,7 @@ def run_experiment(
         logger.warning("duration=%g s is shorter than metrics_bin=%g s: the tables get one partial bin "
                        "(set metrics_bin=%g or less for a curve)", run.duration, run.metrics_bin, run.duration / 4)  # fmt: skip
     if not policy.learns:
-        synapse = dataclasses.replace(synapse, beta=0.0)
+        synapse = synapse.frozen()
     out = Path(out_dir).resolve()  # the standalone library runs with its project as the cwd
     groups = dict(task=task, sensor=sensor, encoder=encoder, decoder=decoder, network=network, synapse=synapse,
                   policy=policy)  # fmt: skip
@@ -199,7 +190,7 @@ def run_experiment(
         slots = int(round(run.control_dt / run.dt))
         motor_decoder = decoder.build(network.n_motor, run.dt * 1e-3, slots)
         theta = policy.theta(PolicyContext(env, coder, motor_decoder, network))
-        net = SporeNetwork(coder.n_neurons, network, synapse, run.dt, slots, shared, _export_every_ms(run),
+        net = PlasticNetwork(coder.n_neurons, network, synapse, run.dt, slots, shared, _export_every_ms(run),
                            visual_inputs=getattr(coder, "pixel_neurons", None), theta=theta)  # fmt: skip
         paths = {"metrics": out / "metrics.parquet", "synapses": out / "synapses.parquet"}
         snapshots = PartedTable(paths["synapses"])
@@ -221,7 +212,7 @@ def run_experiment(
             np.random.default_rng(task_seed), dt_ms=run.dt, control_dt_ms=run.control_dt,
             reward_tau_s=run.reward_tau, reward_norm_tau_s=run.reward_norm_tau, bin_s=run.metrics_bin,
             snapshot_every_s=run.snapshot_every,
-            extra_metrics=lambda t_s: {"learning_rate": float(synapse.beta_at(t_s)), **env.bin_metrics()},
+            extra_metrics=lambda t_s: {"learning_rate": float(synapse.learning_rate(t_s)), **env.bin_metrics()},
             save=save, recorder=recorder,
         )  # fmt: skip
         try:

@@ -29,10 +29,10 @@ from spore_kit.errors import Violation
 from spore_kit.neurons.poisson_dbl_exp import PoissonDblExp
 from spore_kit.neurons.spike_source import spike_source
 from spore_kit.registry import register
-from spore_kit.rules.spore import SporeRule
+from spore_kit.rules.base import Rule
 from spore_kit.schema import Schema, nonnegative, positive
 
-__all__ = ["Exploration", "FeedforwardNetwork", "SporeNetwork"]
+__all__ = ["Exploration", "FeedforwardNetwork", "PlasticNetwork"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -53,10 +53,10 @@ class Exploration(Schema):
 @register("network", "feedforward")
 @dataclasses.dataclass(frozen=True)
 class FeedforwardNetwork(Schema):
-    """Sizes, initial parameters and neuron models of the feed-forward SPORE network."""
+    """Sizes, initial parameters and neuron models of the feed-forward network."""
 
     n_motor: int = 8  # motor neurons (reaching: 8 directions; lane: 2 x 4 steering)
-    synapses_per_pair: int = 10  # parallel SPORE synapses per input-motor pair (the paper's "mul. 10")
+    synapses_per_pair: int = 10  # parallel plastic synapses per input-motor pair (the paper's "mul. 10")
     theta_init_mean: float = 0.8  # initial theta ~ N(mean, std), clipped from below at theta_init_min
     theta_init_std: float = 0.6  # s.d. of the initial theta
     theta_init_min: float = 0.0  # lower clip of the initial theta
@@ -68,7 +68,7 @@ class FeedforwardNetwork(Schema):
         yield from nonnegative(self, "theta_init_std")
 
 
-class SporeNetwork:
+class PlasticNetwork:
     """Brian2 objects of one feed-forward network and the arrays the closed loop exchanges.
 
     Shared arrays (see `buffers.SharedArrays`): `counts` (int32, (slots, n_input)) holds the
@@ -82,7 +82,7 @@ class SporeNetwork:
         self,
         n_input: int,
         cfg: FeedforwardNetwork,
-        rule: SporeRule,
+        rule: Rule,
         dt_ms: float,
         slots: int,
         shared: SharedArrays,
@@ -102,8 +102,9 @@ class SporeNetwork:
         )  # fmt: skip
         self.n_parallel = cfg.synapses_per_pair
         self.synapses: Synapses = rule.build_synapses(
-            self.inputs, self.motor, on_pre="a_exc_post += W*n_in_pre", dt_ms=dt_ms, name="sk_plastic", n=self.n_parallel
-        )
+            self.inputs, self.motor, on_pre="a_exc_post += W*n_in_pre", dt_ms=dt_ms, name="sk_plastic",
+            n=self.n_parallel, model_extra="pair : integer (constant)",
+        )  # fmt: skip
         # one Brian2 synapse per pair, holding its parallel synapses; all-to-all connections
         # are created pre-major, which the tables' pre/post columns rely on
         self.synapses.connect()
@@ -115,12 +116,12 @@ class SporeNetwork:
         init = f"clip({cfg.theta_init_mean!r} + {cfg.theta_init_std!r}*randn(), {cfg.theta_init_min!r}, 1e300)"
         if theta is not None and np.shape(theta) != (n_pairs, self.n_parallel):
             raise ValueError(f"theta must have shape {(n_pairs, self.n_parallel)}; got {np.shape(theta)}")
-        for k in range(self.n_parallel):
-            setattr(self.synapses, f"theta_{k}", init if theta is None else np.asarray(theta[:, k], np.float64))
+        rule.initialise(self.synapses, [init if theta is None else np.asarray(theta[:, k], np.float64)
+                                        for k in range(self.n_parallel)])  # fmt: skip
         # after the T_u update (start, order 0) and before the control step (order 2)
-        self.exported = {v: shared.array(f"sk_export_{v}", (self.n_parallel, n_pairs), np.float64) for v in ("theta", "w")}
+        self.exported = {v: shared.array(f"sk_export_{v}", (self.n_parallel, n_pairs), np.float64) for v in rule.exports}
         self.synapses.namespace.update({f"sk_export_{v}": shared.writer(f"sk_export_{v}") for v in self.exported})
-        export = [f"_x{k}{v} = sk_export_{v}(pair, {k}, N, {v}_{k})" for k in range(self.n_parallel) for v in self.exported]
+        export = [f"_x{k}{v} = sk_export_{v}(pair, {k}, N, {v}_{k})" for k in range(self.n_parallel) for v in rule.exports]
         # the rule's per-pair counters, summed per bin by `rule_metrics`
         counters = rule.counters
         self.exported["counters"] = shared.array("sk_export_counters", (len(counters), n_pairs), np.float64)
@@ -160,14 +161,17 @@ class SporeNetwork:
         """theta or w of every synapse, ordered by pair, then parallel index k.
 
         live: read Brian2's arrays (between runs); else the copy exported during the run.
+        NaN for a variable the rule does not export (a rule without theta).
         """
+        if name not in self.rule.exports:
+            return np.full(self._pre.size * self.n_parallel, np.nan)
         if not live:
             return np.array(self.exported[name].T).ravel()
         get = self.synapses.variables
         return np.stack([get[f"{name}_{k}"].get_value() for k in range(self.n_parallel)], axis=1).ravel()
 
     def rule_metrics(self, live: bool = False) -> dict[str, float]:
-        """The rule's diagnostics of the bin ending now (see `SporeRule.bin_metrics`)."""
+        """The rule's diagnostics of the bin ending now (see `Rule.bin_metrics`)."""
         names = self.rule.counters
         if live:
             sums = np.array([self.synapses.variables[c].get_value().sum() for c in names])

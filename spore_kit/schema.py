@@ -15,7 +15,7 @@ from collections.abc import Iterator
 
 from spore_kit.errors import ConfigError, Violation
 
-__all__ = ["Schema", "build", "positive", "nonnegative", "finite", "ordered", "within"]
+__all__ = ["Schema", "build", "positive", "nonnegative", "finite", "ordered", "within", "is_multiple"]
 
 
 def _type_ok(value: object, hint: object) -> bool:
@@ -61,6 +61,12 @@ def _type_name(hint: object) -> str:
     if typing.get_origin(hint) is typing.Literal:
         return " | ".join(repr(a) for a in typing.get_args(hint))
     return getattr(hint, "__name__", str(hint))
+
+
+def is_multiple(value: float, of: float) -> bool:
+    """`value` is a whole multiple of `of` (to rounding): intervals on a step grid."""
+    ratio = value / of
+    return math.isclose(ratio, round(ratio), rel_tol=0, abs_tol=1e-9 * max(1.0, ratio))
 
 
 def _check(cfg: Schema, keys: tuple[str, ...], ok, rule: str) -> Iterator[Violation]:

@@ -7,6 +7,7 @@ defaults:
   - override /encoder: pooled
   - override /decoder: steering
   - override /network: feedforward
+  - override /synapse: spore_lane_following   # the paper's rule settings for this task; synapse=<rule> replaces it
   - _self_
 
 # Calibration (docs/calibration.md), learning off: the hand-wired map (policy=ideal) never
@@ -20,12 +21,6 @@ task:
   width: 128
   height: 32
   renderer: homography   # the flat ground warped (~10x cheaper); tiny: pybullet's TinyRenderer
-synapse:
-  tau_e: 2000.0          # episode length 2 s (lane following)
-  cp: 0.25               # the paper's medium prior
-  anneal: true           # d beta/dt = -lambda*beta every 10 min
-  anneal_lambda: 8.5e-5
-  anneal_interval: 600.0
 network:
   synapses_per_pair: 1   # 64 x 8 = 512 synapses
   exploration:

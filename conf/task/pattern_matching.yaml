@@ -10,6 +10,7 @@ defaults:
   - override /encoder: pooled
   - override /decoder: groups
   - override /network: feedforward
+  - override /synapse: spore_showcase   # the paper's rule settings for this task; synapse=<rule> replaces it
   - _self_
 
 task:
@@ -36,10 +37,5 @@ network:
     target_adaptation_speed: 0.1
   exploration:
     enabled: false
-synapse:
-  beta: 5.0e-8         # the module examples' learning rate (the robot tasks: the paper's 1e-7)
-  tau_e: 1000.0        # episode length 1 s
-  cp: 0.25             # prior N(0, 2^2): precision 1/4
-  mu: 0.0
 reward_tau: 0.0        # the showcase delivers the reward unsmoothed ...
 reward_norm_tau: 750.0 # ... divided by its running mean (50 s at 1 ms per 15 ms cycle)

@@ -6,6 +6,7 @@ defaults:
   - override /encoder: pixel_axis
   - override /decoder: circular
   - override /network: feedforward
+  - override /synapse: spore_reaching   # the paper's rule settings for this task; synapse=<rule> replaces it
   - _self_
 
 task:
@@ -20,9 +21,6 @@ task:
   reach: overlap
   reset_min_distance_m: 6.0
   max_speed_mps: 6.0
-synapse:
-  tau_e: 1000.0     # episode length 1 s (reaching)
-  cp: 0.25          # the paper sweeps 0, 0.25, 1
 network:
   synapses_per_pair: 10
   exploration:

@@ -46,16 +46,22 @@ from spore_kit.buffers import ring_buffer_function
 from spore_kit.errors import Violation
 from spore_kit.normal import sk_randn
 from spore_kit.registry import register
+from spore_kit.rules.base import Rule
 from spore_kit.schema import Schema, nonnegative, ordered, positive, finite
 
-__all__ = ["SporeRule", "probe"]
+__all__ = ["SporeRule", "probe", "weight_of"]
 
 logger = logging.getLogger(__name__)
 
 
+def weight_of(theta: str) -> str:
+    """Eq. 8 as Brian2 code: w = w0*exp(theta - theta0) if theta >= 0 else 0 (namespace sk_w0, sk_theta0)."""
+    return f"sk_w0*exp({theta} - sk_theta0)*int({theta} >= 0)"
+
+
 @register("synapse", "spore")
 @dataclasses.dataclass(frozen=True)
-class SporeRule(Schema):
+class SporeRule(Schema, Rule):
     """Parameters of the SPORE synapse; defaults are the NEST module's (times in ms).
 
     The paper's values (T = 0.1, beta = 1e-7, theta in [-2, 5], tau_g = 50 s, per-task tau_e
@@ -95,6 +101,19 @@ class SporeRule(Schema):
         yield from ordered(self, "theta_min", "theta_max")
         if self.tau_r == self.tau_m:
             yield Violation("tau_r", self.tau_r, "must differ from tau_m (PSP scale tau_m/(tau_m - tau_r))")
+
+    period_key = "synapse.T_u"
+
+    @property
+    def update_period_ms(self) -> float:
+        return self.T_u
+
+    def learning_rate(self, t_s: float) -> float:
+        return float(self.beta_at(t_s))
+
+    def frozen(self) -> "SporeRule":
+        """beta = 0: theta and w stay, the rest runs as before (same random streams)."""
+        return dataclasses.replace(self, beta=0.0)
 
     def beta_at(self, t_s: float | np.ndarray) -> float | np.ndarray:
         """The annealed learning rate beta(t) in force at simulated time t (s)."""
@@ -169,7 +188,7 @@ class SporeRule(Schema):
     # suffixed variables theta_s, w_s, e0_s, g0_s (s = 0..n-1); W = sum_s w_s is transmitted.
 
     def synapse_equations(self, n: int) -> str:
-        lines = ["E : 1", "A : 1", "B : 1", "P : 1", "W : 1", "r : 1 (shared)", "pair : integer (constant)"]
+        lines = ["E : 1", "A : 1", "B : 1", "P : 1", "W : 1", "r : 1 (shared)"]
         lines += [f"{c} : 1" for c in self.counters]
         if self.baseline_tau > 0:
             lines.append("r_bar : 1 (shared)")
@@ -212,7 +231,7 @@ class SporeRule(Schema):
             f"{th} = {upd}*clip(th_old + {drift} + sqrt(2*sk_T*lr)*sk_randn(), sk_theta_min, sk_theta_max)"
             f" + (1 - {upd})*th_old",
             f"w_old = {w}",
-            f"{w} = sk_w0*exp({th} - sk_theta0)*int({th} >= 0)",
+            f"{w} = {weight_of(th)}",
         ]
         if not self.simulate_retracted:
             lines += [
@@ -262,9 +281,8 @@ class SporeRule(Schema):
             "sk_randn": sk_randn,
         }
 
-    def build_synapses(
-        self, source: NeuronGroup, target: NeuronGroup, *, on_pre: str | None, dt_ms: float, name: str, n: int = 1
-    ) -> Synapses:
+    def build_synapses(self, source: NeuronGroup, target: NeuronGroup, *, on_pre: str | None, dt_ms: float,
+                       name: str, n: int = 1, model_extra: str = "") -> Synapses:  # fmt: skip
         """Plastic synapses source -> target, `n` per Brian2 synapse (pair), updates scheduled.
 
         The source must carry `y` (see `pre_equations`), the target `bap`; `on_pre` may use
@@ -276,7 +294,7 @@ class SporeRule(Schema):
         syn = Synapses(
             source,
             target,
-            model=self.synapse_equations(n),
+            model="\n".join(filter(None, [self.synapse_equations(n), model_extra])),
             on_pre=on_pre,
             namespace=self.synapse_namespace(dt_ms),
             name=name,

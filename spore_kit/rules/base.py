@@ -1,0 +1,101 @@
+"""The contract of a plasticity rule: what the network and the loop may ask of the `synapse` group.
+
+A rule is a config schema (`Schema`, registered with `@register("synapse", name)`) that builds
+the plastic input -> motor synapses and says how they are fed and read:
+
+- Presynaptic side: the input neurons carry `pre_equations`, advanced every step by
+  `pre_code(spikes)` with `pre_namespace(dt)` (SPORE: the PSP trace y); they hold this step's
+  spike count in `n_in`. The motor neurons hold this step's spike in `z` and publish `bap`
+  (spike minus spike probability), for rules that read them.
+- `build_synapses(source, target, on_pre=..., n=..., model_extra=...)`: one Brian2 synapse per
+  pre/post pair holding `n` parallel synapses, with `theta_<s>` (the initial or learned
+  parameter, s < n) and `w_<s>` (the weight) per synapse and `W` (the summed weight, which
+  `on_pre` transmits); `model_extra` is appended to the synapse model. The rule schedules its
+  own updates; `update_period_ms` is a common multiple of their intervals (None: every step).
+- `initialise(synapses, values)`: after connecting, theta_<s> from `values[s]` (a Brian2
+  expression or an array per pair); the rule derives w from it. `exports`: the per-synapse
+  variables the tables hold (a rule without a learned theta exports only w; theta is NaN).
+- Reward: `reward_code(source, interval_ms)` sets the synapses' shared reward from the
+  delivered reward `source`, once per control interval.
+- Diagnostics: per-pair `counters` that only grow, turned into per-bin metrics by
+  `bin_metrics(increase over the bin)`; `learning_rate(t_s)` for the metrics table.
+- `frozen()`: the same synapses that no longer learn (the frozen reference policies).
+- `check_timing(dt_ms, checkpoint_every_s)`: violations of its clock rules, before building.
+
+theta -> w is the rule's: the network draws theta from its initial distribution (or takes a
+policy's) and the rule maps it to w at t = 0.
+"""
+
+from __future__ import annotations
+
+import abc
+from collections.abc import Iterator, Sequence
+
+import numpy as np
+
+from brian2 import NeuronGroup, Synapses
+
+from spore_kit.errors import Violation
+from spore_kit.schema import is_multiple
+
+__all__ = ["Rule"]
+
+
+class Rule(abc.ABC):
+    """A plasticity rule (see the module docstring for the contract)."""
+
+    pre_equations: str = ""  # variables of the presynaptic (input) neurons
+    counters: tuple[str, ...] = ()  # per-pair diagnostics that only grow
+    exports: tuple[str, ...] = ("theta", "w")  # per-synapse variables in the tables
+
+    def pre_code(self, spikes: str) -> str:
+        """Per-step update of the presynaptic variables; `spikes` is this step's count."""
+        return ""
+
+    def pre_namespace(self, dt_ms: float) -> dict[str, object]:
+        return {}
+
+    @abc.abstractmethod
+    def build_synapses(self, source: NeuronGroup, target: NeuronGroup, *, on_pre: str | None, dt_ms: float,
+                       name: str, n: int = 1, model_extra: str = "") -> Synapses:  # fmt: skip
+        """Unconnected synapses source -> target with `theta_<s>`, `w_<s>` and `W` (see above)."""
+
+    def initialise(self, synapses: Synapses, values: Sequence[str | np.ndarray]) -> None:
+        """Set theta_<s> = values[s] on connected synapses (SPORE maps theta to w at t = 0)."""
+        for s, value in enumerate(values):
+            setattr(synapses, f"theta_{s}", value)
+
+    @abc.abstractmethod
+    def reward_code(self, source: str, interval_ms: float) -> str:
+        """Brian2 code, run once per control interval, that hands the reward `source` to the synapses."""
+
+    def bin_metrics(self, delta: dict[str, float]) -> dict[str, float]:
+        """Per-bin metrics from the counters' increase over the bin."""
+        return {}
+
+    @abc.abstractmethod
+    def learning_rate(self, t_s: float) -> float:
+        """The learning rate in force at simulated time `t_s` (0 for a rule that does not learn)."""
+
+    @abc.abstractmethod
+    def frozen(self) -> "Rule":
+        """The same synapses with learning off."""
+
+    @property
+    @abc.abstractmethod
+    def update_period_ms(self) -> float | None:
+        """A common multiple of the intervals of the rule's scheduled updates, ms (None: every step)."""
+
+    def check_timing(self, dt_ms: float, checkpoint_every_s: float | None, standalone: bool) -> Iterator[Violation]:
+        """Clock rules: updates on the dt grid; standalone checkpoints where every update is due."""
+        period = self.update_period_ms
+        if period is None:
+            return
+        if not is_multiple(period, dt_ms):
+            yield Violation(self.period_key, period, f"must be a multiple of dt={dt_ms} ms")
+        if standalone and checkpoint_every_s and not is_multiple(checkpoint_every_s * 1e3, period):
+            yield Violation("checkpoint_every", checkpoint_every_s,
+                            f"must be a multiple of {self.period_key}={period} ms on the standalone device")  # fmt: skip
+
+    period_key = "synapse"  # the config key that sets update_period_ms, for messages
+

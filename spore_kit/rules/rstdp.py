@@ -1,0 +1,133 @@
+"""Reward-modulated STDP with an eligibility trace, as NEST's `stdp_dopamine_synapse`.
+
+Izhikevich (2007), Potjans et al. (2010); the update semantics are NEST 3.10's, on the step
+grid (dt = h). Per synapse: weight w, eligibility c; per presynaptic neuron the trace K+
+(tau_plus), per pair the postsynaptic trace K- (tau_minus); one dopamine trace n (tau_n) for
+all synapses. At a step t_k, with the events the synapse sees at t_k:
+
+    post spike:  c += A_plus  * K+(t_k-)      (pre spikes strictly before t_k)
+    pre spike:   c -= A_minus * K-(t_k-)      (post spikes strictly before t_k)
+    dopamine:    n += (spikes)/tau_n
+    then over [t_k, t_k + h), exactly (NEST's closed form, c and n decaying):
+        w += lr*c*(n/tau_s*(1 - exp(-tau_s*h)) - b*tau_c*(1 - exp(-h/tau_c))),  tau_s = 1/tau_c + 1/tau_n
+        clipped to [Wmin, Wmax];   c *= exp(-h/tau_c);  n *= exp(-h/tau_n)
+
+NEST integrates the same closed form between events, so the weights agree to rounding at
+every step (tests/test_rstdp_nest.py runs both on the same spike trains). NEST clips w after
+each segment between events, this rule after each step: they differ only while w sits at
+a bound. Multiple spikes of one input neuron in one step count as coincident spikes.
+
+In closed loop the delivered reward r is the dopamine neurons' rate in spikes per ms: each
+step adds r*h/tau_n to n, so n is r low-passed with tau_n, and b is the baseline dopamine.
+A pair's parallel synapses see the same spikes, so they share c; their w differ by where
+they started. The initial w is SPORE's map of the network's initial theta (Eq. 8), so both
+rules start from the same weights; the rule has no theta of its own (the tables' theta: NaN).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Iterator, Sequence
+
+import numpy as np
+from brian2 import NeuronGroup, Synapses, ms
+
+from spore_kit.errors import Violation
+from spore_kit.registry import register
+from spore_kit.rules.base import Rule
+from spore_kit.rules.spore import weight_of
+from spore_kit.schema import Schema, finite, nonnegative, ordered, positive
+
+__all__ = ["RStdpRule"]
+
+
+@register("synapse", "rstdp")
+@dataclasses.dataclass(frozen=True)
+class RStdpRule(Schema, Rule):
+    """Parameters of NEST's stdp_dopamine_synapse (its defaults; times in ms)."""
+
+    A_plus: float = 1.0  # multiplier of pre-before-post pairings (NEST: A_plus)
+    A_minus: float = 1.5  # multiplier of post-before-pre pairings (NEST: A_minus)
+    tau_plus: float = 20.0  # ms, presynaptic trace K+ (NEST: tau_plus)
+    tau_minus: float = 20.0  # ms, postsynaptic trace K- (NEST: the post neuron's tau_minus)
+    tau_c: float = 1000.0  # ms, eligibility trace (NEST: tau_c)
+    tau_n: float = 200.0  # ms, dopamine trace (NEST: tau_n)
+    b: float = 0.0  # baseline dopamine concentration (NEST: b)
+    Wmin: float = 0.0  # lower weight bound (NEST: Wmin)
+    Wmax: float = 200.0  # upper weight bound (NEST: Wmax)
+    lr: float = 1.0  # scale of every weight change (NEST: 1); 0 freezes the weights
+    theta0: float = 3.0  # initial w = w0*exp(theta - theta0) for theta >= 0, else 0 (SPORE's map)
+    w0: float = 1.0
+
+    pre_equations = "K_plus : 1"
+    exports = ("w",)
+    period_key = "dt"
+
+    def check(self) -> Iterator[Violation]:
+        yield from positive(self, "tau_plus", "tau_minus", "tau_c", "tau_n", "w0")
+        yield from nonnegative(self, "lr")
+        yield from finite(self, "A_plus", "A_minus", "b", "theta0")
+        yield from ordered(self, "Wmin", "Wmax")
+
+    @property
+    def update_period_ms(self) -> None:
+        return None  # every step
+
+    def learning_rate(self, t_s: float) -> float:
+        return self.lr
+
+    def frozen(self) -> "RStdpRule":
+        return dataclasses.replace(self, lr=0.0)
+
+    # --- presynaptic trace K+, after this step's spikes --------------------------------------
+
+    def pre_code(self, spikes: str) -> str:
+        return f"K_plus = K_plus*sk_kplus_decay + {spikes}"
+
+    def pre_namespace(self, dt_ms: float) -> dict[str, float]:
+        return {"sk_kplus_decay": math.exp(-dt_ms / self.tau_plus)}
+
+    # --- the synapses ------------------------------------------------------------------------
+
+    def reward_code(self, source: str, interval_ms: float) -> str:
+        return f"r = {source}"  # dopamine rate (spikes per ms) until the next control step
+
+    def initialise(self, synapses: Synapses, values: Sequence[str | np.ndarray]) -> None:
+        super().initialise(synapses, values)
+        for s in range(len(values)):
+            setattr(synapses, f"w_{s}", weight_of(f"theta_{s}"))
+        synapses.W = " + ".join(f"w_{s}" for s in range(len(values)))
+
+    def step_code(self, n: int) -> str:
+        """One step: this step's events into c, dopamine into n, then w over the step."""
+        lines = [
+            "n_da = n_da*sk_n_decay + r*sk_dopamine_in",  # shared: runs once, before the rest
+            "c = c + sk_A_plus*(K_plus_pre - n_in_pre)*z_post - sk_A_minus*K_minus*n_in_pre",
+            "K_minus = K_minus*sk_kminus_decay + z_post",  # for the next step: strictly before
+            "dw = sk_lr*c*(n_da*sk_w_n - sk_w_b)",
+        ]
+        lines += [f"w_{s} = clip(w_{s} + dw, sk_Wmin, sk_Wmax)" for s in range(n)]
+        lines += ["W = " + " + ".join(f"w_{s}" for s in range(n)), "c = c*sk_c_decay"]
+        return "\n".join(lines)
+
+    def namespace(self, dt_ms: float) -> dict[str, object]:
+        tau_s = 1.0 / self.tau_c + 1.0 / self.tau_n
+        return {
+            "sk_n_decay": math.exp(-dt_ms / self.tau_n), "sk_dopamine_in": dt_ms / self.tau_n,
+            "sk_kminus_decay": math.exp(-dt_ms / self.tau_minus), "sk_c_decay": math.exp(-dt_ms / self.tau_c),
+            "sk_w_n": -math.expm1(-tau_s * dt_ms) / tau_s, "sk_w_b": self.b * -self.tau_c * math.expm1(-dt_ms / self.tau_c),
+            "sk_A_plus": self.A_plus, "sk_A_minus": self.A_minus, "sk_lr": self.lr,
+            "sk_Wmin": self.Wmin, "sk_Wmax": self.Wmax, "sk_w0": self.w0, "sk_theta0": self.theta0,
+        }  # fmt: skip
+
+    def build_synapses(self, source: NeuronGroup, target: NeuronGroup, *, on_pre: str | None, dt_ms: float,
+                       name: str, n: int = 1, model_extra: str = "") -> Synapses:  # fmt: skip
+        """Synapses source -> target, `n` per pair: the source carries K+ (`pre_code`) and its
+        spike count `n_in`, the target its spike `z`, both of this step."""
+        model = ["c : 1", "K_minus : 1", "W : 1", "r : 1 (shared)", "n_da : 1 (shared)",
+                 *(f"{v}_{s} : 1" for s in range(n) for v in ("theta", "w")), model_extra]  # fmt: skip
+        syn = Synapses(source, target, model="\n".join(filter(None, model)), on_pre=on_pre,
+                       namespace=self.namespace(dt_ms), name=name)  # fmt: skip
+        syn.run_regularly(self.step_code(n), dt=dt_ms * ms, when="groups", order=10, name=f"{name}_step")
+        return syn
