@@ -13,9 +13,11 @@ all synapses. At a step t_k, with the events the synapse sees at t_k:
         clipped to [Wmin, Wmax];   c *= exp(-h/tau_c);  n *= exp(-h/tau_n)
 
 NEST integrates the same closed form between events, so the weights agree to rounding at
-every step (tests/test_rstdp_nest.py runs both on the same spike trains). NEST clips w after
-each segment between events, this rule after each step: they differ only while w sits at
-a bound. Multiple spikes of one input neuron in one step count as coincident spikes.
+every step: tests/test_rstdp_nest.py runs both on the same spike trains (3 s, weights moving
+by 11 and 30) and finds at most 2.5e-14 apart. NEST clips w after each segment between
+events, this rule after each step: they differ only while w sits at a bound. n input spikes
+of one neuron in one step (several DVS events) count as n coincident spikes; NEST counts a
+spike event of multiplicity n once for plasticity.
 
 In closed loop the delivered reward r is the dopamine neurons' rate in spikes per ms: each
 step adds r*h/tau_n to n, so n is r low-passed with tau_n, and b is the baseline dopamine.
@@ -31,7 +33,10 @@ import math
 from collections.abc import Iterator, Sequence
 
 import numpy as np
-from brian2 import NeuronGroup, Synapses, ms
+import pandas as pd
+from brian2 import Network, NeuronGroup, StateMonitor, Synapses, defaultclock, ms
+
+from spore_kit.buffers import ring_buffer_function
 
 from spore_kit.errors import Violation
 from spore_kit.registry import register
@@ -39,7 +44,7 @@ from spore_kit.rules.base import Rule
 from spore_kit.rules.spore import weight_of
 from spore_kit.schema import Schema, finite, nonnegative, ordered, positive
 
-__all__ = ["RStdpRule"]
+__all__ = ["RStdpRule", "probe"]
 
 
 @register("synapse", "rstdp")
@@ -103,8 +108,9 @@ class RStdpRule(Schema, Rule):
         """One step: this step's events into c, dopamine into n, then w over the step."""
         lines = [
             "n_da = n_da*sk_n_decay + r*sk_dopamine_in",  # shared: runs once, before the rest
-            "c = c + sk_A_plus*(K_plus_pre - n_in_pre)*z_post - sk_A_minus*K_minus*n_in_pre",
-            "K_minus = K_minus*sk_kminus_decay + z_post",  # for the next step: strictly before
+            "k_minus = K_minus*sk_kminus_decay",  # K- at t_k, of the post spikes before t_k
+            "c = c + sk_A_plus*(K_plus_pre - n_in_pre)*z_post - sk_A_minus*k_minus*n_in_pre",
+            "K_minus = k_minus + z_post",
             "dw = sk_lr*c*(n_da*sk_w_n - sk_w_b)",
         ]
         lines += [f"w_{s} = clip(w_{s} + dw, sk_Wmin, sk_Wmax)" for s in range(n)]
@@ -131,3 +137,45 @@ class RStdpRule(Schema, Rule):
                        namespace=self.namespace(dt_ms), name=name)  # fmt: skip
         syn.run_regularly(self.step_code(n), dt=dt_ms * ms, when="groups", order=10, name=f"{name}_step")
         return syn
+
+
+def _counts(times_ms: Sequence[float], n_steps: int, dt_ms: float, what: str) -> np.ndarray:
+    counts = np.zeros((n_steps, 1), dtype=np.int32)
+    for t in times_ms:
+        k = int(round(t / dt_ms))
+        if not 0 <= k < n_steps:
+            raise ValueError(f"{what} spike at {t} ms lies outside [0, {n_steps * dt_ms}) ms")
+        counts[k, 0] += 1
+    return counts
+
+
+def probe(pre_ms: Sequence[float], post_ms: Sequence[float], dopamine_ms: Sequence[float], duration_ms: float, *,
+          w_init: float = 1.0, dt_ms: float = 1.0, **params: object) -> pd.DataFrame:  # fmt: skip
+    """Run ONE Brian2 R-STDP synapse open loop on given spike trains; its state at every step.
+
+    The same input group and synapse code as the networks. Times are those at which the
+    synapse sees the events (NEST: a pre spike's stamp, a post spike plus the dendritic delay,
+    a dopamine spike's arrival at the volume transmitter); repeated times are multiple spikes.
+
+    Returns:
+        DataFrame: t_ms (= (k+1)*dt after step k), w and c then, n after the step's dopamine.
+    """
+    from spore_kit.neurons.spike_source import spike_source
+
+    rule = RStdpRule(**params)
+    n_steps = int(round(duration_ms / dt_ms))
+    post = ring_buffer_function("sk_probe_post", _counts(post_ms, n_steps, dt_ms, "post"))
+    dopamine = ring_buffer_function("sk_probe_dopamine", _counts(dopamine_ms, n_steps, dt_ms, "dopamine") / dt_ms)
+    defaultclock.dt = dt_ms * ms
+    pre = spike_source(1, ring_buffer_function("sk_probe_counts", _counts(pre_ms, n_steps, dt_ms, "pre")), rule,
+                       dt_ms, name="sk_probe_pre")  # fmt: skip
+    target = NeuronGroup(1, "z : integer", namespace={"sk_probe_post": post}, name="sk_probe_post_group")
+    target.run_regularly("z = sk_probe_post(0, t_in_timesteps, 1)", when="groups", order=0)
+    syn = rule.build_synapses(pre, target, on_pre=None, dt_ms=dt_ms, name="sk_probe_syn")
+    syn.namespace["sk_probe_dopamine"] = dopamine
+    syn.connect(i=0, j=0)
+    syn.w_0 = w_init
+    syn.run_regularly(rule.reward_code("sk_probe_dopamine(0, t_in_timesteps, 1)", dt_ms), when="groups", order=5)
+    mon = StateMonitor(syn, ["w_0", "c", "n_da"], record=0, when="end")
+    Network(pre, target, syn, mon).run(n_steps * dt_ms * ms, namespace={})
+    return pd.DataFrame({"t_ms": (np.arange(n_steps) + 1) * dt_ms, "w": mon.w_0[0], "c": mon.c[0], "n": mon.n_da[0]})
