@@ -34,7 +34,11 @@ from spore_kit_cli.overrides import check, command_line_overrides
 
 log = logging.getLogger("spore_kit")
 
-store_schemas()
+try:  # at import: sweep workers that unpickle `_main` need the schemas too
+    store_schemas()  # every registered schema, the plugins' included
+    _PLUGIN_ERROR: ConfigError | None = None
+except ConfigError as _err:
+    _PLUGIN_ERROR = _err
 
 
 def _run(cfg: DictConfig, out_dir: str, sweep: bool = False) -> None:
@@ -77,6 +81,9 @@ def _main(cfg: DictConfig) -> None:
 
 def main() -> None:
     """Console entry point: overrides that Hydra cannot compose are refused in spore-kit's form."""
+    if _PLUGIN_ERROR is not None:
+        print(f"spore-kit: {_PLUGIN_ERROR}", file=sys.stderr)
+        sys.exit(2)
     overrides = command_line_overrides(sys.argv[1:])
     bad = check(overrides)
     if bad:

@@ -2,16 +2,26 @@
 
 A module registers its schema class with `@register(group, name)`; the CLI finds every module
 of the package at start-up, so a new rule or task is one new file plus one config file.
+Modules of other packages (plugins) are imported too: those an installed distribution names
+under the entry-point group `spore_kit.plugins` (`[project.entry-points."spore_kit.plugins"]
+my_rules = "my_pkg.my_rules"`), and those listed, comma-separated, in the environment variable
+`SPORE_KIT_PLUGINS` (any importable module, e.g. one on PYTHONPATH). Their config files join
+with `hydra.searchpath`.
 """
 
 from __future__ import annotations
 
 import importlib
+import importlib.metadata
+import os
 import pkgutil
 
-from spore_kit.errors import ConfigError, choice_error
+from spore_kit.errors import ConfigError, Violation, choice_error
 
-__all__ = ["register", "lookup", "registered", "import_all"]
+__all__ = ["register", "lookup", "registered", "import_all", "PLUGIN_GROUP", "PLUGIN_ENV"]
+
+PLUGIN_GROUP = "spore_kit.plugins"  # entry-point group: each entry names a module to import
+PLUGIN_ENV = "SPORE_KIT_PLUGINS"  # comma-separated module names to import
 
 _REGISTRY: dict[str, dict[str, type]] = {}
 
@@ -44,8 +54,21 @@ def lookup(group: str, name: str) -> type:
 
 
 def import_all() -> None:
-    """Import every module of spore_kit so that all `@register` decorators have run."""
+    """Import every module of spore_kit and every plugin module, so that all `@register`
+    decorators have run.
+
+    Raises:
+        ConfigError: a plugin module cannot be imported (naming where it was listed).
+    """
     import spore_kit
 
     for info in pkgutil.walk_packages(spore_kit.__path__, prefix="spore_kit."):
         importlib.import_module(info.name)
+    listed = [(f"entry point {e.name!r} of {e.dist.name if e.dist else '?'}", e.value)
+              for e in importlib.metadata.entry_points(group=PLUGIN_GROUP)]  # fmt: skip
+    listed += [(PLUGIN_ENV, name.strip()) for name in os.environ.get(PLUGIN_ENV, "").split(",") if name.strip()]
+    for where, module in listed:
+        try:
+            importlib.import_module(module)
+        except ImportError as err:
+            raise ConfigError([Violation(where, module, f"cannot be imported ({err})")]) from err
