@@ -83,7 +83,7 @@ def build_config(cfg: DictConfig, choices: dict[str, str]) -> tuple[Run, dict[st
         except ConfigError as err:
             bad.extend(err.violations)
     if not bad:
-        bad = check_compatible(built[""], built["task"], built["encoder"], built["synapse"])
+        bad = check_compatible(built[""], built["task"], built["encoder"], built["synapse"], built["decoder"])
     if bad:
         raise ConfigError(bad)
     run = built.pop("")

@@ -18,8 +18,6 @@ task:
   n_patterns: 2
 encoder:
   window: 1            # one input neuron per rate
-decoder:
-  n_groups: 2
 network:
   n_motor: 20
   synapses_per_pair: 2

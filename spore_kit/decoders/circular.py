@@ -8,10 +8,12 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Iterator
+from typing import ClassVar
 
 import numpy as np
 
 from spore_kit.decoders.activity import Activity
+from spore_kit.decoders.base import DecoderConfig
 from spore_kit.errors import Violation
 from spore_kit.registry import register
 from spore_kit.schema import Schema, nonnegative, positive
@@ -27,8 +29,10 @@ def directions(n_motor: int) -> np.ndarray:
 
 @register("decoder", "circular")
 @dataclasses.dataclass(frozen=True)
-class Circular(Schema):
+class Circular(Schema, DecoderConfig):
     """Configuration of the circular velocity decoder."""
+
+    action: ClassVar[str] = "velocity_xy"
 
     tau_ms: float = 100.0  # low-pass time constant of the motor activities
     gain: float = 1.6  # m/s of velocity per Hz of activity (see conf/decoder/circular.yaml)

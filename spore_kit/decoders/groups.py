@@ -8,9 +8,11 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Iterator
+from typing import ClassVar
 
 import numpy as np
 
+from spore_kit.decoders.base import DecoderConfig
 from spore_kit.errors import Violation
 from spore_kit.registry import register
 from spore_kit.schema import Schema, positive
@@ -20,8 +22,10 @@ __all__ = ["Groups", "GroupsDecoder"]
 
 @register("decoder", "groups")
 @dataclasses.dataclass(frozen=True)
-class Groups(Schema):
+class Groups(Schema, DecoderConfig):
     """Number of readout groups."""
+
+    action: ClassVar[str] = "group_counts"
 
     n_groups: int = 2
 

@@ -13,10 +13,12 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Iterator
+from typing import ClassVar
 
 import numpy as np
 
 from spore_kit.decoders.activity import Activity
+from spore_kit.decoders.base import DecoderConfig
 from spore_kit.errors import Violation, choice_error
 from spore_kit.registry import register
 from spore_kit.schema import Schema, positive
@@ -28,8 +30,10 @@ MODES = ("difference", "ratio")
 
 @register("decoder", "steering")
 @dataclasses.dataclass(frozen=True)
-class Steering(Schema):
+class Steering(Schema, DecoderConfig):
     """Configuration of the steering decoder."""
+
+    action: ClassVar[str] = "steering_deg"
 
     tau_ms: float = 100.0
     mode: str = "difference"

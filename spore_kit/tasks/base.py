@@ -10,13 +10,14 @@ from __future__ import annotations
 
 import abc
 import dataclasses
+from typing import ClassVar
 
 import numpy as np
 import pybullet
 
 from spore_kit.checkpoint import bytes_of, from_bytes
 
-__all__ = ["StepResult", "Task", "bullet_state", "restore_bullet"]
+__all__ = ["StepResult", "Task", "TaskConfig", "bullet_state", "restore_bullet"]
 
 
 def bullet_state(client: int) -> bytes:
@@ -33,10 +34,22 @@ def restore_bullet(client: int, blob: bytes) -> None:
 class StepResult:
     """What one control interval of a task gives back."""
 
-    frame: np.ndarray  # (height, width) float32 gray levels 0..255, at the end of the interval
+    frame: np.ndarray  # (height, width) floats at the end of the interval, for the sensor: a camera's gray
+    # levels 0..255 (float32), or the input rates in Hz that sensor=poisson draws from
     reward: float  # the task's raw reward r(t) for the interval
     counts: dict[str, int]  # task events in the interval, e.g. {"reaches": 1}
     info: dict[str, float]  # ground truth for analysis (positions, errors), not seen by the agent
+
+
+class TaskConfig(abc.ABC):
+    """A task's configuration (a `Schema` registered with `@register("task", name)`)."""
+
+    performance: ClassVar[str]  # the metric its learning curves show (a metrics.parquet metric)
+    action: ClassVar[str]  # the kind of action `step` takes (decoders.base lists the kinds)
+
+    @abc.abstractmethod
+    def build(self) -> "Task":
+        """The task, ready for `reset`."""
 
 
 class Task(abc.ABC):

@@ -48,7 +48,7 @@ import pybullet
 from spore_kit.errors import Violation, choice_error
 from spore_kit.registry import register
 from spore_kit.schema import Schema, positive, within
-from spore_kit.tasks.base import StepResult, Task, bullet_state, restore_bullet
+from spore_kit.tasks.base import StepResult, Task, TaskConfig, bullet_state, restore_bullet
 from spore_kit.tasks.track import Track, TrackGeometry
 from spore_kit.tasks.vehicles import Bicycle, Racecar
 
@@ -60,10 +60,11 @@ RENDERERS = ("tiny", "homography")
 
 @register("task", "lane_following")
 @dataclasses.dataclass(frozen=True)
-class LaneFollowing(Schema):
+class LaneFollowing(Schema, TaskConfig):
     """Configuration of the lane-following task (m, s, degrees)."""
 
     performance: ClassVar[str] = "time_on_lane_s"  # the metric its learning curves show (paper figures)
+    action: ClassVar[str] = "steering_deg"  # what step() takes (decoders/base.py)
 
     track: Track = dataclasses.field(default_factory=Track)
     vehicle: str = "bicycle"

@@ -34,17 +34,18 @@ import numpy as np
 from spore_kit.errors import Violation
 from spore_kit.registry import register
 from spore_kit.schema import Schema, nonnegative, positive
-from spore_kit.tasks.base import StepResult, Task
+from spore_kit.tasks.base import StepResult, Task, TaskConfig
 
 __all__ = ["PatternMatching", "PatternMatchingTask", "pattern_reward"]
 
 
 @register("task", "pattern_matching")
 @dataclasses.dataclass(frozen=True)
-class PatternMatching(Schema):
+class PatternMatching(Schema, TaskConfig):
     """Configuration of the pattern-matching task (rates in Hz, times in s)."""
 
     performance: ClassVar[str] = "reward_mean"  # the raw task reward, mean per bin
+    action: ClassVar[str] = "group_counts"  # what step() takes (decoders/base.py)
 
     n_inputs: int = 50
     n_patterns: int = 2

@@ -51,7 +51,7 @@ import pybullet
 from spore_kit.errors import Violation, choice_error
 from spore_kit.registry import register
 from spore_kit.schema import Schema, nonnegative, positive
-from spore_kit.tasks.base import StepResult, Task, bullet_state, restore_bullet
+from spore_kit.tasks.base import StepResult, Task, TaskConfig, bullet_state, restore_bullet
 
 __all__ = ["Reaching", "ReachingTask", "reaching_reward"]
 
@@ -67,10 +67,11 @@ _BALL_ALBEDO, _GROUND_GRAY = 1.0, 71.0
 
 @register("task", "reaching")
 @dataclasses.dataclass(frozen=True)
-class Reaching(Schema):
+class Reaching(Schema, TaskConfig):
     """Configuration of the reaching task (lengths in m, angles in degrees)."""
 
     performance: ClassVar[str] = "reaches"  # the metric its learning curves show (paper figures)
+    action: ClassVar[str] = "velocity_xy"  # what step() takes (decoders/base.py)
 
     arena_m: float = 20.0
     wall_height_m: float = 4.0

@@ -1,0 +1,28 @@
+"""The contract of the decoder group: motor spikes of one control interval -> the task's action.
+
+A decoder's config (a `Schema` registered with `@register("decoder", name)`) subclasses
+`DecoderConfig`: it names the kind of `action` it produces, which must equal the task's
+(`tasks.base.TaskConfig.action`; checked before anything is built), and `build(n_motor, dt_s,
+steps)` returns the decoder, whose `decode(spikes)` takes the interval's motor spikes
+(steps, n_motor) and returns the action (a numpy array) the task holds for the next interval.
+
+Action kinds so far: "velocity_xy" (vx, vy in m/s), "steering_deg" (one angle, positive turns
+left), "group_counts" (spikes per readout group).
+"""
+
+from __future__ import annotations
+
+import abc
+from typing import ClassVar
+
+__all__ = ["DecoderConfig"]
+
+
+class DecoderConfig(abc.ABC):
+    """A decoder's configuration (see the module docstring)."""
+
+    action: ClassVar[str]  # the kind of action it produces
+
+    @abc.abstractmethod
+    def build(self, n_motor: int, dt_s: float, steps: int):
+        """The decoder for `n_motor` neurons, network step `dt_s`, `steps` steps per interval."""

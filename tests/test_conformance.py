@@ -1,0 +1,108 @@
+"""Every registered option of every config group meets its group's contract (the `base.py` of
+its package), on the real simulators: tasks, sensors, encoders, decoders and policies here,
+rules in tests/test_rules.py."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from spore_kit.compose import compose
+from spore_kit.decoders.base import DecoderConfig
+from spore_kit.errors import ConfigError
+from spore_kit.registry import import_all, registered
+from spore_kit.schema import Schema
+from spore_kit.sensors.base import Events, Sensor
+from spore_kit.tasks.base import StepResult, Task, TaskConfig
+
+import_all()
+REGISTRY = registered()
+TASKS = sorted(REGISTRY["task"])
+# the task whose action kind each decoder produces
+TASK_OF_ACTION = {REGISTRY["task"][t].action: t for t in TASKS}
+
+
+def _options(group):
+    return sorted(REGISTRY[group])
+
+
+@pytest.mark.parametrize("group", sorted(REGISTRY))
+def test_every_option_is_a_schema_whose_defaults_are_valid_or_name_what_is_missing(group):
+    for name, cls in REGISTRY[group].items():
+        assert issubclass(cls, Schema), f"{group}={name}"
+        try:
+            cfg = cls()
+        except ConfigError as err:  # an option with a required input (policy=file: path)
+            fields = {f.name for f in dataclasses.fields(cls)}
+            assert {v[0] for v in err.violations} <= fields, f"{group}={name}: {err}"
+            continue
+        assert not list(cfg.check()), f"{group}={name}: its defaults break its own rules"
+
+
+@pytest.mark.parametrize("task", TASKS)
+def test_every_task_builds_resets_and_steps_with_its_decoders_action(task):
+    run, groups = compose([f"task={task}"])
+    cfg = groups["task"]
+    assert isinstance(cfg, TaskConfig) and cfg.action == groups["decoder"].action
+    env = cfg.build()
+    try:
+        assert isinstance(env, Task)
+        frame = env.reset(np.random.default_rng(0))
+        assert frame.shape == env.frame_shape and np.issubdtype(frame.dtype, np.floating)
+        decoder = groups["decoder"].build(groups["network"].n_motor, run.dt * 1e-3, int(run.control_dt / run.dt))
+        action = decoder.decode(np.zeros((int(run.control_dt / run.dt), groups["network"].n_motor), np.int32))
+        result = env.step(action, run.control_dt * 1e-3)
+        assert isinstance(result, StepResult) and result.frame.shape == env.frame_shape
+        assert np.isfinite(result.reward) and set(result.counts) == set(env.count_names)
+        # the learning curves' metric is one the tables will hold
+        assert cfg.performance in {*env.count_names, *env.bin_metrics(), "reward_mean"}
+        state = env.state()
+        after = env.step(action, run.control_dt * 1e-3)
+        env.restore(state)
+        again = env.step(action, run.control_dt * 1e-3)
+        np.testing.assert_array_equal(after.frame, again.frame)  # state/restore continue exactly
+    finally:
+        env.close()
+
+
+@pytest.mark.parametrize("decoder", _options("decoder"))
+def test_every_decoder_drives_the_task_of_its_action_and_no_other(decoder):
+    cls = REGISTRY["decoder"][decoder]
+    assert issubclass(cls, DecoderConfig) and cls.action in TASK_OF_ACTION, f"no task takes {cls.action}"
+    compose([f"task={TASK_OF_ACTION[cls.action]}", f"decoder={decoder}"])
+    for task in TASKS:
+        if REGISTRY["task"][task].action != cls.action:
+            with pytest.raises(ConfigError, match=f"decoder='{decoder}': gives {cls.action} actions"):
+                compose([f"task={task}", f"decoder={decoder}"])
+
+
+@pytest.mark.parametrize("sensor", _options("sensor"))
+def test_every_sensor_turns_frames_into_events(sensor):
+    task = "pattern_matching" if sensor == "poisson" else "reaching"
+    run, groups = compose([f"task={task}", f"sensor={sensor}"])
+    env = groups["task"].build()
+    try:
+        camera = groups["sensor"].build()
+        assert isinstance(camera, Sensor)
+        rng = np.random.default_rng(1)
+        camera.reset(env.reset(rng), rng)
+        coder = groups["encoder"].build(env.frame_shape)
+        steps = int(run.control_dt / run.dt)
+        counts = np.zeros((steps, coder.n_neurons), np.int32)
+        decoder = groups["decoder"].build(groups["network"].n_motor, run.dt * 1e-3, steps)
+        total = 0
+        for k in range(50):
+            action = decoder.decode((rng.random((steps, groups["network"].n_motor)) < 0.3).astype(np.int32))
+            t0 = k * run.control_dt * 1e-3
+            events = camera.events(env.step(action, run.control_dt * 1e-3).frame, t0, t0 + run.control_dt * 1e-3)
+            assert isinstance(events, Events)
+            if len(events):
+                assert (events.t_s >= t0 - 1e-12).all() and (events.t_s <= t0 + run.control_dt * 1e-3 + 1e-12).all()
+            coder.encode(events, t0, run.dt * 1e-3, counts)  # every encoder of the task takes them
+            assert (counts >= 0).all() and (counts.sum() > 0) == (len(events) > 0)  # spikes iff events
+            total += len(events)
+        assert total > 0
+    finally:
+        env.close()
