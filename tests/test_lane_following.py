@@ -93,7 +93,7 @@ def test_leaving_the_track_resets_to_the_start(lane):
 
 def test_time_on_lane_is_the_mean_episode(lane):
     lane.step(np.array([0.0]), 1.0)
-    assert lane.bin_metrics() == {"time_on_lane_s": pytest.approx(1.0)}  # none ended: the running one
+    assert lane.bin_metrics()["time_on_lane_s"] == pytest.approx(1.0)  # none ended: the running one
     lengths = []
     for _ in range(2):
         t = 0.0
@@ -104,6 +104,20 @@ def test_time_on_lane_is_the_mean_episode(lane):
         lengths.append(t)
     lengths[0] += 1.0  # the first episode began with the straight second
     assert lane.bin_metrics()["time_on_lane_s"] == pytest.approx(np.mean(lengths))
+
+
+def test_distance_on_lane_counts_only_driving_along_the_lane(lane):
+    """Following the lane gives speed x time; circling on the road gives ~0, backwards < 0."""
+    speed = lane.cfg.speed_mps
+    for _ in range(100):
+        lane.step(np.array([0.0]), 0.01)  # 1 s straight ahead, along the start's straight
+    assert lane.bin_metrics()["distance_on_lane_m"] == pytest.approx(speed * 1.0, rel=1e-6)
+    x, y, yaw = lane.vehicle.pose
+    lane.vehicle.reset(x, y, yaw + np.pi)  # turned round where it is, on the straight
+    for _ in range(50):
+        assert not lane.step(np.array([0.0]), 0.01).counts["resets"]
+    # the running episode: 1 s forward, then 0.5 s back along the same straight
+    assert lane.bin_metrics()["distance_on_lane_m"] == pytest.approx(speed * 0.5, rel=1e-6)
 
 
 def test_straight_drive_gives_events_only_while_moving(lane):

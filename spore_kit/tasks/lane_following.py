@@ -130,7 +130,8 @@ class LaneFollowingTask(Task):
                                  (1 - 2 * (rows + 0.5) / cfg.height) * tan_v]  # fmt: skip
         self._grass = float(self.texture_gray[0, 0])
         self.on_lane_s = 0.0  # time since the last reset
-        self.episodes: list[float] = []  # lane episodes ended in the current bin
+        self.episodes: list[tuple[float, float]] = []  # (time, distance) of the lane episodes ended in the bin
+        self.s, self.episode_m = 0.0, 0.0  # arc length now; driven along it since the last reset
 
     def _ground(self) -> None:
         """A textured ground quad with the road drawn on it (plus a collision plane)."""
@@ -164,11 +165,15 @@ class LaneFollowingTask(Task):
 
     def errors(self) -> tuple[float, float, float]:
         """(d_err m signed, beta_err deg signed, lateral offset from the centre line m)."""
+        return self._on_track()[1:]
+
+    def _on_track(self) -> tuple[float, float, float, float]:
+        """(arc length s m along the centre line, then `errors()`), of the car's pose."""
         x, y, yaw = self.vehicle.pose
-        _, lateral, heading = self.geometry.project_point(float(x), float(y))
+        s, lateral, heading = self.geometry.project_point(float(x), float(y))
         d_err = lateral + self.cfg.track.lane_width_m / 2  # the right lane's centre is at -w/2
         beta = math.degrees(math.remainder(yaw - heading, 2 * math.pi))
-        return d_err, beta, lateral
+        return s, d_err, beta, lateral
 
     def ground_offsets(self, rows: np.ndarray, cols: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Where pixels (rows, cols) see the ground in the car's frame: (ahead m, left m)."""
@@ -245,40 +250,51 @@ class LaneFollowingTask(Task):
     def reset(self, rng: np.random.Generator) -> np.ndarray:
         self.rng = rng  # the start is fixed: the task draws nothing
         self.vehicle.reset(*self.start_pose())
-        self.on_lane_s = 0.0
+        self.on_lane_s, self.episode_m = 0.0, 0.0
+        self.s = self._on_track()[0]
         return self.render()
 
     def step(self, action: np.ndarray, duration_s: float) -> StepResult:
         steer_deg = float(np.asarray(action).reshape(-1)[0])
         self.vehicle.drive(math.radians(steer_deg), duration_s)
         self.on_lane_s += duration_s
-        d_err, beta, lateral = self.errors()
+        s, d_err, beta, lateral = self._on_track()
+        self.episode_m += math.remainder(s - self.s, self.geometry.length)  # the closed track's wrap
+        self.s = s
         reward = lane_reward(beta, d_err)
         off = abs(lateral) > self.cfg.track.lane_width_m
         if off:
-            self.episodes.append(self.on_lane_s)
+            self.episodes.append((self.on_lane_s, self.episode_m))
             self.vehicle.reset(*self.start_pose())
-            self.on_lane_s = 0.0
+            self.on_lane_s, self.episode_m = 0.0, 0.0
+            self.s = self._on_track()[0]  # the jump back to the start is no progress
         info = {"d_err_m": d_err, "beta_err_deg": beta, "steer_deg": steer_deg}
         return StepResult(self.render(), reward, {"resets": int(off)}, info)
 
     def bin_metrics(self) -> dict[str, float]:
-        """time_on_lane_s: mean length of the lane episodes that ended in the bin; if none
-        ended, the length of the running one so far (a lower bound)."""
-        value = float(np.mean(self.episodes)) if self.episodes else self.on_lane_s
+        """Means over the lane episodes (start to reset) that ended in the bin; if none ended,
+        the running one's values so far (lower bounds):
+        time_on_lane_s: the episodes' length (the paper's measure);
+        distance_on_lane_m: the distance driven along the centre line in the lane's direction
+            per episode, which staying on the road without following the lane cannot raise
+            (~0 when circling, < 0 when driving it backwards; time x speed when following)."""
+        ended = np.array(self.episodes).reshape(-1, 2)
+        time_s, distance_m = ended.mean(axis=0) if len(ended) else (self.on_lane_s, self.episode_m)
         self.episodes = []
-        return {"time_on_lane_s": value}
+        return {"time_on_lane_s": float(time_s), "distance_on_lane_m": float(distance_m)}
 
     def state(self) -> dict:
         # the bicycle's pose lives in Python, the racecar's in pybullet
         return {"bullet": bullet_state(self.client), "pose": np.array(self.vehicle.pose),
-                "on_lane_s": self.on_lane_s, "episodes": list(self.episodes), "rng": self.rng}  # fmt: skip
+                "on_lane_s": self.on_lane_s, "episodes": list(self.episodes), "rng": self.rng,
+                "track_s": (self.s, self.episode_m)}  # fmt: skip
 
     def restore(self, state: dict) -> None:
         restore_bullet(self.client, state["bullet"])
         if isinstance(self.vehicle, Bicycle):
             self.vehicle.pose = state["pose"]
         self.on_lane_s, self.episodes, self.rng = state["on_lane_s"], state["episodes"], state["rng"]
+        self.s, self.episode_m = state["track_s"]
 
     def close(self) -> None:
         if self.client is not None and pybullet.isConnected(self.client):
