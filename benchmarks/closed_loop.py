@@ -56,8 +56,8 @@ def network_alone(task: str, seconds: float) -> float:
     import brian2
     from brian2 import Network, defaultclock, ms, second
 
-    from spore_kit import backend, standalone
-    from spore_kit.buffers import SharedArrays
+    from spore_kit.runtime import backend, standalone
+    from spore_kit.runtime.buffers import SharedArrays
     from spore_kit.network import PlasticNetwork
 
     run, groups = compose(task, [])
@@ -81,8 +81,15 @@ def network_alone(task: str, seconds: float) -> float:
         shared.close()
 
 
-def environment_alone(task: str, seconds: float) -> float:
-    """Task, DVS, encoder and decoder for `seconds`, motor spikes drawn at 20 Hz."""
+PARTS = ("decoder", "task", "sensor", "encoder")
+
+
+def environment_parts(task: str, seconds: float) -> dict[str, float]:
+    """CPU microseconds per control step of the decoder, the task (physics, rendering), the
+    sensor and the encoder for `seconds`, motor spikes drawn at 20 Hz; and events per step.
+
+    CPU time of this process (time.process_time), so that another job on the machine changes
+    the figures less than it changes wall time."""
     run, groups = compose(task, [])
     env = groups["task"].build()
     try:
@@ -96,14 +103,30 @@ def environment_alone(task: str, seconds: float) -> float:
         interval = run.control_dt * 1e-3
         n = int(round(seconds / interval))
         spikes = (rng.random((n, slots, groups["network"].n_motor)) < 0.02).astype(np.int32)
-        t0 = time.perf_counter()
+        total, events, clock = dict.fromkeys(PARTS, 0.0), 0, time.process_time
         for step in range(n):
-            result = env.step(decoder.decode(spikes[step]), interval)
-            events = camera.events(result.frame, step * interval, (step + 1) * interval)
-            coder.encode(events, step * interval, run.dt * 1e-3, counts)
-        return seconds / (time.perf_counter() - t0)
+            t0 = clock()
+            action = decoder.decode(spikes[step])
+            t1 = clock()
+            frame = env.step(action, interval).frame
+            t2 = clock()
+            ev = camera.events(frame, step * interval, (step + 1) * interval)
+            t3 = clock()
+            coder.encode(ev, step * interval, run.dt * 1e-3, counts)
+            t4 = clock()
+            for key, spent in zip(PARTS, (t1 - t0, t2 - t1, t3 - t2, t4 - t3)):
+                total[key] += spent
+            events += len(ev)
+        return {**{key: value / n * 1e6 for key, value in total.items()}, "events_per_step": events / n}
     finally:
         env.close()
+
+
+def environment_alone(task: str, seconds: float) -> float:
+    """Real-time factor of task, DVS, encoder and decoder together (`environment_parts`)."""
+    parts = environment_parts(task, seconds)
+    interval_us = compose(task, [])[0].control_dt * 1e3
+    return interval_us / sum(parts[key] for key in PARTS)
 
 
 def nest_baseline(task: str, seconds: float) -> float | None:

@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from spore_kit.tables import PartedTable, write_table
+from spore_kit.runtime.tables import PartedTable, write_table
 
 METRICS_PER_BIN = 14  # rows of metrics.parquet per bin (reaching, with the rule's diagnostics)
 

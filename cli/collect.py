@@ -25,7 +25,7 @@ import yaml
 
 from spore_kit.plots import spread_times
 from spore_kit.sweeps import JOBS, SNAPSHOTS, hydra_choices
-from spore_kit.tables import at_times, write_table, write_text
+from spore_kit.runtime.tables import at_times, write_table, write_text
 from spore_kit_cli import jobs
 
 __all__ = ["collect", "collect_into", "main"]

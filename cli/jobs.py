@@ -7,7 +7,7 @@ import json
 import traceback
 from pathlib import Path
 
-from spore_kit.tables import write_text
+from spore_kit.runtime.tables import write_text
 
 __all__ = ["DONE", "FAILED", "finished", "mark_done", "mark_failed", "status"]
 

@@ -24,7 +24,7 @@ from hydra.core.hydra_config import HydraConfig
 from hydra.types import RunMode
 from omegaconf import DictConfig
 
-from spore_kit.checkpoint import CheckpointError
+from spore_kit.runtime.checkpoint import CheckpointError
 from spore_kit.errors import ConfigError, Violation
 from spore_kit.experiment import run_experiment
 from spore_kit_cli import jobs

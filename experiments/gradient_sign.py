@@ -26,7 +26,7 @@ import pandas as pd
 
 from spore_kit.decoders.circular import directions
 from spore_kit.experiment import run_experiment
-from spore_kit.tables import write_table, write_text
+from spore_kit.runtime.tables import write_table, write_text
 from spore_kit.compose import compose
 
 BASE = ["task=reaching", "synapse.cp=0", "reward_norm_tau=750", "device=standalone", "progress=false"]

@@ -27,8 +27,8 @@ import brian2
 from brian2 import defaultclock, ms, network_operation, second
 from tqdm import tqdm
 
-from spore_kit import backend, standalone
-from spore_kit.checkpoint import restore_runtime, runtime_state
+from spore_kit.runtime import backend, standalone
+from spore_kit.runtime.checkpoint import restore_runtime, runtime_state
 from spore_kit.errors import BackendError, NumericalError
 from spore_kit.metrics import BinnedMetrics
 from spore_kit.network import PlasticNetwork

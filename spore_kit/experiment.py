@@ -21,11 +21,11 @@ from pathlib import Path
 import brian2
 import numpy as np
 
-from spore_kit import backend
+from spore_kit.runtime import backend
 from spore_kit.registry import registered
-from spore_kit.buffers import SharedArrays
-from spore_kit.cache import cache_root, locked_slot
-from spore_kit.checkpoint import Checkpoint
+from spore_kit.runtime.buffers import SharedArrays
+from spore_kit.runtime.cache import cache_root, locked_slot
+from spore_kit.runtime.checkpoint import Checkpoint
 from spore_kit.closed_loop import ClosedLoop
 from spore_kit.errors import ConfigError, NumericalError, Violation, choice_error
 from spore_kit.network import FeedforwardNetwork, PlasticNetwork
@@ -34,7 +34,7 @@ from spore_kit.policies.base import Policy, PolicyContext
 from spore_kit.policies.learn import Learn
 from spore_kit.rules.base import Rule
 from spore_kit.schema import Schema, is_multiple, nonnegative, positive
-from spore_kit.tables import PartedTable, clear_interrupted_writes, write_table, write_text
+from spore_kit.runtime.tables import PartedTable, clear_interrupted_writes, write_table, write_text
 from spore_kit.video import VideoRecorder
 
 __all__ = ["Run", "run_experiment"]

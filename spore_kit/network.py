@@ -24,7 +24,7 @@ from collections.abc import Iterator
 import numpy as np
 from brian2 import Hz, Network, NeuronGroup, PoissonGroup, Synapses, ms
 
-from spore_kit.buffers import SharedArrays
+from spore_kit.runtime.buffers import SharedArrays
 from spore_kit.errors import Violation
 from spore_kit.neurons.poisson_dbl_exp import PoissonDblExp
 from spore_kit.neurons.spike_source import spike_source

@@ -16,7 +16,7 @@ from pathlib import Path
 import pandas as pd
 
 from spore_kit.sweeps import SNAPSHOTS, load_sweep, mean_sem
-from spore_kit.tables import at_times
+from spore_kit.runtime.tables import at_times
 
 __all__ = ["PaperNumber", "KAISER2019", "measure", "compare", "markdown"]
 

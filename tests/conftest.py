@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from spore_kit import backend
+from spore_kit.runtime import backend
 from spore_kit.compose import compose
 
 # statistical checks on both devices: the runtime (Cython) variant compiles for a minute and

@@ -9,7 +9,7 @@ from pathlib import Path
 import brian2
 import pytest
 
-from spore_kit import backend
+from spore_kit.runtime import backend
 from spore_kit.errors import BackendError
 
 ROOT = Path(__file__).resolve().parents[1]

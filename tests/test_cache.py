@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import os
 
-from spore_kit.cache import locked_slot
+from spore_kit.runtime.cache import locked_slot
 
 
 def _fill(directory, name, text, mtime):

@@ -14,7 +14,7 @@ import pandas as pd
 import pytest
 
 from conftest import BOTH_DEVICES
-from spore_kit.checkpoint import CheckpointError
+from spore_kit.runtime.checkpoint import CheckpointError
 from spore_kit.errors import ConfigError
 from spore_kit.experiment import run_experiment
 

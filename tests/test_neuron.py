@@ -9,7 +9,7 @@ import pytest
 from brian2 import Network, SpikeMonitor, StateMonitor, Synapses, defaultclock, ms
 
 from conftest import BOTH_DEVICES
-from spore_kit.buffers import ring_buffer_function
+from spore_kit.runtime.buffers import ring_buffer_function
 from spore_kit.neurons.poisson_dbl_exp import PoissonDblExp
 from spore_kit.neurons.spike_source import spike_source
 from spore_kit.rules.spore import SporeRule

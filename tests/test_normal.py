@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from brian2 import Network, NeuronGroup, ms
 
-from spore_kit.normal import sk_randn
+from spore_kit.runtime.normal import sk_randn
 
 N = 400_000
 

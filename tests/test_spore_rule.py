@@ -9,7 +9,7 @@ import pytest
 from brian2 import Network, NeuronGroup, StateMonitor, defaultclock, ms
 
 from conftest import BOTH_DEVICES
-from spore_kit.buffers import SharedArrays
+from spore_kit.runtime.buffers import SharedArrays
 from spore_kit.errors import ConfigError
 from spore_kit.neurons.spike_source import spike_source
 from spore_kit.rules.spore import SporeRule, probe

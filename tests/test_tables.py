@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from spore_kit.tables import PartedTable, at_times, write_table
+from spore_kit.runtime.tables import PartedTable, at_times, write_table
 
 
 def _block(t: float, n: int = 4) -> pd.DataFrame:

@@ -7,9 +7,12 @@ presynaptic trace (for SPORE the PSP trace y).
 
 from __future__ import annotations
 
-from brian2 import Function, NeuronGroup, ms
+from collections.abc import Sequence
 
-__all__ = ["spike_source"]
+import numpy as np
+from brian2 import Function, NeuronGroup, defaultclock, ms
+
+__all__ = ["spike_source", "spike_counts", "single_synapse"]
 
 
 def spike_source(n: int, counts: Function, rule, dt_ms: float, name: str) -> NeuronGroup:
@@ -34,3 +37,43 @@ def spike_source(n: int, counts: Function, rule, dt_ms: float, name: str) -> Neu
     code = "n_in = sk_counts(i, t_in_timesteps, N)\n" + rule.pre_code("n_in")
     group.run_regularly(code, dt=dt_ms * ms, when="groups", order=-10, name=f"{name}_step")
     return group
+
+
+def spike_counts(times_ms: Sequence[float], n_steps: int, dt_ms: float, what: str = "pre") -> np.ndarray:
+    """Spike times (ms) as counts (n_steps, 1) per step k = round(t/dt); repeats add up.
+
+    Raises:
+        ValueError: a time outside [0, n_steps*dt), naming `what` spike it is.
+    """
+    counts = np.zeros((n_steps, 1), dtype=np.int32)
+    for t in times_ms:
+        k = int(round(t / dt_ms))
+        if not 0 <= k < n_steps:
+            raise ValueError(f"{what} spike at {t} ms lies outside [0, {n_steps * dt_ms:g}) ms")
+        counts[k, 0] += 1
+    return counts
+
+
+def single_synapse(rule, pre_counts: np.ndarray, post_variable: str, post_values: np.ndarray,
+                   reward_values: np.ndarray, dt_ms: float) -> tuple[NeuronGroup, NeuronGroup, object]:  # fmt: skip
+    """One synapse of `rule` open loop, for the rules' probes: an input neuron driven by
+    `pre_counts` (n_steps, 1), a target whose `post_variable` ("bap : 1", "z : integer") takes
+    `post_values[k]` in step k, and the reward `reward_values[k]` handed over every step.
+
+    Returns:
+        (pre, target, synapses), connected, not yet in a Network; set the synapse's state next.
+    """
+    from spore_kit.runtime.buffers import ring_buffer_function
+
+    name = post_variable.split(":")[0].strip()
+    post = ring_buffer_function("sk_probe_post", post_values)
+    reward = ring_buffer_function("sk_probe_reward", reward_values)
+    defaultclock.dt = dt_ms * ms
+    pre = spike_source(1, ring_buffer_function("sk_probe_counts", pre_counts), rule, dt_ms, name="sk_probe_pre")
+    target = NeuronGroup(1, post_variable, namespace={"sk_probe_post": post}, name="sk_probe_post_group")
+    target.run_regularly(f"{name} = sk_probe_post(0, t_in_timesteps, 1)", when="groups", order=0)
+    syn = rule.build_synapses(pre, target, on_pre=None, dt_ms=dt_ms, name="sk_probe_syn")
+    syn.namespace["sk_probe_reward"] = reward
+    syn.connect(i=0, j=0)
+    syn.run_regularly(rule.reward_code("sk_probe_reward(0, t_in_timesteps, 1)", dt_ms), when="groups", order=5)
+    return pre, target, syn

@@ -34,9 +34,8 @@ from collections.abc import Iterator, Sequence
 
 import numpy as np
 import pandas as pd
-from brian2 import Network, NeuronGroup, StateMonitor, Synapses, defaultclock, ms
+from brian2 import Network, NeuronGroup, StateMonitor, Synapses, ms
 
-from spore_kit.buffers import ring_buffer_function
 
 from spore_kit.errors import Violation
 from spore_kit.registry import register
@@ -139,16 +138,6 @@ class RStdpRule(Schema, Rule):
         return syn
 
 
-def _counts(times_ms: Sequence[float], n_steps: int, dt_ms: float, what: str) -> np.ndarray:
-    counts = np.zeros((n_steps, 1), dtype=np.int32)
-    for t in times_ms:
-        k = int(round(t / dt_ms))
-        if not 0 <= k < n_steps:
-            raise ValueError(f"{what} spike at {t} ms lies outside [0, {n_steps * dt_ms}) ms")
-        counts[k, 0] += 1
-    return counts
-
-
 def probe(pre_ms: Sequence[float], post_ms: Sequence[float], dopamine_ms: Sequence[float], duration_ms: float, *,
           w_init: float = 1.0, dt_ms: float = 1.0, **params: object) -> pd.DataFrame:  # fmt: skip
     """Run ONE Brian2 R-STDP synapse open loop on given spike trains; its state at every step.
@@ -160,22 +149,14 @@ def probe(pre_ms: Sequence[float], post_ms: Sequence[float], dopamine_ms: Sequen
     Returns:
         DataFrame: t_ms (= (k+1)*dt after step k), w and c then, n after the step's dopamine.
     """
-    from spore_kit.neurons.spike_source import spike_source
+    from spore_kit.neurons.spike_source import single_synapse, spike_counts
 
     rule = RStdpRule(**params)
     n_steps = int(round(duration_ms / dt_ms))
-    post = ring_buffer_function("sk_probe_post", _counts(post_ms, n_steps, dt_ms, "post"))
-    dopamine = ring_buffer_function("sk_probe_dopamine", _counts(dopamine_ms, n_steps, dt_ms, "dopamine") / dt_ms)
-    defaultclock.dt = dt_ms * ms
-    pre = spike_source(1, ring_buffer_function("sk_probe_counts", _counts(pre_ms, n_steps, dt_ms, "pre")), rule,
-                       dt_ms, name="sk_probe_pre")  # fmt: skip
-    target = NeuronGroup(1, "z : integer", namespace={"sk_probe_post": post}, name="sk_probe_post_group")
-    target.run_regularly("z = sk_probe_post(0, t_in_timesteps, 1)", when="groups", order=0)
-    syn = rule.build_synapses(pre, target, on_pre=None, dt_ms=dt_ms, name="sk_probe_syn")
-    syn.namespace["sk_probe_dopamine"] = dopamine
-    syn.connect(i=0, j=0)
+    dopamine_rate = spike_counts(dopamine_ms, n_steps, dt_ms, "dopamine") / dt_ms  # the reward input: spikes per ms
+    pre, target, syn = single_synapse(rule, spike_counts(pre_ms, n_steps, dt_ms, "pre"), "z : integer",
+                                      spike_counts(post_ms, n_steps, dt_ms, "post"), dopamine_rate, dt_ms)  # fmt: skip
     syn.w_0 = w_init
-    syn.run_regularly(rule.reward_code("sk_probe_dopamine(0, t_in_timesteps, 1)", dt_ms), when="groups", order=5)
     mon = StateMonitor(syn, ["w_0", "c", "n_da"], record=0, when="end")
     Network(pre, target, syn, mon).run(n_steps * dt_ms * ms, namespace={})
     return pd.DataFrame({"t_ms": (np.arange(n_steps) + 1) * dt_ms, "w": mon.w_0[0], "c": mon.c[0], "n": mon.n_da[0]})

@@ -40,11 +40,10 @@ from collections.abc import Callable, Iterator, Sequence
 
 import numpy as np
 import pandas as pd
-from brian2 import Network, NeuronGroup, StateMonitor, Synapses, defaultclock, ms, second
+from brian2 import Network, NeuronGroup, StateMonitor, Synapses, ms, second
 
-from spore_kit.buffers import ring_buffer_function
 from spore_kit.errors import Violation
-from spore_kit.normal import sk_randn
+from spore_kit.runtime.normal import sk_randn
 from spore_kit.registry import register
 from spore_kit.rules.base import Rule
 from spore_kit.schema import Schema, nonnegative, ordered, positive, finite
@@ -348,28 +347,14 @@ def probe(
         DataFrame with one row per weight update: t_ms, theta, w, e, g and the rule's
         counters (`SporeRule.counters`) after it.
     """
-    from spore_kit.neurons.spike_source import spike_source
+    from spore_kit.neurons.spike_source import single_synapse, spike_counts
 
     rule = SporeRule(**params)
     n_steps = int(round(duration_ms / dt_ms))
-    counts = np.zeros((n_steps, 1), dtype=np.int32)
-    for t in pre_spikes_ms:
-        k = int(round(t / dt_ms))
-        if not 0 <= k < n_steps:
-            raise ValueError(f"pre spike at {t} ms lies outside [0, {duration_ms}) ms")
-        counts[k, 0] += 1
-    post = ring_buffer_function("sk_probe_post", _per_step(post_trace, n_steps, "post_trace"))
-    rew = ring_buffer_function("sk_probe_reward", _per_step(reward, n_steps, "reward"))
-
-    defaultclock.dt = dt_ms * ms
-    pre = spike_source(1, ring_buffer_function("sk_probe_counts", counts), rule, dt_ms, name="sk_probe_pre")
-    target = NeuronGroup(1, "bap : 1", namespace={"sk_probe_post": post}, name="sk_probe_post_group")
-    target.run_regularly("bap = sk_probe_post(0, t_in_timesteps, 1)", when="groups", order=0)
-    syn = rule.build_synapses(pre, target, on_pre=None, dt_ms=dt_ms, name="sk_probe_syn")
-    syn.namespace["sk_probe_reward"] = rew
-    syn.connect(i=0, j=0)
+    pre, target, syn = single_synapse(rule, spike_counts(pre_spikes_ms, n_steps, dt_ms), "bap : 1",
+                                      _per_step(post_trace, n_steps, "post_trace"),
+                                      _per_step(reward, n_steps, "reward"), dt_ms)  # fmt: skip
     syn.theta_0 = theta_init
-    syn.run_regularly(rule.reward_code("sk_probe_reward(0, t_in_timesteps, 1)", dt_ms), when="groups", order=5)
     names = ["theta_0", "w_0", "e0_0", "g0_0", *rule.counters]
     mon = StateMonitor(syn, names, record=0, dt=rule.T_u * ms, when="start", order=1)
     net = Network(pre, target, syn, mon)

@@ -15,7 +15,7 @@ from typing import ClassVar
 import numpy as np
 import pybullet
 
-from spore_kit.checkpoint import bytes_of, from_bytes
+from spore_kit.runtime.checkpoint import bytes_of, from_bytes
 
 __all__ = ["StepResult", "Task", "TaskConfig", "bullet_state", "restore_bullet"]
 

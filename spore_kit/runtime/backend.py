@@ -17,7 +17,7 @@ import sysconfig
 import brian2
 from brian2.devices.device import RuntimeDevice
 
-from spore_kit import standalone
+from spore_kit.runtime import standalone
 from spore_kit.errors import BackendError
 
 __all__ = ["configure", "require_runtime_device", "use_device", "standalone_dir", "build_standalone"]
@@ -87,7 +87,7 @@ def use_device(name: str, directory: str | None = None):
     brian2.set_device("cpp_standalone", directory=directory, build_on_run=False)
     cpp = brian2.prefs.codegen.cpp
     saved = list(cpp.extra_compile_args_gcc), list(cpp.extra_link_args)
-    # linked as a shared library that runs in this process (spore_kit.standalone)
+    # linked as a shared library that runs in this process (spore_kit.runtime.standalone)
     cpp.extra_compile_args_gcc = saved[0] + standalone.COMPILE_ARGS
     cpp.extra_link_args = saved[1] + standalone.LINK_ARGS
     brian2.prefs.devices.cpp_standalone.extra_make_args_unix = [f"-j{os.cpu_count() or 1}"]

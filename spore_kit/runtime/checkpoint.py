@@ -24,7 +24,7 @@ import numpy as np
 from brian2.codegen.generators.cython_generator import _BUFFER_SIZE
 
 from spore_kit.errors import Error
-from spore_kit.tables import replacing
+from spore_kit.runtime.tables import replacing
 
 __all__ = ["Checkpoint", "CheckpointError", "bytes_of", "from_bytes", "runtime_state", "restore_runtime"]
 

@@ -25,7 +25,7 @@ import brian2
 from brian2 import Function, NeuronGroup, implementation, ms
 
 from spore_kit.errors import BackendError
-from spore_kit.library_state import LibraryState
+from spore_kit.runtime.library_state import LibraryState
 
 __all__ = ["controller", "run_library", "LINK_ARGS", "COMPILE_ARGS"]
 
