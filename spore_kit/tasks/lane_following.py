@@ -259,7 +259,8 @@ class LaneFollowingTask(Task):
         self.vehicle.drive(math.radians(steer_deg), duration_s)
         self.on_lane_s += duration_s
         s, d_err, beta, lateral = self._on_track()
-        self.episode_m += math.remainder(s - self.s, self.geometry.length)  # the closed track's wrap
+        if -self.cfg.track.lane_width_m <= lateral <= 0.0:  # in the right lane (the centre line at 0)
+            self.episode_m += math.remainder(s - self.s, self.geometry.length)  # the closed track's wrap
         self.s = s
         reward = lane_reward(beta, d_err)
         off = abs(lateral) > self.cfg.track.lane_width_m
@@ -276,8 +277,9 @@ class LaneFollowingTask(Task):
         the running one's values so far (lower bounds):
         time_on_lane_s: the episodes' length (the paper's measure);
         distance_on_lane_m: the distance driven along the centre line in the lane's direction
-            per episode, which staying on the road without following the lane cannot raise
-            (~0 when circling, < 0 when driving it backwards; time x speed when following)."""
+            while in the right lane, per episode: staying on the road without following the
+            lane cannot raise it (~0 when circling or in the left lane, < 0 when driving the
+            lane backwards; about time x speed when following it)."""
         ended = np.array(self.episodes).reshape(-1, 2)
         time_s, distance_m = ended.mean(axis=0) if len(ended) else (self.on_lane_s, self.episode_m)
         self.episodes = []
