@@ -189,3 +189,16 @@ def test_a_users_preset_of_a_registered_schema_runs(tmp_path):
     synapses = pd.read_parquet(tmp_path / "run" / "synapses.parquet")
     assert synapses.pre.max() + 1 == 8 * 8 + 2 * 8 and synapses.post.max() + 1 == 4  # 8x8 pixels + 16 axis neurons
     assert len(synapses[synapses.t_s == 0]) == 80 * 4 * 10
+
+
+def test_the_readme_device_section_is_the_behaviour(compose_config):
+    """The default device is what the README says it is, and both devices it names exist."""
+    from pathlib import Path
+
+    from spore_kit.runtime import backend
+
+    readme = (Path(__file__).parents[1] / "README.md").read_text()
+    run, _ = compose_config([])
+    assert run.device == "standalone" and "`device=standalone` (the default)" in readme
+    assert set(backend.DEVICES) == {"standalone", "runtime"} and "`device=runtime` runs" in readme
+    assert "Both devices checkpoint" in readme
