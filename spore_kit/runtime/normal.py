@@ -6,7 +6,9 @@ the standalone device `sk_randn` is Marsaglia and Tsang's ziggurat in Doornik's 
 (128 layers, exact tail by Marsaglia's method) on xoshiro256++, seeded from Brian2's seeded
 generator, so a seed still fixes the run. The layer index and the uniform come from separate
 bits of one 64-bit draw. On the runtime device it is Brian2's own `randn` (same stream as
-before). Both pass the same distribution tests (tests/test_normal.py).
+before). Both pass the same distribution tests (tests/test_normal.py). The generator's state
+is one `extern "C"` weak symbol, `sk_normal_state` (shared by every code object that draws),
+so that standalone checkpoints can save and restore it (`library_state.py`).
 """
 
 from __future__ import annotations
