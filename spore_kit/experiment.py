@@ -22,7 +22,7 @@ import brian2
 import numpy as np
 
 from spore_kit.runtime import backend
-from spore_kit.registry import registered
+from spore_kit.registry import name_of
 from spore_kit.runtime.buffers import SharedArrays
 from spore_kit.runtime.cache import cache_root, locked_slot
 from spore_kit.runtime.checkpoint import Checkpoint
@@ -106,23 +106,18 @@ def video_windows(run: Run) -> list[tuple[float, float]]:
     return sorted({(float(s), min(run.duration, float(s) + run.video_window)) for s in starts})
 
 
-def check_compatible(run: Run, task, encoder, synapse: Rule, decoder=None) -> list[Violation]:
+def check_compatible(run: Run, task, encoder, synapse: Rule, decoder) -> list[Violation]:
     """Rules across groups: control interval vs physics step, rule updates vs dt, sensor vs
     encoder, the decoder's action kind vs the task's."""
     bad = list(getattr(encoder, "check_frame", lambda shape: ())(task.frame_shape))
-    if decoder is not None and decoder.action != task.action:
-        bad.append(Violation("decoder", _registered_name("decoder", decoder),
-                             f"gives {decoder.action} actions; the task {_registered_name('task', task)} "
-                             f"takes {task.action}"))  # fmt: skip
+    if decoder.action != task.action:
+        bad.append(Violation("decoder", name_of("decoder", decoder),
+                             f"gives {decoder.action} actions; the task {name_of('task', task)} takes {task.action}"))  # fmt: skip
     physics = getattr(task, "physics_dt", None)
     if physics and not is_multiple(run.control_dt * 1e-3, physics):
         bad.append(Violation("task.physics_dt", physics, f"must divide control_dt={run.control_dt} ms"))
     bad += synapse.check_timing(run.dt, run.checkpoint_every, run.device == "standalone")
     return bad
-
-
-def _registered_name(group: str, cfg) -> str:
-    return next((name for name, cls in registered().get(group, {}).items() if type(cfg) is cls), type(cfg).__name__)
 
 
 def _export_every_ms(run: Run) -> float:

@@ -18,7 +18,7 @@ import pkgutil
 
 from spore_kit.errors import ConfigError, Violation, choice_error
 
-__all__ = ["register", "lookup", "registered", "import_all", "PLUGIN_GROUP", "PLUGIN_ENV"]
+__all__ = ["register", "lookup", "name_of", "registered", "import_all", "PLUGIN_GROUP", "PLUGIN_ENV"]
 
 PLUGIN_GROUP = "spore_kit.plugins"  # entry-point group: each entry names a module to import
 PLUGIN_ENV = "SPORE_KIT_PLUGINS"  # comma-separated module names to import
@@ -51,6 +51,11 @@ def lookup(group: str, name: str) -> type:
     if name not in known:
         raise ConfigError([choice_error(group, name, known)])
     return known[name]
+
+
+def name_of(group: str, cfg: object) -> str:
+    """The name under which `cfg`'s class is registered in `group` (its class name if none)."""
+    return next((name for name, cls in _REGISTRY.get(group, {}).items() if type(cfg) is cls), type(cfg).__name__)
 
 
 def import_all() -> None:

@@ -29,7 +29,8 @@ class PaperNumber:
 
     `window` (t0, t1) averages the bins ending in (t0, t1]; a time point is the window
     (t - bin, t]; a window (t, t) is the synapse snapshot at t (`weak_synapses` only: the
-    count with w < 0.07 in `snapshots.parquet`, exact where bins do not end at t). `met(measured, reference)` says whether issue 12's target is met,
+    count with w < 0.07 in `snapshots.parquet`, exact where bins do not end at t).
+    `met(measured, reference)` says whether issue 12's target is met,
     given the measured mean and the mean of the row labelled `reference` (or None)."""
 
     label: str

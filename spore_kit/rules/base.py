@@ -20,7 +20,8 @@ the plastic input -> motor synapses and says how they are fed and read:
 - Diagnostics: per-pair `counters` that only grow, turned into per-bin metrics by
   `bin_metrics(increase over the bin)`; `learning_rate(t_s)` for the metrics table.
 - `frozen()`: the same synapses that no longer learn (the frozen reference policies).
-- `check_timing(dt_ms, checkpoint_every_s)`: violations of its clock rules, before building.
+- `check_timing(dt_ms, checkpoint_every_s, standalone)`: violations of its clock rules, before
+  building (`period_key` names the config key of `update_period_ms` in them).
 
 theta -> w is the rule's: the network draws theta from its initial distribution (or takes a
 policy's) and the rule maps it to w at t = 0.
@@ -38,7 +39,12 @@ from brian2 import NeuronGroup, Synapses
 from spore_kit.errors import Violation
 from spore_kit.schema import is_multiple
 
-__all__ = ["Rule"]
+__all__ = ["Rule", "summed_weight"]
+
+
+def summed_weight(n: int) -> str:
+    """W, the weight a pair transmits, as Brian2 code: w_0 + ... + w_<n-1>."""
+    return " + ".join(f"w_{s}" for s in range(n))
 
 
 class Rule(abc.ABC):
@@ -47,6 +53,7 @@ class Rule(abc.ABC):
     pre_equations: str = ""  # variables of the presynaptic (input) neurons
     counters: tuple[str, ...] = ()  # per-pair diagnostics that only grow
     exports: tuple[str, ...] = ("theta", "w")  # per-synapse variables in the tables
+    period_key = "synapse"  # the config key that sets update_period_ms, for messages
 
     def pre_code(self, spikes: str) -> str:
         """Per-step update of the presynaptic variables; `spikes` is this step's count."""
@@ -96,6 +103,3 @@ class Rule(abc.ABC):
         if standalone and checkpoint_every_s and not is_multiple(checkpoint_every_s * 1e3, period):
             yield Violation("checkpoint_every", checkpoint_every_s,
                             f"must be a multiple of {self.period_key}={period} ms on the standalone device")  # fmt: skip
-
-    period_key = "synapse"  # the config key that sets update_period_ms, for messages
-

@@ -39,8 +39,8 @@ from brian2 import Network, NeuronGroup, StateMonitor, Synapses, ms
 
 from spore_kit.errors import Violation
 from spore_kit.registry import register
-from spore_kit.rules.base import Rule
-from spore_kit.rules.spore import weight_of
+from spore_kit.rules.base import Rule, summed_weight
+from spore_kit.rules.spore import weight_namespace, weight_of
 from spore_kit.schema import Schema, finite, nonnegative, ordered, positive
 
 __all__ = ["RStdpRule", "probe"]
@@ -101,7 +101,7 @@ class RStdpRule(Schema, Rule):
         super().initialise(synapses, values)
         for s in range(len(values)):
             setattr(synapses, f"w_{s}", weight_of(f"theta_{s}"))
-        synapses.W = " + ".join(f"w_{s}" for s in range(len(values)))
+        synapses.W = summed_weight(len(values))
 
     def step_code(self, n: int) -> str:
         """One step: this step's events into c, dopamine into n, then w over the step."""
@@ -113,7 +113,7 @@ class RStdpRule(Schema, Rule):
             "dw = sk_lr*c*(n_da*sk_w_n - sk_w_b)",
         ]
         lines += [f"w_{s} = clip(w_{s} + dw, sk_Wmin, sk_Wmax)" for s in range(n)]
-        lines += ["W = " + " + ".join(f"w_{s}" for s in range(n)), "c = c*sk_c_decay"]
+        lines += [f"W = {summed_weight(n)}", "c = c*sk_c_decay"]
         return "\n".join(lines)
 
     def namespace(self, dt_ms: float) -> dict[str, object]:
@@ -123,7 +123,7 @@ class RStdpRule(Schema, Rule):
             "sk_kminus_decay": math.exp(-dt_ms / self.tau_minus), "sk_c_decay": math.exp(-dt_ms / self.tau_c),
             "sk_w_n": -math.expm1(-tau_s * dt_ms) / tau_s, "sk_w_b": self.b * -self.tau_c * math.expm1(-dt_ms / self.tau_c),
             "sk_A_plus": self.A_plus, "sk_A_minus": self.A_minus, "sk_lr": self.lr,
-            "sk_Wmin": self.Wmin, "sk_Wmax": self.Wmax, "sk_w0": self.w0, "sk_theta0": self.theta0,
+            "sk_Wmin": self.Wmin, "sk_Wmax": self.Wmax, **weight_namespace(self.w0, self.theta0),
         }  # fmt: skip
 
     def build_synapses(self, source: NeuronGroup, target: NeuronGroup, *, on_pre: str | None, dt_ms: float,

@@ -45,10 +45,10 @@ from brian2 import Network, NeuronGroup, StateMonitor, Synapses, ms, second
 from spore_kit.errors import Violation
 from spore_kit.runtime.normal import sk_randn
 from spore_kit.registry import register
-from spore_kit.rules.base import Rule
+from spore_kit.rules.base import Rule, summed_weight
 from spore_kit.schema import Schema, nonnegative, ordered, positive, finite
 
-__all__ = ["SporeRule", "probe", "weight_of"]
+__all__ = ["SporeRule", "probe", "weight_of", "weight_namespace"]
 
 logger = logging.getLogger(__name__)
 
@@ -56,6 +56,11 @@ logger = logging.getLogger(__name__)
 def weight_of(theta: str) -> str:
     """Eq. 8 as Brian2 code: w = w0*exp(theta - theta0) if theta >= 0 else 0 (namespace sk_w0, sk_theta0)."""
     return f"sk_w0*exp({theta} - sk_theta0)*int({theta} >= 0)"
+
+
+def weight_namespace(w0: float, theta0: float) -> dict[str, float]:
+    """The constants `weight_of` reads."""
+    return {"sk_w0": w0, "sk_theta0": theta0}
 
 
 @register("synapse", "spore")
@@ -252,7 +257,7 @@ class SporeRule(Schema, Rule):
         ]
         for s in range(n):
             lines += self._update_one(s)
-        lines.append("W = " + " + ".join(f"w_{s}" for s in range(n)))
+        lines.append(f"W = {summed_weight(n)}")
         lines += ["E = 0", "A = 0", "B = 0", "P = 1"] + (["Ad = 0", "Bd = 0"] if self.c_e != 0 else [])
         return "\n".join(lines)
 
@@ -275,8 +280,7 @@ class SporeRule(Schema, Rule):
             "sk_dmax": self.max_param_change,
             "sk_theta_min": self.theta_min,
             "sk_theta_max": self.theta_max,
-            "sk_theta0": self.theta0,
-            "sk_w0": self.w0,
+            **weight_namespace(self.w0, self.theta0),
             "sk_randn": sk_randn,
         }
 

@@ -21,8 +21,8 @@ from brian2 import NeuronGroup, Synapses, ms
 
 from spore_kit.errors import Violation
 from spore_kit.registry import register
-from spore_kit.rules.base import Rule
-from spore_kit.rules.spore import weight_of
+from spore_kit.rules.base import Rule, summed_weight
+from spore_kit.rules.spore import weight_namespace, weight_of
 from spore_kit.schema import Schema, finite, positive
 
 __all__ = ["StaticRule"]
@@ -60,7 +60,7 @@ class StaticRule(Schema, Rule):
                        name: str, n: int = 1, model_extra: str = "") -> Synapses:  # fmt: skip
         model = ["W : 1", "r : 1 (shared)", *(f"{v}_{s} : 1" for s in range(n) for v in ("theta", "w")), model_extra]
         syn = Synapses(source, target, model="\n".join(filter(None, model)), on_pre=on_pre,
-                       namespace={"sk_w0": self.w0, "sk_theta0": self.theta0}, name=name)  # fmt: skip
-        code = [f"w_{s} = {weight_of(f'theta_{s}')}" for s in range(n)] + ["W = " + " + ".join(f"w_{s}" for s in range(n))]
+                       namespace=weight_namespace(self.w0, self.theta0), name=name)  # fmt: skip
+        code = [f"w_{s} = {weight_of(f'theta_{s}')}" for s in range(n)] + [f"W = {summed_weight(n)}"]
         syn.run_regularly("\n".join(code), dt=self.update_ms * ms, when="start", order=0, name=f"{name}_update")
         return syn

@@ -4,7 +4,8 @@ At each checkpoint (on the runtime device a boundary between chunks of `run()`, 
 standalone device a control callback), the file holds the network's full state including its
 random number generators (runtime: `Network.store`; standalone: `library_state`), the shared
 arrays the network and the loop exchange, the task's simulator state and generator, and the
-loop's own state (sensor references, decoder and reward filters, metrics and snapshots so far). Resuming rebuilds the same run, restores all of it and continues from the checkpoint's
+loop's own state (sensor references, decoder and reward filters, metrics and snapshots so
+far). Resuming rebuilds the same run, restores all of it and continues from the checkpoint's
 time; the tables come out identical to an uninterrupted run's.
 
 The file is a pickle: loading it can execute code, so only resume from checkpoints you wrote.

@@ -61,9 +61,10 @@ class LibraryState:
                 self.delays.append(name)
 
     # -- raw memory ------------------------------------------------------------------------
-    def _address(self, name: str, mangle: bool = True) -> int:
+    def _address(self, name: str) -> int:
+        """The address of the C++ global `brian::<name>`."""
         try:
-            return ctypes.addressof(ctypes.c_void_p.in_dll(self.library, _mangled(name) if mangle else name))
+            return ctypes.addressof(ctypes.c_void_p.in_dll(self.library, _mangled(name)))
         except ValueError as err:
             raise BackendError(f"the standalone library has no symbol for {name}: {err}") from err
 
