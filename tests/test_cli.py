@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import shutil
 import subprocess
 import sys
+import zipfile
+from pathlib import Path
 
 import pandas as pd
 import pytest
@@ -24,6 +27,22 @@ def test_installed_under_project_names_only(tmp_path):
     probe = "import importlib.util as u; print([bool(u.find_spec(n)) for n in ('cli', 'conf', 'spore_kit_cli', 'spore_kit_conf')])"
     out = subprocess.run([sys.executable, "-c", probe], cwd=tmp_path, capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[False, False, True, True]"
+
+
+def test_the_wheel_holds_every_module_and_config_of_the_tree(tmp_path):
+    """setup.py finds the packages: a new module or YAML installs with no list to edit."""
+    root = Path(__file__).resolve().parents[1]
+    for name in ("spore_kit", "cli", "conf", "setup.py", "pyproject.toml", "README.md"):
+        copy = shutil.copytree if (root / name).is_dir() else shutil.copy
+        copy(root / name, tmp_path / "src" / name, **({"ignore": shutil.ignore_patterns("__pycache__")} if copy is shutil.copytree else {}))
+    subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "-w", str(tmp_path / "out"), str(tmp_path / "src")],
+                   check=True, capture_output=True, timeout=300)  # fmt: skip
+    (wheel,) = (tmp_path / "out").glob("*.whl")
+    installed = {n for n in zipfile.ZipFile(wheel).namelist() if not n.startswith("spore_kit-")}
+    renamed = {"spore_kit": "spore_kit", "cli": "spore_kit_cli", "conf": "spore_kit_conf"}
+    tree = {f"{renamed[top]}/{path.relative_to(root / top).as_posix()}"
+            for top in renamed for path in (root / top).rglob("*") if path.suffix in (".py", ".yaml") and "__pycache__" not in path.parts}  # fmt: skip
+    assert installed == tree
 
 
 def test_help_lists_the_config_groups(tmp_path):
