@@ -1,9 +1,10 @@
 """`spore-kit-reproduce RESULTS`: the paper's figures and side-by-side table from collected sweeps.
 
-RESULTS holds one collected sweep per sub-directory (`reaching/`, `lane_following/`, the
-reference `random/`; `spore-kit-collect` output: sweep.parquet, snapshots.parquet, jobs.yaml).
-Every sweep but the reference gets `spore-kit-report`'s figures with the random policy's level
-drawn in; `RESULTS/comparison.md` sets each number of Kaiser et al. 2019 beside spore-kit's
+RESULTS holds one folder per arm (`as_stated/`, `baseline/`: a variant of the rule, each
+with the sweeps `reaching/`, `lane_following/`, ...) and the reference `random/` all arms
+share (`spore-kit-collect` output: sweep.parquet, snapshots.parquet, jobs.yaml). Every sweep
+but the reference gets `spore-kit-report`'s figures with the random policy's level drawn in;
+`RESULTS/comparison.md` sets each number of Kaiser et al. 2019 beside each arm's
 (`spore_kit.reproduction`). Nothing is simulated: this redraws from the tables.
 """
 
@@ -13,7 +14,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from spore_kit.reproduction import compare, markdown
+from spore_kit.reproduction import ARMS, arms, compare, markdown
 from spore_kit_cli.report import report
 
 __all__ = ["reproduce", "main"]
@@ -22,17 +23,21 @@ REFERENCE = "random"
 
 
 def reproduce(results: str | Path) -> list[Path]:
-    """Draw every sweep's figures in `results` and write `comparison.md`; return the files."""
+    """Draw every arm's sweeps' figures in `results` and write `comparison.md`; return the files."""
     results = Path(results)
     reference = results / REFERENCE
     written = []
-    for sweep in sorted(p for p in results.iterdir() if (p / "sweep.parquet").exists()):
-        written += report(sweep, reference if sweep != reference and reference.is_dir() else None)
-    table = markdown(compare(results))
+    sections = []
+    for arm in arms(results):
+        for sweep in sorted(p for p in arm.iterdir() if (p / "sweep.parquet").exists()):
+            written += report(sweep, reference if reference.is_dir() else None)
+        table = markdown(compare(arm, shared=results))
+        sections.append(f"## `{arm.name}/`: {ARMS.get(arm.name, arm.name)}\n\n{table}")
+        print(f"{arm.name}:\n{table}", end="")
     (results / "comparison.md").write_text(
         "# Kaiser et al. 2019 beside spore-kit\n\nWritten by `spore-kit-reproduce " + results.name + "` from the "
-        "collected sweeps in this folder; the commands that ran them are in `reproduce.md`.\n\n" + table)
-    print(table, end="")
+        "collected sweeps in this folder, one table per arm (the reference `" + REFERENCE + "/` is shared); the "
+        "commands that ran them are in `reproduce.md`.\n\n" + "\n".join(sections))
     return written + [results / "comparison.md"]
 
 

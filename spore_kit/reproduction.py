@@ -1,10 +1,15 @@
 """The paper's numbers beside spore-kit's: Kaiser et al. 2019, measured from collected sweeps.
 
 Each `PaperNumber` names a quantity the paper reports (its value read from the text or the
-figures, "~" where read off a curve), the sweep directory under the results folder that
+figures, "~" where read off a curve), the sweep directory under an arm's folder that
 measures it, the condition, and issue 12's target for it. `compare` measures every one from
 the collected tables (`sweep.parquet`) as mean +- s.e.m. over seeds: a window's mean of a
 per-bin metric per seed, or the metric in the bin ending at a time point.
+
+A results folder holds one folder per arm (a variant of the rule run through the same
+sweeps, e.g. `as_stated/`, `baseline/`) beside the reference sweeps all arms share
+(`random/`): `arms` finds them, `compare(arm, shared=results)` reads a sweep the arm lacks
+from the shared folder.
 """
 
 from __future__ import annotations
@@ -18,7 +23,7 @@ import pandas as pd
 from spore_kit.sweeps import SNAPSHOTS, load_sweep, mean_sem
 from spore_kit.runtime.tables import at_times
 
-__all__ = ["PaperNumber", "KAISER2019", "measure", "compare", "markdown"]
+__all__ = ["PaperNumber", "KAISER2019", "ARMS", "arms", "measure", "compare", "markdown"]
 
 HOUR = 3600.0
 
@@ -122,18 +127,36 @@ def measure(sweep: pd.DataFrame, number: PaperNumber, directory: Path | None = N
     return rows.groupby("job").value.mean()
 
 
-def compare(results: str | Path, numbers: list[PaperNumber] = KAISER2019) -> pd.DataFrame:
+# what each arm of results/kaiser2019 ran (its commands: results/kaiser2019/reproduce.md)
+ARMS = {
+    "as_stated": "SPORE as the paper states it: the smoothed task reward, no baseline, no normalisation",
+    "baseline": "SPORE with a reward baseline: r - r_bar, r_bar the running mean over 25 s "
+                "(synapse.baseline_tau=25); reaching's reward also normalised by its running mean over 750 s",
+}
+
+
+def arms(results: str | Path) -> list[Path]:
+    """The arm folders of a results folder: those holding collected sweeps in sub-folders."""
+    return sorted(p for p in Path(results).iterdir() if p.is_dir() and any(p.glob("*/sweep.parquet")))
+
+
+def compare(results: str | Path, numbers: list[PaperNumber] = KAISER2019, shared: str | Path | None = None) -> pd.DataFrame:
     """One row per paper number: the paper's value, spore-kit's mean, s.e.m., n, per-seed
-    values, the target and whether it is met (None where there is no target or no data)."""
+    values, the target and whether it is met (None where there is no target or no data).
+    A sweep `results` lacks (the random reference) is read from `shared` if given."""
     results = Path(results)
     sweeps: dict[str, pd.DataFrame | None] = {}
+    places: dict[str, Path] = {}
     rows = []
     for number in numbers:
         if number.sweep not in sweeps:
             path = results / number.sweep
+            if not (path / "sweep.parquet").exists() and shared is not None:
+                path = Path(shared) / number.sweep
+            places[number.sweep] = path
             sweeps[number.sweep] = load_sweep(path) if (path / "sweep.parquet").exists() else None
         sweep = sweeps[number.sweep]
-        per_job = measure(sweep, number, results / number.sweep) if sweep is not None else pd.Series(dtype=float)
+        per_job = measure(sweep, number, places[number.sweep]) if sweep is not None else pd.Series(dtype=float)
         mean, sem, n = mean_sem(per_job)
         rows.append({"quantity": number.label, "paper": number.paper, "mean": mean, "sem": sem, "n": n,
                      "per_seed": ", ".join(_number(v) for v in per_job), "target": number.target})  # fmt: skip

@@ -46,8 +46,10 @@ def conditions(sweep: pd.DataFrame) -> list[str]:
 
 
 def condition_label(keys: list[str], values) -> str:
+    """"key=value, ..." of a condition; a key its sweep did not set (NaN in joined sweeps) is
+    left out, and a condition that set none of them is "defaults"."""
     values = values if isinstance(values, tuple) else (values,)
-    return ", ".join(f"{k}={v}" for k, v in zip(keys, values)) or "all runs"
+    return ", ".join(f"{k}={v}" for k, v in zip(keys, values) if not pd.isna(v)) or ("defaults" if keys else "all runs")
 
 
 def _collected_job(directory: Path, job: int | str) -> dict | None:

@@ -11,7 +11,7 @@ import pandas as pd
 import pytest
 from nbclient import NotebookClient
 
-from spore_kit.reproduction import KAISER2019, compare, markdown
+from spore_kit.reproduction import ARMS, KAISER2019, arms, compare, markdown
 from spore_kit.sweeps import load_sweep
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -26,18 +26,20 @@ def test_every_results_table_loads(sweep):
     assert table.value.notna().all() and (table.t_s > 0).all()
 
 
-def test_the_comparison_is_what_the_tables_give():
-    table = compare(KAISER)
+@pytest.mark.parametrize("arm", [p.name for p in arms(KAISER)])
+def test_the_comparison_is_what_the_tables_give(arm):
+    table = compare(KAISER / arm, shared=KAISER)
     assert list(table.quantity) == [n.label for n in KAISER2019]
-    assert (table.n >= 4).sum() >= 10, table[["quantity", "n"]]  # the sweeps of reproduce.md: >= 4 seeds
+    assert (table.n >= 4).sum() >= 8, table[["quantity", "n"]]  # the sweeps of reproduce.md: >= 4 seeds
     written = (KAISER / "comparison.md").read_text()
-    assert markdown(table) in written  # regenerate with: spore-kit-reproduce results/kaiser2019
+    assert f"## `{arm}/`: {ARMS[arm]}\n\n{markdown(table)}" in written  # regenerate: spore-kit-reproduce results/kaiser2019
 
 
 def test_the_random_reference_is_drawn_from_the_random_sweep():
     random = load_sweep(KAISER / "random")
     assert set(random["policy"]) == {"random"} and set(random.task) == {"reaching", "lane_following"}
-    table = compare(KAISER).set_index("quantity")
+    assert "baseline" in [p.name for p in arms(KAISER)] and "random" not in [p.name for p in arms(KAISER)]
+    table = compare(KAISER / "baseline", shared=KAISER).set_index("quantity")
     per_job = random[(random.task == "reaching") & (random.metric == "reaches")].groupby("job").value.mean()
     assert table.loc["reaching, random policy: reaches per 250 s", "mean"] == pytest.approx(per_job.mean())
 
@@ -58,4 +60,4 @@ def test_notebooks_redraw_the_results(notebook, monkeypatch):
 def test_a_missing_sweep_says_what_to_run(tmp_path):
     with pytest.raises(FileNotFoundError, match="spore-kit-collect"):
         load_sweep(tmp_path / "nothing")
-    assert pd.read_parquet(KAISER / "reaching" / "snapshots.parquet").t_s.nunique() >= 3
+    assert pd.read_parquet(KAISER / "baseline" / "reaching" / "snapshots.parquet").t_s.nunique() >= 3

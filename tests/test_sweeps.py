@@ -14,6 +14,7 @@ import pandas as pd
 import pytest
 from nbclient import NotebookClient
 
+from spore_kit.sweeps import condition_label
 from spore_kit_cli.collect import main as collect_main
 from spore_kit_cli.report import main as report_main
 
@@ -166,3 +167,12 @@ def test_sweeps_are_joined_with_their_jobs_numbered_on(reaching_sweep, lane_swee
     assert (tmp_path / "both" / "multirun-0.yaml").exists() and (tmp_path / "both" / "multirun-1.yaml").exists()
     with pytest.raises(SystemExit):
         collect_main([str(sweep), str(lane_sweep)])
+
+
+def test_a_joined_condition_is_named_by_the_keys_its_sweep_set():
+    """Joined sweeps of different overrides: a key another sweep set (NaN here) is not in the label."""
+    keys = ["synapse", "synapse.baseline_tau"]
+    assert condition_label(keys, ("rstdp", np.nan)) == "synapse=rstdp"
+    assert condition_label(keys, (np.nan, 25)) == "synapse.baseline_tau=25"
+    assert condition_label(keys, (np.nan, np.nan)) == "defaults"
+    assert condition_label([], ()) == "all runs"
