@@ -27,6 +27,8 @@ def reproduce(results: str | Path) -> list[Path]:
     results = Path(results)
     reference = results / REFERENCE
     written = []
+    for shared in sorted(p for p in results.iterdir() if (p / "sweep.parquet").exists()):
+        written += report(shared)  # the reference's own figures and performance table
     sections = []
     for arm in arms(results):
         for sweep in sorted(p for p in arm.iterdir() if (p / "sweep.parquet").exists()):

@@ -13,7 +13,6 @@ import time
 import pandas as pd
 import pytest
 
-from conftest import BOTH_DEVICES
 from spore_kit.runtime.checkpoint import CheckpointError
 from spore_kit.errors import ConfigError
 from spore_kit.experiment import run_experiment
@@ -30,7 +29,7 @@ def _tables(directory):
     return [pd.read_parquet(directory / name) for name in ("metrics.parquet", "synapses.parquet")]
 
 
-@pytest.fixture(scope="module", params=BOTH_DEVICES)
+@pytest.fixture(scope="module", params=[pytest.param(d, marks=pytest.mark.slow) for d in ("runtime", "standalone")])
 def killed_and_resumed(request, tmp_path_factory):
     """(uninterrupted, no checkpoints) vs (checkpointed every 10 s, SIGKILLed, resumed) runs."""
     root = tmp_path_factory.mktemp("ckpt")

@@ -14,6 +14,7 @@ from hydra.errors import HydraException
 from omegaconf.errors import OmegaConfBaseException
 
 from spore_kit.errors import ConfigError
+from spore_kit_cli.main import main as cli_main
 
 
 def _spore_kit(*args, cwd):
@@ -147,6 +148,7 @@ def test_run_writes_results_into_hydra_output_dir(tmp_path):
     assert (tmp_path / "run" / "summary.png").stat().st_size > 0
 
 
+@pytest.mark.slow
 def test_same_seed_same_tables_across_processes(tmp_path):
     """Two separate `spore-kit` processes with the same config and seed write equal tables."""
     tables = []
@@ -170,14 +172,19 @@ def test_same_seed_same_tables_across_processes(tmp_path):
     ("task.vehicle=racecar", "task.vehicle='racecar': belongs to task=lane_following, not task=reaching"),
     ("synapse.cp=0,abc", "synapse.cp='abc': must be a number"),  # every value of a sweep is checked
 ])  # fmt: skip
-def test_hydra_composition_errors_are_one_line_naming_key_and_value(override, line, tmp_path):
-    out = _spore_kit(*(["-m"] if "," in override else []), override, cwd=tmp_path)
-    assert out.returncode == 2
-    lines = [text for text in out.stderr.splitlines() if text.strip() and not text.startswith("pybullet build")]
-    assert lines == ["spore-kit: invalid configuration:", f"  {line}"], out.stderr
+def test_hydra_composition_errors_are_one_line_naming_key_and_value(override, line, tmp_path, monkeypatch, capsys):
+    """The console entry point in this process (a new process costs ~10 s of imports)."""
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "argv", ["spore-kit", *(["-m"] if "," in override else []), override])
+    with pytest.raises(SystemExit) as exited:
+        cli_main()
+    assert exited.value.code == 2
+    err = capsys.readouterr().err
+    assert [text for text in err.splitlines() if text.strip()] == ["spore-kit: invalid configuration:", f"  {line}"], err
     assert not (tmp_path / "outputs").exists() and not (tmp_path / "multirun").exists()
 
 
+@pytest.mark.slow
 def test_a_first_run_says_it_is_compiling_before_the_bar_starts(tmp_path):
     """An empty cache: a line names the compile step and where it is cached before the
     progress bar appears; the bar never shows a NaN reward."""
@@ -195,6 +202,7 @@ def test_a_first_run_says_it_is_compiling_before_the_bar_starts(tmp_path):
     assert "reward=nan" not in log
 
 
+@pytest.mark.slow
 def test_a_users_preset_of_a_registered_schema_runs(tmp_path):
     """A YAML in the user's own config dir, of any name, starting from the reaching preset:
     it builds the reaching schema (the YAML names it), with the user's values."""

@@ -10,6 +10,7 @@ import textwrap
 
 import numpy as np
 import pandas as pd
+import pytest
 
 CMD = [sys.executable, "-c", "from spore_kit_cli.main import main; main()"]
 
@@ -47,6 +48,7 @@ def _run(root, *args, plugins="my_rules"):
     return subprocess.run([*CMD, *args], cwd=root, env=env, capture_output=True, text=True, timeout=900)
 
 
+@pytest.mark.slow
 def test_a_rule_from_the_users_module_runs_from_the_cli(tmp_path):
     _user_files(tmp_path)
     out = _run(tmp_path, f"hydra.searchpath=[file://{tmp_path / 'myconf'}]", "synapse=half_weights", "duration=2",

@@ -61,6 +61,7 @@ def test_bad_policy_names_and_files_are_refused_before_anything_runs(compose_con
         compose_config(["policy=file", f"policy.path={tmp_path / 'text.parquet'}"])
 
 
+@pytest.mark.slow
 def test_a_replayed_snapshot_has_the_snapshots_weights_and_stays_frozen(compose_config, tmp_path):
     run, g = compose_config(["duration=2", "metrics_bin=1", "snapshot_every=1", "progress=false", "seed=3"])
     source = pd.read_parquet(run_experiment(run, out_dir=tmp_path / "learn", **g)["synapses"])

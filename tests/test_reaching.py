@@ -176,6 +176,7 @@ def test_closed_loop_run_writes_tidy_tables(tmp_path, compose_config, device):
     assert paths["summary"].stat().st_size > 10_000
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("device", ["runtime", "standalone"])
 def test_same_seed_same_tables_other_seed_differs(tmp_path, compose_config, device):
     tables = []

@@ -32,6 +32,7 @@ def test_every_rule_composes_with_every_task(compose_config, rule, task):
     assert "w" in synapse.exports and set(synapse.exports) <= {"theta", "w"}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("rule", RULES)
 def test_every_rule_runs_in_closed_loop_and_frozen_keeps_its_weights(tmp_path, compose_config, rule):
     tables = {}

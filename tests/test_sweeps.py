@@ -50,6 +50,7 @@ def lane_sweep(tmp_path_factory):
     return root / "sweep"
 
 
+@pytest.mark.slow
 def test_joblib_sweep_is_collected_at_its_end(reaching_sweep):
     sweep, _, _ = reaching_sweep
     table = pd.read_parquet(sweep / "sweep.parquet")
@@ -61,6 +62,7 @@ def test_joblib_sweep_is_collected_at_its_end(reaching_sweep):
     assert all((sweep / str(job) / "done.json").exists() for job in range(4))
 
 
+@pytest.mark.slow
 def test_rerun_sweep_skips_finished_jobs(reaching_sweep):
     sweep, args, root = reaching_sweep
     before = {job: (sweep / str(job) / "metrics.parquet").stat().st_mtime_ns for job in range(4)}
@@ -70,6 +72,7 @@ def test_rerun_sweep_skips_finished_jobs(reaching_sweep):
     assert before == {job: (sweep / str(job) / "metrics.parquet").stat().st_mtime_ns for job in range(4)}
 
 
+@pytest.mark.slow
 def test_failing_job_is_reported_and_the_others_collected(tmp_path):
     sweep = tmp_path / "sweep"
     out = _spore_kit("-m", "synapse.cp=0.25,-1", *SHORT, f"hydra.sweep.dir={sweep}", cwd=tmp_path)
@@ -80,6 +83,7 @@ def test_failing_job_is_reported_and_the_others_collected(tmp_path):
     assert sorted(table.job.unique()) == [0] and (sweep / "0" / "done.json").exists()
 
 
+@pytest.mark.slow
 def test_submitit_local_launcher_runs_both_jobs(lane_sweep):
     table = pd.read_parquet(lane_sweep / "sweep.parquet")
     assert set(table["synapse.anneal"]) == {True, False} and set(table.task) == {"lane_following"}
@@ -91,6 +95,7 @@ def _is_figure(path: Path) -> bool:
     return image.ndim == 3 and min(image.shape[:2]) > 100 and float(np.std(image)) > 0.01
 
 
+@pytest.mark.slow
 def test_report_writes_the_figures(reaching_sweep, lane_sweep):
     sweep, _, _ = reaching_sweep
     assert report_main([str(sweep)]) == 0
@@ -105,6 +110,7 @@ def test_report_writes_the_figures(reaching_sweep, lane_sweep):
     assert "| reaching |" in (sweep / "report" / "performance.md").read_text()
 
 
+@pytest.mark.slow
 def test_a_collected_sweep_is_whole_without_its_job_directories(reaching_sweep, lane_sweep, tmp_path):
     """sweep.parquet, snapshots.parquet and jobs.yaml are all the report needs (results/)."""
     sweep, _, _ = reaching_sweep
@@ -123,6 +129,7 @@ def test_a_collected_sweep_is_whole_without_its_job_directories(reaching_sweep, 
     assert _is_figure(tmp_path / "lane" / "report" / "lane_following_learning.png")
 
 
+@pytest.mark.slow
 def test_the_report_draws_the_reference_level(reaching_sweep):
     """--reference draws one dashed line per condition of the reference sweep at its level."""
     from matplotlib.figure import Figure
@@ -143,6 +150,7 @@ def test_the_report_draws_the_reference_level(reaching_sweep):
     assert refused.value.code == 2
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("notebook", ["reaching_prior", "lane_annealing"])
 def test_notebook_executes_on_a_sweep(notebook, reaching_sweep, lane_sweep, monkeypatch, tmp_path):
     sweep = reaching_sweep[0] if notebook == "reaching_prior" else lane_sweep
@@ -153,6 +161,7 @@ def test_notebook_executes_on_a_sweep(notebook, reaching_sweep, lane_sweep, monk
     assert len(figures) >= 2
 
 
+@pytest.mark.slow
 def test_sweeps_are_joined_with_their_jobs_numbered_on(reaching_sweep, lane_sweep, tmp_path):
     """Seeds run later, in another sweep, join the first: jobs 0-3 reaching, 4-5 lane following."""
     sweep, _, _ = reaching_sweep

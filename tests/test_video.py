@@ -21,7 +21,7 @@ def _frames(path) -> list[np.ndarray]:
         frames.append(frame)
 
 
-@pytest.mark.parametrize("task", ["reaching", "lane_following"])
+@pytest.mark.parametrize("task", [pytest.param("reaching", marks=pytest.mark.slow), "lane_following"])
 def test_video_films_the_first_and_last_window(tmp_path, compose_config, task):
     run, groups = compose_config([f"task={task}", "duration=2", "metrics_bin=1", "snapshot_every=1", "progress=false",
                                   "device=standalone", "video=true", "video_window=0.4"])  # fmt: skip

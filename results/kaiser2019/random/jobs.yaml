@@ -18,31 +18,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
     network:
       n_motor: 8
       synapses_per_pair: 10
@@ -70,16 +45,47 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      _schema_: feedforward
     decoder:
       tau_ms: 100.0
       gain: 1.6
-    policy: {}
-    encoder: {}
+      _schema_: circular
+    policy:
+      _schema_: random
+    encoder:
+      _schema_: pixel_axis
+    synapse:
+      beta: 1.0e-07
+      tau_e: 1000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 40.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: false
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 0.0
+      _schema_: spore
     sensor:
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
       intensity_threshold: 10
+      _schema_: dvs
     task:
       arena_m: 20.0
       wall_height_m: 4.0
@@ -93,10 +99,11 @@
       beta_lim_deg: 45.0
       v_lim_mps: 0.1
       renderer: analytic
+      _schema_: reaching
   choices:
     task: reaching
     policy: random
-    synapse: spore
+    synapse: spore_reaching
     network: feedforward
     decoder: circular
     encoder: pixel_axis
@@ -130,31 +137,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
     network:
       n_motor: 8
       synapses_per_pair: 10
@@ -182,16 +164,47 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      _schema_: feedforward
     decoder:
       tau_ms: 100.0
       gain: 1.6
-    policy: {}
-    encoder: {}
+      _schema_: circular
+    policy:
+      _schema_: random
+    encoder:
+      _schema_: pixel_axis
+    synapse:
+      beta: 1.0e-07
+      tau_e: 1000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 40.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: false
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 0.0
+      _schema_: spore
     sensor:
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
       intensity_threshold: 10
+      _schema_: dvs
     task:
       arena_m: 20.0
       wall_height_m: 4.0
@@ -205,10 +218,11 @@
       beta_lim_deg: 45.0
       v_lim_mps: 0.1
       renderer: analytic
+      _schema_: reaching
   choices:
     task: reaching
     policy: random
-    synapse: spore
+    synapse: spore_reaching
     network: feedforward
     decoder: circular
     encoder: pixel_axis
@@ -242,31 +256,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
     network:
       n_motor: 8
       synapses_per_pair: 10
@@ -294,16 +283,47 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      _schema_: feedforward
     decoder:
       tau_ms: 100.0
       gain: 1.6
-    policy: {}
-    encoder: {}
+      _schema_: circular
+    policy:
+      _schema_: random
+    encoder:
+      _schema_: pixel_axis
+    synapse:
+      beta: 1.0e-07
+      tau_e: 1000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 40.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: false
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 0.0
+      _schema_: spore
     sensor:
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
       intensity_threshold: 10
+      _schema_: dvs
     task:
       arena_m: 20.0
       wall_height_m: 4.0
@@ -317,10 +337,11 @@
       beta_lim_deg: 45.0
       v_lim_mps: 0.1
       renderer: analytic
+      _schema_: reaching
   choices:
     task: reaching
     policy: random
-    synapse: spore
+    synapse: spore_reaching
     network: feedforward
     decoder: circular
     encoder: pixel_axis
@@ -354,31 +375,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
     network:
       n_motor: 8
       synapses_per_pair: 10
@@ -406,16 +402,47 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      _schema_: feedforward
     decoder:
       tau_ms: 100.0
       gain: 1.6
-    policy: {}
-    encoder: {}
+      _schema_: circular
+    policy:
+      _schema_: random
+    encoder:
+      _schema_: pixel_axis
+    synapse:
+      beta: 1.0e-07
+      tau_e: 1000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 40.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: false
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 0.0
+      _schema_: spore
     sensor:
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
       intensity_threshold: 10
+      _schema_: dvs
     task:
       arena_m: 20.0
       wall_height_m: 4.0
@@ -429,10 +456,11 @@
       beta_lim_deg: 45.0
       v_lim_mps: 0.1
       renderer: analytic
+      _schema_: reaching
   choices:
     task: reaching
     policy: random
-    synapse: spore
+    synapse: spore_reaching
     network: feedforward
     decoder: circular
     encoder: pixel_axis
@@ -466,31 +494,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -518,6 +521,7 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      _schema_: feedforward
     decoder:
       tau_ms: 100.0
       mode: difference
@@ -537,14 +541,44 @@
       - 0.0
       - 15.0
       - 30.0
-    policy: {}
+      _schema_: steering
+    policy:
+      _schema_: random
     encoder:
       window: 8
+      _schema_: pooled
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 40.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 0.0
+      _schema_: spore
     sensor:
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
       intensity_threshold: 10
+      _schema_: dvs
     task:
       track:
         segments:
@@ -582,10 +616,11 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      _schema_: lane_following
   choices:
     task: lane_following
     policy: random
-    synapse: spore
+    synapse: spore_lane_following
     network: feedforward
     decoder: steering
     encoder: pooled
@@ -619,31 +654,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -671,6 +681,7 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      _schema_: feedforward
     decoder:
       tau_ms: 100.0
       mode: difference
@@ -690,14 +701,44 @@
       - 0.0
       - 15.0
       - 30.0
-    policy: {}
+      _schema_: steering
+    policy:
+      _schema_: random
     encoder:
       window: 8
+      _schema_: pooled
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 40.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 0.0
+      _schema_: spore
     sensor:
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
       intensity_threshold: 10
+      _schema_: dvs
     task:
       track:
         segments:
@@ -735,10 +776,11 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      _schema_: lane_following
   choices:
     task: lane_following
     policy: random
-    synapse: spore
+    synapse: spore_lane_following
     network: feedforward
     decoder: steering
     encoder: pooled
@@ -772,31 +814,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -824,6 +841,7 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      _schema_: feedforward
     decoder:
       tau_ms: 100.0
       mode: difference
@@ -843,14 +861,44 @@
       - 0.0
       - 15.0
       - 30.0
-    policy: {}
+      _schema_: steering
+    policy:
+      _schema_: random
     encoder:
       window: 8
+      _schema_: pooled
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 40.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 0.0
+      _schema_: spore
     sensor:
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
       intensity_threshold: 10
+      _schema_: dvs
     task:
       track:
         segments:
@@ -888,10 +936,11 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      _schema_: lane_following
   choices:
     task: lane_following
     policy: random
-    synapse: spore
+    synapse: spore_lane_following
     network: feedforward
     decoder: steering
     encoder: pooled
@@ -925,31 +974,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -977,6 +1001,7 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      _schema_: feedforward
     decoder:
       tau_ms: 100.0
       mode: difference
@@ -996,14 +1021,44 @@
       - 0.0
       - 15.0
       - 30.0
-    policy: {}
+      _schema_: steering
+    policy:
+      _schema_: random
     encoder:
       window: 8
+      _schema_: pooled
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 40.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 0.0
+      _schema_: spore
     sensor:
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
       intensity_threshold: 10
+      _schema_: dvs
     task:
       track:
         segments:
@@ -1041,10 +1096,11 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      _schema_: lane_following
   choices:
     task: lane_following
     policy: random
-    synapse: spore
+    synapse: spore_lane_following
     network: feedforward
     decoder: steering
     encoder: pooled
