@@ -4,6 +4,7 @@ from results/ with their default paths, simulating nothing."""
 
 from __future__ import annotations
 
+import shutil
 from pathlib import Path
 
 import nbformat
@@ -61,3 +62,19 @@ def test_a_missing_sweep_says_what_to_run(tmp_path):
     with pytest.raises(FileNotFoundError, match="spore-kit-collect"):
         load_sweep(tmp_path / "nothing")
     assert pd.read_parquet(KAISER / "baseline" / "reaching" / "snapshots.parquet").t_s.nunique() >= 3
+
+
+def test_reproduce_redraws_an_arm_from_its_tables(tmp_path):
+    """`spore-kit-reproduce` on a copy holding one arm's sweep and the shared reference: each
+    sweep's figures, and comparison.md with the arm's table as `compare` measures it."""
+    from spore_kit_cli.reproduce import main as reproduce_main
+
+    results = tmp_path / "kaiser2019"
+    for part in ("random", "baseline/lane_following"):
+        shutil.copytree(KAISER / part, results / part, ignore=shutil.ignore_patterns("report"))
+    assert reproduce_main([str(results)]) == 0
+    for figure in ("random/report/lane_following_learning.png", "baseline/lane_following/report/lane_following_learning.png"):
+        assert (results / figure).stat().st_size > 0
+    table = markdown(compare(results / "baseline", shared=results))
+    assert f"## `baseline/`: {ARMS['baseline']}\n\n{table}" in (results / "comparison.md").read_text()
+    assert "no data" not in table.split("lane, random policy: distance")[1].split("\n")[0]  # the shared reference's row
