@@ -22,6 +22,7 @@ from pathlib import Path
 
 import pandas as pd
 import yaml
+from hydra.core.override_parser.overrides_parser import OverridesParser
 
 from spore_kit.plots import spread_times
 from spore_kit.sweeps import JOBS, SNAPSHOTS, hydra_choices
@@ -32,12 +33,10 @@ __all__ = ["collect", "collect_into", "main"]
 
 
 def _swept(job: Path) -> dict[str, object]:
-    """The job's command-line overrides as {key: value}, plus the task it ran."""
+    """The job's command-line overrides as {key: value}, typed as Hydra reads them (`1e-05`
+    is a float, which YAML 1.1 would leave a string), plus the task it ran."""
     overrides = yaml.safe_load((job / ".hydra" / "overrides.yaml").read_text()) or []
-    values: dict[str, object] = {}
-    for item in overrides:
-        key, _, value = str(item).partition("=")
-        values[key.lstrip("+~")] = yaml.safe_load(value)
+    values: dict[str, object] = {o.key_or_group: o.value() for o in OverridesParser.create().parse_overrides(overrides)}
     values.setdefault("task", hydra_choices(job).get("task"))
     return values
 
@@ -45,7 +44,6 @@ def _swept(job: Path) -> dict[str, object]:
 def _expected_jobs(directory: Path) -> int:
     """How many jobs the sweep recorded in `multirun.yaml` expands to (0 if it is absent)."""
     from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
-    from hydra.core.override_parser.overrides_parser import OverridesParser
 
     record = directory / "multirun.yaml"
     if not record.exists():

@@ -6,8 +6,9 @@ import subprocess
 import sys
 
 import pandas as pd
+import yaml
 
-from spore_kit_cli.collect import main as collect_main
+from spore_kit_cli.collect import _swept, main as collect_main
 
 
 def test_multirun_is_collected_with_swept_columns_and_missing_jobs_listed(tmp_path, capsys):
@@ -28,3 +29,15 @@ def test_multirun_is_collected_with_swept_columns_and_missing_jobs_listed(tmp_pa
     assert collect_main([str(sweep)]) == 1
     assert "job 1: no metrics.parquet" in capsys.readouterr().err
     assert sorted(pd.read_parquet(sweep / "sweep.parquet").job.unique()) == [0]
+
+
+def test_swept_values_are_typed_as_hydra_reads_them(tmp_path):
+    """`synapse.lr=1e-05` is a float (YAML 1.1 reads a string), so a sweep over 1e-4, 1e-5 makes one float column."""
+    job = tmp_path / "0"
+    (job / ".hydra").mkdir(parents=True)
+    (job / ".hydra" / "overrides.yaml").write_text(yaml.safe_dump(["synapse=rstdp", "synapse.lr=1e-05", "seed=2",
+                                                                 "synapse.anneal=true", "+synapse.b=1"]))  # fmt: skip
+    (job / ".hydra" / "hydra.yaml").write_text(yaml.safe_dump({"hydra": {"runtime": {"choices": {"task": "reaching"}}}}))
+    assert _swept(job) == {"synapse": "rstdp", "synapse.lr": 1e-05, "seed": 2, "synapse.anneal": True, "synapse.b": 1,
+                           "task": "reaching"}  # fmt: skip
+    assert type(_swept(job)["synapse.lr"]) is float
