@@ -78,3 +78,10 @@ def test_reproduce_redraws_an_arm_from_its_tables(tmp_path):
     table = markdown(compare(results / "baseline", shared=results))
     assert f"## `baseline/`: {ARMS['baseline']}\n\n{table}" in (results / "comparison.md").read_text()
     assert "no data" not in table.split("lane, random policy: distance")[1].split("\n")[0]  # the shared reference's row
+
+
+def test_the_readme_shows_each_arms_measured_table():
+    """The README's reproduction tables are comparison.md's, number for number."""
+    readme = (ROOT / "README.md").read_text()
+    for arm in arms(KAISER):
+        assert markdown(compare(arm, shared=KAISER)) in readme, f"README: copy the {arm.name}/ table of comparison.md"
