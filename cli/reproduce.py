@@ -14,7 +14,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from spore_kit.reproduction import ARMS, arms, compare, markdown
+from spore_kit.reproduction import ARMS, arms, compare, markdown, sweeps_in
 from spore_kit_cli.report import report
 
 __all__ = ["reproduce", "main"]
@@ -27,11 +27,11 @@ def reproduce(results: str | Path) -> list[Path]:
     results = Path(results)
     reference = results / REFERENCE
     written = []
-    for shared in sorted(p for p in results.iterdir() if (p / "sweep.parquet").exists()):
+    for shared in sweeps_in(results):
         written += report(shared)  # the reference's own figures and performance table
     sections = []
     for arm in arms(results):
-        for sweep in sorted(p for p in arm.iterdir() if (p / "sweep.parquet").exists()):
+        for sweep in sweeps_in(arm):
             written += report(sweep, reference if reference.is_dir() else None)
         table = markdown(compare(arm, shared=results))
         sections.append(f"## `{arm.name}/`: {ARMS.get(arm.name, arm.name)}\n\n{table}")

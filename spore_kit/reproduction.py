@@ -23,7 +23,7 @@ import pandas as pd
 from spore_kit.sweeps import SNAPSHOTS, load_sweep, mean_sem
 from spore_kit.runtime.tables import at_times
 
-__all__ = ["PaperNumber", "KAISER2019", "ARMS", "arms", "measure", "compare", "markdown"]
+__all__ = ["PaperNumber", "KAISER2019", "ARMS", "sweeps_in", "arms", "measure", "compare", "markdown"]
 
 HOUR = 3600.0
 
@@ -135,9 +135,14 @@ ARMS = {
 }
 
 
+def sweeps_in(folder: str | Path) -> list[Path]:
+    """The collected sweeps (folders with a `sweep.parquet`) directly under `folder`, sorted."""
+    return sorted(p.parent for p in Path(folder).glob("*/sweep.parquet"))
+
+
 def arms(results: str | Path) -> list[Path]:
     """The arm folders of a results folder: those holding collected sweeps in sub-folders."""
-    return sorted(p for p in Path(results).iterdir() if p.is_dir() and any(p.glob("*/sweep.parquet")))
+    return sorted(p for p in Path(results).iterdir() if p.is_dir() and sweeps_in(p))
 
 
 def compare(results: str | Path, numbers: list[PaperNumber] = KAISER2019, shared: str | Path | None = None) -> pd.DataFrame:

@@ -33,9 +33,10 @@ def test_installed_under_project_names_only(tmp_path):
 def test_the_wheel_holds_every_module_and_config_of_the_tree(tmp_path):
     """setup.py finds the packages: a new module or YAML installs with no list to edit."""
     root = Path(__file__).resolve().parents[1]
-    for name in ("spore_kit", "cli", "conf", "setup.py", "pyproject.toml", "README.md"):
-        copy = shutil.copytree if (root / name).is_dir() else shutil.copy
-        copy(root / name, tmp_path / "src" / name, **({"ignore": shutil.ignore_patterns("__pycache__")} if copy is shutil.copytree else {}))
+    for name in ("spore_kit", "cli", "conf"):
+        shutil.copytree(root / name, tmp_path / "src" / name, ignore=shutil.ignore_patterns("__pycache__"))
+    for name in ("setup.py", "pyproject.toml", "README.md"):
+        shutil.copy(root / name, tmp_path / "src" / name)
     subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "-w", str(tmp_path / "out"), str(tmp_path / "src")],
                    check=True, capture_output=True, timeout=300)  # fmt: skip
     (wheel,) = (tmp_path / "out").glob("*.whl")
@@ -220,8 +221,6 @@ def test_a_users_preset_of_a_registered_schema_runs(tmp_path):
 
 def test_the_readme_device_section_is_the_behaviour(compose_config):
     """The default device is what the README says it is, and both devices it names exist."""
-    from pathlib import Path
-
     from spore_kit.runtime import backend
 
     readme = (Path(__file__).parents[1] / "README.md").read_text()

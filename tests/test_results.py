@@ -27,11 +27,15 @@ def test_every_results_table_loads(sweep):
     assert table.value.notna().all() and (table.t_s > 0).all()
 
 
+# rows measured on >= 4 seeds (the sweeps of reproduce.md); as_stated/ has no lane sweep yet
+ROWS_WITH_4_SEEDS = {"baseline": 10, "as_stated": 9}
+
+
 @pytest.mark.parametrize("arm", [p.name for p in arms(KAISER)])
 def test_the_comparison_is_what_the_tables_give(arm):
     table = compare(KAISER / arm, shared=KAISER)
     assert list(table.quantity) == [n.label for n in KAISER2019]
-    assert (table.n >= 4).sum() >= 8, table[["quantity", "n"]]  # the sweeps of reproduce.md: >= 4 seeds
+    assert (table.n >= 4).sum() >= ROWS_WITH_4_SEEDS[arm], table[["quantity", "n"]]
     written = (KAISER / "comparison.md").read_text()
     assert f"## `{arm}/`: {ARMS[arm]}\n\n{markdown(table)}" in written  # regenerate: spore-kit-reproduce results/kaiser2019
 
