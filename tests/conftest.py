@@ -7,11 +7,6 @@ import pytest
 from spore_kit.runtime import backend
 from spore_kit.compose import compose
 
-# statistical checks on both devices: the runtime (Cython) variant compiles for a minute and
-# runs longer, so it is left out of the quick subset (-m "not slow"); the full suite runs both
-BOTH_DEVICES = [pytest.param("runtime", marks=pytest.mark.slow), "standalone"]
-
-
 @pytest.fixture(autouse=True)
 def brian_cython():
     """Every test runs on the Cython target with Brian2's and numpy's RNG seeded."""

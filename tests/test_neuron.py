@@ -1,4 +1,8 @@
-"""The stochastic double-exponential neuron on the real Brian2 model, against theory."""
+"""The stochastic double-exponential neuron on the real Brian2 model, against theory.
+
+On the default (standalone) device: the model is one set of equations for both devices, and a
+standalone build of it costs seconds where the runtime device compiles Cython modules for
+minutes (the runtime device's closed loop has its own tests in test_reaching.py)."""
 
 from __future__ import annotations
 
@@ -8,19 +12,13 @@ import numpy as np
 import pytest
 from brian2 import Network, SpikeMonitor, StateMonitor, Synapses, defaultclock, ms
 
-from conftest import BOTH_DEVICES
-from spore_kit.runtime.buffers import ring_buffer_function
+from spore_kit.runtime.buffers import SharedArrays
 from spore_kit.neurons.poisson_dbl_exp import PoissonDblExp
 from spore_kit.neurons.spike_source import spike_source
 from spore_kit.rules.spore import SporeRule
 
 
-def _run(group, duration_ms, *extra):
-    Network(group, *extra).run(duration_ms * ms, namespace={})
-
-
-@pytest.mark.parametrize("device", BOTH_DEVICES)
-def test_rate_matches_renewal_theory(device, on_device):
+def test_rate_matches_renewal_theory(on_device):
     """Constant I_e: each live step spikes with p = 1 - exp(-rate*h), then D dead steps.
 
     The ISI is D + G steps, G geometric with mean 1/p and variance (1-p)/p^2, so the rate is
@@ -30,7 +28,7 @@ def test_rate_matches_renewal_theory(device, on_device):
     h, duration_s, copies = 0.1, 10.0, 20
     currents = np.array([20, 10, 5, 3, 2, 1, 0, -1, -3], dtype=float)
     neuron = PoissonDblExp()  # module defaults: dead time 1 ms, c = (0, 1.238, 0.25)
-    with on_device(device) as run:
+    with on_device("standalone") as run:
         defaultclock.dt = h * ms
         group = neuron.build(len(currents) * copies, h, name="sk_t_rate")
         group.I_e = np.repeat(currents, copies)
@@ -47,7 +45,7 @@ def test_rate_matches_renewal_theory(device, on_device):
     assert np.all(np.abs(counts - expected) < 3 * sd), (counts, expected, sd)
 
 
-def test_voltage_is_the_closed_form_double_exponential():
+def test_voltage_is_the_closed_form_double_exponential(on_device):
     """Module's test_dbl_exp_neuron: w_exc = 3 at 10, 20, 50 ms, w_inh = -2 at 15, 25 ms, I_e = -3.
 
     A spike emitted in step k arrives in step k+1, so V(t) = I_e + sum_s w_s*tau_f/(tau_f-tau_r)
@@ -55,23 +53,26 @@ def test_voltage_is_the_closed_form_double_exponential():
     """
     h, n = 0.1, 800
     neuron = PoissonDblExp(I_e=-3.0, c_2=0.0, with_reset=False)  # c_2 = 0: rate 0, no spikes
-    defaultclock.dt = h * ms
-    counts = np.zeros((n, 2), np.int32)
+    shared = SharedArrays()
+    counts = shared.array("sk_t_v_counts", (n, 2), np.int32)
     exc, inh = [10.0, 20.0, 50.0], [15.0, 25.0]
     for t in exc:
         counts[int(round(t / h)), 0] = 1
     for t in inh:
         counts[int(round(t / h)), 1] = 1
-    rule = SporeRule()
-    src = spike_source(2, ring_buffer_function("sk_t_v_counts", counts), rule, h, name="sk_t_v_src")
-    post = neuron.build(1, h, name="sk_t_v_post")
-    to_exc = Synapses(src[:1], post, "w : 1", on_pre="a_exc_post += w*n_in_pre", name="sk_t_v_exc")
-    to_inh = Synapses(src[1:], post, "w : 1", on_pre="a_inh_post += w*n_in_pre", name="sk_t_v_inh")
-    for syn, w in ((to_exc, 3.0), (to_inh, -2.0)):
-        syn.connect()
-        syn.w = w
-    mon = StateMonitor(post, "V", record=0, when="end")
-    _run(src, n * h, post, to_exc, to_inh, mon)
+    with on_device("standalone") as run:
+        defaultclock.dt = h * ms
+        src = spike_source(2, shared.reader("sk_t_v_counts"), SporeRule(), h, name="sk_t_v_src")
+        post = neuron.build(1, h, name="sk_t_v_post")
+        to_exc = Synapses(src[:1], post, "w : 1", on_pre="a_exc_post += w*n_in_pre", name="sk_t_v_exc")
+        to_inh = Synapses(src[1:], post, "w : 1", on_pre="a_inh_post += w*n_in_pre", name="sk_t_v_inh")
+        for syn, w in ((to_exc, 3.0), (to_inh, -2.0)):
+            syn.connect()
+            syn.w = w
+        mon = StateMonitor(post, "V", record=0, when="end")
+        run(Network(src, post, to_exc, to_inh, mon), n * h * ms, shared.environ())
+        V = mon.V[0]
+    shared.close()
     t = np.arange(n) * h
 
     def kernel(t_s, w, rise, fall):
@@ -79,12 +80,11 @@ def test_voltage_is_the_closed_form_double_exponential():
         return np.where(t >= t_s + h, w * fall / (fall - rise) * (np.exp(-s / fall) - np.exp(-s / rise)), 0)
 
     want = -3.0 + sum(kernel(ts, 3.0, 2.0, 20.0) for ts in exc) + sum(kernel(ts, -2.0, 1.0, 10.0) for ts in inh)
-    np.testing.assert_allclose(mon.V[0], want, rtol=0, atol=1e-10)
+    np.testing.assert_allclose(V, want, rtol=0, atol=1e-10)
 
 
 def test_dead_time_is_exact_and_silences_bap(on_device):
-    """Certain spikes (p = 1 to machine precision) with D = 5: ISIs are exactly D+1 steps.
-    (Standalone: one C++ build instead of a minute of Cython modules; the rate test runs both.)"""
+    """Certain spikes (p = 1 to machine precision) with D = 5: ISIs are exactly D+1 steps."""
     neuron = PoissonDblExp(dead_time=5.0, I_e=60.0)
     with on_device("standalone") as run:
         defaultclock.dt = 1 * ms

@@ -1,4 +1,8 @@
-"""The SPORE synapse on the real Brian2 model, against the NEST module's tests and theory."""
+"""The SPORE synapse on the real Brian2 model, against the NEST module's tests and theory.
+
+`probe()` runs on the runtime device (as it does for users); the network-sized statistical
+checks run on the default (standalone) device, whose normal generator is its own (the runtime
+device's is Brian2's randn, tested in test_normal.py)."""
 
 from __future__ import annotations
 
@@ -8,7 +12,6 @@ import numpy as np
 import pytest
 from brian2 import Network, NeuronGroup, StateMonitor, defaultclock, ms
 
-from conftest import BOTH_DEVICES
 from spore_kit.runtime.buffers import SharedArrays
 from spore_kit.errors import ConfigError
 from spore_kit.neurons.spike_source import spike_source
@@ -164,8 +167,7 @@ def test_annealing_schedule():
     assert SporeRule(**rule).beta_at(2.5) == pytest.approx(1e-4 * math.exp(-1.0))
 
 
-@pytest.mark.parametrize("device", BOTH_DEVICES)
-def test_stationary_distribution_is_the_prior(device, on_device):
+def test_stationary_distribution_is_the_prior(on_device):
     """r = 0: theta is the AR(1) theta' = theta + a*(mu - theta) + sqrt(2*T*l)*N(0,1), a = l*c_p.
 
     Its stationary law is N(mu, T/(c_p*(1 - a/2))), the discrete-time form of N(mu, T/c_p).
@@ -179,7 +181,7 @@ def test_stationary_distribution_is_the_prior(device, on_device):
     n_syn, burn_in, spacing, n_samples = 2000, 600, 50, 40
     shared = SharedArrays()
     shared.array("sk_t_none", (1, 1), np.int32)
-    with on_device(device) as run:
+    with on_device("standalone") as run:
         defaultclock.dt = 1 * ms
         pre = spike_source(1, shared.reader("sk_t_none"), rule, 1.0, "sk_t_pre")
         post = NeuronGroup(1, "bap : 1", name="sk_t_post")
@@ -219,8 +221,7 @@ def test_bad_parameters_are_refused_naming_the_key(bad, key):
     assert err.value.violations[0][0] == key
 
 
-@pytest.mark.parametrize("device", BOTH_DEVICES)
-def test_parallel_synapses_match_per_synapse_oracle(device, on_device):
+def test_parallel_synapses_match_per_synapse_oracle(on_device):
     """10 parallel synapses per pair from pair accumulators equal 10 independent synapses.
 
     2 inputs x 2 posts x 10 synapses, distinct initial theta (some retracted), input spikes,
@@ -237,7 +238,7 @@ def test_parallel_synapses_match_per_synapse_oracle(device, on_device):
     for name, values in (("sk_t_par_counts", counts), ("sk_t_par_bap", bap), ("sk_t_par_r", reward.reshape(-1, 1))):
         shared.array(name, values.shape, values.dtype)[:] = values
     pairs = [(0, 0), (0, 1), (1, 0), (1, 1)]  # all-to-all connections are created pre-major
-    with on_device(device) as run:
+    with on_device("standalone") as run:
         defaultclock.dt = 1 * ms
         pre = spike_source(2, shared.reader("sk_t_par_counts"), rule, 1.0, "sk_t_par_pre")
         post = NeuronGroup(2, "bap : 1", namespace={"sk_t_par_bap": shared.reader("sk_t_par_bap")}, name="sk_t_par_post")
