@@ -27,8 +27,8 @@ def test_every_results_table_loads(sweep):
     assert table.value.notna().all() and (table.t_s > 0).all()
 
 
-# rows measured on >= 4 seeds (the sweeps of reproduce.md); as_stated/ has no lane sweep yet
-ROWS_WITH_4_SEEDS = {"baseline": 10, "as_stated": 9}
+# rows measured on >= 4 seeds (the sweeps of reproduce.md)
+ROWS_WITH_4_SEEDS = {"baseline": 10, "as_stated": 16}
 
 
 @pytest.mark.parametrize("arm", [p.name for p in arms(KAISER)])
