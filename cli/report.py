@@ -53,7 +53,14 @@ def _task_figures(directory: Path, sweep: pd.DataFrame, task: str, out: Path,
     axes[1].set_title("weak synapses (w < 0.07)")
     plots.learning_curves(axes[2], sweep, "active_fraction", by)
     axes[2].set_title("active synapses (w > 0)")
-    written = [_save(fig, out / f"{task}_learning.png")]
+    # one legend under the panels (the first panel's: conditions and reference levels), so
+    # that long condition labels of joined sweeps do not cover the curves
+    handles, labels = axes[0].get_legend_handles_labels()
+    for ax in axes:
+        ax.get_legend().remove()
+    fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), 3), fontsize="small", frameon=False)
+    fig.tight_layout(rect=(0, 0.06 * ((len(labels) + 2) // 3) + 0.02, 1, 1))
+    written = [_save(fig, out / f"{task}_learning.png", tight=False)]
 
     first = int(sweep.job.min())
     times = plots.spread_times(snapshot_times(directory, first))
@@ -115,8 +122,9 @@ def _markdown(table: pd.DataFrame) -> str:
     keys = [c for c in table.columns if c not in ("mean", "sem", "n", "per_job")]
     lines = ["| " + " | ".join(keys + ["mean +- s.e.m.", "n", "per job"]) + " |", "|" + "---|" * (len(keys) + 3)]
     for d in table.to_dict("records"):
-        lines.append("| " + " | ".join([str(d[k]) for k in keys] + [f"{d['mean']:.3g} +- {d['sem']:.2g}", str(d["n"]),
-                                                                        d["per_job"]]) + " |")  # fmt: skip
+        # a key one of the joined sweeps did not set is that sweep's preset value
+        cells = ["default" if pd.isna(d[k]) else str(d[k]) for k in keys]
+        lines.append("| " + " | ".join(cells + [f"{d['mean']:.3g} +- {d['sem']:.2g}", str(d["n"]), d["per_job"]]) + " |")
     return "\n".join(lines) + "\n"
 
 

@@ -89,3 +89,12 @@ def test_the_readme_shows_each_arms_measured_table():
     readme = (ROOT / "README.md").read_text()
     for arm in arms(KAISER):
         assert markdown(compare(arm, shared=KAISER)) in readme, f"README: copy the {arm.name}/ table of comparison.md"
+
+
+def test_the_readme_shows_the_rule_comparison_as_reported():
+    """The README's rule table is results/rules/report/performance.md, which spore-kit-report
+    writes from results/rules/sweep.parquet (every rule on both tasks, 3 seeds each)."""
+    sweep = load_sweep(RESULTS / "rules")
+    assert set(sweep.task) == {"reaching", "lane_following"} and sweep.groupby("task").job.nunique().min() == 9
+    table = (RESULTS / "rules" / "report" / "performance.md").read_text()
+    assert table.count("| 3 |") == 6 and table in (ROOT / "README.md").read_text()
