@@ -1,10 +1,19 @@
 """Which packages install (metadata: pyproject.toml): every package under spore_kit/, found by
 walking it, and cli/ and conf/ under project names, so nothing named plainly `cli` or `conf`
-lands in site-packages; every YAML under conf/ comes along as the config groups' data."""
-from setuptools import find_packages, setup
+lands in site-packages; every YAML under conf/ comes along as the config groups' data. The
+environment's per-step kernels (`*.pyx`) compile here, at install, not at a run's start."""
+from pathlib import Path
+
+from Cython.Build import cythonize
+from setuptools import Extension, find_packages, setup
+
+kernels = [Extension(str(p.with_suffix("")).replace("/", "."), [str(p)], extra_compile_args=["-O3"])
+           for p in sorted(Path("spore_kit").rglob("*.pyx"))]  # fmt: skip
 
 setup(
     packages=find_packages(include=["spore_kit", "spore_kit.*"]) + ["spore_kit_cli", "spore_kit_conf"],
     package_dir={"spore_kit_cli": "cli", "spore_kit_conf": "conf"},
     package_data={"spore_kit_conf": ["**/*.yaml"]},
+    exclude_package_data={"": ["*.c"]},  # cythonize's intermediate C; the kernels install compiled
+    ext_modules=cythonize(kernels, language_level=3, quiet=True),
 )

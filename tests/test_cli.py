@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import shutil
 import subprocess
+import sysconfig
 import sys
 import zipfile
 from pathlib import Path
@@ -31,10 +32,11 @@ def test_installed_under_project_names_only(tmp_path):
 
 
 def test_the_wheel_holds_every_module_and_config_of_the_tree(tmp_path):
-    """setup.py finds the packages: a new module or YAML installs with no list to edit."""
+    """setup.py finds the packages: a new module, kernel (.pyx, installed compiled) or YAML
+    installs with no list to edit."""
     root = Path(__file__).resolve().parents[1]
     for name in ("spore_kit", "cli", "conf"):
-        shutil.copytree(root / name, tmp_path / "src" / name, ignore=shutil.ignore_patterns("__pycache__"))
+        shutil.copytree(root / name, tmp_path / "src" / name, ignore=shutil.ignore_patterns("__pycache__", "*.c", "*.so"))
     for name in ("setup.py", "pyproject.toml", "README.md"):
         shutil.copy(root / name, tmp_path / "src" / name)
     subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "-w", str(tmp_path / "out"), str(tmp_path / "src")],
@@ -44,7 +46,9 @@ def test_the_wheel_holds_every_module_and_config_of_the_tree(tmp_path):
     renamed = {"spore_kit": "spore_kit", "cli": "spore_kit_cli", "conf": "spore_kit_conf"}
     tree = {f"{renamed[top]}/{path.relative_to(root / top).as_posix()}"
             for top in renamed for path in (root / top).rglob("*") if path.suffix in (".py", ".yaml") and "__pycache__" not in path.parts}  # fmt: skip
-    assert installed == tree
+    kernels = {path.relative_to(root).with_suffix(sysconfig.get_config_var("EXT_SUFFIX")).as_posix()
+               for path in (root / "spore_kit").rglob("*.pyx")}  # fmt: skip
+    assert kernels and installed == tree | kernels
 
 
 def test_help_lists_the_config_groups(tmp_path):

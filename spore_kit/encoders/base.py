@@ -1,24 +1,39 @@
-"""What every encoder shares: events of one control interval -> a (steps, neurons) count array."""
+"""The contract of an encoder: events of one control interval -> spike counts (steps, neurons).
+
+An encoder is a map from pixels to the input neurons their events drive, the same number k
+for every pixel (`neurons_of_pixel`, (height*width, k)); every event, ON or OFF, is one spike
+of each of its pixel's neurons at the network step its time stamp falls into. A new encoder
+builds its map in `__init__`; the counting is shared and compiled (`binning.pyx`).
+"""
 
 from __future__ import annotations
 
 import numpy as np
 
+from spore_kit.encoders.binning import bin_events
 from spore_kit.sensors.base import Events
 
-__all__ = ["event_steps", "add_spikes"]
+__all__ = ["Encoder"]
 
 
-def event_steps(events: Events, t0_s: float, dt_s: float, n_steps: int) -> np.ndarray:
-    """The network step of the interval [t0_s, t0_s + n_steps*dt_s) each event falls into.
+class Encoder:
+    """Subclasses set `shape` (height, width), `n_neurons` and `neurons_of_pixel` (int32)."""
 
-    An event stamped exactly at the interval's end (a frame time) goes to its last step.
-    """
-    steps = ((events.t_s - t0_s) / dt_s + 1e-9).astype(np.int64)  # floor: times are >= t0_s
-    return np.minimum(steps, n_steps - 1)
+    shape: tuple[int, int]
+    n_neurons: int
+    neurons_of_pixel: np.ndarray
 
+    def regions(self) -> np.ndarray:
+        """(n_neurons, height, width) bool: the pixels whose events each neuron fires for."""
+        h, w = self.shape
+        out = np.zeros((self.n_neurons, h * w), bool)
+        out[self.neurons_of_pixel, np.arange(h * w)[:, None]] = True
+        return out.reshape(self.n_neurons, h, w)
 
-def add_spikes(counts: np.ndarray, steps: np.ndarray, neurons: np.ndarray) -> None:
-    """counts[steps[i], neurons[i]] += 1 for every i (repeats add up), in one bincount."""
-    flat = counts.reshape(-1)
-    flat += np.bincount(steps * counts.shape[1] + neurons, minlength=flat.size).astype(counts.dtype)
+    def encode(self, events: Events, t0_s: float, dt_s: float, counts: np.ndarray) -> None:
+        """Overwrite `counts` (steps, n_neurons, int32) with the spikes of `events` in the
+        interval [t0_s, t0_s + steps*dt_s); an event stamped exactly at its end (a frame
+        time) goes to the last step."""
+        as_array = np.ascontiguousarray
+        bin_events(counts, as_array(events.x, np.int64), as_array(events.y, np.int64), as_array(events.t_s, np.float64),
+                   t0_s, dt_s, self.neurons_of_pixel, self.shape[1])  # fmt: skip

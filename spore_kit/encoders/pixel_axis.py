@@ -12,10 +12,9 @@ import dataclasses
 
 import numpy as np
 
-from spore_kit.encoders.base import add_spikes, event_steps
+from spore_kit.encoders.base import Encoder
 from spore_kit.registry import register
 from spore_kit.schema import Schema
-from spore_kit.sensors.base import Events
 
 __all__ = ["PixelAxis", "PixelAxisEncoder"]
 
@@ -29,29 +28,12 @@ class PixelAxis(Schema):
         return PixelAxisEncoder(*frame_shape)
 
 
-class PixelAxisEncoder:
+class PixelAxisEncoder(Encoder):
     """Events -> spike counts of pixel, row and column neurons."""
 
     def __init__(self, height: int, width: int):
-        self.height, self.width = height, width
+        self.shape = (height, width)
         self.n_neurons = width * height + height + width
-        self.pixel_neurons = np.arange(width * height)
-
-    def regions(self) -> np.ndarray:
-        """(n_neurons, height, width) bool: the pixels whose events each neuron fires for."""
-        h, w = self.height, self.width
-        out = np.zeros((self.n_neurons, h, w), bool)
-        out[np.arange(h * w), np.arange(h * w) // w, np.arange(h * w) % w] = True
-        out[h * w + np.arange(h), np.arange(h), :] = True
-        out[h * w + h + np.arange(w), :, np.arange(w)] = True
-        return out
-
-    def encode(self, events: Events, t0_s: float, dt_s: float, counts: np.ndarray) -> None:
-        """Overwrite `counts` (steps, n_neurons) with the spikes of `events`."""
-        counts[:] = 0
-        if len(events) == 0:
-            return
-        step = event_steps(events, t0_s, dt_s, counts.shape[0])
-        w, h = self.width, self.height
-        y, x = events.y.astype(np.int64), events.x.astype(np.int64)
-        add_spikes(counts, np.tile(step, 3), np.concatenate([y * w + x, w * h + y, w * h + h + x]))
+        self.pixel_neurons = np.arange(width * height)  # the visual inputs the exploration neuron sees
+        y, x = np.divmod(np.arange(width * height), width)
+        self.neurons_of_pixel = np.stack([y * width + x, width * height + y, width * height + height + x], axis=1).astype(np.int32)

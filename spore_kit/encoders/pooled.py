@@ -12,11 +12,10 @@ from collections.abc import Iterator
 
 import numpy as np
 
-from spore_kit.encoders.base import add_spikes, event_steps
+from spore_kit.encoders.base import Encoder
 from spore_kit.errors import Violation
 from spore_kit.registry import register
 from spore_kit.schema import Schema, positive
-from spore_kit.sensors.base import Events
 
 __all__ = ["Pooled", "PooledEncoder"]
 
@@ -43,27 +42,11 @@ class Pooled(Schema):
         return PooledEncoder(frame_shape, self.window)
 
 
-class PooledEncoder:
+class PooledEncoder(Encoder):
     """Events -> spike counts of block neurons."""
 
     def __init__(self, frame_shape: tuple[int, int], window: int):
-        self.window = window
-        self.rows, self.cols = frame_shape[0] // window, frame_shape[1] // window
-        self.n_neurons = self.rows * self.cols
-
-    def regions(self) -> np.ndarray:
-        """(n_neurons, height, width) bool: the block of pixels each neuron pools."""
-        win = self.window
-        out = np.zeros((self.n_neurons, self.rows * win, self.cols * win), bool)
-        for n in range(self.n_neurons):
-            r, c = divmod(n, self.cols)
-            out[n, r * win : (r + 1) * win, c * win : (c + 1) * win] = True
-        return out
-
-    def encode(self, events: Events, t0_s: float, dt_s: float, counts: np.ndarray) -> None:
-        """Overwrite `counts` (steps, n_neurons) with the spikes of `events`."""
-        counts[:] = 0
-        if len(events) == 0:
-            return
-        neuron = (events.y.astype(np.int64) // self.window) * self.cols + events.x // self.window
-        add_spikes(counts, event_steps(events, t0_s, dt_s, counts.shape[0]), neuron)
+        (height, width), cols = frame_shape, frame_shape[1] // window
+        self.shape, self.n_neurons = frame_shape, (height // window) * cols
+        y, x = np.divmod(np.arange(height * width), width)
+        self.neurons_of_pixel = ((y // window) * cols + x // window).astype(np.int32)[:, None]

@@ -11,8 +11,8 @@ Two models, selected by `model`:
   the current value), strictly-greater threshold, at most one event per pixel per frame, all
   events stamped with the frame's time.
 
-Polarity is +1 (ON, brighter) or -1 (OFF). The first frame only sets the reference; a still
-scene gives no events.
+The log model's per-frame work is compiled (`log_crossings.pyx`). Polarity is +1 (ON,
+brighter) or -1 (OFF). The first frame only sets the reference; a still scene gives no events.
 """
 
 from __future__ import annotations
@@ -26,6 +26,7 @@ from spore_kit.errors import Violation, choice_error
 from spore_kit.registry import register
 from spore_kit.schema import Schema, positive
 from spore_kit.sensors.base import NO_EVENTS, Events, Sensor
+from spore_kit.sensors.log_crossings import log_events
 
 __all__ = ["DVS", "EventCamera"]
 
@@ -69,44 +70,26 @@ class EventCamera(Sensor):
     def reset(self, frame: np.ndarray, rng: np.random.Generator | None = None) -> None:
         """The first frame only initialises the per-pixel reference (no noise: `rng` unused)."""
         self.reference = self._level(frame)
-        self.previous = self.reference.copy()
+        self.previous = self.reference.copy()  # the log model's levels of the last frame, and its gray levels
+        self.previous_gray = np.array(frame, np.float64).reshape(-1)
 
     def events(self, frame: np.ndarray, t0_s: float, t1_s: float) -> Events:
         """Events between the previous frame (time t0_s) and `frame` (time t1_s)."""
         if self.reference is None:
             raise RuntimeError("EventCamera.events called before reset(frame)")
-        level = self._level(frame)
         if self.cfg.model == "log":
-            ev = self._log_events(level, t0_s, t1_s)
-        else:
-            ev = self._gazebo_events(level, t1_s)
-        self.previous = level
-        return ev
+            return self._log_events(frame, t0_s, t1_s)
+        return self._gazebo_events(self._level(frame), t1_s)
 
-    def _log_events(self, level: np.ndarray, t0_s: float, t1_s: float) -> Events:
-        c = self.cfg.contrast_threshold
-        # flat views: 1-D indexing is much cheaper than (row, column) fancy indexing
-        ref, cur_all, prev_all = self.reference.reshape(-1), level.reshape(-1), self.previous.reshape(-1)
-        delta = cur_all - ref
-        n = (np.abs(delta) / c).astype(np.int64)  # floor: the argument is >= 0
-        pixels = np.flatnonzero(n)
-        if pixels.size == 0:  # the common case of a still or slow scene
-            return NO_EVENTS
-        counts, sign = n[pixels], np.sign(delta[pixels])
-        ref0 = ref[pixels]  # the reference before this frame
-        ref[pixels] = ref0 + sign * counts * c
-        # the j-th event of a pixel (j = 1..n) crosses ref0 + sign*j*C; interpolate its time
-        if counts.max() > 1:
-            rep = np.repeat(np.arange(pixels.size), counts)
-            j = np.arange(rep.size) - np.repeat(np.cumsum(counts) - counts, counts) + 1
-            pixels, sign, crossing = pixels[rep], sign[rep], ref0[rep] + sign[rep] * j * c
-        else:
-            crossing = ref0 + sign * c
-        prev, cur = prev_all[pixels], cur_all[pixels]
-        span = np.where(cur != prev, cur - prev, 1.0)
-        frac = np.clip((crossing - prev) / span, 0.0, 1.0)
-        y, x = np.divmod(pixels, level.shape[1])
-        return Events(x, y, sign.astype(np.int8), t0_s + frac * (t1_s - t0_s))
+    def _log_events(self, frame: np.ndarray, t0_s: float, t1_s: float) -> Events:
+        """Compiled (`log_crossings`, which also updates `reference` and `previous`): numpy's
+        per-call overhead on 4096 pixels and ~600 events per frame was most of lane
+        following's sensor time."""
+        gray = np.ascontiguousarray(frame if frame.dtype in (np.float32, np.float64) else frame.astype(np.float64))
+        x, y, polarity, t_s = log_events(gray.reshape(-1), self.reference.reshape(-1), self.previous.reshape(-1),
+                                         self.previous_gray, self.cfg.log_eps, self.cfg.contrast_threshold,
+                                         frame.shape[1], t0_s, t1_s)  # fmt: skip
+        return Events(x, y, polarity, t_s) if x.size else NO_EVENTS
 
     def _gazebo_events(self, level: np.ndarray, t1_s: float) -> Events:
         thr = self.cfg.intensity_threshold

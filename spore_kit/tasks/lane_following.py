@@ -126,8 +126,8 @@ class LaneFollowingTask(Task):
         rows = np.array([0, 0, cfg.height - 1, cfg.height - 1], float)
         tan_v = math.tan(math.radians(cfg.camera_fov_deg) / 2)
         self._corner_pixels = np.c_[cols, rows].astype(np.float32)
-        self._corner_ndc = np.c_[(2 * (cols + 0.5) / cfg.width - 1) * tan_v * cfg.width / cfg.height,
-                                 (1 - 2 * (rows + 0.5) / cfg.height) * tan_v]  # fmt: skip
+        ndc = np.c_[(2 * (cols + 0.5) / cfg.width - 1) * tan_v * cfg.width / cfg.height, (1 - 2 * (rows + 0.5) / cfg.height) * tan_v]
+        self._corner_ndc_pairs = [(float(nx), float(ny)) for nx, ny in ndc]
         self._grass = float(self.texture_gray[0, 0])
         self.on_lane_s = 0.0  # time since the last reset
         self.episodes: list[tuple[float, float]] = []  # (time, distance) of the lane episodes ended in the bin
@@ -198,14 +198,14 @@ class LaneFollowingTask(Task):
         strength = max(0.0, 1.0 - abs(lateral) / width)
         return np.array([-math.copysign(30.0 * strength, lateral)])
 
-    def _camera(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def _camera(self) -> tuple[tuple[float, float, float], ...]:
         """Camera position, viewing direction and up vector in the world."""
         cfg = self.cfg
-        x, y, yaw = self.vehicle.pose
+        x, y, yaw = (float(v) for v in self.vehicle.pose)
         pitch = math.radians(cfg.camera_pitch_deg)
         cy, sy, cp, sp = math.cos(yaw), math.sin(yaw), math.cos(pitch), math.sin(pitch)
-        eye = np.array([x + cfg.camera_forward_m * cy, y + cfg.camera_forward_m * sy, cfg.camera_height_m])
-        return eye, np.array([cy * cp, sy * cp, -sp]), np.array([cy * sp, sy * sp, cp])
+        eye = (x + cfg.camera_forward_m * cy, y + cfg.camera_forward_m * sy, cfg.camera_height_m)
+        return eye, (cy * cp, sy * cp, -sp), (cy * sp, sy * sp, cp)
 
     def render(self) -> np.ndarray:
         """The camera frame: float32 gray levels 0..255 (mean of R, G, B)."""
@@ -213,7 +213,8 @@ class LaneFollowingTask(Task):
             return self._render_homography()
         cfg = self.cfg
         eye, forward, up = self._camera()
-        view = pybullet.computeViewMatrix(list(eye), list(eye + forward), list(up), physicsClientId=self.client)
+        target = [e + f for e, f in zip(eye, forward)]
+        view = pybullet.computeViewMatrix(list(eye), target, list(up), physicsClientId=self.client)
         _, _, rgba, _, _ = pybullet.getCameraImage(
             cfg.width, cfg.height, view, self.proj, renderer=pybullet.ER_TINY_RENDERER, physicsClientId=self.client
         )
@@ -221,15 +222,18 @@ class LaneFollowingTask(Task):
 
     def _render_homography(self) -> np.ndarray:
         """Warp the ground texture: the rays through the corner pixels' centres meet the ground
-        plane at four points, which fix the texture-to-image homography."""
+        plane at four points, which fix the texture-to-image homography. Scalar math for the
+        four points: numpy's per-call overhead on (4, 3) arrays cost more than the warp."""
         cfg = self.cfg
-        eye, forward, up = self._camera()
-        right = np.array([forward[1] * up[2] - forward[2] * up[1], forward[2] * up[0] - forward[0] * up[2],
-                          forward[0] * up[1] - forward[1] * up[0]])  # fmt: skip
-        rays = forward + self._corner_ndc[:, :1] * right + self._corner_ndc[:, 1:] * up
-        ground = eye[:2] + (-eye[2] / rays[:, 2])[:, None] * rays[:, :2]
-        texel = ground @ self.ground_to_texel[:2, :2].T + self.ground_to_texel[:2, 2]
-        h = cv2.getPerspectiveTransform(texel.astype(np.float32), self._corner_pixels)
+        (ex, ey, ez), (fx, fy, fz), (ux, uy, uz) = self._camera()
+        rx, ry, rz = fy * uz - fz * uy, fz * ux - fx * uz, fx * uy - fy * ux  # right = forward x up
+        (a, _, b), (_, c, d) = self.ground_to_texel[:2]  # axis-aligned: u = a*x + b, v = c*y + d
+        texel = np.empty((4, 2), np.float32)
+        for k, (nx, ny) in enumerate(self._corner_ndc_pairs):
+            dx, dy, dz = fx + nx * rx + ny * ux, fy + nx * ry + ny * uy, fz + nx * rz + ny * uz
+            t = -ez / dz
+            texel[k] = (ex + t * dx) * a + b, (ey + t * dy) * c + d
+        h = cv2.getPerspectiveTransform(texel, self._corner_pixels)
         return cv2.warpPerspective(self.texture_gray, h, (cfg.width, cfg.height), flags=cv2.INTER_LINEAR,
                                    borderMode=cv2.BORDER_CONSTANT, borderValue=self._grass)  # fmt: skip
 

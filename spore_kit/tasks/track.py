@@ -99,6 +99,11 @@ class TrackGeometry:
         self._st["ux"], self._st["uy"] = np.cos(self._st["h0"]), np.sin(self._st["h0"])
         self._ar = {k: col(ar, k) for k in ("cx", "cy", "r", "side", "phi0", "h0", "s0")}
         self._ar["span"] = np.abs(col(ar, "turn"))
+        # the same as plain floats, per segment in track order, for `project_point`
+        self._scalars = [(True, (g["x0"], g["y0"], math.cos(g["h0"]), math.sin(g["h0"]), g["length"], g["s0"], g["h0"]))
+                         if g["kind"] == "straight" else
+                         (False, (g["cx"], g["cy"], g["r"], g["side"], g["phi0"], abs(g["turn"]), g["s0"], g["h0"]))
+                         for g in self.segments]  # fmt: skip
 
     def project(self, px, py) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """For points (px, py): arc length s, signed lateral offset l (left +), heading (rad)."""
@@ -127,21 +132,20 @@ class TrackGeometry:
         """`project` of one point with scalar math: the car's pose, every control step, where
         numpy's per-call overhead on a single point would cost ~20x more."""
         best = (math.inf, 0.0, 0.0, 0.0)
-        for g in self.segments:
-            if g["kind"] == "straight":
-                ux, uy = math.cos(g["h0"]), math.sin(g["h0"])
-                along = min(max((x - g["x0"]) * ux + (y - g["y0"]) * uy, 0.0), g["length"])
-                dx, dy = x - g["x0"] - along * ux, y - g["y0"] - along * uy
-                candidate = (math.hypot(dx, dy), g["s0"] + along, -dx * uy + dy * ux, g["h0"])
+        for straight, g in self._scalars:  # in track order: the first of equally near segments wins
+            if straight:
+                x0, y0, ux, uy, length, s0, h0 = g
+                along = min(max((x - x0) * ux + (y - y0) * uy, 0.0), length)
+                dx, dy = x - x0 - along * ux, y - y0 - along * uy
+                candidate = (math.hypot(dx, dy), s0 + along, -dx * uy + dy * ux, h0)
             else:
-                span = abs(g["turn"])
-                rel = (g["side"] * (math.atan2(y - g["cy"], x - g["cx"]) - g["phi0"])) % (2 * math.pi)
+                cx, cy, r, side, phi0, span, s0, h0 = g
+                rel = (side * (math.atan2(y - cy, x - cx) - phi0)) % (2 * math.pi)
                 if rel > span:
                     rel = span if rel - span < 2 * math.pi - rel else 0.0
-                phi = g["phi0"] + g["side"] * rel
-                distance = math.hypot(x - g["cx"] - g["r"] * math.cos(phi), y - g["cy"] - g["r"] * math.sin(phi))
-                lateral = g["side"] * (g["r"] - math.hypot(x - g["cx"], y - g["cy"]))
-                candidate = (distance, g["s0"] + rel * g["r"], lateral, g["h0"] + g["side"] * rel)
+                phi = phi0 + side * rel
+                distance = math.hypot(x - cx - r * math.cos(phi), y - cy - r * math.sin(phi))
+                candidate = (distance, s0 + rel * r, side * (r - math.hypot(x - cx, y - cy)), h0 + side * rel)
             if candidate[0] < best[0]:
                 best = candidate
         return best[1:]

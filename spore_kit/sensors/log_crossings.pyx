@@ -1,0 +1,58 @@
+# cython: boundscheck=False, wraparound=False, cdivision=True, initializedcheck=False, language_level=3
+"""The log DVS model's per-frame work in compiled code (`dvs.EventCamera`, model "log").
+
+One pass over the pixels, in the order and with the floating-point operations of the numpy
+formulation in `tests/test_dvs.py`, whose events it reproduces bit for bit: numpy's per-call
+overhead on 4096 pixels and ~600 events was most of lane following's sensor time.
+"""
+
+import numpy as np
+
+from cython cimport floating
+from libc.math cimport fabs, log
+
+
+def log_events(const floating[::1] frame, double[::1] ref, double[::1] prev, double[::1] prev_gray,
+               double log_eps, double c, Py_ssize_t width, double t0_s, double t1_s):
+    """Events of `frame` (flat gray levels, float32 or float64) against the per-pixel log
+    reference `ref`, the previous frame's levels `prev` and its gray levels `prev_gray`, all
+    three updated in place: (x, y, polarity, t_s) arrays.
+
+    L = ln(I + log_eps); a pixel whose L moved n = floor(|L - ref| / c) thresholds emits n
+    events, the j-th where L crosses ref + sign*j*c, its time interpolated linearly between
+    the levels of the two frames; then ref += sign*n*c and prev = L. A pixel whose gray level
+    did not change keeps its L without a new log (~95% of lane following's pixels per frame).
+    """
+    cdef Py_ssize_t n_pix = frame.shape[0], i, k = 0, total = 0
+    cdef double[::1] level = np.empty(n_pix)
+    cdef long long[::1] count = np.empty(n_pix, np.int64)
+    cdef double gray, delta, sign, ref0, span, frac, span_t = t1_s - t0_s
+    cdef long long n, j
+    for i in range(n_pix):
+        gray = frame[i]
+        level[i] = prev[i] if gray == prev_gray[i] else log(gray + log_eps)
+        prev_gray[i] = gray
+        n = <long long>(fabs(level[i] - ref[i]) / c)  # floor: the argument is >= 0
+        count[i] = n
+        total += n
+    xs, ys = np.empty(total, np.int64), np.empty(total, np.int64)
+    polarity, times = np.empty(total, np.int8), np.empty(total)
+    cdef long long[::1] x = xs, y = ys
+    cdef signed char[::1] p = polarity
+    cdef double[::1] t = times
+    for i in range(n_pix):
+        n = count[i]
+        if n == 0:
+            continue
+        delta = level[i] - ref[i]
+        sign = 1.0 if delta > 0 else -1.0
+        ref0 = ref[i]
+        ref[i] = ref0 + sign * <double>n * c
+        span = level[i] - prev[i] if level[i] != prev[i] else 1.0
+        for j in range(1, n + 1):
+            frac = (ref0 + sign * <double>j * c - prev[i]) / span
+            frac = 0.0 if frac < 0.0 else (1.0 if frac > 1.0 else frac)
+            x[k], y[k], p[k], t[k] = i % width, i // width, <signed char>sign, t0_s + frac * span_t
+            k += 1
+    prev[:] = level
+    return xs, ys, polarity, times
