@@ -165,6 +165,7 @@ def main(argv: list[str] | None = None) -> None:
                     help='task names, optionally with overrides: "lane_following,task.renderer=tiny"')
     ap.add_argument("--skip-runtime", action="store_true", help="skip the (slower) runtime device")
     ap.add_argument("--skip-cold", action="store_true", help="skip the cold (empty cache) standalone build")
+    ap.add_argument("--skip-nest", action="store_true", help="skip NEST's network (reaching's takes ~1.4 wall s per simulated s)")
     args = ap.parse_args(argv)
     for task in args.tasks:
         print(f"== {task} ({args.seconds:g} simulated s per measurement)", flush=True)
@@ -185,6 +186,8 @@ def main(argv: list[str] | None = None) -> None:
             print(f"  {label:28s} RTF {rtf[device]:8.1f}x")
         print(f"  network alone, standalone    RTF {network_alone(task, args.seconds):8.1f}x")
         print(f"  environment alone            RTF {environment_alone(task, args.seconds):8.1f}x")
+        if args.skip_nest:
+            continue
         nest_rtf = nest_baseline(task, args.seconds)
         if nest_rtf is None:
             print("  NEST baseline: nest-simulator not installed (pip install 'spore-kit[nest]')")

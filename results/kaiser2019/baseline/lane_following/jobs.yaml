@@ -18,31 +18,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -70,6 +45,7 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      _schema_: feedforward
     decoder:
       tau_ms: 100.0
       mode: difference
@@ -89,14 +65,44 @@
       - 0.0
       - 15.0
       - 30.0
-    policy: {}
+      _schema_: steering
+    policy:
+      _schema_: learn
     encoder:
       window: 8
+      _schema_: pooled
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 40.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 25.0
+      _schema_: spore
     sensor:
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
       intensity_threshold: 10
+      _schema_: dvs
     task:
       track:
         segments:
@@ -134,10 +140,11 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      _schema_: lane_following
   choices:
     task: lane_following
     policy: learn
-    synapse: spore
+    synapse: spore_lane_following
     network: feedforward
     decoder: steering
     encoder: pooled
@@ -171,31 +178,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -223,6 +205,7 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      _schema_: feedforward
     decoder:
       tau_ms: 100.0
       mode: difference
@@ -242,14 +225,44 @@
       - 0.0
       - 15.0
       - 30.0
-    policy: {}
+      _schema_: steering
+    policy:
+      _schema_: learn
     encoder:
       window: 8
+      _schema_: pooled
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 40.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: false
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 25.0
+      _schema_: spore
     sensor:
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
       intensity_threshold: 10
+      _schema_: dvs
     task:
       track:
         segments:
@@ -287,10 +300,11 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      _schema_: lane_following
   choices:
     task: lane_following
     policy: learn
-    synapse: spore
+    synapse: spore_lane_following
     network: feedforward
     decoder: steering
     encoder: pooled
@@ -324,31 +338,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -376,6 +365,7 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      _schema_: feedforward
     decoder:
       tau_ms: 100.0
       mode: difference
@@ -395,14 +385,44 @@
       - 0.0
       - 15.0
       - 30.0
-    policy: {}
+      _schema_: steering
+    policy:
+      _schema_: learn
     encoder:
       window: 8
+      _schema_: pooled
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 40.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 25.0
+      _schema_: spore
     sensor:
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
       intensity_threshold: 10
+      _schema_: dvs
     task:
       track:
         segments:
@@ -440,10 +460,11 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      _schema_: lane_following
   choices:
     task: lane_following
     policy: learn
-    synapse: spore
+    synapse: spore_lane_following
     network: feedforward
     decoder: steering
     encoder: pooled
@@ -477,31 +498,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -529,6 +525,7 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      _schema_: feedforward
     decoder:
       tau_ms: 100.0
       mode: difference
@@ -548,14 +545,44 @@
       - 0.0
       - 15.0
       - 30.0
-    policy: {}
+      _schema_: steering
+    policy:
+      _schema_: learn
     encoder:
       window: 8
+      _schema_: pooled
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 40.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: false
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 25.0
+      _schema_: spore
     sensor:
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
       intensity_threshold: 10
+      _schema_: dvs
     task:
       track:
         segments:
@@ -593,10 +620,11 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      _schema_: lane_following
   choices:
     task: lane_following
     policy: learn
-    synapse: spore
+    synapse: spore_lane_following
     network: feedforward
     decoder: steering
     encoder: pooled
@@ -630,31 +658,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -682,6 +685,7 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      _schema_: feedforward
     decoder:
       tau_ms: 100.0
       mode: difference
@@ -701,14 +705,44 @@
       - 0.0
       - 15.0
       - 30.0
-    policy: {}
+      _schema_: steering
+    policy:
+      _schema_: learn
     encoder:
       window: 8
+      _schema_: pooled
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 40.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 25.0
+      _schema_: spore
     sensor:
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
       intensity_threshold: 10
+      _schema_: dvs
     task:
       track:
         segments:
@@ -746,10 +780,11 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      _schema_: lane_following
   choices:
     task: lane_following
     policy: learn
-    synapse: spore
+    synapse: spore_lane_following
     network: feedforward
     decoder: steering
     encoder: pooled
@@ -783,31 +818,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -835,6 +845,7 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      _schema_: feedforward
     decoder:
       tau_ms: 100.0
       mode: difference
@@ -854,14 +865,44 @@
       - 0.0
       - 15.0
       - 30.0
-    policy: {}
+      _schema_: steering
+    policy:
+      _schema_: learn
     encoder:
       window: 8
+      _schema_: pooled
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 40.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: false
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 25.0
+      _schema_: spore
     sensor:
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
       intensity_threshold: 10
+      _schema_: dvs
     task:
       track:
         segments:
@@ -899,10 +940,11 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      _schema_: lane_following
   choices:
     task: lane_following
     policy: learn
-    synapse: spore
+    synapse: spore_lane_following
     network: feedforward
     decoder: steering
     encoder: pooled
@@ -936,31 +978,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -988,6 +1005,7 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      _schema_: feedforward
     decoder:
       tau_ms: 100.0
       mode: difference
@@ -1007,14 +1025,44 @@
       - 0.0
       - 15.0
       - 30.0
-    policy: {}
+      _schema_: steering
+    policy:
+      _schema_: learn
     encoder:
       window: 8
+      _schema_: pooled
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 40.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 25.0
+      _schema_: spore
     sensor:
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
       intensity_threshold: 10
+      _schema_: dvs
     task:
       track:
         segments:
@@ -1052,10 +1100,11 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      _schema_: lane_following
   choices:
     task: lane_following
     policy: learn
-    synapse: spore
+    synapse: spore_lane_following
     network: feedforward
     decoder: steering
     encoder: pooled
@@ -1089,31 +1138,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -1141,6 +1165,7 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      _schema_: feedforward
     decoder:
       tau_ms: 100.0
       mode: difference
@@ -1160,14 +1185,44 @@
       - 0.0
       - 15.0
       - 30.0
-    policy: {}
+      _schema_: steering
+    policy:
+      _schema_: learn
     encoder:
       window: 8
+      _schema_: pooled
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 40.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: false
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 25.0
+      _schema_: spore
     sensor:
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
       intensity_threshold: 10
+      _schema_: dvs
     task:
       track:
         segments:
@@ -1205,10 +1260,11 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      _schema_: lane_following
   choices:
     task: lane_following
     policy: learn
-    synapse: spore
+    synapse: spore_lane_following
     network: feedforward
     decoder: steering
     encoder: pooled

@@ -2,7 +2,7 @@ hydra:
   run:
     dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}
   sweep:
-    dir: /work/runs/k19_lane_base
+    dir: /work/runs/s9_lane_base
     subdir: ${hydra.job.num}
   launcher:
     _target_: hydra_plugins.hydra_joblib_launcher.joblib_launcher.JoblibLauncher
@@ -125,7 +125,7 @@ hydra:
     hydra:
     - hydra/launcher=joblib
     - hydra.launcher.n_jobs=2
-    - hydra.sweep.dir=/work/runs/k19_lane_base
+    - hydra.sweep.dir=/work/runs/s9_lane_base
     - hydra.mode=MULTIRUN
     task:
     - device=standalone
@@ -153,7 +153,7 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /work/main
+    cwd: /work/runs/src
     config_sources:
     - path: hydra.conf
       schema: pkg
@@ -168,7 +168,7 @@ hydra:
     choices:
       task: lane_following
       policy: learn
-      synapse: spore
+      synapse: spore_lane_following
       network: feedforward
       decoder: steering
       encoder: pooled
@@ -201,31 +201,6 @@ video_starts: null
 video_fps: 25
 checkpoint_every: null
 resume: false
-synapse:
-  beta: 1.0e-07
-  tau_e: 2000.0
-  tau_g: 50000.0
-  tau_r: 2.0
-  tau_m: 20.0
-  psp_cutoff: 0.0001
-  T: 0.1
-  T_g: 0.0
-  theta_min: -2.0
-  theta_max: 5.0
-  max_param_change: 40.0
-  c_e: 0.0
-  theta0: 3.0
-  w0: 1.0
-  T_u: 100.0
-  c_g: 1.0
-  mu: 0.0
-  cp: 0.25
-  simulate_retracted: false
-  delete_retracted: false
-  anneal: true
-  anneal_lambda: 8.5e-05
-  anneal_interval: 600.0
-  baseline_tau: 25.0
 network:
   n_motor: 8
   synapses_per_pair: 1
@@ -253,6 +228,7 @@ network:
     w_inhibit_mean: -500.0
     w_inhibit_std: 50.0
     w_motor: 10.0
+  _schema_: feedforward
 decoder:
   tau_ms: 100.0
   mode: difference
@@ -272,14 +248,44 @@ decoder:
   - 0.0
   - 15.0
   - 30.0
-policy: {}
+  _schema_: steering
+policy:
+  _schema_: learn
 encoder:
   window: 8
+  _schema_: pooled
+synapse:
+  beta: 1.0e-07
+  tau_e: 2000.0
+  tau_g: 50000.0
+  tau_r: 2.0
+  tau_m: 20.0
+  psp_cutoff: 0.0001
+  T: 0.1
+  T_g: 0.0
+  theta_min: -2.0
+  theta_max: 5.0
+  max_param_change: 40.0
+  c_e: 0.0
+  theta0: 3.0
+  w0: 1.0
+  T_u: 100.0
+  c_g: 1.0
+  mu: 0.0
+  cp: 0.25
+  simulate_retracted: false
+  delete_retracted: false
+  anneal: true
+  anneal_lambda: 8.5e-05
+  anneal_interval: 600.0
+  baseline_tau: 25.0
+  _schema_: spore
 sensor:
   model: log
   contrast_threshold: 0.2
   log_eps: 1.0
   intensity_threshold: 10
+  _schema_: dvs
 task:
   track:
     segments:
@@ -317,3 +323,4 @@ task:
   camera_pitch_deg: 20.0
   camera_fov_deg: 22.0
   renderer: homography
+  _schema_: lane_following
