@@ -87,3 +87,16 @@ def test_log_events_take_any_gray_frame_type(dtype):
     assert len(ev) == len(ev64) > 0
     for field in ("x", "y", "polarity", "t_s"):
         assert np.array_equal(getattr(ev, field), getattr(ev64, field))
+
+
+def test_an_event_outside_the_sensor_or_a_frame_of_another_size_is_refused():
+    """The kernels index without bounds checks: they check what would write out of bounds."""
+    _, groups = compose(["task=reaching"])
+    coder = groups["encoder"].build((16, 16))
+    counts = np.zeros((10, coder.n_neurons), np.int32)
+    with pytest.raises(IndexError, match=r"x=16, y=0"):
+        coder.encode(Events(np.array([16]), np.array([0]), np.ones(1, np.int8), np.zeros(1)), 0.0, 0.001, counts)
+    camera = groups["sensor"].build()
+    camera.reset(np.zeros((16, 16), np.float32))
+    with pytest.raises(ValueError, match="reset with a frame of another size"):
+        camera.events(np.zeros((8, 8), np.float32), 0.0, 0.01)

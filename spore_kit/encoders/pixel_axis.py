@@ -36,4 +36,5 @@ class PixelAxisEncoder(Encoder):
         self.n_neurons = width * height + height + width
         self.pixel_neurons = np.arange(width * height)  # the visual inputs the exploration neuron sees
         y, x = np.divmod(np.arange(width * height), width)
-        self.neurons_of_pixel = np.stack([y * width + x, width * height + y, width * height + height + x], axis=1).astype(np.int32)
+        pixel, row, column = y * width + x, width * height + y, width * height + height + x
+        self.neurons_of_pixel = np.stack([pixel, row, column], axis=1).astype(np.int32)

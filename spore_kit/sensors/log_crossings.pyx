@@ -28,6 +28,9 @@ def log_events(const floating[::1] frame, double[::1] ref, double[::1] prev, dou
     cdef long long[::1] count = np.empty(n_pix, np.int64)
     cdef double gray, delta, sign, ref0, span, frac, span_t = t1_s - t0_s
     cdef long long n, j
+    if not ref.shape[0] == prev.shape[0] == prev_gray.shape[0] == n_pix:
+        raise ValueError(f"a frame of {n_pix} pixels against a reference of {ref.shape[0]}: the sensor was reset "
+                         "with a frame of another size")
     for i in range(n_pix):
         gray = frame[i]
         level[i] = prev[i] if gray == prev_gray[i] else log(gray + log_eps)
