@@ -2,7 +2,7 @@
 """The log DVS model's per-frame work in compiled code (`dvs.EventCamera`, model "log").
 
 One pass over the pixels, in the order and with the floating-point operations of the numpy
-formulation in `tests/test_dvs.py`, whose events it reproduces bit for bit: numpy's per-call
+formulation in `tests/test_event_kernels.py`, whose events it reproduces bit for bit: numpy's per-call
 overhead on 4096 pixels and ~600 events was most of lane following's sensor time.
 """
 

@@ -126,7 +126,8 @@ class LaneFollowingTask(Task):
         rows = np.array([0, 0, cfg.height - 1, cfg.height - 1], float)
         tan_v = math.tan(math.radians(cfg.camera_fov_deg) / 2)
         self._corner_pixels = np.c_[cols, rows].astype(np.float32)
-        ndc = np.c_[(2 * (cols + 0.5) / cfg.width - 1) * tan_v * cfg.width / cfg.height, (1 - 2 * (rows + 0.5) / cfg.height) * tan_v]
+        ndc = np.c_[(2 * (cols + 0.5) / cfg.width - 1) * tan_v * cfg.width / cfg.height,
+                    (1 - 2 * (rows + 0.5) / cfg.height) * tan_v]  # fmt: skip
         self._corner_ndc_pairs = [(float(nx), float(ny)) for nx, ny in ndc]
         self._grass = float(self.texture_gray[0, 0])
         self.on_lane_s = 0.0  # time since the last reset
