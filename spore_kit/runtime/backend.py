@@ -17,7 +17,7 @@ import sysconfig
 import brian2
 from brian2.devices.device import RuntimeDevice
 
-from spore_kit.runtime import standalone
+from spore_kit.runtime import precompiled, standalone
 from spore_kit.errors import BackendError
 
 __all__ = ["configure", "require_runtime_device", "use_device", "standalone_dir", "build_standalone"]
@@ -116,11 +116,14 @@ def build_standalone(run: bool, environ: dict[str, str] | None = None) -> None:
     with `environ` set (see `standalone.run_library`)."""
     directory = standalone_dir()
     make_args = brian2.prefs.devices.cpp_standalone.extra_make_args_unix
+    os.makedirs(directory, exist_ok=True)
+    precompiled.write(directory)
+    brian2.prefs.devices.cpp_standalone.extra_make_args_unix = [*make_args, *precompiled.make_args()]
     if os.path.exists(os.path.join(directory, "make.deps")):
         # Brian2's makefile regenerates its header dependencies (g++ -MM over every source,
         # ~2 s) whenever main.cpp changes, as it does with each seed or duration; a project
         # directory holds one model (keyed by its config), whose sources and includes stay
-        brian2.prefs.devices.cpp_standalone.extra_make_args_unix = [*make_args, "-o", "make.deps"]
+        brian2.prefs.devices.cpp_standalone.extra_make_args_unix += ["-o", "make.deps"]
     try:
         brian2.device.build(directory=directory, compile=True, run=False, with_output=False)
     finally:
