@@ -1,13 +1,15 @@
-"""A precompiled header for the standalone project's code objects: a cold build in half the time.
+"""A precompiled header for the standalone project: a cold build in half the time.
 
-Each of Brian2's ~50 code objects spends ~1 s of its ~1.2 s compile parsing the same headers
-(objects.h, <random>, <iostream>, ...). Those are compiled once into `sk_pch.h.gch` (~2.4 s)
-and included first (`-include`) by every code object, which then compiles in ~0.3 s. A cold
-reaching build takes ~15 s instead of ~35 s here (docs/speed.md); the object code is the same
-(the objects differ only in an assert message's spelling of a header's path). The project's
-own five files (main, network, objects, run, synapses_classes) are compiled as Brian2 writes
-them. A compiler that cannot use the file (another compiler, other flags) parses the header
-text instead: slower, same result.
+Each of Brian2's ~50 code objects (and main.cpp, network.cpp, run.cpp) spends ~1 s of its
+~1.2 s compile parsing the same headers (objects.h, <random>, <iostream>, ...). Those are
+compiled once into `sk_pch.h.gch` (~2.4 s) and included first (`-include`), after which a
+code object compiles in ~0.3 s. A cold reaching build takes ~15-19 s instead of ~35 s here
+(docs/speed.md), an unchanged model's restart (main.cpp only) ~1 s less. The object code is
+the same: byte-identical objects, but for an assert message's spelling of a header's path in
+four. `synapses_classes.cpp` is compiled as Brian2 writes it (the header would add
+<iostream>'s static initialiser to it). A compiler that cannot use the file (another
+compiler, other flags) parses the header text instead: slower, same result. The file is
+large (~45 MB per project slot).
 """
 
 from __future__ import annotations
@@ -28,9 +30,9 @@ _HEADER_TEXT = "".join(
 
 # read by make after Brian2's makefile, whose OBJS, H_SRCS and CXXFLAGS it uses
 _MAKEFILE_TEXT = f"""\
-CODE_OBJECTS := $(filter code_objects/%,$(OBJS))
-$(CODE_OBJECTS): {HEADER}.gch
-code_objects/%.o: private CXXFLAGS += -include {HEADER}
+SK_PCH_OBJS := $(filter-out synapses_classes.o,$(OBJS))
+$(SK_PCH_OBJS): {HEADER}.gch
+$(SK_PCH_OBJS): private CXXFLAGS += -include {HEADER}
 {HEADER}.gch: {HEADER} $(H_SRCS) makefile
 \t$(CXX) $(CXXFLAGS) -x c++-header $< -o $@
 """
