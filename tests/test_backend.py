@@ -41,9 +41,9 @@ def test_unknown_target_is_refused():
 @pytest.mark.slow
 def test_benchmark_runs_on_a_tiny_duration():
     out = subprocess.run(
-        [sys.executable, str(ROOT / "benchmarks" / "closed_loop.py"), "--seconds", "0.2", "--tasks", "reaching",
+        [sys.executable, str(ROOT / "benchmarks" / "closed_loop.py"), "--seconds", "0.2", "--tasks", "lane_following",
          "--skip-cold"],  # the cold build is the warm build in an empty directory: the slowest part, not another path
-        # reaching: its runtime-device (Cython) modules are test_reaching.py's, compiled once
+        # lane following: its runtime-device (Cython) modules are test_lane_following.py's, compiled once
         capture_output=True, text=True, timeout=900,
     )  # fmt: skip
     assert out.returncode == 0, out.stderr

@@ -29,11 +29,17 @@ def _tables(directory):
     return [pd.read_parquet(directory / name) for name in ("metrics.parquet", "synapses.parquet")]
 
 
-@pytest.fixture(scope="module", params=[pytest.param(d, marks=pytest.mark.slow) for d in ("runtime", "standalone")])
+# the default job on the default device; the runtime device on lane following, whose network
+# compiles into 18 Cython modules where reaching's needs 46
+DEVICE_TASK = (("runtime", "lane_following"), ("standalone", "reaching"))
+
+
+@pytest.fixture(scope="module", params=[pytest.param(d, marks=pytest.mark.slow, id=d[0]) for d in DEVICE_TASK])
 def killed_and_resumed(request, tmp_path_factory):
     """(uninterrupted, no checkpoints) vs (checkpointed every 10 s, SIGKILLed, resumed) runs."""
     root = tmp_path_factory.mktemp("ckpt")
-    run = [*RUN, f"device={request.param}"]
+    device, task = request.param
+    run = [*RUN, f"device={device}", f"task={task}"]
     out = _spore_kit(*run, f"hydra.run.dir={root / 'reference'}", cwd=root)
     assert out.returncode == 0, out.stderr[-2000:]
     killed = root / "killed"
@@ -79,7 +85,7 @@ def test_a_truncated_checkpoint_is_refused_clearly(killed_and_resumed, tmp_path)
 def test_a_checkpoint_of_another_seed_is_refused(killed_and_resumed, compose_config, tmp_path):
     _, killed, _, _, run = killed_and_resumed
     shutil.copy(killed / "checkpoint.pkl", tmp_path / "checkpoint.pkl")
-    run, groups = compose_config([*run[:-2], run[-1], "seed=6", "checkpoint_every=10", "resume=true"])
+    run, groups = compose_config([*(o for o in run if not o.startswith("seed=")), "seed=6", "checkpoint_every=10", "resume=true"])
     with pytest.raises(CheckpointError, match="belongs to another configuration"):
         run_experiment(run, out_dir=tmp_path, **groups)
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -10,10 +11,11 @@ import pytest
 
 from spore_kit.decoders.steering import Steering
 from spore_kit.encoders.pooled import Pooled
+from spore_kit.errors import NumericalError
 from spore_kit.experiment import run_experiment
 from spore_kit.sensors.base import Events
 from spore_kit.sensors.dvs import DVS
-from spore_kit.tasks.lane_following import LaneFollowing, lane_reward
+from spore_kit.tasks.lane_following import LaneFollowing, LaneFollowingTask, lane_reward
 from spore_kit.tasks.track import Track, TrackGeometry
 
 
@@ -174,8 +176,10 @@ def test_racecar_drives_with_physics():
         task.close()
 
 
-def test_lane_run_writes_tables(tmp_path, compose_config):
-    run, groups = compose_config(["task=lane_following", "duration=6", "metrics_bin=3", "snapshot_every=3", "progress=false"])
+@pytest.mark.parametrize("device", ["runtime", "standalone"])
+def test_lane_run_writes_tables(tmp_path, compose_config, device):
+    run, groups = compose_config(["task=lane_following", "duration=6", "metrics_bin=3", "snapshot_every=3", "progress=false",
+                                  f"device={device}"])  # fmt: skip
     assert groups["synapse"].anneal and groups["synapse"].tau_e == 2000.0 and groups["network"].synapses_per_pair == 1
     paths = run_experiment(run, out_dir=tmp_path, **groups)
     wide = pd.read_parquet(paths["metrics"]).pivot(index="t_s", columns="metric", values="value")
@@ -186,6 +190,48 @@ def test_lane_run_writes_tables(tmp_path, compose_config):
     assert (wide.reward_mean > 0).all() and (wide.reward_mean <= 1).all()
     syn = pd.read_parquet(paths["synapses"])
     assert len(syn[syn.t_s == 0.0]) == 512
+
+
+class _FailingTask(LaneFollowingTask):
+    """A real lane-following scene that breaks after 50 control steps: raises, or returns NaN reward."""
+
+    def step(self, action, duration_s):
+        self.calls = getattr(self, "calls", 0) + 1
+        result = super().step(action, duration_s)
+        if self.calls > 50:
+            if self.cfg.fail_with == "nan":
+                return dataclasses.replace(result, reward=float("nan"))
+            raise RuntimeError("controller broke")
+        return result
+
+
+@dataclasses.dataclass(frozen=True)
+class _FailingLane(LaneFollowing):
+    fail_with: str = "raise"  # or "nan"
+
+    def build(self):
+        return _FailingTask(self)
+
+
+def test_a_nan_reward_stops_the_run_with_a_clear_error(tmp_path, compose_config):
+    run, groups = compose_config(["task=lane_following", "duration=5", "metrics_bin=0.2", "snapshot_every=0.2", "progress=false"])
+    groups["task"] = _FailingLane(fail_with="nan")
+    with pytest.raises(NumericalError, match="reward is nan at t = 0.5 s"):
+        run_experiment(run, out_dir=tmp_path, **groups)
+    assert sorted(pd.read_parquet(tmp_path / "metrics.parquet").t_s.unique()) == pytest.approx([0.2, 0.4])
+
+
+@pytest.mark.parametrize("device", ["runtime", "standalone"])
+def test_a_failing_control_step_stops_the_run_and_keeps_finished_bins(tmp_path, compose_config, device):
+    """The task breaks at 0.5 s: the run raises its error, the bins up to 0.4 s are on disk."""
+    run, groups = compose_config(["task=lane_following", "duration=5", "metrics_bin=0.2", "snapshot_every=0.2", "progress=false", f"device={device}"])
+    groups["task"] = _FailingLane()
+    with pytest.raises(RuntimeError, match="controller broke"):
+        run_experiment(run, out_dir=tmp_path, **groups)
+    metrics = pd.read_parquet(tmp_path / "metrics.parquet")
+    assert sorted(metrics.t_s.unique()) == pytest.approx([0.2, 0.4])
+    assert sorted(pd.read_parquet(tmp_path / "synapses.parquet").t_s.unique()) == pytest.approx([0.0, 0.2, 0.4])
+    assert not list(tmp_path.glob(".*.tmp"))  # no partial files left behind
 
 
 def test_homography_renderer_matches_tiny_renderer():

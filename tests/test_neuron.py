@@ -2,7 +2,7 @@
 
 On the default (standalone) device: the model is one set of equations for both devices, and a
 standalone build of it costs seconds where the runtime device compiles Cython modules for
-minutes (the runtime device's closed loop has its own tests in test_reaching.py)."""
+minutes (the runtime device's closed loop has its own tests in test_lane_following.py)."""
 
 from __future__ import annotations
 

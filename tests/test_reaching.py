@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import dataclasses
 import math
 
 import numpy as np
@@ -11,11 +10,10 @@ import pytest
 
 from spore_kit.decoders.circular import Circular
 from spore_kit.encoders.pixel_axis import PixelAxisEncoder
-from spore_kit.errors import NumericalError
 from spore_kit.experiment import run_experiment
 from spore_kit.sensors.base import Events
 from spore_kit.sensors.dvs import DVS
-from spore_kit.tasks.reaching import Reaching, ReachingTask, reaching_reward
+from spore_kit.tasks.reaching import Reaching, reaching_reward
 
 
 @pytest.fixture
@@ -151,9 +149,10 @@ def test_walls_hold_the_ball(scene):
     assert scene.position()[1] == pytest.approx(10.0 - 2.0, abs=0.05)
 
 
-@pytest.mark.parametrize("device", ["runtime", "standalone"])
-def test_closed_loop_run_writes_tidy_tables(tmp_path, compose_config, device):
-    run, groups = compose_config(["duration=20", "metrics_bin=10", "snapshot_every=10", "progress=false", "seed=4", f"device={device}"])
+def test_closed_loop_run_writes_tidy_tables(tmp_path, compose_config):
+    """The default device; the runtime device's closed loop is tested on lane following, whose
+    network compiles into 18 Cython modules where reaching's needs 46 (test_lane_following.py)."""
+    run, groups = compose_config(["duration=20", "metrics_bin=10", "snapshot_every=10", "progress=false", "seed=4"])
     paths = run_experiment(run, out_dir=tmp_path, **groups)
     metrics = pd.read_parquet(paths["metrics"])
     assert list(metrics.columns) == ["t_s", "metric", "value"]
@@ -177,56 +176,15 @@ def test_closed_loop_run_writes_tidy_tables(tmp_path, compose_config, device):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("device", ["runtime", "standalone"])
-def test_same_seed_same_tables_other_seed_differs(tmp_path, compose_config, device):
+@pytest.mark.parametrize("device, task", [("runtime", "lane_following"), ("standalone", "reaching")])
+def test_same_seed_same_tables_other_seed_differs(tmp_path, compose_config, device, task):
     tables = []
     for seed, sub in ((7, "a"), (7, "b"), (8, "c")):
-        run, groups = compose_config([f"seed={seed}", "duration=2", "metrics_bin=1", "snapshot_every=1", "progress=false", f"device={device}"])
+        run, groups = compose_config([f"seed={seed}", "duration=2", "metrics_bin=1", "snapshot_every=1", "progress=false",
+                                      f"device={device}", f"task={task}"])  # fmt: skip
         tables.append(pd.read_parquet(run_experiment(run, out_dir=tmp_path / sub, **groups)["synapses"]))
     pd.testing.assert_frame_equal(tables[0], tables[1])
     assert not tables[0].theta.equals(tables[2].theta)
-
-
-class _FailingTask(ReachingTask):
-    """A real reaching scene that breaks after 50 control steps: raises, or returns NaN reward."""
-
-    def step(self, action, duration_s):
-        self.calls = getattr(self, "calls", 0) + 1
-        result = super().step(action, duration_s)
-        if self.calls > 50:
-            if self.cfg.fail_with == "nan":
-                return dataclasses.replace(result, reward=float("nan"))
-            raise RuntimeError("controller broke")
-        return result
-
-
-@dataclasses.dataclass(frozen=True)
-class _FailingReaching(Reaching):
-    fail_with: str = "raise"  # or "nan"
-
-    def build(self):
-        return _FailingTask(self)
-
-
-def test_a_nan_reward_stops_the_run_with_a_clear_error(tmp_path, compose_config):
-    run, groups = compose_config(["duration=5", "metrics_bin=0.2", "snapshot_every=0.2", "progress=false"])
-    groups["task"] = _FailingReaching(fail_with="nan")
-    with pytest.raises(NumericalError, match="reward is nan at t = 0.5 s"):
-        run_experiment(run, out_dir=tmp_path, **groups)
-    assert sorted(pd.read_parquet(tmp_path / "metrics.parquet").t_s.unique()) == pytest.approx([0.2, 0.4])
-
-
-@pytest.mark.parametrize("device", ["runtime", "standalone"])
-def test_a_failing_control_step_stops_the_run_and_keeps_finished_bins(tmp_path, compose_config, device):
-    """The task breaks at 0.5 s: the run raises its error, the bins up to 0.4 s are on disk."""
-    run, groups = compose_config(["duration=5", "metrics_bin=0.2", "snapshot_every=0.2", "progress=false", f"device={device}"])
-    groups["task"] = _FailingReaching()
-    with pytest.raises(RuntimeError, match="controller broke"):
-        run_experiment(run, out_dir=tmp_path, **groups)
-    metrics = pd.read_parquet(tmp_path / "metrics.parquet")
-    assert sorted(metrics.t_s.unique()) == pytest.approx([0.2, 0.4])
-    assert sorted(pd.read_parquet(tmp_path / "synapses.parquet").t_s.unique()) == pytest.approx([0.0, 0.2, 0.4])
-    assert not list(tmp_path.glob(".*.tmp"))  # no partial files left behind
 
 
 def test_analytic_renderer_matches_tinyrenderer():
