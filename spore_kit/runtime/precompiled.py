@@ -7,9 +7,10 @@ code object compiles in ~0.3 s. A cold reaching build takes ~15-19 s instead of 
 (docs/speed.md), an unchanged model's restart (main.cpp only) ~1 s less. The object code is
 the same: byte-identical objects, but for an assert message's spelling of a header's path in
 four. `synapses_classes.cpp` is compiled as Brian2 writes it (the header would add
-<iostream>'s static initialiser to it). A compiler that cannot use the file (another
-compiler, other flags) parses the header text instead: slower, same result. The file is
-large (~45 MB per project slot).
+<iostream>'s static initialiser to it), and `objects.cpp` too (the arrays' storage: 8.9 s of
+its own code, nothing to gain), started first so that it overlaps the header's build. A
+compiler that cannot use the file (another compiler, other flags) parses the header text
+instead: slower, same result. The file is large (~45 MB per project slot).
 """
 
 from __future__ import annotations
@@ -30,7 +31,7 @@ _HEADER_TEXT = "".join(
 
 # read by make after Brian2's makefile, whose OBJS, H_SRCS and CXXFLAGS it uses
 _MAKEFILE_TEXT = f"""\
-SK_PCH_OBJS := $(filter-out synapses_classes.o,$(OBJS))
+SK_PCH_OBJS := $(filter-out synapses_classes.o objects.o,$(OBJS))
 $(SK_PCH_OBJS): {HEADER}.gch
 $(SK_PCH_OBJS): private CXXFLAGS += -include {HEADER}
 {HEADER}.gch: {HEADER} $(H_SRCS) makefile
@@ -48,5 +49,6 @@ def write(directory: str | Path) -> None:
 
 
 def make_args() -> list[str]:
-    """GNU make arguments that read Brian2's makefile and then the rules above."""
-    return ["-f", "makefile", "-f", MAKEFILE]
+    """GNU make arguments that read Brian2's makefile and then the rules above, and start the
+    longest file, objects.cpp, first (Brian2's order puts it last: a tail of ~8 s on one core)."""
+    return ["-f", "makefile", "-f", MAKEFILE, "objects.o", "all"]
