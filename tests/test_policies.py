@@ -59,6 +59,8 @@ def test_bad_policy_names_and_files_are_refused_before_anything_runs(compose_con
     (tmp_path / "text.parquet").write_text("not parquet")
     with pytest.raises(ConfigError, match=r"policy.path=.*is not a Parquet table"):
         compose_config(["policy=file", f"policy.path={tmp_path / 'text.parquet'}"])
+    with pytest.raises(ConfigError, match=r"policy.keep=1.5: must be a fraction in \[0, 1\]"):
+        compose_config(["policy=file", f"policy.path={tmp_path / 'text.parquet'}", "policy.keep=1.5"])
 
 
 @pytest.mark.slow
@@ -81,6 +83,15 @@ def test_a_replayed_snapshot_has_the_snapshots_weights_and_stays_frozen(compose_
     start, end = (tuned[tuned.t_s == t].reset_index(drop=True) for t in (0.0, 1.0))
     pd.testing.assert_frame_equal(start.drop(columns="t_s"), after.drop(columns="t_s"))
     assert not np.array_equal(end.theta, after.theta)  # policy.learn=true: learning on from the snapshot
+    run, g = compose_config(["duration=1", "metrics_bin=1", "snapshot_every=1", "progress=false", "seed=9", "policy=file",
+                             f"policy.path={tmp_path / 'learn' / 'synapses.parquet'}", "policy.t_s=2", "policy.keep=0.1"])  # fmt: skip
+    lesioned = pd.read_parquet(run_experiment(run, out_dir=tmp_path / "lesion", **g)["synapses"])
+    rows = lesioned[lesioned.t_s == 1.0].reset_index(drop=True)
+    kept = np.argsort(-after.theta.to_numpy(), kind="stable")[: round(0.1 * len(after))]
+    np.testing.assert_array_equal(rows.theta[kept], after.theta[kept])  # the strongest tenth, untouched
+    others = np.setdiff1d(np.arange(len(after)), kept)
+    np.testing.assert_array_equal(rows.theta[others], np.minimum(after.theta[others], -1.0))
+    assert (rows.w[others] == 0).all() and (rows.w[kept] > 0).all()
 
 
 def _per_bin(compose_config, tmp_path, overrides, metric):

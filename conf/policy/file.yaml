@@ -7,3 +7,4 @@ defaults:
 path: ""         # required: a synapses.parquet
 t_s: null        # snapshot time in s; null: the last snapshot
 learn: false     # true: learning on from the snapshot
+keep: 1.0        # < 1: a lesion study, only this fraction of synapses (the strongest) kept, the others retracted

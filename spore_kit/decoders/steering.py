@@ -11,6 +11,7 @@ last); a positive angle turns left, so the first population steers left.
 
 from __future__ import annotations
 
+import bisect
 import dataclasses
 from collections.abc import Iterator
 from typing import ClassVar
@@ -60,8 +61,9 @@ class SteeringDecoder:
     def __init__(self, cfg: Steering, n_motor: int, dt_s: float, steps: int):
         self.cfg, self.half = cfg, n_motor // 2
         self.activity = Activity(n_motor, cfg.tau_ms * 1e-3, dt_s, steps)
-        self.bounds = np.asarray(cfg.boundaries if cfg.mode == "difference" else cfg.ratio_boundaries, float)
-        self.commands = np.asarray(cfg.commands_deg, float)
+        # plain lists: bisect on 4 floats costs a tenth of numpy's searchsorted, every control step
+        self.bounds = [float(b) for b in (cfg.boundaries if cfg.mode == "difference" else cfg.ratio_boundaries)]
+        self.commands = [float(c) for c in cfg.commands_deg]
 
     def signal(self, a: np.ndarray) -> float:
         """The decision variable r from the activities a."""
@@ -72,12 +74,12 @@ class SteeringDecoder:
 
     def command(self, r: float) -> float:
         """The steering angle (deg) of decision value r; a boundary value takes the upper class."""
-        return float(self.commands[np.searchsorted(self.bounds, r, side="right")])
+        return self.commands[bisect.bisect_right(self.bounds, r)]
 
     def motors_for(self, action: np.ndarray) -> np.ndarray:
         """How much each motor neuron serves steering angle `action[0]` (deg, + left): the left
         population |angle|/max for a left turn, the right one for a right turn."""
-        angle, top = float(np.asarray(action).reshape(-1)[0]), float(np.abs(self.commands).max()) or 1.0
+        angle, top = float(np.asarray(action).reshape(-1)[0]), max(abs(c) for c in self.commands) or 1.0
         m = np.zeros(self.activity.a.size)
         m[: self.half] = np.clip(angle / top, 0, 1)
         m[self.half :] = np.clip(-angle / top, 0, 1)

@@ -1,4 +1,9 @@
-"""Replay a policy from a run's `synapses.parquet` snapshot, frozen, or learning on from it (`learn`)."""
+"""Replay a policy from a run's `synapses.parquet` snapshot, frozen, or learning on from it (`learn`).
+
+`keep` < 1 is a lesion study: only that fraction of the synapses, the strongest (largest theta),
+keep their theta; the others are retracted (theta = RETRACTED, w = 0 by Eq. 8). How few
+synapses a learned policy needs says how much a prior that weakens most of them can cost it.
+"""
 
 from __future__ import annotations
 
@@ -17,6 +22,7 @@ from spore_kit.registry import register
 __all__ = ["File"]
 
 COLUMNS = ("t_s", "pre", "post", "k", "theta")
+RETRACTED = -1.0  # theta of a lesioned synapse: w = 0, and inside the paper's [theta_min, theta_max] = [-2, 5]
 
 
 @register("policy", "file")
@@ -27,12 +33,15 @@ class File(Policy):
     path: str = ""  # a synapses.parquet written by spore-kit
     t_s: float | None = None  # snapshot time (s); None: the last snapshot
     learn: bool = False  # true: learning on from the snapshot (does learning keep a good policy?)
+    keep: float = 1.0  # fraction of synapses kept, the strongest; the others retracted (a lesion study)
 
     @property
     def learns(self) -> bool:
         return self.learn
 
     def check(self) -> Iterator[Violation]:
+        if not 0.0 <= self.keep <= 1.0:
+            yield Violation("keep", self.keep, "must be a fraction in [0, 1]")
         path = Path(self.path).expanduser()
         if not path.exists():
             yield Violation("path", self.path, "must be an existing synapses.parquet (policy=file)")
@@ -72,4 +81,10 @@ class File(Policy):
             found = f"{rows.pre.max() + 1} inputs x {rows.post.max() + 1} motors x {rows.k.max() + 1} parallel"
             want = f"{context.n_input} x {context.n_motor} x {context.n_parallel}"
             raise ConfigError([Violation("policy.path", self.path, f"holds {found} synapses; this network has {want}")])
-        return rows.theta.to_numpy().reshape(shape)
+        theta = rows.theta.to_numpy().reshape(shape)
+        if self.keep < 1.0:
+            flat = theta.reshape(-1).copy()
+            lesioned = np.argsort(-flat, kind="stable")[int(round(self.keep * flat.size)) :]  # all but the strongest
+            flat[lesioned] = np.minimum(flat[lesioned], RETRACTED)
+            theta = flat.reshape(shape)
+        return theta

@@ -130,6 +130,8 @@ class LaneFollowingTask(Task):
                     (1 - 2 * (rows + 0.5) / cfg.height) * tan_v]  # fmt: skip
         self._corner_ndc_pairs = [(float(nx), float(ny)) for nx, ny in ndc]
         self._grass = float(self.texture_gray[0, 0])
+        (a, _, b), (_, c, d) = self.ground_to_texel[:2]  # axis-aligned: u = a*x + b, v = c*y + d
+        self._texel_affine = (float(a), float(b), float(c), float(d))  # plain floats: numpy scalars cost more
         self.on_lane_s = 0.0  # time since the last reset
         self.episodes: list[tuple[float, float]] = []  # (time, distance) of the lane episodes ended in the bin
         self.s, self.episode_m = 0.0, 0.0  # arc length now; driven along it since the last reset
@@ -170,8 +172,8 @@ class LaneFollowingTask(Task):
 
     def _on_track(self) -> tuple[float, float, float, float]:
         """(arc length s m along the centre line, then `errors()`), of the car's pose."""
-        x, y, yaw = self.vehicle.pose
-        s, lateral, heading = self.geometry.project_point(float(x), float(y))
+        x, y, yaw = self.vehicle.pose.tolist()
+        s, lateral, heading = self.geometry.project_point(x, y)
         d_err = lateral + self.cfg.track.lane_width_m / 2  # the right lane's centre is at -w/2
         beta = math.degrees(math.remainder(yaw - heading, 2 * math.pi))
         return s, d_err, beta, lateral
@@ -202,7 +204,7 @@ class LaneFollowingTask(Task):
     def _camera(self) -> tuple[tuple[float, float, float], ...]:
         """Camera position, viewing direction and up vector in the world."""
         cfg = self.cfg
-        x, y, yaw = (float(v) for v in self.vehicle.pose)
+        x, y, yaw = self.vehicle.pose.tolist()
         pitch = math.radians(cfg.camera_pitch_deg)
         cy, sy, cp, sp = math.cos(yaw), math.sin(yaw), math.cos(pitch), math.sin(pitch)
         eye = (x + cfg.camera_forward_m * cy, y + cfg.camera_forward_m * sy, cfg.camera_height_m)
@@ -228,13 +230,13 @@ class LaneFollowingTask(Task):
         cfg = self.cfg
         (ex, ey, ez), (fx, fy, fz), (ux, uy, uz) = self._camera()
         rx, ry, rz = fy * uz - fz * uy, fz * ux - fx * uz, fx * uy - fy * ux  # right = forward x up
-        (a, _, b), (_, c, d) = self.ground_to_texel[:2]  # axis-aligned: u = a*x + b, v = c*y + d
-        texel = np.empty((4, 2), np.float32)
-        for k, (nx, ny) in enumerate(self._corner_ndc_pairs):
+        a, b, c, d = self._texel_affine
+        corners = []
+        for nx, ny in self._corner_ndc_pairs:
             dx, dy, dz = fx + nx * rx + ny * ux, fy + nx * ry + ny * uy, fz + nx * rz + ny * uz
             t = -ez / dz
-            texel[k] = (ex + t * dx) * a + b, (ey + t * dy) * c + d
-        h = cv2.getPerspectiveTransform(texel, self._corner_pixels)
+            corners.append(((ex + t * dx) * a + b, (ey + t * dy) * c + d))
+        h = cv2.getPerspectiveTransform(np.array(corners, np.float32), self._corner_pixels)
         return cv2.warpPerspective(self.texture_gray, h, (cfg.width, cfg.height), flags=cv2.INTER_LINEAR,
                                    borderMode=cv2.BORDER_CONSTANT, borderValue=self._grass)  # fmt: skip
 

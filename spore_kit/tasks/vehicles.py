@@ -30,7 +30,7 @@ class Bicycle:
         self.pose = np.array([x, y, yaw], float)
 
     def drive(self, steer_rad: float, duration_s: float) -> None:
-        x, y, yaw = self.pose
+        x, y, yaw = self.pose.tolist()  # plain floats: numpy scalars' arithmetic costs more
         v, t = self.speed, duration_s  # constant steering over the interval: one exact arc
         omega = v * math.tan(steer_rad) / self.wheelbase
         if abs(omega) < 1e-12:
