@@ -1,13 +1,19 @@
-"""`spore-kit-collect`: a real 2-job multirun joined into sweep.parquet; missing jobs listed."""
+"""`spore-kit-collect`: a real 2-job multirun joined into sweep.parquet; missing jobs listed; a
+collected snapshot replays as a policy."""
 
 from __future__ import annotations
 
 import subprocess
 import sys
 
+import numpy as np
 import pandas as pd
+import pytest
 import yaml
 
+from spore_kit.compose import compose
+from spore_kit.errors import ConfigError
+from spore_kit.experiment import run_experiment
 from spore_kit_cli.collect import _swept, main as collect_main
 
 
@@ -25,6 +31,15 @@ def test_multirun_is_collected_with_swept_columns_and_missing_jobs_listed(tmp_pa
     assert sorted(table.job.unique()) == [0, 1] and sorted(table.seed.unique()) == [0, 1]
     assert set(table["synapse.cp"]) == {0.25} and set(table.task) == {"reaching"}
     assert sorted(table.t_s.unique()) == [0.5, 1.0]
+    # a collected job's snapshot replays (policy=file, policy.job): theta as collected, float32
+    run, groups = compose(["policy=file", f"policy.path={sweep / 'snapshots.parquet'}", "policy.job=1", "policy.t_s=1",
+                           "duration=0.5", "metrics_bin=0.5", "snapshot_every=0.5", "progress=false"])  # fmt: skip
+    replay = pd.read_parquet(run_experiment(run, out_dir=tmp_path / "replay", **groups)["synapses"])
+    own = pd.read_parquet(sweep / "1" / "synapses.parquet")
+    own = own[own.t_s == 1.0].sort_values(["pre", "post", "k"]).theta.to_numpy()
+    np.testing.assert_array_equal(replay[replay.t_s == 0].theta.to_numpy(), own.astype(np.float32))
+    with pytest.raises(ConfigError, match=r"policy.job=None: must name one of the jobs"):
+        compose(["policy=file", f"policy.path={sweep / 'snapshots.parquet'}"])
     (sweep / "1" / "metrics.parquet").unlink()  # as if job 1 had died before its first bin
     assert collect_main([str(sweep)]) == 1
     assert "job 1: no metrics.parquet" in capsys.readouterr().err

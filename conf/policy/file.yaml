@@ -4,7 +4,8 @@ defaults:
   - /schema/policy/file@_here_
   - _self_
 
-path: ""         # required: a synapses.parquet
+path: ""         # required: a synapses.parquet, or a collected snapshots.parquet with policy.job
 t_s: null        # snapshot time in s; null: the last snapshot
+job: null        # a collected snapshots.parquet (spore-kit-collect): the job to read
 learn: false     # true: learning on from the snapshot
 keep: 1.0        # < 1: a lesion study, only this fraction of synapses (the strongest) kept, the others retracted

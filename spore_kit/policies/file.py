@@ -28,10 +28,13 @@ RETRACTED = -1.0  # theta of a lesioned synapse: w = 0, and inside the paper's [
 @register("policy", "file")
 @dataclasses.dataclass(frozen=True)
 class File(Policy):
-    """theta of the snapshot at `t_s` (None: the last one) in the table at `path`."""
+    """theta of the snapshot at `t_s` (None: the last one) in the table at `path`: a run's
+    synapses.parquet, or a collected snapshots.parquet (`spore-kit-collect`; theta as float32)
+    with the `job` to read."""
 
-    path: str = ""  # a synapses.parquet written by spore-kit
+    path: str = ""  # a synapses.parquet written by spore-kit, or a collected snapshots.parquet
     t_s: float | None = None  # snapshot time (s); None: the last snapshot
+    job: int | None = None  # a collected table's job (its `job` column); None: a run's own table
     learn: bool = False  # true: learning on from the snapshot (does learning keep a good policy?)
     keep: float = 1.0  # fraction of synapses kept, the strongest; the others retracted (a lesion study)
 
@@ -55,7 +58,17 @@ class File(Policy):
         if missing:
             yield Violation("path", self.path, f"has no column {', '.join(missing)} (not a synapses.parquet)")
             return
-        times = pd.read_parquet(path, columns=["t_s"]).t_s.unique()
+        collected = "job" in names
+        if collected and self.job is None:
+            yield Violation("job", None, f"must name one of the jobs: {self.path} is a collected table (a job column)")
+            return
+        if not collected and self.job is not None:
+            yield Violation("job", self.job, f"must be null: {self.path} is one run's table (no job column)")
+            return
+        if self.job is not None and not (pd.read_parquet(path, columns=["job"]).job == self.job).any():
+            yield Violation("job", self.job, f"is not a job of {self.path}")
+            return
+        times = self._times(path)
         if self._chosen(times) is None:
             shown = ", ".join(f"{t:g}" for t in sorted(times)[:8]) + (", ..." if times.size > 8 else "")
             yield Violation("t_s", self.t_s, f"is not a snapshot time of {self.path} ({shown})")
@@ -67,11 +80,18 @@ class File(Policy):
         close = times[np.isclose(times, self.t_s, rtol=0, atol=1e-6)]
         return float(close[0]) if close.size else None
 
+    def _job_filter(self) -> list[tuple]:
+        """The Parquet filter of the chosen job (none for a run's own table)."""
+        return [] if self.job is None else [("job", "==", self.job)]
+
+    def _times(self, path: Path) -> np.ndarray:
+        return pd.read_parquet(path, columns=["t_s"], filters=self._job_filter() or None).t_s.unique()
+
     def snapshot(self) -> pd.DataFrame:
         """The rows of the chosen snapshot (only those are read), sorted by pair (pre, post), then k."""
         path = Path(self.path).expanduser()
-        t = self._chosen(pd.read_parquet(path, columns=["t_s"]).t_s.unique())
-        table = pd.read_parquet(path, columns=list(COLUMNS), filters=[("t_s", "==", t)])
+        t = self._chosen(self._times(path))
+        table = pd.read_parquet(path, columns=list(COLUMNS), filters=[("t_s", "==", t), *self._job_filter()])
         return table.sort_values(["pre", "post", "k"])
 
     def theta(self, context: PolicyContext) -> np.ndarray:
