@@ -22,7 +22,7 @@ from spore_kit.registry import register
 __all__ = ["File"]
 
 COLUMNS = ("t_s", "pre", "post", "k", "theta")
-RETRACTED = -1.0  # theta of a lesioned synapse: w = 0, and inside the paper's [theta_min, theta_max] = [-2, 5]
+RETRACTED = -1.0  # theta of a lesioned synapse: w = 0; a frozen replay keeps it where theta_min <= -1 (the paper: -2)
 
 
 @register("policy", "file")
