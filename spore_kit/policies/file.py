@@ -65,10 +65,10 @@ class File(Policy):
         if not collected and self.job is not None:
             yield Violation("job", self.job, f"must be null: {self.path} is one run's table (no job column)")
             return
-        if self.job is not None and not (pd.read_parquet(path, columns=["job"]).job == self.job).any():
+        times = self._times(path)
+        if self.job is not None and times.size == 0:  # no row of that job
             yield Violation("job", self.job, f"is not a job of {self.path}")
             return
-        times = self._times(path)
         if self._chosen(times) is None:
             shown = ", ".join(f"{t:g}" for t in sorted(times)[:8]) + (", ..." if times.size > 8 else "")
             yield Violation("t_s", self.t_s, f"is not a snapshot time of {self.path} ({shown})")
@@ -104,7 +104,7 @@ class File(Policy):
         theta = rows.theta.to_numpy().reshape(shape)
         if self.keep < 1.0:
             flat = theta.reshape(-1).copy()
-            lesioned = np.argsort(-flat, kind="stable")[int(round(self.keep * flat.size)) :]  # all but the strongest
+            lesioned = np.argsort(-flat, kind="stable")[round(self.keep * flat.size) :]  # all but the strongest
             flat[lesioned] = np.minimum(flat[lesioned], RETRACTED)
             theta = flat.reshape(shape)
         return theta
