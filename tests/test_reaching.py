@@ -187,6 +187,36 @@ def test_same_seed_same_tables_other_seed_differs(tmp_path, compose_config, devi
     assert not tables[0].theta.equals(tables[2].theta)
 
 
+def numpy_ball_frame(task, x: float, y: float) -> np.ndarray:
+    """The analytic frame in numpy (the compiled kernel's formulation, products through BLAS)."""
+    r, light = task.cfg.ball_radius_m, np.array([-0.243, 0.129, 0.961])
+    to_eye = np.array([-x, -y, task.eye[2] - r])
+    b = task.rays @ to_eye
+    disc = b * b - (x * x + y * y + (task.eye[2] - r) ** 2 - r * r)
+    frame = np.full(task.rays.shape[0], 71.0, np.float32)
+    hit = disc > 0
+    normals = to_eye - (b[hit] + np.sqrt(disc[hit]))[:, None] * task.rays[hit]
+    frame[hit] = 100.9 + 149.8 / r * np.maximum(normals @ light, 0.0)
+    return frame.reshape(task.frame_shape)
+
+
+def test_compiled_ball_frame_equals_numpy_to_the_last_bit_of_a_float32():
+    """The kernel sums the dot products in order, BLAS in its own: float64 results differ in
+    their last bits, so a float32 gray level may round to its neighbour (47 of 1.45 million
+    ball pixels at 200 000 positions), the ball's outline never."""
+    task = Reaching().build()
+    try:
+        ball = 0
+        for x, y in np.random.default_rng(5).uniform(-8, 8, size=(3000, 2)):
+            want, got = numpy_ball_frame(task, float(x), float(y)), task.render((float(x), float(y)))
+            assert np.array_equal(want == 71.0, got == 71.0)
+            np.testing.assert_array_max_ulp(got, want, maxulp=1)
+            ball += np.count_nonzero(got != 71.0)
+        assert ball > 3000 * 4  # the ball covers ~7 pixels of 256
+    finally:
+        task.close()
+
+
 def test_analytic_renderer_matches_tinyrenderer():
     """Same ball outline at random positions, and nearly the same DVS events on a drive."""
     tiny, analytic = Reaching(renderer="tiny").build(), Reaching(renderer="analytic").build()

@@ -190,46 +190,42 @@ class SporeRule(Schema, Rule):
     # e, g, theta, w are materialised every T_u. Updates lie on the absolute grid from t = 0,
     # so m is always T_u/h there. One Brian2 synapse is one pair; its n synapses are the
     # suffixed variables theta_s, w_s, e0_s, g0_s (s = 0..n-1); W = sum_s w_s is transmitted.
+    # P and A depend on neither pre nor post (r is global): they are shared, one value for all
+    # pairs, so a step moves E and B only (Brian2 computes shared statements first, once).
 
     def synapse_equations(self, n: int) -> str:
-        lines = ["E : 1", "A : 1", "B : 1", "P : 1", "W : 1", "r : 1 (shared)"]
+        lines = ["E : 1", "A : 1 (shared)", "B : 1", "P : 1 (shared)", "W : 1", "r : 1 (shared)"]
         lines += [f"{c} : 1" for c in self.counters]
         if self.baseline_tau > 0:
             lines.append("r_bar : 1 (shared)")
         if self.c_e != 0:
-            lines += ["Ad : 1", "Bd : 1"]  # undecayed sums of r*P and r*E for the direct term
+            lines += ["Ad : 1 (shared)", "Bd : 1"]  # undecayed sums of r*P and r*E for the direct term
         per = ["theta", "w", "e0", "g0"] + (["deleted"] if self.delete_retracted else [])
         lines += [f"{v}_{s} : 1" for s in range(n) for v in per]
         return "\n".join(lines)
 
     def step_code(self) -> str:
         """Per-step pair accumulators (Eqs. 5-6)."""
-        lines = [
-            "P = P*sk_eu",
-            "E = sk_eu*E + y_pre*bap_post",
-            "A = sk_gu*A + r*P",
-            "B = sk_gu*B + r*E",
-        ]
-        if self.c_e != 0:
-            lines += ["Ad = Ad + r*P", "Bd = Bd + r*E"]
+        lines = ["P = P*sk_eu", "A = sk_gu*A + r*P"] + (["Ad = Ad + r*P"] if self.c_e != 0 else [])
+        lines += ["E = sk_eu*E + y_pre*bap_post", "B = sk_gu*B + r*E"] + (["Bd = Bd + r*E"] if self.c_e != 0 else [])
         return "\n".join(lines)
 
     def _update_one(self, s: int) -> list[str]:
         """theta_s and w_s at a T_u update (Eqs. 7-8), from the pair's accumulators."""
         th, w, e0, g0 = (f"{v}_{s}" for v in ("theta", "w", "e0", "g0"))
         upd = "upd" + (f"*(1 - deleted_{s})" if self.delete_retracted else "")
-        g_new = f"sk_gu_u*{g0} + {e0}*A + {w}*B"
+        g_new = f"sk_gu_u*{g0} + {e0}*A_u + {w}*B"
         if self.T_g > 0 and not self.simulate_retracted:
             # the module neither decays nor integrates g of a retracted synapse
             g_new = f"{g0} + int({w} > 0)*({g_new} - {g0})"
-        lines = [f"e_now = P*{e0} + {w}*E", f"g_now = {g_new}"]
+        lines = [f"e_now = P_u*{e0} + {w}*E", f"g_now = {g_new}"]
         if self.T_g > 0:
             lines.append(f"g_now = g_now + {upd}*sqrt(2*sk_T_g*lr)*sk_randn()")
         lines += ["n_upd = n_upd + upd", "n_clip = n_clip + upd*int(abs(sk_c_g*g_now) > sk_dmax)",
                   "g_abs = g_abs + upd*abs(sk_c_g*g_now)"]
         drift = "lr*(sk_cp*(sk_mu - th_old) + clip(sk_c_g*g_now, -sk_dmax, sk_dmax))"
         if self.c_e != 0:
-            drift += f" + beta_t*sk_c_e*({e0}*Ad + {w}*Bd)"
+            drift += f" + beta_t*sk_c_e*({e0}*Ad_u + {w}*Bd)"
         lines += [
             f"th_old = {th}",
             f"{th} = {upd}*clip(th_old + {drift} + sqrt(2*sk_T*lr)*sk_randn(), sk_theta_min, sk_theta_max)"
@@ -249,8 +245,11 @@ class SporeRule(Schema, Rule):
         return lines
 
     def update_code(self, n: int) -> str:
-        """The T_u update of every synapse of a pair, then fresh accumulators."""
-        lines = [
+        """The T_u update of every synapse of a pair, then fresh accumulators (the shared ones
+        first: Brian2 writes shared variables before any per-pair one)."""
+        shared = ["P", "A"] + (["Ad"] if self.c_e != 0 else [])
+        lines = [f"{v}_u = {v}" for v in shared] + [f"{v} = {int(v == 'P')}" for v in shared]
+        lines += [
             "beta_t = sk_beta*exp(-sk_anneal*timestep(t, sk_anneal_dt))",
             "lr = sk_T_u*beta_t",
             "upd = int(t > 0*second)",
@@ -258,7 +257,7 @@ class SporeRule(Schema, Rule):
         for s in range(n):
             lines += self._update_one(s)
         lines.append(f"W = {summed_weight(n)}")
-        lines += ["E = 0", "A = 0", "B = 0", "P = 1"] + (["Ad = 0", "Bd = 0"] if self.c_e != 0 else [])
+        lines += ["E = 0", "B = 0"] + (["Bd = 0"] if self.c_e != 0 else [])
         return "\n".join(lines)
 
     def synapse_namespace(self, dt_ms: float) -> dict[str, object]:

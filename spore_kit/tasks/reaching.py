@@ -51,6 +51,7 @@ import pybullet
 from spore_kit.errors import Violation, choice_error
 from spore_kit.registry import register
 from spore_kit.schema import Schema, nonnegative, positive
+from spore_kit.tasks.ball_render import render_ball
 from spore_kit.tasks.base import StepResult, Task, TaskConfig, bullet_state, restore_bullet
 
 __all__ = ["Reaching", "ReachingTask", "reaching_reward"]
@@ -58,11 +59,11 @@ __all__ = ["Reaching", "ReachingTask", "reaching_reward"]
 RENDERERS = ("tiny", "analytic")
 REACH = ("overlap", "centre")
 # Lambert shading fitted (least squares, 300 random ball positions) to TinyRenderer's images
-# of this scene: gray = albedo * (AMBIENT + DIFFUSE * max(0, n . LIGHT)); rms error 20 gray
-# levels inside the ball (TinyRenderer shades the sphere's facets, not a smooth normal)
+# of this scene, the ball white (albedo 1): gray = AMBIENT + DIFFUSE * max(0, n . LIGHT); rms
+# error 20 gray levels inside the ball (TinyRenderer shades the sphere's facets, not a smooth normal)
 _AMBIENT, _DIFFUSE = 100.9, 149.8
-_LIGHT = np.array([-0.243, 0.129, 0.961])
-_BALL_ALBEDO, _GROUND_GRAY = 1.0, 71.0
+_LIGHT = (-0.243, 0.129, 0.961)
+_GROUND_GRAY = 71.0
 
 
 @register("task", "reaching")
@@ -219,16 +220,10 @@ class ReachingTask(Task):
         """Ray-sphere intersection per pixel; Lambert-shaded ball on a uniform ground."""
         r = self.cfg.ball_radius_m
         x, y = self.position() if position is None else position
-        to_eye = np.array([-x, -y, self.eye[2] - r])
-        b = self.rays @ to_eye
-        disc = b * b - (x * x + y * y + (self.eye[2] - r) ** 2 - r * r)
-        frame = np.full(self.rays.shape[0], _GROUND_GRAY, np.float32)
-        hit = np.flatnonzero(disc > 0)
-        if hit.size:
-            rays = self.rays[hit]
-            distance = b[hit] + np.sqrt(disc[hit])  # along each ray from the eye to the ball
-            normals = to_eye - distance[:, None] * rays
-            frame[hit] = _BALL_ALBEDO * (_AMBIENT + _DIFFUSE / r * np.maximum(normals @ _LIGHT, 0.0))
+        ez = self.eye[2] - r
+        frame = np.empty(self.rays.shape[0], np.float32)
+        render_ball(frame, self.rays, -x, -y, ez, x * x + y * y + ez**2 - r * r, _GROUND_GRAY, _AMBIENT,
+                    _DIFFUSE / r, *_LIGHT)  # fmt: skip
         return frame.reshape(self.frame_shape)
 
     def scene(self, size: int) -> np.ndarray:
