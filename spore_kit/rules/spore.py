@@ -46,6 +46,7 @@ from spore_kit.errors import Violation
 from spore_kit.runtime.normal import sk_randn
 from spore_kit.registry import register
 from spore_kit.rules.base import Rule, summed_weight
+from spore_kit.rules.weight_map import sk_weight
 from spore_kit.schema import Schema, nonnegative, ordered, positive, finite
 
 __all__ = ["SporeRule", "probe", "weight_of", "weight_namespace"]
@@ -54,13 +55,13 @@ logger = logging.getLogger(__name__)
 
 
 def weight_of(theta: str) -> str:
-    """Eq. 8 as Brian2 code: w = w0*exp(theta - theta0) if theta >= 0 else 0 (namespace sk_w0, sk_theta0)."""
-    return f"sk_w0*exp({theta} - sk_theta0)*int({theta} >= 0)"
+    """Eq. 8 as Brian2 code: w = w0*exp(theta - theta0) if theta >= 0 else 0 (namespace: `weight_namespace`)."""
+    return f"sk_weight({theta}, sk_w0, sk_theta0)"
 
 
-def weight_namespace(w0: float, theta0: float) -> dict[str, float]:
-    """The constants `weight_of` reads."""
-    return {"sk_w0": w0, "sk_theta0": theta0}
+def weight_namespace(w0: float, theta0: float) -> dict[str, object]:
+    """The constants and the function `weight_of` reads."""
+    return {"sk_w0": w0, "sk_theta0": theta0, "sk_weight": sk_weight}
 
 
 @register("synapse", "spore")
