@@ -163,6 +163,7 @@ class ReachingTask(Task):
             self._body(0, pybullet.GEOM_BOX, [hx, hy, h], [0.15, 0.15, 0.15, 1], [x, y, h])
         self.ball = self._body(1.0, pybullet.GEOM_SPHERE, cfg.ball_radius_m, [1, 1, 1, 1], [0, 0, cfg.ball_radius_m])
         pybullet.changeDynamics(self.ball, -1, lateralFriction=0.0, physicsClientId=c)
+        self._xy = self.position()
         height = 25.0 * cfg.arena_m
         self.view = pybullet.computeViewMatrix([0, 0, height], [0, 0, 0], [0, 1, 0], physicsClientId=c)
         fov = 2 * math.degrees(math.atan((half + 0.5) / (height - cfg.wall_height_m)))
@@ -196,6 +197,7 @@ class ReachingTask(Task):
             self.ball, [float(xy[0]), float(xy[1]), self.cfg.ball_radius_m], [0, 0, 0, 1], physicsClientId=self.client
         )
         pybullet.resetBaseVelocity(self.ball, [0, 0, 0], [0, 0, 0], physicsClientId=self.client)
+        self._xy = self.position()
 
     def _random_position(self) -> np.ndarray:
         free = self.cfg.arena_m / 2 - self.cfg.ball_radius_m
@@ -243,7 +245,7 @@ class ReachingTask(Task):
     def step(self, action: np.ndarray, duration_s: float) -> StepResult:
         cfg, c = self.cfg, self.client
         n_steps = int(round(duration_s / cfg.physics_dt))
-        start = self.position()
+        start = self._xy  # where the last step or placement left the ball (one query fewer)
         vx, vy = float(action[0]), float(action[1])
         speed = math.hypot(vx, vy)
         if cfg.max_speed_mps > 0 and speed > cfg.max_speed_mps:
@@ -251,7 +253,7 @@ class ReachingTask(Task):
         for _ in range(n_steps):
             pybullet.resetBaseVelocity(self.ball, [vx, vy, 0.0], [0, 0, 0], physicsClientId=c)
             pybullet.stepSimulation(physicsClientId=c)
-        x, y = end = self.position()
+        x, y = end = self._xy = self.position()
         velocity = ((x - start[0]) / duration_s, (y - start[1]) / duration_s)
         reward = reaching_reward(velocity, (-start[0], -start[1]), cfg.beta_lim_deg, cfg.v_lim_mps)
         reached = math.hypot(x, y) < cfg.reach_distance_m
@@ -265,6 +267,7 @@ class ReachingTask(Task):
     def restore(self, state: dict) -> None:
         restore_bullet(self.client, state["bullet"])
         self.rng = state["rng"]
+        self._xy = self.position()
 
     def close(self) -> None:
         if self.client is not None and pybullet.isConnected(self.client):
