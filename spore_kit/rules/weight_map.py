@@ -1,8 +1,9 @@
 """Eq. 8 as a Brian2 function: w = w0*exp(theta - theta0) if theta >= 0 else 0.
 
 A function rather than the expression `w0*exp(theta - theta0)*int(theta >= 0)`, so that the
-exponential is computed only where theta >= 0 (a learned reaching network has most of its
-23 040 synapses below 0); where it is computed, it is the same product, bit for bit.
+exponential is computed only where theta >= 0 (half of a learned reaching network's 23 040
+synapses are retracted, docs/learning.md section 10); where it is computed, it is the same
+product, bit for bit.
 """
 
 from __future__ import annotations
