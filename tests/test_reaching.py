@@ -13,6 +13,7 @@ from spore_kit.encoders.pixel_axis import PixelAxisEncoder
 from spore_kit.experiment import run_experiment
 from spore_kit.sensors.base import Events
 from spore_kit.sensors.dvs import DVS
+from spore_kit.tasks import reaching
 from spore_kit.tasks.reaching import Reaching, reaching_reward
 
 
@@ -189,14 +190,14 @@ def test_same_seed_same_tables_other_seed_differs(tmp_path, compose_config, devi
 
 def numpy_ball_frame(task, x: float, y: float) -> np.ndarray:
     """The analytic frame in numpy (the compiled kernel's formulation, products through BLAS)."""
-    r, light = task.cfg.ball_radius_m, np.array([-0.243, 0.129, 0.961])
-    to_eye = np.array([-x, -y, task.eye[2] - r])
+    r = task.cfg.ball_radius_m
+    to_eye = np.array([-x, -y, task.eye_z])
     b = task.rays @ to_eye
-    disc = b * b - (x * x + y * y + (task.eye[2] - r) ** 2 - r * r)
-    frame = np.full(task.rays.shape[0], 71.0, np.float32)
+    disc = b * b - (x * x + y * y + task.eye_z**2 - r * r)
+    frame = np.full(task.rays.shape[0], reaching._GROUND_GRAY, np.float32)
     hit = disc > 0
     normals = to_eye - (b[hit] + np.sqrt(disc[hit]))[:, None] * task.rays[hit]
-    frame[hit] = 100.9 + 149.8 / r * np.maximum(normals @ light, 0.0)
+    frame[hit] = reaching._AMBIENT + reaching._DIFFUSE / r * np.maximum(normals @ np.array(reaching._LIGHT), 0.0)
     return frame.reshape(task.frame_shape)
 
 
@@ -209,9 +210,10 @@ def test_compiled_ball_frame_equals_numpy_to_the_last_bit_of_a_float32():
         ball = 0
         for x, y in np.random.default_rng(5).uniform(-8, 8, size=(3000, 2)):
             want, got = numpy_ball_frame(task, float(x), float(y)), task.render((float(x), float(y)))
-            assert np.array_equal(want == 71.0, got == 71.0)
+            ground = reaching._GROUND_GRAY
+            assert np.array_equal(want == ground, got == ground)
             np.testing.assert_array_max_ulp(got, want, maxulp=1)
-            ball += np.count_nonzero(got != 71.0)
+            ball += np.count_nonzero(got != ground)
         assert ball > 3000 * 4  # the ball covers ~7 pixels of 256
     finally:
         task.close()

@@ -248,8 +248,8 @@ class SporeRule(Schema, Rule):
     def update_code(self, n: int) -> str:
         """The T_u update of every synapse of a pair, then fresh accumulators (the shared ones
         first: Brian2 writes shared variables before any per-pair one)."""
-        shared = ["P", "A"] + (["Ad"] if self.c_e != 0 else [])
-        lines = [f"{v}_u = {v}" for v in shared] + [f"{v} = {int(v == 'P')}" for v in shared]
+        fresh = {"P": 1, "A": 0} | ({"Ad": 0} if self.c_e != 0 else {})  # shared accumulators, their values after
+        lines = [f"{v}_u = {v}" for v in fresh] + [f"{v} = {value}" for v, value in fresh.items()]
         lines += [
             "beta_t = sk_beta*exp(-sk_anneal*timestep(t, sk_anneal_dt))",
             "lr = sk_T_u*beta_t",

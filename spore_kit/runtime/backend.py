@@ -91,15 +91,13 @@ def use_device(name: str, directory: str | None = None):
     cpp.extra_compile_args_gcc = saved[0] + standalone.COMPILE_ARGS
     cpp.extra_link_args = saved[1] + standalone.LINK_ARGS
     brian2.prefs.devices.cpp_standalone.extra_make_args_unix = [f"-j{os.cpu_count() or 1}"]
-    device = brian2.get_device()
-    scheduler.patch_network_source(device)
     _standalone_dirs.append(directory)
     try:
-        yield device
+        with scheduler.patched_network_source(brian2.get_device()) as device:
+            yield device
     finally:
         cpp.extra_compile_args_gcc, cpp.extra_link_args = saved
         _standalone_dirs.pop()
-        del device.generate_network_source
         brian2.device.reinit()
         brian2.set_device("runtime")
         brian2.device.activate()

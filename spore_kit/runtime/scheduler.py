@@ -10,10 +10,12 @@ not change, so neither do the results.
 
 from __future__ import annotations
 
+import contextlib
 import logging
+from collections.abc import Iterator
 from types import SimpleNamespace
 
-__all__ = ["without_step_clock", "patch_network_source"]
+__all__ = ["without_step_clock", "patched_network_source"]
 
 logger = logging.getLogger(__name__)
 
@@ -54,7 +56,12 @@ class _Writer:
         self.writer.write(filename, contents)
 
 
-def patch_network_source(device) -> None:
-    """Make the standalone `device` generate the patched loop (for this device object only)."""
+@contextlib.contextmanager
+def patched_network_source(device) -> Iterator:
+    """Inside the block the standalone `device` (this object only) generates the patched loop."""
     generate = type(device).generate_network_source
     device.generate_network_source = lambda writer, compiler: generate(device, _Writer(writer), compiler)
+    try:
+        yield device
+    finally:
+        del device.generate_network_source

@@ -174,8 +174,8 @@ class ReachingTask(Task):
         ndc = 2 * np.arange(n) / n - 1
         rays = np.stack(np.broadcast_arrays(ndc[None, :] * tan, -(ndc[:, None] + 2 / n) * tan, -1.0), axis=-1)
         self.rays = (rays / np.linalg.norm(rays, axis=-1, keepdims=True)).reshape(-1, 3)
-        self.eye = np.array([0.0, 0.0, height])
-        self.ground_extent = tan * (height - cfg.ball_radius_m)  # half-width seen at the ball centres' height
+        self.eye_z = np.float64(height - cfg.ball_radius_m)  # the camera's height above the ball's centre
+        self.ground_extent = float(tan * self.eye_z)  # half-width seen at the ball centres' height
 
     def desired_action(self, region: np.ndarray) -> np.ndarray:
         """The unit velocity towards the goal from the mean position of the pixels `region`
@@ -222,7 +222,7 @@ class ReachingTask(Task):
         """Ray-sphere intersection per pixel; Lambert-shaded ball on a uniform ground."""
         r = self.cfg.ball_radius_m
         x, y = self.position() if position is None else position
-        ez = self.eye[2] - r
+        ez = self.eye_z
         frame = np.empty(self.rays.shape[0], np.float32)
         render_ball(frame, self.rays, -x, -y, ez, x * x + y * y + ez**2 - r * r, _GROUND_GRAY, _AMBIENT,
                     _DIFFUSE / r, *_LIGHT)  # fmt: skip
