@@ -134,6 +134,8 @@ ARMS = {
                 "(synapse.baseline_tau=25); reaching's reward also normalised by its running mean over 750 s",
     "small_gradient": "SPORE as the paper states it with a gradient scale it does not state, c_g = 1e-4 "
                       "(synapse.c_g=0.0001; the module's default 1), where |c_g g| meets the prior's pull",
+    "tiny_gradient": "SPORE as the paper states it with c_g = 1e-6 (synapse.c_g=0.000001), where c_p = 1 "
+                     "keeps every weight below 0.3 (docs/learning.md section 12); reaching only",
 }
 
 

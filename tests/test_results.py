@@ -28,7 +28,7 @@ def test_every_results_table_loads(sweep):
 
 
 # rows measured on >= 4 seeds (the sweeps of reproduce.md)
-ROWS_WITH_4_SEEDS = {"baseline": 16, "as_stated": 16, "small_gradient": 16}
+ROWS_WITH_4_SEEDS = {"baseline": 16, "as_stated": 16, "small_gradient": 16, "tiny_gradient": 9}  # tiny: reaching only
 
 
 @pytest.mark.parametrize("arm", [p.name for p in arms(KAISER)])
