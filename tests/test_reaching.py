@@ -207,10 +207,9 @@ def test_compiled_ball_frame_equals_numpy_to_the_last_bit_of_a_float32():
     ball pixels at 200 000 positions), the ball's outline never."""
     task = Reaching().build()
     try:
-        ball = 0
+        ball, ground = 0, reaching._GROUND_GRAY
         for x, y in np.random.default_rng(5).uniform(-8, 8, size=(3000, 2)):
             want, got = numpy_ball_frame(task, float(x), float(y)), task.render((float(x), float(y)))
-            ground = reaching._GROUND_GRAY
             assert np.array_equal(want == ground, got == ground)
             np.testing.assert_array_max_ulp(got, want, maxulp=1)
             ball += np.count_nonzero(got != ground)
