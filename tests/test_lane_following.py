@@ -93,6 +93,25 @@ def test_leaving_the_track_resets_to_the_start(lane):
     np.testing.assert_allclose(lane.vehicle.pose, lane.start_pose(), atol=1e-12)
 
 
+def _hard_left_until_reset(task) -> tuple[float, float]:
+    """Seconds of hard left from the start to the first reset, and the last lateral offset before it."""
+    t, lateral = 0.0, task.errors()[2]
+    while not task.step(np.array([30.0]), 0.01).counts["resets"]:
+        t, lateral = t + 0.01, task.errors()[2]
+    return t, lateral
+
+
+def test_right_lane_reset_restarts_on_crossing_the_centre_line(lane):
+    road_s, road_last = _hard_left_until_reset(lane)
+    task = LaneFollowing(reset_on="right_lane").build()
+    task.reset(np.random.default_rng(0))
+    lane_s, lane_last = _hard_left_until_reset(task)
+    np.testing.assert_allclose(task.vehicle.pose, task.start_pose(), atol=1e-12)
+    task.close()
+    assert -0.5 <= lane_last <= 0.0 and road_last > 0.0  # the road reset lets it into the left lane
+    assert lane_s < road_s  # a 30 deg turn (0.7 m/s * 0.01 s steps) crosses the centre line first
+
+
 def test_time_on_lane_is_the_mean_episode(lane):
     lane.step(np.array([0.0]), 1.0)
     assert lane.bin_metrics()["time_on_lane_s"] == pytest.approx(1.0)  # none ended: the running one

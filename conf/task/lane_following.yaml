@@ -21,6 +21,7 @@ task:
   width: 128
   height: 32
   renderer: homography   # the flat ground warped (~10x cheaper); tiny: pybullet's TinyRenderer
+  reset_on: road         # or right_lane: leaving the right lane restarts (the task docstring, Reset)
 network:
   synapses_per_pair: 1   # 64 x 8 = 512 synapses
   exploration:

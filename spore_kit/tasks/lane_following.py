@@ -23,10 +23,16 @@ r = exp(-0.03*beta_err^2) * exp(-70*d_err^2), beta_err the heading error to the 
 degrees, d_err the distance to the right lane's centre in m: it halves at about 5 deg or 0.1 m.
 
 ## Reset
-Leaving the road (|lateral offset| > lane_width_m from the centre line) puts the car back at
-the fixed start (s = 0, right lane centre, along the lane); the agent is not told.
+Leaving the road (`reset_on=road`, default: |lateral offset| > lane_width_m from the centre
+line) or the right lane (`reset_on=right_lane`: the car's reference point crosses the centre
+line or the right edge) puts the car back at the fixed start (s = 0, right lane centre, along
+the lane); the agent is not told. The paper resets "as soon as the vehicle leaves the track"
+and measures how long it "remains on the right lane until triggering a reset"; with the road
+reset a car can drive on in the left lane, where the reward is ~0 (e^-70*0.25), for hours
+(docs/learning.md section 13).
 
 ## Version history
+- v2: `reset_on` (default `road`, the behaviour of v0-v1); `right_lane` added.
 - v1: speed 0.7 m/s (was 1 m/s), calibrated against the paper's random policy.
 - v0: first version.
 """
@@ -56,6 +62,7 @@ __all__ = ["LaneFollowing", "LaneFollowingTask", "lane_reward"]
 
 VEHICLES = ("bicycle", "racecar")
 RENDERERS = ("tiny", "homography")
+RESETS = ("road", "right_lane")
 
 
 @register("task", "lane_following")
@@ -78,12 +85,15 @@ class LaneFollowing(Schema, TaskConfig):
     camera_pitch_deg: float = 20.0  # down from the horizon
     camera_fov_deg: float = 22.0  # vertical field of view
     renderer: str = "homography"
+    reset_on: str = "road"  # leaving the road or the right lane restarts (module docstring, Reset)
 
     def check(self) -> Iterator[Violation]:
         if self.vehicle not in VEHICLES:
             yield choice_error("vehicle", self.vehicle, VEHICLES)
         if self.renderer not in RENDERERS:
             yield choice_error("renderer", self.renderer, RENDERERS)
+        if self.reset_on not in RESETS:
+            yield choice_error("reset_on", self.reset_on, RESETS)
         yield from positive(self, "speed_mps", "wheelbase_m", "physics_dt", "width", "height", "camera_height_m")
         yield from within(self, "camera_fov_deg", 1.0, 170.0)
         if self.camera_pitch_deg - self.camera_fov_deg / 2 <= 0:
@@ -266,11 +276,12 @@ class LaneFollowingTask(Task):
         self.vehicle.drive(math.radians(steer_deg), duration_s)
         self.on_lane_s += duration_s
         s, d_err, beta, lateral = self._on_track()
-        if -self.cfg.track.lane_width_m <= lateral <= 0.0:  # in the right lane (the centre line at 0)
+        in_lane = -self.cfg.track.lane_width_m <= lateral <= 0.0  # the right lane (the centre line at 0)
+        if in_lane:
             self.episode_m += math.remainder(s - self.s, self.geometry.length)  # the closed track's wrap
         self.s = s
         reward = lane_reward(beta, d_err)
-        off = abs(lateral) > self.cfg.track.lane_width_m
+        off = not in_lane if self.cfg.reset_on == "right_lane" else abs(lateral) > self.cfg.track.lane_width_m
         if off:
             self.episodes.append((self.on_lane_s, self.episode_m))
             self.vehicle.reset(*self.start_pose())
