@@ -82,6 +82,16 @@ def test_start_is_on_the_right_lane_centre(lane):
     assert lane_reward(beta, d_err) == 1.0
 
 
+def test_a_start_in_the_u_turn_is_on_the_right_lane_centre_there():
+    task = LaneFollowing(start_s=8.0).build()  # 2 m into the first U-turn
+    task.reset(np.random.default_rng(0))
+    s, d_err, beta, lateral = task._on_track()
+    assert s == pytest.approx(8.0) and abs(d_err) < 1e-9 and abs(beta) < 1e-9
+    task.close()
+    with pytest.raises(Exception, match="start_s"):
+        LaneFollowing(start_s=-1.0)
+
+
 def test_leaving_the_track_resets_to_the_start(lane):
     resets = 0
     for _ in range(300):  # 3 s of hard left: a 0.56 m circle leaves a 1 m road

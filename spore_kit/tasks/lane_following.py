@@ -53,7 +53,7 @@ import pybullet
 
 from spore_kit.errors import Violation, choice_error
 from spore_kit.registry import register
-from spore_kit.schema import Schema, positive, within
+from spore_kit.schema import Schema, nonnegative, positive, within
 from spore_kit.tasks.base import StepResult, Task, TaskConfig, bullet_state, restore_bullet
 from spore_kit.tasks.track import Track, TrackGeometry
 from spore_kit.tasks.vehicles import Bicycle, Racecar
@@ -86,6 +86,7 @@ class LaneFollowing(Schema, TaskConfig):
     camera_fov_deg: float = 22.0  # vertical field of view
     renderer: str = "homography"
     reset_on: str = "road"  # leaving the road or the right lane restarts (module docstring, Reset)
+    start_s: float = 0.0  # arc length of the start along the centre line (m; 0: the first straight's beginning)
 
     def check(self) -> Iterator[Violation]:
         if self.vehicle not in VEHICLES:
@@ -96,6 +97,7 @@ class LaneFollowing(Schema, TaskConfig):
             yield choice_error("reset_on", self.reset_on, RESETS)
         yield from positive(self, "speed_mps", "wheelbase_m", "physics_dt", "width", "height", "camera_height_m")
         yield from within(self, "camera_fov_deg", 1.0, 170.0)
+        yield from nonnegative(self, "start_s")
         if self.camera_pitch_deg - self.camera_fov_deg / 2 <= 0:
             yield Violation("camera_pitch_deg", self.camera_pitch_deg, "must exceed camera_fov_deg/2 (no sky in view)")
 
@@ -171,8 +173,8 @@ class LaneFollowingTask(Task):
         pybullet.changeVisualShape(ground, -1, textureUniqueId=texture, rgbaColor=[1, 1, 1, 1], physicsClientId=c)
 
     def start_pose(self) -> tuple[float, float, float]:
-        """Right-lane centre at s = 0, along the lane."""
-        x, y, h = (a[0] for a in self.geometry.centre(np.array([0.0])))
+        """Right-lane centre at s = start_s, along the lane."""
+        x, y, h = (a[0] for a in self.geometry.centre(np.array([self.cfg.start_s])))
         off = self.cfg.track.lane_width_m / 2
         return x + off * math.sin(h), y - off * math.cos(h), h
 
