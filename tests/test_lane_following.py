@@ -70,7 +70,8 @@ def test_unclosed_track_is_refused():
 
 @pytest.fixture
 def lane():
-    task = LaneFollowing().build()
+    """The task started at the first straight's beginning, where the straight-line tests need it."""
+    task = LaneFollowing(start_s=0.0).build()
     task.reset(np.random.default_rng(0))
     yield task
     task.close()
@@ -112,14 +113,14 @@ def _hard_left_until_reset(task) -> tuple[float, float]:
 
 
 def test_right_lane_reset_restarts_on_crossing_the_centre_line(lane):
-    road_s, road_last = _hard_left_until_reset(lane)
-    task = LaneFollowing(reset_on="right_lane").build()
+    lane_s, lane_last = _hard_left_until_reset(lane)
+    np.testing.assert_allclose(lane.vehicle.pose, lane.start_pose(), atol=1e-12)
+    task = LaneFollowing(start_s=0.0, reset_on="road").build()
     task.reset(np.random.default_rng(0))
-    lane_s, lane_last = _hard_left_until_reset(task)
-    np.testing.assert_allclose(task.vehicle.pose, task.start_pose(), atol=1e-12)
+    road_s, road_last = _hard_left_until_reset(task)
     task.close()
     assert -0.5 <= lane_last <= 0.0 and road_last > 0.0  # the road reset lets it into the left lane
-    assert lane_s < road_s  # a 30 deg turn (0.7 m/s * 0.01 s steps) crosses the centre line first
+    assert lane_s < road_s  # a 30 deg turn crosses the centre line first
 
 
 def test_time_on_lane_is_the_mean_episode(lane):
@@ -283,3 +284,28 @@ def test_homography_renderer_matches_tiny_renderer():
         assert max(diff) < 15.0, diff
     finally:
         tiny.close(), warp.close()
+
+
+def _experiment(name: str):
+    """A script of experiments/ as a module (they are not part of the package)."""
+    import importlib.util
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "experiments" / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+@pytest.mark.parametrize("start_s", [0.0, 6.0])
+def test_the_reward_pays_for_following_the_lane_only_from_a_start_in_the_u_turn(start_s):
+    """From the first straight's beginning, driving straight and restarting earns as much
+    reward per step as following the lane; from the U-turn's beginning a quarter of it."""
+    incentive = _experiment("lane_reward_incentive")
+    cfg = LaneFollowing(start_s=start_s, reset_on="right_lane", speed_mps=0.5)
+    runs = {name: incentive.drive(cfg, steer, 60.0, 0.01) for name, steer in incentive.drivers(150.0, 3.0).items()}
+    assert runs["follow"]["resets"] == 0 and runs["follow"]["reward_per_step"] > 0.8
+    ratio = runs["straight"]["reward_per_step"] / runs["follow"]["reward_per_step"]
+    assert runs["straight"]["resets"] >= 3
+    assert ratio > 0.95 if start_s == 0.0 else ratio < 0.35

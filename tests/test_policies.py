@@ -117,9 +117,9 @@ def test_reaching_ideal_beats_random_and_never_stalls(compose_config, tmp_path):
 
 @pytest.mark.slow
 def test_lane_hand_wired_policy_stays_on_the_lane_random_does_not(compose_config, tmp_path):
-    """100 s, learning off: the hand-wired map never leaves the road (calibration: 0 resets in
-    4 x 1000 s); the frozen random weights leave it every ~10 s (calibration, seed 0: 23-25
-    resets per 250 s, so ~9.5 expected here; fewer than 4 has Poisson probability 1.5%)."""
+    """100 s, learning off: the hand-wired map never leaves the right lane (calibration: 0 resets
+    in 4 x 1000 s); the frozen random weights leave it every ~10 s (calibration, seed 0: one
+    every 5.5 s, so ~18 expected here; fewer than 4 has Poisson probability 1e-5)."""
     common = ["task=lane_following", "duration=100", "metrics_bin=100", "snapshot_every=100", "seed=0",
               "device=standalone"]
     ideal = _per_bin(compose_config, tmp_path / "ideal", [*common, "policy=ideal"], "resets")

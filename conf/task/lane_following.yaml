@@ -10,18 +10,22 @@ defaults:
   - override /synapse: spore_lane_following   # the paper's rule settings for this task; synapse=<rule> replaces it
   - _self_
 
-# Calibration (docs/calibration.md), learning off: the hand-wired map (policy=ideal) never
-# leaves the road. The paper gives no speed; at 1 m/s the frozen random weights left the road
-# every 3.9 s (4 seeds x 1000 s; paper ~10 s), at 0.5 m/s every 21 s, at 0.7 m/s every 8.8 s
-# (4 seeds x 300 s): 0.7 is kept. The log DVS gives ~75 000 events/s at 1 m/s; the Gazebo
-# plugin model fewer, but a worse random policy.
+# Calibration (docs/calibration.md, session 14), learning off. The paper measures how long the
+# car "remains on the right lane until triggering a reset": reset_on=right_lane. From the first
+# straight's beginning, driving straight and restarting earned as much reward per step as
+# following the lane (0.865 against 0.859), from the first U-turn's beginning a quarter of it
+# (0.221 against 0.854): start_s=6. The paper gives no speed; from there the frozen random
+# weights stay on the right lane 4.0 s at 0.7 m/s, 9.8 s at 0.5 m/s (paper ~10 s), 14.8 s at
+# 0.35 m/s (4 seeds x 1000 s): 0.5 is kept. The hand-wired map (policy=ideal) never leaves the
+# right lane. The log DVS gives ~35 000 events/s at 0.5 m/s.
 task:
   vehicle: bicycle       # or racecar: pybullet's racecar with physics
-  speed_mps: 0.7         # m/s, calibrated (above)
+  speed_mps: 0.5         # m/s, calibrated (above)
   width: 128
   height: 32
   renderer: homography   # the flat ground warped (~10x cheaper); tiny: pybullet's TinyRenderer
-  reset_on: road         # or right_lane: leaving the right lane restarts (the task docstring, Reset)
+  reset_on: right_lane   # or road: leaving the road restarts (task v0-v1)
+  start_s: 6.0           # m along the centre line: the first U-turn's beginning (above)
 network:
   synapses_per_pair: 1   # 64 x 8 = 512 synapses
   exploration:

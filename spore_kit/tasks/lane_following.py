@@ -7,9 +7,9 @@ texture. Ground truth comes from the parametric centre line (`tasks/track.py`).
 
 ## Action
 A front steering angle in degrees (positive = left), held for the control interval; the
-speed is constant, 0.7 m/s: the paper gives none, and at 0.7 m/s the frozen random weights
-stay on the road ~9 s, as the paper's random policy (~10 s; 1 m/s: 3.9 s, 0.5 m/s: 21 s;
-docs/calibration.md). `vehicle=bicycle` (default) is an exact kinematic bicycle;
+speed is constant, 0.5 m/s: the paper gives none, and at 0.5 m/s from the start in the first
+U-turn the frozen random weights stay on the right lane 9.8 s, as the paper's random policy
+(~10 s; 0.7 m/s: 4.0 s, 0.35 m/s: 14.8 s; docs/calibration.md, session 14). `vehicle=bicycle` (default) is an exact kinematic bicycle;
 `vehicle=racecar` drives pybullet's racecar with physics (steps of `physics_dt`).
 
 ## Sensor
@@ -23,16 +23,20 @@ r = exp(-0.03*beta_err^2) * exp(-70*d_err^2), beta_err the heading error to the 
 degrees, d_err the distance to the right lane's centre in m: it halves at about 5 deg or 0.1 m.
 
 ## Reset
-Leaving the road (`reset_on=road`, default: |lateral offset| > lane_width_m from the centre
-line) or the right lane (`reset_on=right_lane`: the car's reference point crosses the centre
-line or the right edge) puts the car back at the fixed start (s = 0, right lane centre, along
-the lane); the agent is not told. The paper resets "as soon as the vehicle leaves the track"
-and measures how long it "remains on the right lane until triggering a reset"; with the road
-reset a car can drive on in the left lane, where the reward is ~0 (e^-70*0.25), for hours
-(docs/learning.md section 13).
+Leaving the right lane (`reset_on=right_lane`, default: the car's reference point crosses the
+centre line or the right edge) or the road (`reset_on=road`: |lateral offset| > lane_width_m)
+puts the car back at the fixed start (`start_s`, right lane centre, along the lane); the agent
+is not told. The paper resets "as soon as the vehicle leaves the track" and measures how long
+it "remains on the right lane until triggering a reset"; with the road reset a car can drive
+on in the left lane, where the reward is ~0 (e^-70*0.25), for hours (docs/calibration.md).
+The start is the first U-turn's beginning (start_s = 6 m): from the first straight's
+beginning, driving straight until the bend and restarting earned as much reward per step as
+following the lane (0.865 against 0.859), from the U-turn's a quarter of it (0.221 against
+0.854; `experiments/lane_reward_incentive.py`), so the reward pays for following the lane.
 
 ## Version history
-- v2: `reset_on` (default `road`, the behaviour of v0-v1); `right_lane` added.
+- v2: reset on leaving the right lane (was: the road, now `reset_on=road`), start in the first
+  U-turn (`start_s` = 6 m, was 0), speed 0.5 m/s (was 0.7), calibrated again (docs/calibration.md).
 - v1: speed 0.7 m/s (was 1 m/s), calibrated against the paper's random policy.
 - v0: first version.
 """
@@ -75,7 +79,7 @@ class LaneFollowing(Schema, TaskConfig):
 
     track: Track = dataclasses.field(default_factory=Track)
     vehicle: str = "bicycle"
-    speed_mps: float = 0.7  # the paper gives none; calibrated against its random policy (~10 s)
+    speed_mps: float = 0.5  # the paper gives none; calibrated against its random policy (~10 s)
     wheelbase_m: float = 0.325  # pybullet's racecar
     physics_dt: float = 0.002  # s per racecar physics step (the bicycle integrates exactly)
     width: int = 128
@@ -85,8 +89,8 @@ class LaneFollowing(Schema, TaskConfig):
     camera_pitch_deg: float = 20.0  # down from the horizon
     camera_fov_deg: float = 22.0  # vertical field of view
     renderer: str = "homography"
-    reset_on: str = "road"  # leaving the road or the right lane restarts (module docstring, Reset)
-    start_s: float = 0.0  # arc length of the start along the centre line (m; 0: the first straight's beginning)
+    reset_on: str = "right_lane"  # leaving the right lane (or the road) restarts (module docstring, Reset)
+    start_s: float = 6.0  # arc length of the start along the centre line (m): the first U-turn's beginning
 
     def check(self) -> Iterator[Violation]:
         if self.vehicle not in VEHICLES:
