@@ -2,21 +2,10 @@ hydra:
   run:
     dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}
   sweep:
-    dir: /work/runs/baseline
+    dir: multirun/cal_baseline_v2
     subdir: ${hydra.job.num}
   launcher:
-    _target_: hydra_plugins.hydra_joblib_launcher.joblib_launcher.JoblibLauncher
-    n_jobs: 2
-    backend: null
-    prefer: processes
-    require: null
-    verbose: 0
-    timeout: null
-    pre_dispatch: 2*n_jobs
-    batch_size: auto
-    temp_folder: null
-    max_nbytes: null
-    mmap_mode: r
+    _target_: hydra._internal.core_plugins.basic_launcher.BasicLauncher
   sweeper:
     _target_: hydra._internal.core_plugins.basic_sweeper.BasicSweeper
     max_batch_size: null
@@ -123,9 +112,7 @@ hydra:
   output_subdir: .hydra
   overrides:
     hydra:
-    - hydra/launcher=joblib
-    - hydra.launcher.n_jobs=2
-    - hydra.sweep.dir=/work/runs/baseline
+    - hydra.sweep.dir=multirun/cal_baseline_v2
     - hydra.mode=MULTIRUN
     task:
     - task=reaching,lane_following
@@ -151,7 +138,7 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /work/main
+    cwd: /work/runs/src
     config_sources:
     - path: hydra.conf
       schema: pkg
@@ -166,7 +153,7 @@ hydra:
     choices:
       task: reaching
       policy: learn
-      synapse: spore
+      synapse: spore_reaching
       network: feedforward
       decoder: circular
       encoder: pixel_axis
@@ -178,7 +165,7 @@ hydra:
       hydra/hydra_help: default
       hydra/help: default
       hydra/sweeper: basic
-      hydra/launcher: joblib
+      hydra/launcher: basic
       hydra/output: default
   verbose: false
 duration: 1000.0
@@ -199,30 +186,6 @@ video_starts: null
 video_fps: 25
 checkpoint_every: null
 resume: false
-synapse:
-  beta: 1.0e-07
-  tau_e: 1000.0
-  tau_g: 50000.0
-  tau_r: 2.0
-  tau_m: 20.0
-  psp_cutoff: 0.0001
-  T: 0.1
-  T_g: 0.0
-  theta_min: -2.0
-  theta_max: 5.0
-  max_param_change: 40.0
-  c_e: 0.0
-  theta0: 3.0
-  w0: 1.0
-  T_u: 100.0
-  c_g: 1.0
-  mu: 0.0
-  cp: 0.25
-  simulate_retracted: false
-  delete_retracted: false
-  anneal: false
-  anneal_lambda: 8.5e-05
-  anneal_interval: 600.0
 network:
   n_motor: 8
   synapses_per_pair: 10
@@ -250,16 +213,47 @@ network:
     w_inhibit_mean: -500.0
     w_inhibit_std: 50.0
     w_motor: 10.0
+  _schema_: feedforward
 decoder:
   tau_ms: 100.0
   gain: 1.6
-policy: {}
-encoder: {}
+  _schema_: circular
+policy:
+  _schema_: learn
+encoder:
+  _schema_: pixel_axis
+synapse:
+  beta: 1.0e-07
+  tau_e: 1000.0
+  tau_g: 50000.0
+  tau_r: 2.0
+  tau_m: 20.0
+  psp_cutoff: 0.0001
+  T: 0.1
+  T_g: 0.0
+  theta_min: -2.0
+  theta_max: 5.0
+  max_param_change: 40.0
+  c_e: 0.0
+  theta0: 3.0
+  w0: 1.0
+  T_u: 100.0
+  c_g: 1.0
+  mu: 0.0
+  cp: 0.25
+  simulate_retracted: false
+  delete_retracted: false
+  anneal: false
+  anneal_lambda: 8.5e-05
+  anneal_interval: 600.0
+  baseline_tau: 0.0
+  _schema_: spore
 sensor:
   model: log
   contrast_threshold: 0.2
   log_eps: 1.0
   intensity_threshold: 10
+  _schema_: dvs
 task:
   arena_m: 20.0
   wall_height_m: 4.0
@@ -273,3 +267,4 @@ task:
   beta_lim_deg: 45.0
   v_lim_mps: 0.1
   renderer: analytic
+  _schema_: reaching
