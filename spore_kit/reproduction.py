@@ -131,7 +131,8 @@ def measure(sweep: pd.DataFrame, number: PaperNumber, directory: Path | None = N
 ARMS = {
     "as_stated": "SPORE as the paper states it: the smoothed task reward, no baseline, no normalisation",
     "baseline": "SPORE with a reward baseline: r - r_bar, r_bar the running mean over 25 s "
-                "(synapse.baseline_tau=25); reaching's reward also normalised by its running mean over 750 s",
+                "(synapse.baseline_tau=25); reaching's reward also normalised by its running mean over 750 s; "
+                "lane following so far on the lane task's v1 only (results/learning/lane_v1/baseline)",
     "small_gradient": "SPORE as the paper states it with a gradient scale it does not state, c_g = 1e-4 "
                       "(synapse.c_g=0.0001; the module's default 1), where |c_g g| meets the prior's pull",
     "tiny_gradient": "SPORE as the paper states it with c_g = 1e-6 (synapse.c_g=0.000001), where c_p = 1 "

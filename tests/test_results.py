@@ -28,7 +28,8 @@ def test_every_results_table_loads(sweep):
 
 
 # rows measured on >= 4 seeds (the sweeps of reproduce.md)
-ROWS_WITH_4_SEEDS = {"baseline": 16, "as_stated": 16, "small_gradient": 16, "tiny_gradient": 9}  # tiny: reaching only
+# tiny: reaching only; baseline: its lane sweeps were on the lane task's v1 (results/learning/lane_v1)
+ROWS_WITH_4_SEEDS = {"baseline": 9, "as_stated": 16, "small_gradient": 16, "tiny_gradient": 9}
 
 
 @pytest.mark.parametrize("arm", [p.name for p in arms(KAISER)])
@@ -74,13 +75,13 @@ def test_reproduce_redraws_an_arm_from_its_tables(tmp_path):
     from spore_kit_cli.reproduce import main as reproduce_main
 
     results = tmp_path / "kaiser2019"
-    for part in ("random", "baseline/lane_following"):
+    for part in ("random", "small_gradient/lane_following"):
         shutil.copytree(KAISER / part, results / part, ignore=shutil.ignore_patterns("report"))
     assert reproduce_main([str(results)]) == 0
-    for figure in ("random/report/lane_following_learning.png", "baseline/lane_following/report/lane_following_learning.png"):
+    for figure in ("random/report/lane_following_learning.png", "small_gradient/lane_following/report/lane_following_learning.png"):
         assert (results / figure).stat().st_size > 0
-    table = markdown(compare(results / "baseline", shared=results))
-    assert f"## `baseline/`: {ARMS['baseline']}\n\n{table}" in (results / "comparison.md").read_text()
+    table = markdown(compare(results / "small_gradient", shared=results))
+    assert f"## `small_gradient/`: {ARMS['small_gradient']}\n\n{table}" in (results / "comparison.md").read_text()
     assert "no data" not in table.split("lane, random policy: distance")[1].split("\n")[0]  # the shared reference's row
 
 

@@ -606,7 +606,7 @@
         texel_m: 0.015
         margin_m: 3.0
       vehicle: bicycle
-      speed_mps: 0.7
+      speed_mps: 0.5
       wheelbase_m: 0.325
       physics_dt: 0.002
       width: 128
@@ -616,6 +616,8 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      reset_on: right_lane
+      start_s: 6.0
       _schema_: lane_following
   choices:
     task: lane_following
@@ -766,7 +768,7 @@
         texel_m: 0.015
         margin_m: 3.0
       vehicle: bicycle
-      speed_mps: 0.7
+      speed_mps: 0.5
       wheelbase_m: 0.325
       physics_dt: 0.002
       width: 128
@@ -776,6 +778,8 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      reset_on: right_lane
+      start_s: 6.0
       _schema_: lane_following
   choices:
     task: lane_following
@@ -926,7 +930,7 @@
         texel_m: 0.015
         margin_m: 3.0
       vehicle: bicycle
-      speed_mps: 0.7
+      speed_mps: 0.5
       wheelbase_m: 0.325
       physics_dt: 0.002
       width: 128
@@ -936,6 +940,8 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      reset_on: right_lane
+      start_s: 6.0
       _schema_: lane_following
   choices:
     task: lane_following
@@ -1086,7 +1092,7 @@
         texel_m: 0.015
         margin_m: 3.0
       vehicle: bicycle
-      speed_mps: 0.7
+      speed_mps: 0.5
       wheelbase_m: 0.325
       physics_dt: 0.002
       width: 128
@@ -1096,6 +1102,8 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      reset_on: right_lane
+      start_s: 6.0
       _schema_: lane_following
   choices:
     task: lane_following

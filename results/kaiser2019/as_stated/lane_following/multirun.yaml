@@ -2,7 +2,7 @@ hydra:
   run:
     dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}
   sweep:
-    dir: /work/runs/s8_stated_lane
+    dir: multirun/k19_stated_lane_v2
     subdir: ${hydra.job.num}
   launcher:
     _target_: hydra_plugins.hydra_joblib_launcher.joblib_launcher.JoblibLauncher
@@ -125,7 +125,7 @@ hydra:
     hydra:
     - hydra/launcher=joblib
     - hydra.launcher.n_jobs=2
-    - hydra.sweep.dir=/work/runs/s8_stated_lane
+    - hydra.sweep.dir=multirun/k19_stated_lane_v2
     - hydra.mode=MULTIRUN
     task:
     - device=standalone
@@ -312,7 +312,7 @@ task:
     texel_m: 0.015
     margin_m: 3.0
   vehicle: bicycle
-  speed_mps: 0.7
+  speed_mps: 0.5
   wheelbase_m: 0.325
   physics_dt: 0.002
   width: 128
@@ -322,4 +322,6 @@ task:
   camera_pitch_deg: 20.0
   camera_fov_deg: 22.0
   renderer: homography
+  reset_on: right_lane
+  start_s: 6.0
   _schema_: lane_following

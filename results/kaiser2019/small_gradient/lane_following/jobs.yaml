@@ -130,7 +130,7 @@
         texel_m: 0.015
         margin_m: 3.0
       vehicle: bicycle
-      speed_mps: 0.7
+      speed_mps: 0.5
       wheelbase_m: 0.325
       physics_dt: 0.002
       width: 128
@@ -140,6 +140,8 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      reset_on: right_lane
+      start_s: 6.0
       _schema_: lane_following
   choices:
     task: lane_following
@@ -290,7 +292,7 @@
         texel_m: 0.015
         margin_m: 3.0
       vehicle: bicycle
-      speed_mps: 0.7
+      speed_mps: 0.5
       wheelbase_m: 0.325
       physics_dt: 0.002
       width: 128
@@ -300,6 +302,8 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      reset_on: right_lane
+      start_s: 6.0
       _schema_: lane_following
   choices:
     task: lane_following
@@ -450,7 +454,7 @@
         texel_m: 0.015
         margin_m: 3.0
       vehicle: bicycle
-      speed_mps: 0.7
+      speed_mps: 0.5
       wheelbase_m: 0.325
       physics_dt: 0.002
       width: 128
@@ -460,6 +464,8 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      reset_on: right_lane
+      start_s: 6.0
       _schema_: lane_following
   choices:
     task: lane_following
@@ -610,7 +616,7 @@
         texel_m: 0.015
         margin_m: 3.0
       vehicle: bicycle
-      speed_mps: 0.7
+      speed_mps: 0.5
       wheelbase_m: 0.325
       physics_dt: 0.002
       width: 128
@@ -620,6 +626,8 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      reset_on: right_lane
+      start_s: 6.0
       _schema_: lane_following
   choices:
     task: lane_following
@@ -770,7 +778,7 @@
         texel_m: 0.015
         margin_m: 3.0
       vehicle: bicycle
-      speed_mps: 0.7
+      speed_mps: 0.5
       wheelbase_m: 0.325
       physics_dt: 0.002
       width: 128
@@ -780,6 +788,8 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      reset_on: right_lane
+      start_s: 6.0
       _schema_: lane_following
   choices:
     task: lane_following
@@ -930,7 +940,7 @@
         texel_m: 0.015
         margin_m: 3.0
       vehicle: bicycle
-      speed_mps: 0.7
+      speed_mps: 0.5
       wheelbase_m: 0.325
       physics_dt: 0.002
       width: 128
@@ -940,6 +950,8 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      reset_on: right_lane
+      start_s: 6.0
       _schema_: lane_following
   choices:
     task: lane_following
@@ -1090,7 +1102,7 @@
         texel_m: 0.015
         margin_m: 3.0
       vehicle: bicycle
-      speed_mps: 0.7
+      speed_mps: 0.5
       wheelbase_m: 0.325
       physics_dt: 0.002
       width: 128
@@ -1100,6 +1112,8 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      reset_on: right_lane
+      start_s: 6.0
       _schema_: lane_following
   choices:
     task: lane_following
@@ -1250,7 +1264,7 @@
         texel_m: 0.015
         margin_m: 3.0
       vehicle: bicycle
-      speed_mps: 0.7
+      speed_mps: 0.5
       wheelbase_m: 0.325
       physics_dt: 0.002
       width: 128
@@ -1260,6 +1274,8 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      reset_on: right_lane
+      start_s: 6.0
       _schema_: lane_following
   choices:
     task: lane_following
