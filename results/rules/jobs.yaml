@@ -249,7 +249,7 @@
         texel_m: 0.015
         margin_m: 3.0
       vehicle: bicycle
-      speed_mps: 0.7
+      speed_mps: 0.5
       wheelbase_m: 0.325
       physics_dt: 0.002
       width: 128
@@ -259,6 +259,8 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      reset_on: right_lane
+      start_s: 6.0
       _schema_: lane_following
   choices:
     task: lane_following
@@ -528,7 +530,7 @@
         texel_m: 0.015
         margin_m: 3.0
       vehicle: bicycle
-      speed_mps: 0.7
+      speed_mps: 0.5
       wheelbase_m: 0.325
       physics_dt: 0.002
       width: 128
@@ -538,6 +540,8 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      reset_on: right_lane
+      start_s: 6.0
       _schema_: lane_following
   choices:
     task: lane_following
@@ -807,7 +811,7 @@
         texel_m: 0.015
         margin_m: 3.0
       vehicle: bicycle
-      speed_mps: 0.7
+      speed_mps: 0.5
       wheelbase_m: 0.325
       physics_dt: 0.002
       width: 128
@@ -817,6 +821,8 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      reset_on: right_lane
+      start_s: 6.0
       _schema_: lane_following
   choices:
     task: lane_following
@@ -1324,7 +1330,7 @@
         texel_m: 0.015
         margin_m: 3.0
       vehicle: bicycle
-      speed_mps: 0.7
+      speed_mps: 0.5
       wheelbase_m: 0.325
       physics_dt: 0.002
       width: 128
@@ -1334,6 +1340,8 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      reset_on: right_lane
+      start_s: 6.0
       _schema_: lane_following
   choices:
     task: lane_following
@@ -1484,7 +1492,7 @@
         texel_m: 0.015
         margin_m: 3.0
       vehicle: bicycle
-      speed_mps: 0.7
+      speed_mps: 0.5
       wheelbase_m: 0.325
       physics_dt: 0.002
       width: 128
@@ -1494,6 +1502,8 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      reset_on: right_lane
+      start_s: 6.0
       _schema_: lane_following
   choices:
     task: lane_following
@@ -1644,7 +1654,7 @@
         texel_m: 0.015
         margin_m: 3.0
       vehicle: bicycle
-      speed_mps: 0.7
+      speed_mps: 0.5
       wheelbase_m: 0.325
       physics_dt: 0.002
       width: 128
@@ -1654,6 +1664,8 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      reset_on: right_lane
+      start_s: 6.0
       _schema_: lane_following
   choices:
     task: lane_following
@@ -1899,7 +1911,7 @@
         texel_m: 0.015
         margin_m: 3.0
       vehicle: bicycle
-      speed_mps: 0.7
+      speed_mps: 0.5
       wheelbase_m: 0.325
       physics_dt: 0.002
       width: 128
@@ -1909,6 +1921,8 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      reset_on: right_lane
+      start_s: 6.0
       _schema_: lane_following
   choices:
     task: lane_following
@@ -2154,7 +2168,7 @@
         texel_m: 0.015
         margin_m: 3.0
       vehicle: bicycle
-      speed_mps: 0.7
+      speed_mps: 0.5
       wheelbase_m: 0.325
       physics_dt: 0.002
       width: 128
@@ -2164,6 +2178,8 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      reset_on: right_lane
+      start_s: 6.0
       _schema_: lane_following
   choices:
     task: lane_following
@@ -2409,7 +2425,7 @@
         texel_m: 0.015
         margin_m: 3.0
       vehicle: bicycle
-      speed_mps: 0.7
+      speed_mps: 0.5
       wheelbase_m: 0.325
       physics_dt: 0.002
       width: 128
@@ -2419,6 +2435,8 @@
       camera_pitch_deg: 20.0
       camera_fov_deg: 22.0
       renderer: homography
+      reset_on: right_lane
+      start_s: 6.0
       _schema_: lane_following
   choices:
     task: lane_following

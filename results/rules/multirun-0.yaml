@@ -2,7 +2,7 @@ hydra:
   run:
     dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}
   sweep:
-    dir: /work/runs/s8_rules_spore
+    dir: multirun/rules_spore
     subdir: ${hydra.job.num}
   launcher:
     _target_: hydra_plugins.hydra_joblib_launcher.joblib_launcher.JoblibLauncher
@@ -125,10 +125,9 @@ hydra:
     hydra:
     - hydra/launcher=joblib
     - hydra.launcher.n_jobs=2
-    - hydra.sweep.dir=/work/runs/s8_rules_spore
+    - hydra.sweep.dir=multirun/rules_spore
     - hydra.mode=MULTIRUN
     task:
-    - device=standalone
     - progress=false
     - duration=1800
     - seed=0,1,2
@@ -137,7 +136,7 @@ hydra:
   job:
     name: main
     chdir: false
-    override_dirname: device=standalone,duration=1800,progress=false,seed=0,1,2,snapshot_every=1800,task=reaching,lane_following
+    override_dirname: duration=1800,progress=false,seed=0,1,2,snapshot_every=1800,task=reaching,lane_following
     id: ???
     num: ???
     config_name: config

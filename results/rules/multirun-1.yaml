@@ -2,7 +2,7 @@ hydra:
   run:
     dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}
   sweep:
-    dir: /work/runs/s8_rules_baseline_reach
+    dir: multirun/rules_baseline_reach
     subdir: ${hydra.job.num}
   launcher:
     _target_: hydra_plugins.hydra_joblib_launcher.joblib_launcher.JoblibLauncher
@@ -125,10 +125,9 @@ hydra:
     hydra:
     - hydra/launcher=joblib
     - hydra.launcher.n_jobs=2
-    - hydra.sweep.dir=/work/runs/s8_rules_baseline_reach
+    - hydra.sweep.dir=multirun/rules_baseline_reach
     - hydra.mode=MULTIRUN
     task:
-    - device=standalone
     - progress=false
     - duration=1800
     - seed=0,1,2
@@ -139,7 +138,7 @@ hydra:
   job:
     name: main
     chdir: false
-    override_dirname: device=standalone,duration=1800,progress=false,reward_norm_tau=750,seed=0,1,2,snapshot_every=1800,synapse.baseline_tau=25,task=reaching
+    override_dirname: duration=1800,progress=false,reward_norm_tau=750,seed=0,1,2,snapshot_every=1800,synapse.baseline_tau=25,task=reaching
     id: ???
     num: ???
     config_name: config

@@ -2,7 +2,7 @@ hydra:
   run:
     dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}
   sweep:
-    dir: /work/runs/s8_rules_baseline_lane
+    dir: multirun/rules_baseline_lane
     subdir: ${hydra.job.num}
   launcher:
     _target_: hydra_plugins.hydra_joblib_launcher.joblib_launcher.JoblibLauncher
@@ -125,10 +125,9 @@ hydra:
     hydra:
     - hydra/launcher=joblib
     - hydra.launcher.n_jobs=2
-    - hydra.sweep.dir=/work/runs/s8_rules_baseline_lane
+    - hydra.sweep.dir=multirun/rules_baseline_lane
     - hydra.mode=MULTIRUN
     task:
-    - device=standalone
     - progress=false
     - duration=1800
     - seed=0,1,2
@@ -138,7 +137,7 @@ hydra:
   job:
     name: main
     chdir: false
-    override_dirname: device=standalone,duration=1800,progress=false,seed=0,1,2,snapshot_every=1800,synapse.baseline_tau=25,task=lane_following
+    override_dirname: duration=1800,progress=false,seed=0,1,2,snapshot_every=1800,synapse.baseline_tau=25,task=lane_following
     id: ???
     num: ???
     config_name: config
@@ -312,7 +311,7 @@ task:
     texel_m: 0.015
     margin_m: 3.0
   vehicle: bicycle
-  speed_mps: 0.7
+  speed_mps: 0.5
   wheelbase_m: 0.325
   physics_dt: 0.002
   width: 128
@@ -322,4 +321,6 @@ task:
   camera_pitch_deg: 20.0
   camera_fov_deg: 22.0
   renderer: homography
+  reset_on: right_lane
+  start_s: 6.0
   _schema_: lane_following

@@ -2,7 +2,7 @@ hydra:
   run:
     dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}
   sweep:
-    dir: /work/runs/s8_rules_rstdp
+    dir: multirun/rules_rstdp
     subdir: ${hydra.job.num}
   launcher:
     _target_: hydra_plugins.hydra_joblib_launcher.joblib_launcher.JoblibLauncher
@@ -125,10 +125,9 @@ hydra:
     hydra:
     - hydra/launcher=joblib
     - hydra.launcher.n_jobs=2
-    - hydra.sweep.dir=/work/runs/s8_rules_rstdp
+    - hydra.sweep.dir=multirun/rules_rstdp
     - hydra.mode=MULTIRUN
     task:
-    - device=standalone
     - progress=false
     - duration=1800
     - seed=0,1,2
@@ -141,7 +140,7 @@ hydra:
   job:
     name: main
     chdir: false
-    override_dirname: device=standalone,duration=1800,progress=false,reward_norm_tau=750,seed=0,1,2,snapshot_every=1800,synapse.b=1,synapse.lr=1e-5,synapse=rstdp,task=reaching,lane_following
+    override_dirname: duration=1800,progress=false,reward_norm_tau=750,seed=0,1,2,snapshot_every=1800,synapse.b=1,synapse.lr=1e-5,synapse=rstdp,task=reaching,lane_following
     id: ???
     num: ???
     config_name: config

@@ -9,8 +9,9 @@ texture. Ground truth comes from the parametric centre line (`tasks/track.py`).
 A front steering angle in degrees (positive = left), held for the control interval; the
 speed is constant, 0.5 m/s: the paper gives none, and at 0.5 m/s from the start in the first
 U-turn the frozen random weights stay on the right lane 9.8 s, as the paper's random policy
-(~10 s; 0.7 m/s: 4.0 s, 0.35 m/s: 14.8 s; docs/calibration.md, session 14). `vehicle=bicycle` (default) is an exact kinematic bicycle;
-`vehicle=racecar` drives pybullet's racecar with physics (steps of `physics_dt`).
+(~10 s; 0.7 m/s: 4.0 s, 0.35 m/s: 14.8 s; docs/calibration.md, session 14).
+`vehicle=bicycle` (default) is an exact kinematic bicycle; `vehicle=racecar` drives
+pybullet's racecar with physics (steps of `physics_dt`).
 
 ## Sensor
 A `width` x `height` (128 x 32) forward camera on the car, posed from (x, y, yaw) only, so
