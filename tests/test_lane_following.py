@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import dataclasses
+import importlib.util
 import math
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -93,23 +95,21 @@ def test_a_start_in_the_u_turn_is_on_the_right_lane_centre_there():
         LaneFollowing(start_s=-1.0)
 
 
-def test_leaving_the_track_resets_to_the_start(lane):
-    resets = 0
-    for _ in range(300):  # 3 s of hard left: a 0.56 m circle leaves a 1 m road
-        res = lane.step(np.array([30.0]), 0.01)
-        resets += res.counts["resets"]
-        if resets:
-            break
-    assert resets == 1
-    np.testing.assert_allclose(lane.vehicle.pose, lane.start_pose(), atol=1e-12)
-
-
-def _hard_left_until_reset(task) -> tuple[float, float]:
-    """Seconds of hard left from the start to the first reset, and the last lateral offset before it."""
+def _hard_left_until_reset(task, max_s: float = 10.0) -> tuple[float, float]:
+    """Hard left in 0.01 s steps until the first reset: the episode's length (s, the reset step
+    included, as the task counts it) and the last lateral offset before the reset."""
     t, lateral = 0.0, task.errors()[2]
-    while not task.step(np.array([30.0]), 0.01).counts["resets"]:
-        t, lateral = t + 0.01, task.errors()[2]
-    return t, lateral
+    for _ in range(round(max_s / 0.01)):
+        t += 0.01
+        if task.step(np.array([30.0]), 0.01).counts["resets"]:
+            return t, lateral
+        lateral = task.errors()[2]
+    raise AssertionError(f"no reset in {max_s} s of hard left")
+
+
+def test_leaving_the_track_resets_to_the_start(lane):
+    _hard_left_until_reset(lane, max_s=3.0)  # a 0.56 m circle leaves the right lane, and a 1 m road
+    np.testing.assert_allclose(lane.vehicle.pose, lane.start_pose(), atol=1e-12)
 
 
 def test_right_lane_reset_restarts_on_crossing_the_centre_line(lane):
@@ -126,14 +126,7 @@ def test_right_lane_reset_restarts_on_crossing_the_centre_line(lane):
 def test_time_on_lane_is_the_mean_episode(lane):
     lane.step(np.array([0.0]), 1.0)
     assert lane.bin_metrics()["time_on_lane_s"] == pytest.approx(1.0)  # none ended: the running one
-    lengths = []
-    for _ in range(2):
-        t = 0.0
-        while True:
-            t += 0.01
-            if lane.step(np.array([30.0]), 0.01).counts["resets"]:
-                break
-        lengths.append(t)
+    lengths = [_hard_left_until_reset(lane)[0] for _ in range(2)]
     lengths[0] += 1.0  # the first episode began with the straight second
     assert lane.bin_metrics()["time_on_lane_s"] == pytest.approx(np.mean(lengths))
 
@@ -288,9 +281,6 @@ def test_homography_renderer_matches_tiny_renderer():
 
 def _experiment(name: str):
     """A script of experiments/ as a module (they are not part of the package)."""
-    import importlib.util
-    from pathlib import Path
-
     path = Path(__file__).resolve().parents[1] / "experiments" / f"{name}.py"
     spec = importlib.util.spec_from_file_location(name, path)
     module = importlib.util.module_from_spec(spec)
