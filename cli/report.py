@@ -6,8 +6,9 @@ over seeds, one line per condition; with `--reference R`, the level of each cond
 collected sweep R, e.g. `policy=random,ideal`, as a grey band), `<task>_weights.png` (weight histograms over time, per condition) and, for runs
 with the pixel encoder and the circular decoder, `<task>_policy.png` (the policy field at the
 snapshot times of the weights figure, per condition, with its colour key). `performance.csv` and `performance.md`: per task
-and condition, the performance metric averaged over each job's bins, mean +- s.e.m. over jobs
-(the baseline table of `policy=random,ideal` sweeps). Written into DIR/report/.
+and condition, the performance metric averaged over each job's bins (a per-episode metric such
+as time on lane: over its episodes, `sweeps.job_means`), mean +- s.e.m. over jobs (the baseline
+table of `policy=random,ideal` sweeps). Written into DIR/report/.
 """
 
 from __future__ import annotations
@@ -37,7 +38,8 @@ def _save(fig, path: Path, tight: bool = True) -> Path:
 
 def _task_figures(directory: Path, sweep: pd.DataFrame, task: str, out: Path,
                   reference: pd.DataFrame | None = None) -> list[Path]:
-    performance = _performance(directory, sweep, task)
+    cfg = _task_class(directory, sweep, task)
+    performance = cfg.performance
     by = conditions(sweep)
     fig = Figure(figsize=(15, 4))
     axes = fig.subplots(1, 3)
@@ -46,7 +48,7 @@ def _task_figures(directory: Path, sweep: pd.DataFrame, task: str, out: Path,
         levels = reference[reference.task == task]
         named = conditions(levels) or [c for c in ("policy",) if c in levels]  # "policy=random", not "all runs"
         for i, (label, rows) in enumerate(plots.by_condition(levels, named)):
-            mean, sem, n = reference_level(rows, task, performance)
+            mean, sem, n = reference_level(rows, task, performance, cfg.per_episode.get(performance))
             plots.reference_band(axes[0], mean, sem, f"{label} (n={n})", shade=f"{0.25 + 0.3 * (i % 2):.2f}")
     axes[0].set_title(f"{task}: {performance}")
     plots.learning_curves(axes[1], sweep, "weak_synapses", by)
@@ -88,11 +90,12 @@ def _task_figures(directory: Path, sweep: pd.DataFrame, task: str, out: Path,
     return written
 
 
-def _performance(directory: Path, sweep: pd.DataFrame, task: str) -> str:
-    """The performance metric of the task class `task`'s jobs ran (a preset names its schema)."""
+def _task_class(directory: Path, sweep: pd.DataFrame, task: str) -> type:
+    """The task class `task`'s jobs ran (a preset names its schema): its performance metric
+    and per-episode metrics."""
     registry.import_all()
     first = int(sweep[sweep.task == task].job.min())
-    return registry.lookup("task", schema_name(job_config(directory, first), "task", task)).performance
+    return registry.lookup("task", schema_name(job_config(directory, first), "task", task))
 
 
 def report(directory: str | Path, reference: str | Path | None = None) -> list[Path]:
@@ -110,7 +113,9 @@ def report(directory: str | Path, reference: str | Path | None = None) -> list[P
     written = []
     for task, rows in sweep.groupby("task"):
         written += _task_figures(directory, rows, str(task), out, reference_sweep)
-    table = performance_table(sweep, {str(t): _performance(directory, sweep, str(t)) for t in sweep.task.unique()})
+    tasks = {str(t): _task_class(directory, sweep, str(t)) for t in sweep.task.unique()}
+    table = performance_table(sweep, {t: c.performance for t, c in tasks.items()},
+                              {t: c.per_episode.get(c.performance) for t, c in tasks.items()})
     table.to_csv(out / "performance.csv", index=False)
     (out / "performance.md").write_text(_markdown(table))
     print(_markdown(table), end="")

@@ -2,9 +2,12 @@
 
 Each driver picks one of the decoder's steering commands every control step from the ground
 truth (d_err, beta_err), for `--seconds` per start point s:
-- straight: always 0 deg; it drives on until it leaves and restarts, and
+- straight: always 0 deg; it drives on until it leaves and restarts;
 - follow: the command nearest to -k_d d_err - k_b beta_err (a proportional driver that
-  never leaves the lane at any start here).
+  never leaves the lane at any start here), and
+- u_turn_only: follow inside the first U-turn (s in [6, 15.42) m), 15 deg left after it: it
+  leaves the lane where the U-turn ends, as the learned policies of 20 s per episode do
+  (docs/learning.md section 14).
 If straight earns about as much reward per step as follow, a learner that maximises the
 reward has no reason to learn the curves. It does at the first straight's beginning (s = 0):
 a reset puts the car back on the lane's centre, aligned, where the reward is 1.
@@ -29,13 +32,13 @@ from spore_kit.tasks.lane_following import LaneFollowing
 
 
 def drive(cfg: LaneFollowing, steer, seconds: float, dt_s: float) -> dict[str, float]:
-    """Mean reward per step, resets and mean time on lane of driver `steer(d_err, beta)`."""
+    """Mean reward per step, resets and mean time on lane of driver `steer(d_err, beta, s)`."""
     task = cfg.build()
     task.reset(np.random.default_rng(0))  # the task draws nothing: a fixed start
     rewards, resets = [], 0
     for _ in range(round(seconds / dt_s)):
         d_err, beta, _ = task.errors()
-        res = task.step(np.array([steer(d_err, beta)]), dt_s)
+        res = task.step(np.array([steer(d_err, beta, task.s)]), dt_s)
         rewards.append(res.reward)
         resets += res.counts["resets"]
     time_on_lane = task.bin_metrics()["time_on_lane_s"]
@@ -45,8 +48,9 @@ def drive(cfg: LaneFollowing, steer, seconds: float, dt_s: float) -> dict[str, f
 
 def drivers(k_d: float, k_b: float) -> dict[str, object]:
     commands = np.array(Steering().commands_deg)
-    follow = lambda d, b: float(commands[np.argmin(np.abs(commands - (-k_d * d - k_b * b)))])  # noqa: E731
-    return {"straight": lambda d, b: 0.0, "follow": follow}
+    follow = lambda d, b, s: float(commands[np.argmin(np.abs(commands - (-k_d * d - k_b * b)))])  # noqa: E731
+    u_turn_only = lambda d, b, s: follow(d, b, s) if 6.0 <= s < 6.0 + 3 * np.pi else 15.0  # noqa: E731
+    return {"straight": lambda d, b, s: 0.0, "follow": follow, "u_turn_only": u_turn_only}
 
 
 def main() -> None:
@@ -71,10 +75,12 @@ def main() -> None:
     wide = table.pivot(index="start_s", columns="driver", values=["reward_per_step", "time_on_lane_s"])
     head = (f"Open-loop drivers, {args.seconds:g} s per start, reset_on={args.reset_on}, "
             f"{args.speed:g} m/s, follow: k_d = {args.k_d:g} deg/m, k_b = {args.k_b:g} deg/deg\n\n")  # fmt: skip
-    lines = ["| start s (m) | reward per step: straight | follow | time on lane (s): straight | follow |", "|---|---|---|---|---|"]
+    names = list(drivers(args.k_d, args.k_b))
+    lines = ["| start s (m) | " + " | ".join(f"reward per step: {n}" for n in names) + " | "
+             + " | ".join(f"time on lane (s): {n}" for n in names) + " |", "|---" * (1 + 2 * len(names)) + "|"]
     for start, r in wide.iterrows():
-        lines.append(f"| {start:g} | {r[('reward_per_step', 'straight')]:.3f} | {r[('reward_per_step', 'follow')]:.3f} "
-                     f"| {r[('time_on_lane_s', 'straight')]:.3g} | {r[('time_on_lane_s', 'follow')]:.3g} |")  # fmt: skip
+        lines.append(f"| {start:g} | " + " | ".join(f"{r[('reward_per_step', n)]:.3f}" for n in names) + " | "
+                     + " | ".join(f"{r[('time_on_lane_s', n)]:.3g}" for n in names) + " |")
     write_text(args.out / "summary.md", head + "\n".join(lines) + "\n")
     print(head + "\n".join(lines))
 

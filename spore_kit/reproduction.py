@@ -4,7 +4,8 @@ Each `PaperNumber` names a quantity the paper reports (its value read from the t
 figures, "~" where read off a curve), the sweep directory under an arm's folder that
 measures it, the condition, and issue 12's target for it. `compare` measures every one from
 the collected tables (`sweep.parquet`) as mean +- s.e.m. over seeds: a window's mean of a
-per-bin metric per seed, or the metric in the bin ending at a time point.
+per-bin metric per seed (each episode once for a per-episode metric such as time on lane),
+or the metric in the bin ending at a time point.
 
 A results folder holds one folder per arm (a variant of the rule run through the same
 sweeps, e.g. `as_stated/`, `baseline/`) beside the reference sweeps all arms share
@@ -20,7 +21,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from spore_kit.sweeps import SNAPSHOTS, load_sweep, mean_sem
+from spore_kit import registry
+from spore_kit.sweeps import SNAPSHOTS, job_means, load_sweep, mean_sem
 from spore_kit.runtime.tables import at_times
 
 __all__ = ["PaperNumber", "KAISER2019", "ARMS", "sweeps_in", "arms", "measure", "compare", "markdown"]
@@ -109,8 +111,9 @@ WEAK = 0.07  # the paper's weak-synapse threshold, as `metrics.BinnedMetrics`
 
 
 def measure(sweep: pd.DataFrame, number: PaperNumber, directory: Path | None = None) -> pd.Series:
-    """Per job of `number`'s task and condition: the mean of its metric over the window (the
-    initial weak-synapse count from the sweep's `snapshots.parquet` in `directory`)."""
+    """Per job of `number`'s task and condition: the mean of its metric over the window, per
+    episode for a per-episode metric (`sweeps.job_means`; the weak-synapse counts from the
+    sweep's `snapshots.parquet` in `directory`)."""
     rows = sweep[(sweep.task == number.task) & (sweep.metric == number.metric)]
     for key, value in number.condition.items():
         if key not in rows:
@@ -123,16 +126,21 @@ def measure(sweep: pd.DataFrame, number: PaperNumber, directory: Path | None = N
         snapshot = pd.read_parquet(directory / SNAPSHOTS, columns=["job", "w"], filters=at_times([t0]))
         snapshot = snapshot[snapshot.job.isin(rows.job.unique())]
         return (snapshot.w < WEAK).groupby(snapshot.job).sum().astype(float)
-    rows = rows[(rows.t_s > t0 + 1e-9) & (rows.t_s <= t1 + 1e-9)]
-    return rows.groupby("job").value.mean()
+    in_window = sweep[sweep.job.isin(rows.job.unique()) & (sweep.t_s > t0 + 1e-9) & (sweep.t_s <= t1 + 1e-9)]
+    return job_means(in_window, number.metric, _per_episode(number.task).get(number.metric))
+
+
+def _per_episode(task: str) -> dict[str, str]:
+    """The task class's per-episode metrics (`TaskConfig.per_episode`)."""
+    registry.import_all()
+    return registry.lookup("task", task).per_episode
 
 
 # what each arm of results/kaiser2019 ran (its commands: results/kaiser2019/reproduce.md)
 ARMS = {
     "as_stated": "SPORE as the paper states it: the smoothed task reward, no baseline, no normalisation",
     "baseline": "SPORE with a reward baseline: r - r_bar, r_bar the running mean over 25 s "
-                "(synapse.baseline_tau=25); reaching's reward also normalised by its running mean over 750 s; "
-                "lane following so far on the lane task's v1 only (results/learning/lane_v1/baseline)",
+                "(synapse.baseline_tau=25); reaching's reward also normalised by its running mean over 750 s",
     "small_gradient": "SPORE as the paper states it with a gradient scale it does not state, c_g = 1e-4 "
                       "(synapse.c_g=0.0001; the module's default 1), where |c_g g| meets the prior's pull",
     "tiny_gradient": "SPORE as the paper states it with c_g = 1e-6 (synapse.c_g=0.000001), where c_p = 1 "

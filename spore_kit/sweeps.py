@@ -19,7 +19,8 @@ import yaml
 from spore_kit.runtime.tables import at_times
 
 __all__ = ["SNAPSHOTS", "JOBS", "conditions", "condition_label", "load_sweep", "load_synapses", "snapshot_times",
-           "job_config", "job_choices", "hydra_choices", "performance_table", "reference_level", "mean_sem"]
+           "job_config", "job_choices", "hydra_choices", "job_means", "performance_table", "reference_level",
+           "mean_sem"]
 
 SNAPSHOTS, JOBS = "snapshots.parquet", "jobs.yaml"
 
@@ -110,15 +111,32 @@ def load_synapses(directory: str | Path, sweep: pd.DataFrame, times: list[float]
     return pd.concat(frames, ignore_index=True)
 
 
-def performance_table(sweep: pd.DataFrame, metric_of_task: dict[str, str]) -> pd.DataFrame:
+def job_means(rows: pd.DataFrame, metric: str, episodes: str | None = None) -> pd.Series:
+    """Per job: `metric`'s mean over the bins in `rows`. A per-episode metric (the mean over the
+    episodes that ended in each bin, `episodes` the metric counting them) is weighted by that
+    count, so each episode counts once; a job whose bins ended none keeps its last bin (the
+    running episode so far, a lower bound). See `TaskConfig.per_episode`."""
+    values = rows[rows.metric == metric].set_index(["job", "t_s"]).value.sort_index()
+    if episodes is None:
+        return values.groupby("job").mean()
+    count = rows[rows.metric == episodes].set_index(["job", "t_s"]).value.reindex(values.index)
+    ended = (values * count).groupby("job").sum() / count.groupby("job").sum()
+    return ended.where(count.groupby("job").sum() > 0, values.groupby("job").last())
+
+
+def performance_table(sweep: pd.DataFrame, metric_of_task: dict[str, str],
+                      episodes_of_task: dict[str, str | None] | None = None) -> pd.DataFrame:
     """Per task and condition: its performance metric (`metric_of_task[task]`) averaged over
-    each job's bins, then the mean, s.e.m. and number of jobs. Columns: task, the condition
-    columns, metric, mean, sem, n, per_job (the jobs' values, comma-separated)."""
+    each job's bins (`job_means`, per episode where `episodes_of_task[task]` names the count),
+    then the mean, s.e.m. and number of jobs. Columns: task, the condition columns, metric,
+    mean, sem, n, per_job (the jobs' values, comma-separated)."""
     rows = []
     by = conditions(sweep)
+    keys = sweep.groupby("job")[by].first() if by else None
     for task, in_task in sweep.groupby("task"):
         metric = metric_of_task[str(task)]
-        per_job = in_task[in_task.metric == metric].groupby(["job", *by], dropna=False).value.mean().reset_index()
+        means = job_means(in_task, metric, (episodes_of_task or {}).get(str(task))).rename("value")
+        per_job = means.to_frame().join(keys).reset_index() if by else means.reset_index()
         groups = per_job.groupby(by, dropna=False) if by else [((), per_job)]
         for values, jobs in groups:
             values = values if isinstance(values, tuple) else (values,)
@@ -128,13 +146,14 @@ def performance_table(sweep: pd.DataFrame, metric_of_task: dict[str, str]) -> pd
     return pd.DataFrame(rows)
 
 
-def reference_level(sweep: pd.DataFrame, task: str, metric: str) -> tuple[float, float, int]:
+def reference_level(sweep: pd.DataFrame, task: str, metric: str,
+                    episodes: str | None = None) -> tuple[float, float, int]:
     """A reference sweep's (e.g. `policy=random`) level of `metric` for `task`: each job's
-    mean over its bins, then (mean, s.e.m., number of jobs) over jobs."""
-    rows = sweep[(sweep.task == task) & (sweep.metric == metric)]
-    if rows.empty:
+    mean over its bins (`job_means`), then (mean, s.e.m., number of jobs) over jobs."""
+    rows = sweep[sweep.task == task]
+    if not (rows.metric == metric).any():
         raise ValueError(f"the reference sweep has no {metric!r} for task {task!r}")
-    return mean_sem(rows.groupby("job").value.mean())
+    return mean_sem(job_means(rows, metric, episodes))
 
 
 def mean_sem(values: pd.Series) -> tuple[float, float, int]:

@@ -17,6 +17,7 @@ from spore_kit.errors import NumericalError
 from spore_kit.experiment import run_experiment
 from spore_kit.sensors.base import Events
 from spore_kit.sensors.dvs import DVS
+from spore_kit.sweeps import job_means
 from spore_kit.tasks.lane_following import LaneFollowing, LaneFollowingTask, lane_reward
 from spore_kit.tasks.track import Track, TrackGeometry
 
@@ -129,6 +130,28 @@ def test_time_on_lane_is_the_mean_episode(lane):
     lengths = [_hard_left_until_reset(lane)[0] for _ in range(2)]
     lengths[0] += 1.0  # the first episode began with the straight second
     assert lane.bin_metrics()["time_on_lane_s"] == pytest.approx(np.mean(lengths))
+
+
+def test_a_windows_time_on_lane_counts_each_episode_once(lane):
+    """Over bins of 5 s: a ~15 s straight episode spans three bins, hard left then ends ~1 s
+    episodes. Weighted by the resets (`LaneFollowing.per_episode`), the bins give the mean of
+    the episodes that ended; the plain mean of the bins counts the long one once per bin."""
+    rows, lengths, running = [], [], 0.0
+    for b, angle in enumerate([0.0] * 4 + [30.0]):
+        resets = 0
+        for _ in range(500):
+            running += 0.01
+            if lane.step(np.array([angle]), 0.01).counts["resets"]:
+                lengths.append(running)
+                running, resets = 0.0, resets + 1
+        t_s = 5.0 * (b + 1)
+        rows += [(0, t_s, "time_on_lane_s", lane.bin_metrics()["time_on_lane_s"]), (0, t_s, "resets", resets)]
+    table = pd.DataFrame(rows, columns=["job", "t_s", "metric", "value"])
+    episodes = LaneFollowing.per_episode["time_on_lane_s"]
+    assert len(lengths) >= 4 and job_means(table, "time_on_lane_s", episodes)[0] == pytest.approx(np.mean(lengths))
+    assert job_means(table, "time_on_lane_s")[0] > 1.2 * np.mean(lengths)
+    first_two = table[table.t_s <= 10.0]  # no episode ended yet: the running one, 10 s so far
+    assert job_means(first_two, "time_on_lane_s", episodes)[0] == pytest.approx(10.0)
 
 
 def test_distance_on_lane_counts_only_driving_along_the_lane(lane):
@@ -299,3 +322,14 @@ def test_the_reward_pays_for_following_the_lane_only_from_a_start_in_the_u_turn(
     ratio = runs["straight"]["reward_per_step"] / runs["follow"]["reward_per_step"]
     assert runs["straight"]["resets"] >= 3
     assert ratio > 0.95 if start_s == 0.0 else ratio < 0.35
+
+
+def test_leaving_where_the_u_turn_ends_earns_nearly_what_lapping_earns():
+    """From v2's start, a driver that follows the first U-turn and leaves where the road
+    straightens (episodes of ~22 s, 9.4 m: the learned policies' plateau) earns > 90% of the
+    lapping driver's reward per step: the reward barely asks for the rest of the lap."""
+    incentive = _experiment("lane_reward_incentive")
+    steer = incentive.drivers(150.0, 3.0)
+    runs = {name: incentive.drive(LaneFollowing(), steer[name], 90.0, 0.01) for name in ("follow", "u_turn_only")}
+    assert runs["u_turn_only"]["resets"] >= 3 and 15.0 < runs["u_turn_only"]["time_on_lane_s"] < 30.0
+    assert 0.9 < runs["u_turn_only"]["reward_per_step"] / runs["follow"]["reward_per_step"] < 1.0

@@ -28,8 +28,8 @@ def test_every_results_table_loads(sweep):
 
 
 # rows measured on >= 4 seeds (the sweeps of reproduce.md)
-# tiny: reaching only; baseline: its lane sweeps were on the lane task's v1 (results/learning/lane_v1)
-ROWS_WITH_4_SEEDS = {"baseline": 9, "as_stated": 16, "small_gradient": 16, "tiny_gradient": 9}
+# tiny: reaching only
+ROWS_WITH_4_SEEDS = {"baseline": 16, "as_stated": 16, "small_gradient": 16, "tiny_gradient": 9}
 
 
 @pytest.mark.parametrize("arm", [p.name for p in arms(KAISER)])

@@ -46,6 +46,9 @@ class TaskConfig(abc.ABC):
 
     performance: ClassVar[str]  # the metric its learning curves show (a metrics.parquet metric)
     action: ClassVar[str]  # the kind of action `step` takes (decoders.base lists the kinds)
+    # metrics that are means over the episodes ended in a bin, each with the count metric of those
+    # episodes: a window's mean weights its bins by that count, each episode once (sweeps.job_means)
+    per_episode: ClassVar[dict[str, str]] = {}
 
     @abc.abstractmethod
     def build(self) -> "Task":

@@ -77,6 +77,9 @@ class LaneFollowing(Schema, TaskConfig):
 
     performance: ClassVar[str] = "time_on_lane_s"  # the metric its learning curves show (paper figures)
     action: ClassVar[str] = "steering_deg"  # what step() takes (decoders/base.py)
+    # bin_metrics' episode means; a bin that ends no episode reports the running one, so a plain
+    # mean over bins would count a long episode once per bin it spans, at its length so far
+    per_episode: ClassVar[dict[str, str]] = {"time_on_lane_s": "resets", "distance_on_lane_m": "resets"}
 
     track: Track = dataclasses.field(default_factory=Track)
     vehicle: str = "bicycle"
