@@ -11,7 +11,8 @@ Beside it (or in `--into OUT`), `snapshots.parquet` holds every job's synapse sn
 (`--snapshots`, default: up to 4 spread from the first to the last; theta and w as float32)
 and `jobs.yaml` each job's composed config and group choices: the three files are the
 whole sweep for `spore-kit-report` and the notebooks, small enough to keep in `results/`.
-Several sweep directories with `--into OUT` are joined into one (e.g. seeds run later).
+Several sweep directories with `--into OUT` are joined into one (e.g. seeds run later); one of
+them may be a folder collected before, whose job directories are gone (`results/...`).
 """
 
 from __future__ import annotations
@@ -107,34 +108,63 @@ def job_records(directory: Path, jobs: list[int]) -> dict[int, dict]:
     return records
 
 
+def _collected(directory: Path, times: list[float] | None) -> tuple[pd.DataFrame, pd.DataFrame, dict, list[str]]:
+    """A folder `collect_into` wrote (no job directories): its table, its snapshots at `times`
+    (all if None), its job records and the requested times it lacks, as problem lines."""
+    table = pd.read_parquet(directory / "sweep.parquet")
+    shot = pd.read_parquet(directory / SNAPSHOTS, filters=at_times(times) if times is not None else None)
+    records = yaml.safe_load((directory / JOBS).read_text()) or {}
+    missing = sorted(set(times or []) - set(shot.t_s))
+    problems = [f"{job}: no snapshot at {missing} s in the collected folder" for job in records] if missing else []
+    return table, shot, {int(job): record for job, record in records.items()}, problems
+
+
+def _is_collected(directory: Path) -> bool:
+    return (directory / "sweep.parquet").exists() and (directory / JOBS).exists() and not any(
+        p.is_dir() and p.name.isdigit() for p in directory.iterdir())
+
+
 def collect_into(directories, times: list[float] | None = None, into: str | Path | None = None) -> list[str]:
     """Write `sweep.parquet`, `snapshots.parquet` (at `times`) and `jobs.yaml` of one sweep
     directory, or of several joined (jobs numbered on: the second sweep's job 0 follows the
     first's last), into `into` (default: the one directory; elsewhere with a copy of each
-    `multirun.yaml`); print a summary and the problems; return the problems."""
+    `multirun.yaml`); print a summary and the problems; return the problems. A directory may
+    also be a folder this wrote before (e.g. in `results/`, its job directories gone): its
+    tables join as they are."""
     directories = [Path(directories)] if isinstance(directories, (str, Path)) else [Path(d) for d in directories]
     if into is None and len(directories) > 1:
         raise ValueError("several sweep directories are joined into one output directory: give `into`")
     out = Path(into) if into is not None else directories[0]
-    tables, shots, records, problems, offset = [], [], {}, [], 0
-    for n, directory in enumerate(directories):
-        table, bad = collect(directory)
-        jobs = sorted(int(j) for j in table["job"].unique())
-        shot = snapshots(directory, jobs, times)
+    tables, shots, records, problems, copies, rewritten, offset = [], [], {}, [], [], set(), 0
+    for directory in directories:
+        if _is_collected(directory):
+            rewritten.add(directory.resolve())
+            table, shot, recs, bad = _collected(directory, times)
+            jobs = sorted(recs)
+            copies += [p.read_text() for p in sorted(directory.glob("multirun*.yaml"))]
+        else:
+            table, bad = collect(directory)
+            jobs = sorted(int(j) for j in table["job"].unique())
+            shot, recs = snapshots(directory, jobs, times), job_records(directory, jobs)
+            if out != directory and (directory / "multirun.yaml").exists():
+                copies.append((directory / "multirun.yaml").read_text())
         table["job"] += offset
         shot["job"] += offset
-        records.update({job + offset: record for job, record in job_records(directory, jobs).items()})
+        records.update({job + offset: record for job, record in recs.items()})
         tables.append(table)
         shots.append(shot)
         problems += [f"{int(line.split(':')[0]) + offset}:{line.split(':', 1)[1]} ({directory})" for line in bad]
-        if out != directory and (directory / "multirun.yaml").exists():
-            name = "multirun.yaml" if len(directories) == 1 else f"multirun-{n}.yaml"
-            write_text(out / name, (directory / "multirun.yaml").read_text())
         offset += max(_expected_jobs(directory), max(jobs, default=-1) + 1)
     table = pd.concat(tables, ignore_index=True)
     path = write_table(table, out / "sweep.parquet")
     write_table(pd.concat(shots, ignore_index=True), out / SNAPSHOTS)
     write_text(out / JOBS, yaml.safe_dump(records, sort_keys=False))
+    if copies:  # each joined sweep's multirun.yaml, numbered when there are several
+        if out.resolve() in rewritten:  # a collected folder joined into itself: its copies renumbered
+            for old in out.glob("multirun*.yaml"):
+                old.unlink()
+        for n, text in enumerate(copies):
+            write_text(out / ("multirun.yaml" if len(copies) == 1 else f"multirun-{n}.yaml"), text)
     print(f"spore-kit-collect: {len(records)} jobs, {len(table)} rows -> {path} (+ {SNAPSHOTS}, {JOBS})")
     for line in problems:
         print(f"spore-kit-collect: job {line}", file=sys.stderr)

@@ -11,6 +11,7 @@ import matplotlib.image
 import nbformat
 import numpy as np
 import pandas as pd
+import yaml
 import pytest
 from nbclient import NotebookClient
 
@@ -176,6 +177,27 @@ def test_sweeps_are_joined_with_their_jobs_numbered_on(reaching_sweep, lane_swee
     assert (tmp_path / "both" / "multirun-0.yaml").exists() and (tmp_path / "both" / "multirun-1.yaml").exists()
     with pytest.raises(SystemExit):
         collect_main([str(sweep), str(lane_sweep)])
+
+
+@pytest.mark.slow
+def test_a_collected_folder_joins_later_sweeps_without_its_job_directories(reaching_sweep, lane_sweep, tmp_path):
+    """A folder in results/ (job directories gone) takes seeds run later: its tables as they
+    are, the new sweep's jobs numbered on, each sweep's multirun.yaml kept."""
+    sweep, _, _ = reaching_sweep
+    kept = tmp_path / "kept"
+    assert collect_main([str(sweep), "--into", str(kept), "--snapshots", "0,2"]) == 0
+    assert collect_main([str(kept), str(lane_sweep), "--into", str(kept), "--snapshots", "0,2"]) == 0
+    table = pd.read_parquet(kept / "sweep.parquet")
+    first = pd.read_parquet(sweep / "sweep.parquet")
+    pd.testing.assert_frame_equal(table[table.job < 4][first.columns].reset_index(drop=True), first, check_dtype=False)
+    lane = pd.read_parquet(lane_sweep / "sweep.parquet")
+    joined = table[table.job >= 4].assign(job=lambda t: t.job - 4)[lane.columns].reset_index(drop=True)
+    pd.testing.assert_frame_equal(joined, lane, check_dtype=False)
+    shots = pd.read_parquet(kept / "snapshots.parquet")
+    assert sorted(shots.job.unique()) == list(range(6)) and sorted(shots.t_s.unique()) == [0.0, 2.0]
+    assert sorted(yaml.safe_load((kept / "jobs.yaml").read_text())) == list(range(6))
+    assert sorted(p.name for p in kept.glob("multirun*.yaml")) == ["multirun-0.yaml", "multirun-1.yaml"]
+    assert collect_main([str(kept), str(lane_sweep), "--into", str(tmp_path / "more"), "--snapshots", "5"]) == 1
 
 
 def test_a_joined_condition_is_named_by_the_keys_its_sweep_set():
