@@ -26,7 +26,7 @@ import yaml
 from hydra.core.override_parser.overrides_parser import OverridesParser
 
 from spore_kit.plots import spread_times
-from spore_kit.sweeps import JOBS, SNAPSHOTS, hydra_choices
+from spore_kit.sweeps import JOBS, SNAPSHOTS, hydra_choices, load_sweep
 from spore_kit.runtime.tables import at_times, write_table, write_text
 from spore_kit_cli import jobs
 
@@ -111,7 +111,7 @@ def job_records(directory: Path, jobs: list[int]) -> dict[int, dict]:
 def _collected(directory: Path, times: list[float] | None) -> tuple[pd.DataFrame, pd.DataFrame, dict, list[str]]:
     """A folder `collect_into` wrote (no job directories): its table, its snapshots at `times`
     (all if None), its job records and the requested times it lacks, as problem lines."""
-    table = pd.read_parquet(directory / "sweep.parquet")
+    table = load_sweep(directory)
     shot = pd.read_parquet(directory / SNAPSHOTS, filters=at_times(times) if times is not None else None)
     records = yaml.safe_load((directory / JOBS).read_text()) or {}
     missing = sorted(set(times or []) - set(shot.t_s))

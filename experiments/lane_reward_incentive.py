@@ -29,6 +29,7 @@ import pandas as pd
 from spore_kit.decoders.steering import Steering
 from spore_kit.runtime.tables import write_table, write_text
 from spore_kit.tasks.lane_following import LaneFollowing
+from spore_kit.tasks.track import Track, TrackGeometry
 
 
 def drive(cfg: LaneFollowing, steer, seconds: float, dt_s: float) -> dict[str, float]:
@@ -49,7 +50,9 @@ def drive(cfg: LaneFollowing, steer, seconds: float, dt_s: float) -> dict[str, f
 def drivers(k_d: float, k_b: float) -> dict[str, object]:
     commands = np.array(Steering().commands_deg)
     follow = lambda d, b, s: float(commands[np.argmin(np.abs(commands - (-k_d * d - k_b * b)))])  # noqa: E731
-    u_turn_only = lambda d, b, s: follow(d, b, s) if 6.0 <= s < 6.0 + 3 * np.pi else 15.0  # noqa: E731
+    u_turn = next(g for g in TrackGeometry(Track()).segments if g["kind"] == "arc")  # the default track's first
+    begin, end = u_turn["s0"], u_turn["s0"] + u_turn["length"]
+    u_turn_only = lambda d, b, s: follow(d, b, s) if begin <= s < end else 15.0  # noqa: E731
     return {"straight": lambda d, b, s: 0.0, "follow": follow, "u_turn_only": u_turn_only}
 
 
