@@ -5,7 +5,9 @@ time on lane, the weak-synapse count (w < 0.07) and the active-synapse fraction:
 over seeds, one line per condition; with `--reference R`, the level of each condition of the
 collected sweep R, e.g. `policy=random,ideal`, as a grey band), `<task>_weights.png` (weight histograms over time, per condition) and, for runs
 with the pixel encoder and the circular decoder, `<task>_policy.png` (the policy field at the
-snapshot times of the weights figure, per condition, with its colour key). `performance.csv` and `performance.md`: per task
+snapshot times of the weights figure, per condition, with its colour key); a sweep of one
+such run is a trial, drawn as the paper's Fig. 6 in `<task>_trial.png` (its curve, and the
+policy field at each snapshot time collected, up to 8). `performance.csv` and `performance.md`: per task
 and condition, the performance metric averaged over each job's bins (a per-episode metric such
 as time on lane: over its episodes, `sweeps.job_means`), mean +- s.e.m. over jobs (the baseline
 table of `policy=random,ideal` sweeps). Written into DIR/report/.
@@ -87,6 +89,8 @@ def _task_figures(directory: Path, sweep: pd.DataFrame, task: str, out: Path,
         fig.tight_layout()
         plots.policy_colorbar(fig, axes)
         written.append(_save(fig, out / f"{task}_policy.png", tight=False))
+        if sweep.job.nunique() == 1:  # a sweep of one run is a trial
+            written.append(_save(plots.trial_of(directory, performance), out / f"{task}_trial.png", tight=False))
     return written
 
 

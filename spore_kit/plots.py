@@ -13,10 +13,10 @@ import pandas as pd
 from matplotlib.figure import Figure
 
 from spore_kit.decoders.circular import directions
-from spore_kit.sweeps import condition_label, conditions
+from spore_kit.sweeps import condition_label, conditions, job_config, load_sweep, load_synapses, snapshot_times
 
 __all__ = ["summary_figure", "by_condition", "spread_times", "learning_curves", "reference_band", "weight_histograms",
-           "policy_vectors", "policy_field", "policy_colorbar"]
+           "policy_vectors", "policy_field", "policy_colorbar", "binned_curve", "trial_figure", "trial_of"]
 
 
 def by_condition(table: pd.DataFrame, by: list[str] | None = None):
@@ -123,6 +123,71 @@ def policy_colorbar(fig, axes) -> None:
     bar.set_label("cos(push, goal direction); area: strength")
 
 
+def binned_curve(ax, curve: pd.Series, bin_s: float, **style) -> None:
+    """A metric per bin (`curve`, indexed by the bin's end); a bin shorter than `bin_s` (a
+    run's last, when its duration is not a multiple) as an open marker, named in the legend:
+    its count is not comparable with a full bin's."""
+    ends = curve.index.to_numpy()
+    partial = ends - np.concatenate([[0.0], ends[:-1]]) < bin_s - 1e-6
+    ax.plot(ends[~partial], curve.to_numpy()[~partial], color="C0", **style)
+    if partial.any():
+        ax.plot(ends[partial], curve.to_numpy()[partial], marker="o", mfc="none", ls="none", color="C0",
+                label=f"partial bin ({ends[-1] - (ends[-2] if len(ends) > 1 else 0.0):g} s)")  # fmt: skip
+        ax.legend(fontsize="small")
+
+
+def trial_figure(curve: pd.Series, bin_s: float, synapses: pd.DataFrame, times: list[float], width: int,
+                 height: int, n_motor: int, ylabel: str, title: str) -> Figure:
+    """The paper's Fig. 6 for one run: its performance per bin (`curve`, indexed by the bin's
+    end, drawn by `binned_curve`) with a red line at each of `times`, and under it the policy
+    field at each time, (b), (c), ... as the paper letters them. One strength scale for all
+    fields, so that the growth of the weights shows as it does in the paper."""
+    fields = [policy_vectors(synapses[synapses.t_s == t], width, height, n_motor) for t in times]
+    scale = max(float(f.magnitude.max()) for f in fields) or 1.0
+    fig = Figure(figsize=(3.3 * len(times) + 1.5, 6.8))
+    grid = fig.add_gridspec(2, len(times), height_ratios=(1, 1.3))
+    ax = fig.add_subplot(grid[0, :])
+    binned_curve(ax, curve, bin_s)
+    letters = [chr(ord("b") + i) for i in range(len(times))]
+    for t, letter in zip(times, letters):
+        ax.axvline(t, color="C3", lw=1)
+        ax.annotate(f"({letter})", (t, 1), xycoords=("data", "axes fraction"), xytext=(2, -12),
+                    textcoords="offset points", color="C3")  # fmt: skip
+    ax.set_xlabel("simulated time (s), end of bin")
+    ax.set_ylabel(ylabel)
+    ax.set_title(f"(a) {title}", fontsize="medium")
+    axes = [fig.add_subplot(grid[1, i]) for i in range(len(times))]
+    fig.tight_layout()  # lay out first: a field sizes its markers from its axes' extent
+    for ax_field, t, letter in zip(axes, times, letters):
+        policy_field(ax_field, synapses[synapses.t_s == t], width, height, n_motor, scale=scale)
+        ax_field.set_title(f"({letter}) t = {t:g} s", fontsize="medium")
+        if ax_field is not axes[0]:
+            ax_field.set_ylabel("")
+    policy_colorbar(fig, axes)
+    return fig
+
+
+_HOW_IT_RAN = ("device", "progress", "snapshot_every")  # overrides that do not change what a run computes
+
+
+def trial_of(directory: str | Path, performance: str, most: int = 8) -> Figure:
+    """`trial_figure` of the one run a collected sweep holds (pixel encoder, circular decoder),
+    at its snapshot times (up to `most`), titled with what the run set."""
+    sweep = load_sweep(directory)
+    if sweep.job.nunique() != 1:
+        raise ValueError(f"{directory}: {sweep.job.nunique()} runs; a trial figure draws one")
+    job = int(sweep.job.iloc[0])
+    times = spread_times(snapshot_times(directory, job), most)
+    rows = sweep[sweep.metric == performance].sort_values("t_s")
+    keys = [c for c in sweep.columns if c not in ("job", "t_s", "metric", "value") + _HOW_IT_RAN]
+    title = ", ".join(f"{k}={rows[k].iloc[0]}" for k in keys if not pd.isna(rows[k].iloc[0]))
+    cfg = job_config(directory, job)
+    size = cfg["task"]["resolution"]
+    bin_s = float(cfg["metrics_bin"])
+    return trial_figure(rows.set_index("t_s").value, bin_s, load_synapses(directory, sweep, times), times, size, size,
+                        cfg["network"]["n_motor"], f"{performance} per {bin_s:g} s bin", title)
+
+
 def summary_figure(metrics: pd.DataFrame, synapses: pd.DataFrame, path: str | Path, performance: str,
                    bin_s: float, control_dt_ms: float) -> Path:
     """Learning curve (`performance` per bin, and mean reward) beside the weight histograms.
@@ -133,14 +198,8 @@ def summary_figure(metrics: pd.DataFrame, synapses: pd.DataFrame, path: str | Pa
     ax_perf, ax_w = fig.subplots(1, 2)
     wide = metrics.pivot_table(index="t_s", columns="metric", values="value")
     ends = wide.index.to_numpy()
-    starts = np.concatenate([[0.0], ends[:-1]])
-    partial = ends - starts < bin_s - 1e-6
     if performance in wide:
-        ax_perf.plot(ends[~partial], wide[performance][~partial], marker="o", color="C0")
-        if partial.any():
-            ax_perf.plot(ends[partial], wide[performance][partial], marker="o", mfc="none", ls="none", color="C0",
-                         label=f"partial bin ({ends[-1] - starts[-1]:g} s)")  # fmt: skip
-            ax_perf.legend(fontsize="small")
+        binned_curve(ax_perf, wide[performance], bin_s, marker="o")
         ax_perf.set_ylabel(f"{performance} per {bin_s:g} s bin", color="C0")
     ax_r = ax_perf.twinx()
     ax_r.plot(ends, wide["reward_mean"], color="C1", alpha=0.7)

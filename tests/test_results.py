@@ -54,11 +54,12 @@ def test_the_random_reference_is_drawn_from_the_random_sweep():
 def test_notebooks_redraw_the_results(notebook, monkeypatch):
     monkeypatch.delenv("SPORE_KIT_SWEEP", raising=False)
     monkeypatch.delenv("SPORE_KIT_REFERENCE", raising=False)
+    monkeypatch.delenv("SPORE_KIT_TRIAL", raising=False)
     nb = nbformat.read(ROOT / "notebooks" / f"{notebook}.ipynb", as_version=4)
     NotebookClient(nb, timeout=600, kernel_name="python3",
                    resources={"metadata": {"path": str(ROOT / "notebooks")}}).execute()  # fmt: skip
     figures = [o for cell in nb.cells if cell.cell_type == "code" for o in cell.outputs if "image/png" in o.get("data", {})]
-    assert len(figures) >= 2
+    assert len(figures) >= (3 if notebook == "reaching_prior" else 2)  # reaching: and the one trial
     text = "".join(o.get("text", "") for cell in nb.cells if cell.cell_type == "code" for o in cell.outputs)
     assert "runs in" in text and str(KAISER) in text
 

@@ -3,6 +3,7 @@ the submitit local launcher, the report's figures and the notebooks executed on 
 
 from __future__ import annotations
 
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -106,6 +107,7 @@ def test_report_writes_the_figures(reaching_sweep, lane_sweep):
     ]:
         assert path.stat().st_size > 0 and _is_figure(path), path
     assert not (lane_sweep / "report" / "lane_following_policy.png").exists()  # no pixel encoder there
+    assert not (sweep / "report" / "reaching_trial.png").exists()  # four runs: no single trial
     table = pd.read_csv(sweep / "report" / "performance.csv")
     assert set(table.task) == {"reaching"} and (table.metric == "reaches").all() and (table.n >= 1).all()
     assert "| reaching |" in (sweep / "report" / "performance.md").read_text()
@@ -128,6 +130,40 @@ def test_a_collected_sweep_is_whole_without_its_job_directories(reaching_sweep, 
     assert report_main([str(tmp_path / "lane"), "--reference", str(tmp_path / "reaching")]) == 0
     assert _is_figure(tmp_path / "reaching" / "report" / "reaching_policy.png")
     assert _is_figure(tmp_path / "lane" / "report" / "lane_following_learning.png")
+
+
+@pytest.fixture(scope="module")
+def one_run(reaching_sweep, tmp_path_factory):
+    """A collected sweep of one run (the reaching sweep's job 0), snapshots at 0, 1 and 2 s."""
+    root = tmp_path_factory.mktemp("one_run")
+    shutil.copytree(reaching_sweep[0] / "0", root / "run" / "0")
+    assert collect_main([str(root / "run"), "--into", str(root / "trial"), "--snapshots", "0,1,2"]) == 0
+    return root / "trial"
+
+
+@pytest.mark.slow
+def test_a_sweep_of_one_run_is_drawn_as_the_papers_trial_figure(one_run, reaching_sweep):
+    """The paper's Fig. 6: one run's curve with a red line at each collected snapshot time and
+    the policy fields (b), (c), ... at those times, all on one strength scale."""
+    from spore_kit import plots
+    from spore_kit.sweeps import load_sweep, load_synapses
+
+    assert report_main([str(one_run)]) == 0
+    assert _is_figure(one_run / "report" / "reaching_trial.png")
+    fig = plots.trial_of(one_run, "reaches")
+    curve_ax, *fields, _colorbar = fig.axes
+    assert [ax.get_title() for ax in fields] == ["(b) t = 0 s", "(c) t = 1 s", "(d) t = 2 s"]
+    marks = [line for line in curve_ax.get_lines() if line.get_color() == "C3"]  # the red lines
+    assert sorted(line.get_xdata()[0] for line in marks) == [0.0, 1.0, 2.0]
+    assert "seed=0" in curve_ax.get_title() and "synapse.cp=0" in curve_ax.get_title()
+    # one scale: the largest marker of each field is in proportion to its largest push
+    synapses = load_synapses(one_run, load_sweep(one_run))
+    largest = [float(ax.collections[0].get_sizes().max()) for ax in fields]
+    strongest = [float(plots.policy_vectors(synapses[synapses.t_s == t], 16, 16, 8).magnitude.max())
+                 for t in (0.0, 1.0, 2.0)]  # fmt: skip
+    np.testing.assert_allclose(np.array(largest) / max(largest), np.array(strongest) / max(strongest), rtol=1e-6)
+    with pytest.raises(ValueError, match="4 runs"):
+        plots.trial_of(reaching_sweep[0], "reaches")
 
 
 @pytest.mark.slow
@@ -153,13 +189,14 @@ def test_the_report_draws_the_reference_level(reaching_sweep):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("notebook", ["reaching_prior", "lane_annealing"])
-def test_notebook_executes_on_a_sweep(notebook, reaching_sweep, lane_sweep, monkeypatch, tmp_path):
+def test_notebook_executes_on_a_sweep(notebook, reaching_sweep, lane_sweep, one_run, monkeypatch, tmp_path):
     sweep = reaching_sweep[0] if notebook == "reaching_prior" else lane_sweep
     monkeypatch.setenv("SPORE_KIT_SWEEP", str(sweep))
+    monkeypatch.setenv("SPORE_KIT_TRIAL", str(one_run))
     nb = nbformat.read(NOTEBOOKS / f"{notebook}.ipynb", as_version=4)
     NotebookClient(nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}).execute()
     figures = [o for cell in nb.cells if cell.cell_type == "code" for o in cell.outputs if "image/png" in o.get("data", {})]
-    assert len(figures) >= 2
+    assert len(figures) >= (3 if notebook == "reaching_prior" else 2)  # reaching: and the trial figure
 
 
 @pytest.mark.slow
