@@ -13,7 +13,7 @@ import pandas as pd
 from matplotlib.figure import Figure
 
 from spore_kit.decoders.circular import directions
-from spore_kit.sweeps import condition_label, conditions, job_config, load_sweep, load_synapses, snapshot_times
+from spore_kit.sweeps import condition_label, conditions, full_bins, job_config, load_sweep, load_synapses, snapshot_times
 
 __all__ = ["summary_figure", "by_condition", "spread_times", "learning_curves", "reference_band", "weight_histograms",
            "policy_vectors", "policy_field", "policy_colorbar", "binned_curve", "trial_figure", "trial_of"]
@@ -37,8 +37,9 @@ def spread_times(times, most: int = 4) -> list[float]:
 
 
 def learning_curves(ax, sweep: pd.DataFrame, metric: str, by: list[str] | None = None) -> None:
-    """`metric` per bin vs time, mean +- s.e.m. over seeds (one line per condition)."""
-    for i, (label, rows) in enumerate(by_condition(sweep[sweep.metric == metric], by)):
+    """`metric` per bin vs time, mean +- s.e.m. over seeds (one line per condition), full bins
+    only (`sweeps.full_bins`: a run's shorter last bin would read as a drop)."""
+    for i, (label, rows) in enumerate(by_condition(full_bins(sweep[sweep.metric == metric]), by)):
         per_seed = rows.pivot_table(index="t_s", columns="job", values="value")
         mean = per_seed.mean(axis=1)
         n = per_seed.count(axis=1)

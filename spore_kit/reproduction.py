@@ -111,9 +111,9 @@ WEAK = 0.07  # the paper's weak-synapse threshold, as `metrics.BinnedMetrics`
 
 
 def measure(sweep: pd.DataFrame, number: PaperNumber, directory: Path | None = None) -> pd.Series:
-    """Per job of `number`'s task and condition: the mean of its metric over the window, per
-    episode for a per-episode metric (`sweeps.job_means`; the weak-synapse counts from the
-    sweep's `snapshots.parquet` in `directory`)."""
+    """Per job of `number`'s task and condition: the mean of its metric over the window
+    (`sweeps.job_means`: full bins, or per episode for a per-episode metric; the weak-synapse
+    counts from the sweep's `snapshots.parquet` in `directory`)."""
     rows = sweep[(sweep.task == number.task) & (sweep.metric == number.metric)]
     for key, value in number.condition.items():
         if key not in rows:
@@ -126,8 +126,8 @@ def measure(sweep: pd.DataFrame, number: PaperNumber, directory: Path | None = N
         snapshot = pd.read_parquet(directory / SNAPSHOTS, columns=["job", "w"], filters=at_times([t0]))
         snapshot = snapshot[snapshot.job.isin(rows.job.unique())]
         return (snapshot.w < WEAK).groupby(snapshot.job).sum().astype(float)
-    in_window = sweep[sweep.job.isin(rows.job.unique()) & (sweep.t_s > t0 + 1e-9) & (sweep.t_s <= t1 + 1e-9)]
-    return job_means(in_window, number.metric, _per_episode(number.task).get(number.metric))
+    return job_means(sweep[sweep.job.isin(rows.job.unique())], number.metric,
+                     _per_episode(number.task).get(number.metric), (t0, t1))
 
 
 def _per_episode(task: str) -> dict[str, str]:

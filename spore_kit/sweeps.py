@@ -19,8 +19,8 @@ import yaml
 from spore_kit.runtime.tables import at_times
 
 __all__ = ["SNAPSHOTS", "JOBS", "conditions", "condition_label", "load_sweep", "load_synapses", "snapshot_times",
-           "job_config", "job_choices", "hydra_choices", "job_means", "performance_table", "reference_level",
-           "mean_sem"]
+           "job_config", "job_choices", "hydra_choices", "full_bins", "job_means", "performance_table",
+           "reference_level", "mean_sem"]
 
 SNAPSHOTS, JOBS = "snapshots.parquet", "jobs.yaml"
 
@@ -111,11 +111,32 @@ def load_synapses(directory: str | Path, sweep: pd.DataFrame, times: list[float]
     return pd.concat(frames, ignore_index=True)
 
 
-def job_means(rows: pd.DataFrame, metric: str, episodes: str | None = None) -> pd.Series:
-    """Per job: `metric`'s mean over the bins in `rows`. A per-episode metric (the mean over the
-    episodes that ended in each bin, `episodes` the metric counting them) is weighted by that
-    count, so each episode counts once; a job whose bins ended none keeps its last bin (the
-    running episode so far, a lower bound). See `TaskConfig.per_episode`."""
+def full_bins(sweep: pd.DataFrame) -> pd.DataFrame:
+    """`sweep` without each job's last bin where that bin is shorter than the job's others (a
+    duration that is not a multiple of metrics_bin: 13 h in 250 s bins ends with 50 s, 1 h with
+    100 s). A count over it is not comparable with a full bin's (a 50 s bin holds a fifth of
+    the reaches). Pass each job's rows from its first bin on: the bin lengths are the gaps
+    between bin ends, from 0."""
+    ends = sweep[["job", "t_s"]].drop_duplicates().sort_values(["job", "t_s"])
+    length = ends.t_s - ends.groupby("job").t_s.shift(fill_value=0.0)
+    short = (length < length.groupby(ends.job).transform("max") - 1e-9) & (
+        ends.t_s == ends.groupby("job").t_s.transform("max"))
+    partial = pd.MultiIndex.from_frame(ends[short])
+    return sweep[~pd.MultiIndex.from_frame(sweep[["job", "t_s"]]).isin(partial)]
+
+
+def job_means(rows: pd.DataFrame, metric: str, episodes: str | None = None,
+              window: tuple[float, float] | None = None) -> pd.Series:
+    """Per job: `metric`'s mean over its bins ending in `window` (t0, t1] (default: all), from
+    the job's rows from its first bin on. A per-bin metric (a count, a mean over the bin) is
+    averaged over full bins (`full_bins`). A per-episode metric (the mean over the episodes
+    that ended in each bin, `episodes` the metric counting them) is weighted by that count, so
+    each episode counts once wherever it ended; a job whose bins ended none keeps its last bin
+    (the running episode so far, a lower bound). See `TaskConfig.per_episode`."""
+    if episodes is None:
+        rows = full_bins(rows)
+    if window is not None:
+        rows = rows[(rows.t_s > window[0] + 1e-9) & (rows.t_s <= window[1] + 1e-9)]
     values = rows[rows.metric == metric].set_index(["job", "t_s"]).value.sort_index()
     if episodes is None:
         return values.groupby("job").mean()
@@ -127,9 +148,9 @@ def job_means(rows: pd.DataFrame, metric: str, episodes: str | None = None) -> p
 def performance_table(sweep: pd.DataFrame, metric_of_task: dict[str, str],
                       episodes_of_task: dict[str, str | None] | None = None) -> pd.DataFrame:
     """Per task and condition: its performance metric (`metric_of_task[task]`) averaged over
-    each job's bins (`job_means`, per episode where `episodes_of_task[task]` names the count),
-    then the mean, s.e.m. and number of jobs. Columns: task, the condition columns, metric,
-    mean, sem, n, per_job (the jobs' values, comma-separated)."""
+    each job's bins (`job_means`: full bins, or per episode where `episodes_of_task[task]`
+    names the count), then the mean, s.e.m. and number of jobs. Columns: task, the condition
+    columns, metric, mean, sem, n, per_job (the jobs' values, comma-separated)."""
     rows = []
     by = conditions(sweep)
     keys = sweep.groupby("job")[by].first() if by else None

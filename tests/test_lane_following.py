@@ -150,8 +150,8 @@ def test_a_windows_time_on_lane_counts_each_episode_once(lane):
     episodes = LaneFollowing.per_episode["time_on_lane_s"]
     assert len(lengths) >= 4 and job_means(table, "time_on_lane_s", episodes)[0] == pytest.approx(np.mean(lengths))
     assert job_means(table, "time_on_lane_s")[0] > 1.2 * np.mean(lengths)
-    first_two = table[table.t_s <= 10.0]  # no episode ended yet: the running one, 10 s so far
-    assert job_means(first_two, "time_on_lane_s", episodes)[0] == pytest.approx(10.0)
+    # no episode ended in the first two bins: the running one, 10 s so far
+    assert job_means(table, "time_on_lane_s", episodes, window=(0.0, 10.0))[0] == pytest.approx(10.0)
 
 
 def test_distance_on_lane_counts_only_driving_along_the_lane(lane):

@@ -13,7 +13,7 @@ import pytest
 from nbclient import NotebookClient
 
 from spore_kit.reproduction import ARMS, KAISER2019, arms, compare, markdown
-from spore_kit.sweeps import load_sweep
+from spore_kit.sweeps import full_bins, load_sweep
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "results"
@@ -46,7 +46,9 @@ def test_the_random_reference_is_drawn_from_the_random_sweep():
     assert set(random["policy"]) == {"random"} and set(random.task) == {"reaching", "lane_following"}
     assert "baseline" in [p.name for p in arms(KAISER)] and "random" not in [p.name for p in arms(KAISER)]
     table = compare(KAISER / "baseline", shared=KAISER).set_index("quantity")
-    per_job = random[(random.task == "reaching") & (random.metric == "reaches")].groupby("job").value.mean()
+    reaches = full_bins(random)  # an hour of 250 s bins ends with a 100 s one, which is left out
+    assert (reaches.t_s.max(), random.t_s.max()) == (3500.0, 3600.0)
+    per_job = reaches[(reaches.task == "reaching") & (reaches.metric == "reaches")].groupby("job").value.mean()
     assert table.loc["reaching, random policy: reaches per 250 s", "mean"] == pytest.approx(per_job.mean())
 
 

@@ -166,6 +166,26 @@ def test_a_sweep_of_one_run_is_drawn_as_the_papers_trial_figure(one_run, reachin
         plots.trial_of(reaching_sweep[0], "reaches")
 
 
+def test_a_runs_shorter_last_bin_is_left_out_of_levels_and_curves(compose_config, tmp_path):
+    """2.5 s in 1 s bins ends with a 0.5 s bin, whose counts are not comparable with a full
+    bin's: levels, windows and curves of a per-bin metric take the full bins only."""
+    from spore_kit.experiment import run_experiment
+    from spore_kit.sweeps import full_bins, job_means, reference_level
+
+    run, groups = compose_config(["duration=2.5", "metrics_bin=1", "snapshot_every=1", "progress=false", "seed=0"])
+    metrics = pd.read_parquet(run_experiment(run, out_dir=tmp_path, **groups)["metrics"])
+    assert sorted(metrics.t_s.unique()) == [1.0, 2.0, 2.5]
+    sweep = metrics.assign(job=0, task="reaching")
+    assert sorted(full_bins(sweep).t_s.unique()) == [1.0, 2.0]
+    rate = metrics[metrics.metric == "motor_rate_hz"].set_index("t_s").value
+    mean, _, n = reference_level(sweep, "reaching", "motor_rate_hz")
+    assert n == 1 and mean == pytest.approx(rate[[1.0, 2.0]].mean()) and mean != pytest.approx(rate.mean())
+    assert job_means(sweep, "motor_rate_hz", window=(1.0, 2.5))[0] == pytest.approx(rate[2.0])
+    # a job whose bins are all full keeps every one
+    both = pd.concat([sweep, sweep[sweep.t_s <= 2.0].assign(job=1)])
+    assert full_bins(both).groupby("job").t_s.max().to_dict() == {0: 2.0, 1: 2.0}
+
+
 @pytest.mark.slow
 def test_the_report_draws_the_reference_level(reaching_sweep):
     """--reference draws one dashed line per condition of the reference sweep at its level."""
