@@ -181,7 +181,7 @@ def trial_of(directory: str | Path, performance: str, most: int = 8) -> Figure:
     times = spread_times(snapshot_times(directory, job), most)
     rows = sweep[sweep.metric == performance].sort_values("t_s")
     keys = [c for c in sweep.columns if c not in ("job", "t_s", "metric", "value") + _HOW_IT_RAN]
-    title = ", ".join(f"{k}={rows[k].iloc[0]}" for k in keys if not pd.isna(rows[k].iloc[0]))
+    title = condition_label(keys, tuple(rows[keys].iloc[0]))
     cfg = job_config(directory, job)
     size = cfg["task"]["resolution"]
     bin_s = float(cfg["metrics_bin"])
