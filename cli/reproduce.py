@@ -14,7 +14,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from spore_kit.reproduction import ARMS, arms, compare, markdown, sweeps_in
+from spore_kit.reproduction import ARMS, arms, compare, markdown, overview, sweeps_in
 from spore_kit_cli.report import report
 
 __all__ = ["reproduce", "main"]
@@ -29,17 +29,19 @@ def reproduce(results: str | Path) -> list[Path]:
     written = []
     for shared in sweeps_in(results):
         written += report(shared)  # the reference's own figures and performance table
-    sections = []
+    tables = {}
     for arm in arms(results):
         for sweep in sweeps_in(arm):
             written += report(sweep, reference if reference.is_dir() else None)
-        table = markdown(compare(arm, shared=results))
-        sections.append(f"## `{arm.name}/`: {ARMS.get(arm.name, arm.name)}\n\n{table}")
-        print(f"{arm.name}:\n{table}", end="")
+        tables[arm.name] = compare(arm, shared=results)
+    sections = [f"## `{name}/`: {ARMS.get(name, name)}\n\n{markdown(table)}" for name, table in tables.items()]
+    glance = overview(tables) if tables else ""
+    print(glance, end="")
     (results / "comparison.md").write_text(
         "# Kaiser et al. 2019 beside spore-kit\n\nWritten by `spore-kit-reproduce " + results.name + "` from the "
         "collected sweeps in this folder, one table per arm (the reference `" + REFERENCE + "/` is shared); the "
-        "commands that ran them are in `reproduce.md`.\n\n" + "\n".join(sections))
+        "commands that ran them are in `reproduce.md`.\n\n## The targets at a glance\n\n" + glance + "\n"
+        + "\n".join(sections))
     return written + [results / "comparison.md"]
 
 

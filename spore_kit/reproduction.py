@@ -25,7 +25,7 @@ from spore_kit import registry
 from spore_kit.sweeps import SNAPSHOTS, job_means, load_sweep, mean_sem
 from spore_kit.runtime.tables import at_times
 
-__all__ = ["PaperNumber", "KAISER2019", "ARMS", "sweeps_in", "arms", "measure", "compare", "markdown"]
+__all__ = ["PaperNumber", "KAISER2019", "ARMS", "sweeps_in", "arms", "measure", "compare", "markdown", "overview"]
 
 HOUR = 3600.0
 
@@ -185,7 +185,7 @@ def compare(results: str | Path, numbers: list[PaperNumber] = KAISER2019, shared
         reference = means.get(number.reference) if number.reference else None
         ok = None if number.met is None or mean != mean or reference != reference else bool(number.met(mean, reference))
         met.append(ok)
-    table["met"] = met
+    table["met"] = pd.Series(met, dtype=object)  # True, False or None, never numpy bools
     return table
 
 
@@ -194,9 +194,34 @@ def markdown(table: pd.DataFrame) -> str:
     lines = ["| quantity | paper | spore-kit: mean +- s.e.m. (n) | per seed | target | met |", "|---|---|---|---|---|---|"]
     for d in table.to_dict("records"):
         measured = "no data" if d["n"] == 0 else f"{_number(d['mean'])} +- {_number(d['sem'])} ({d['n']})"
-        met = {True: "yes", False: "**no**", None: ""}[d["met"]]
-        lines.append(f"| {d['quantity']} | {d['paper']} | {measured} | {d['per_seed']} | {d['target']} | {met} |")
+        lines.append(f"| {d['quantity']} | {d['paper']} | {measured} | {d['per_seed']} | {d['target']} | {_verdict(d['met'])} |")
     return "\n".join(lines) + "\n"
+
+
+def overview(tables: dict[str, pd.DataFrame]) -> str:
+    """Issue 12's targets at a glance, a Markdown table: one row per number with a target that
+    some arm measured, one column per arm (`compare`'s tables by arm name): mean +- s.e.m. (n)
+    and whether it is met; a last row counts each arm's targets met of those it measured."""
+    names = list(tables)
+    first = tables[names[0]]
+    scored = [i for i in range(len(first)) if any(t.met.iloc[i] is not None for t in tables.values())]
+    lines = ["| quantity | paper | target | " + " | ".join(f"`{a}/`" for a in names) + " |",
+             "|---|---|---|" + "---|" * len(names)]
+    for i in scored:
+        cells = []
+        for table in tables.values():
+            d = table.iloc[i]
+            cells.append("no data" if d["n"] == 0 else
+                         f"{_number(d['mean'])} +- {_number(d['sem'])} ({d['n']}) {_verdict(d['met'])}")
+        lines.append(f"| {first.quantity.iloc[i]} | {first.paper.iloc[i]} | {first.target.iloc[i]} | " + " | ".join(cells) + " |")
+    counts = [f"{sum(t.met.iloc[i] is True for i in scored)} of {sum(t.met.iloc[i] is not None for i in scored)}"
+              for t in tables.values()]
+    lines.append("| targets met | | | " + " | ".join(counts) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def _verdict(met: bool | None) -> str:
+    return {True: "yes", False: "**no**", None: ""}[met]
 
 
 def _number(value: float) -> str:

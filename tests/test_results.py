@@ -12,7 +12,7 @@ import pandas as pd
 import pytest
 from nbclient import NotebookClient
 
-from spore_kit.reproduction import ARMS, KAISER2019, arms, compare, markdown
+from spore_kit.reproduction import ARMS, KAISER2019, arms, compare, markdown, overview
 from spore_kit.sweeps import full_bins, load_sweep
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -88,11 +88,18 @@ def test_reproduce_redraws_an_arm_from_its_tables(tmp_path):
     assert "no data" not in table.split("lane, random policy: distance")[1].split("\n")[0]  # the shared reference's row
 
 
-def test_the_readme_shows_each_arms_measured_table():
-    """The README's reproduction tables are comparison.md's, number for number."""
-    readme = (ROOT / "README.md").read_text()
-    for arm in arms(KAISER):
-        assert markdown(compare(arm, shared=KAISER)) in readme, f"README: copy the {arm.name}/ table of comparison.md"
+def test_the_readme_and_comparison_show_the_targets_at_a_glance():
+    """comparison.md and the README open with the targets at a glance, `overview` of every
+    arm's table, number for number; a row per scored number, a count of each arm's met ones."""
+    tables = {arm.name: compare(arm, shared=KAISER) for arm in arms(KAISER)}
+    glance = overview(tables)
+    assert glance in (KAISER / "comparison.md").read_text()  # regenerate: spore-kit-reproduce results/kaiser2019
+    assert glance in (ROOT / "README.md").read_text(), "README: copy the targets at a glance of comparison.md"
+    rows = glance.splitlines()
+    scored = [n for n in KAISER2019 if n.met is not None]
+    assert len(rows) == 2 + len(scored) + 1 and rows[-1].startswith("| targets met |")
+    counts = [cell.strip() for cell in rows[-1].strip("|").split("|")][3:]
+    assert counts == [f"{(t.met == True).sum()} of {t.met.notna().sum()}" for t in tables.values()]  # noqa: E712
 
 
 def test_the_readme_shows_the_rule_comparison_as_reported():
