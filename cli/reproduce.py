@@ -40,7 +40,9 @@ def reproduce(results: str | Path) -> list[Path]:
     (results / "comparison.md").write_text(
         "# Kaiser et al. 2019 beside spore-kit\n\nWritten by `spore-kit-reproduce " + results.name + "` from the "
         "collected sweeps in this folder, one table per arm (the reference `" + REFERENCE + "/` is shared); the "
-        "commands that ran them are in `reproduce.md`.\n\n## The targets at a glance\n\n" + glance + "\n"
+        "commands that ran them are in `reproduce.md`. A seed-paired p is the exact one-sided Wilcoxon signed-rank "
+        "p that a row exceeds the row its target compares it with, seed n against seed n (seed n's random policy is "
+        "seed n's initial network, frozen; annealing on and off start from the same network).\n\n## The targets at a glance\n\n" + glance + "\n"
         + "\n".join(sections))
     return written + [results / "comparison.md"]
 

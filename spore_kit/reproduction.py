@@ -22,7 +22,7 @@ from pathlib import Path
 import pandas as pd
 
 from spore_kit import registry
-from spore_kit.sweeps import SNAPSHOTS, job_means, load_sweep, mean_sem
+from spore_kit.sweeps import SNAPSHOTS, job_means, load_sweep, mean_sem, signed_rank_p
 from spore_kit.runtime.tables import at_times
 
 __all__ = ["PaperNumber", "KAISER2019", "ARMS", "sweeps_in", "arms", "measure", "compare", "markdown", "overview"]
@@ -38,7 +38,10 @@ class PaperNumber:
     (t - bin, t]; a window (t, t) is the synapse snapshot at t (`weak_synapses` only: the
     count with w < 0.07 in `snapshots.parquet`, exact where bins do not end at t).
     `met(measured, reference)` says whether issue 12's target is met,
-    given the measured mean and the mean of the row labelled `reference` (or None)."""
+    given the measured mean and the mean of the row labelled `reference` (or None).
+    `paired` names the row this one is claimed to exceed seed by seed (seed n's random policy
+    is seed n's initial network, frozen; annealing on and off start from the same network):
+    `compare` gives the exact one-sided signed-rank p over the seeds both rows have."""
 
     label: str
     paper: str  # as the paper gives it
@@ -50,6 +53,7 @@ class PaperNumber:
     target: str = ""
     met: Callable[[float, float | None], bool] | None = None
     reference: str | None = None  # label of the row `met` compares with
+    paired: str | None = None  # label of the row this one should exceed, seed for seed
 
 
 _REACH_LAST_HOUR = (4 * HOUR, 5 * HOUR)
@@ -65,10 +69,12 @@ KAISER2019 = [
                 (0, 5 * HOUR), {"policy": "random"}, "(issue 11) 10 +- 5", lambda m, _: 5 <= m <= 15),
     PaperNumber("reaching, c_p = 0: reaches per 250 s, last hour of 5 h", "~90", "reaching", "reaching", "reaches",
                 _REACH_LAST_HOUR, {"synapse.cp": 0.0}, ">= 60 and >= 5x random",
-                lambda m, r: m >= 60 and r is not None and m >= 5 * r, "reaching, random policy: reaches per 250 s"),
+                lambda m, r: m >= 60 and r is not None and m >= 5 * r, "reaching, random policy: reaches per 250 s",
+                "reaching, random policy: reaches per 250 s"),
     PaperNumber("reaching, c_p = 0.25: reaches per 250 s, last hour of 5 h", "~60", "reaching", "reaching", "reaches",
                 _REACH_LAST_HOUR, {"synapse.cp": 0.25}, "above random",
-                lambda m, r: r is not None and m > r, "reaching, random policy: reaches per 250 s"),
+                lambda m, r: r is not None and m > r, "reaching, random policy: reaches per 250 s",
+                "reaching, random policy: reaches per 250 s"),
     PaperNumber("reaching, c_p = 1: reaches per 250 s, last hour of 5 h", "~10", "reaching", "reaching", "reaches",
                 _REACH_LAST_HOUR, {"synapse.cp": 1.0}, "(13 h: within 2x of random)"),
     PaperNumber("reaching, c_p = 1: reaches per 250 s, last hour of 13 h", "~10", "reaching_13h", "reaching",
@@ -88,6 +94,7 @@ KAISER2019 = [
     PaperNumber("lane, annealing on: time on lane (s), last hour of 5 h", "~60", "lane_following", "lane_following",
                 "time_on_lane_s", _LANE_LAST_HOUR, {"synapse.anneal": True}, ">= 40 and >= 3x annealing off",
                 lambda m, r: m >= 40 and r is not None and m >= 3 * r,
+                "lane, annealing off: time on lane (s), last hour of 5 h",
                 "lane, annealing off: time on lane (s), last hour of 5 h"),
     # not in the paper: the distance driven along the right lane per episode, which a policy
     # that stays on the road without following the lane (the annealed seed 1) cannot raise
@@ -160,11 +167,13 @@ def arms(results: str | Path) -> list[Path]:
 
 def compare(results: str | Path, numbers: list[PaperNumber] = KAISER2019, shared: str | Path | None = None) -> pd.DataFrame:
     """One row per paper number: the paper's value, spore-kit's mean, s.e.m., n, per-seed
-    values, the target and whether it is met (None where there is no target or no data).
+    values, the target and whether it is met (None where there is no target or no data), and
+    for a `paired` number the signed-rank p and the number of seeds paired (NaN, 0 otherwise).
     A sweep `results` lacks (the random reference) is read from `shared` if given."""
     results = Path(results)
     sweeps: dict[str, pd.DataFrame | None] = {}
     places: dict[str, Path] = {}
+    per_seed: dict[str, pd.Series] = {}
     rows = []
     for number in numbers:
         if number.sweep not in sweeps:
@@ -175,6 +184,8 @@ def compare(results: str | Path, numbers: list[PaperNumber] = KAISER2019, shared
             sweeps[number.sweep] = load_sweep(path) if (path / "sweep.parquet").exists() else None
         sweep = sweeps[number.sweep]
         per_job = measure(sweep, number, places[number.sweep]) if sweep is not None else pd.Series(dtype=float)
+        if len(per_job):
+            per_seed[number.label] = per_job.rename(index=sweep.groupby("job").seed.first())
         mean, sem, n = mean_sem(per_job)
         rows.append({"quantity": number.label, "paper": number.paper, "mean": mean, "sem": sem, "n": n,
                      "per_seed": ", ".join(_number(v) for v in per_job), "target": number.target})  # fmt: skip
@@ -186,22 +197,36 @@ def compare(results: str | Path, numbers: list[PaperNumber] = KAISER2019, shared
         ok = None if number.met is None or mean != mean or reference != reference else bool(number.met(mean, reference))
         met.append(ok)
     table["met"] = pd.Series(met, dtype=object)  # True, False or None, never numpy bools
+    table["paired_p"], table["pairs"] = zip(*(_paired(per_seed, number) for number in numbers))
     return table
 
 
+def _paired(per_seed: dict[str, pd.Series], number: PaperNumber) -> tuple[float, int]:
+    """(one-sided signed-rank p that `number` exceeds its `paired` row, number of seeds both have)."""
+    if number.paired is None or number.label not in per_seed or number.paired not in per_seed:
+        return float("nan"), 0
+    this, other = per_seed[number.label].align(per_seed[number.paired], join="inner")
+    return signed_rank_p(this - other), len(this)
+
+
 def markdown(table: pd.DataFrame) -> str:
-    """The comparison as a Markdown table."""
-    lines = ["| quantity | paper | spore-kit: mean +- s.e.m. (n) | per seed | target | met |", "|---|---|---|---|---|---|"]
+    """The comparison as a Markdown table; `seed-paired p` is `compare`'s paired_p (pairs)
+    where a row is claimed to exceed another seed for seed."""
+    lines = ["| quantity | paper | spore-kit: mean +- s.e.m. (n) | per seed | target | met | seed-paired p (pairs) |",
+             "|---|---|---|---|---|---|---|"]
     for d in table.to_dict("records"):
         measured = "no data" if d["n"] == 0 else f"{_number(d['mean'])} +- {_number(d['sem'])} ({d['n']})"
-        lines.append(f"| {d['quantity']} | {d['paper']} | {measured} | {d['per_seed']} | {d['target']} | {_verdict(d['met'])} |")
+        paired = f"{d['paired_p']:.2g} ({d['pairs']})" if d["pairs"] else ""
+        lines.append(f"| {d['quantity']} | {d['paper']} | {measured} | {d['per_seed']} | {d['target']} "
+                     f"| {_verdict(d['met'])} | {paired} |")
     return "\n".join(lines) + "\n"
 
 
 def overview(tables: dict[str, pd.DataFrame]) -> str:
     """Issue 12's targets at a glance, a Markdown table: one row per number with a target that
-    some arm measured, one column per arm (`compare`'s tables by arm name): mean +- s.e.m. (n)
-    and whether it is met; a last row counts each arm's targets met of those it measured."""
+    some arm measured, one column per arm (`compare`'s tables by arm name): mean +- s.e.m. (n),
+    whether it is met and its seed-paired p; a last row counts each arm's targets met of those
+    it measured."""
     names = list(tables)
     first = tables[names[0]]
     scored = [i for i in range(len(first)) if any(t.met.iloc[i] is not None for t in tables.values())]
@@ -211,8 +236,9 @@ def overview(tables: dict[str, pd.DataFrame]) -> str:
         cells = []
         for table in tables.values():
             d = table.iloc[i]
+            paired = f", paired p = {d['paired_p']:.2g}" if d["pairs"] else ""
             cells.append("no data" if d["n"] == 0 else
-                         f"{_number(d['mean'])} +- {_number(d['sem'])} ({d['n']}) {_verdict(d['met'])}")
+                         f"{_number(d['mean'])} +- {_number(d['sem'])} ({d['n']}) {_verdict(d['met'])}{paired}")
         lines.append(f"| {first.quantity.iloc[i]} | {first.paper.iloc[i]} | {first.target.iloc[i]} | " + " | ".join(cells) + " |")
     counts = [f"{sum(t.met.iloc[i] is True for i in scored)} of {sum(t.met.iloc[i] is not None for i in scored)}"
               for t in tables.values()]

@@ -20,7 +20,7 @@ from spore_kit.runtime.tables import at_times
 
 __all__ = ["SNAPSHOTS", "JOBS", "conditions", "condition_label", "load_sweep", "load_synapses", "snapshot_times",
            "job_config", "job_choices", "hydra_choices", "full_bins", "job_means", "performance_table",
-           "reference_level", "mean_sem"]
+           "reference_level", "mean_sem", "signed_rank_p"]
 
 SNAPSHOTS, JOBS = "snapshots.parquet", "jobs.yaml"
 
@@ -182,3 +182,23 @@ def mean_sem(values: pd.Series) -> tuple[float, float, int]:
     n = len(values)
     mean = float(values.mean()) if n else float("nan")
     return mean, float(values.std(ddof=1) / n**0.5) if n > 1 else float("nan"), n
+
+
+def signed_rank_p(differences) -> float:
+    """Exact one-sided p of Wilcoxon's signed-rank test that paired differences lie above 0:
+    P(W+ >= w) over the 2^n equally likely signs of the ranks of |d|, zero differences left
+    out, tied |d| given their mean rank; NaN with no nonzero difference. Robust to the one
+    seed whose lap makes a mean, where a t-test on seeds is not."""
+    d = pd.Series(differences, dtype=float)
+    d = d[d != 0]
+    if d.empty:
+        return float("nan")
+    ranks = (2 * d.abs().rank(method="average")).round().astype(int)  # doubled: mean ranks are halves
+    observed = int(ranks[d > 0].sum())
+    counts = {0: 1}  # sum of doubled ranks with a + sign -> number of sign patterns
+    for r in ranks:
+        grown = dict(counts)
+        for total, ways in counts.items():
+            grown[total + r] = grown.get(total + r, 0) + ways
+        counts = grown
+    return sum(ways for total, ways in counts.items() if total >= observed) / 2 ** len(ranks)

@@ -4,16 +4,18 @@ from results/ with their default paths, simulating nothing."""
 
 from __future__ import annotations
 
+import itertools
 import shutil
 from pathlib import Path
 
 import nbformat
+import numpy as np
 import pandas as pd
 import pytest
 from nbclient import NotebookClient
 
-from spore_kit.reproduction import ARMS, KAISER2019, arms, compare, markdown, overview
-from spore_kit.sweeps import full_bins, load_sweep
+from spore_kit.reproduction import ARMS, KAISER2019, arms, compare, markdown, measure, overview
+from spore_kit.sweeps import full_bins, load_sweep, signed_rank_p
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "results"
@@ -50,6 +52,35 @@ def test_the_random_reference_is_drawn_from_the_random_sweep():
     assert (reaches.t_s.max(), random.t_s.max()) == (3500.0, 3600.0)
     per_job = reaches[(reaches.task == "reaching") & (reaches.metric == "reaches")].groupby("job").value.mean()
     assert table.loc["reaching, random policy: reaches per 250 s", "mean"] == pytest.approx(per_job.mean())
+
+
+def test_the_signed_rank_p_is_the_share_of_sign_patterns_at_least_as_high():
+    """Exact: n positive differences give 2^-n; with zeros and ties, the enumeration of all
+    2^n signs of the mean ranks (a count independent of the function's recursion)."""
+    assert signed_rank_p([3.0, 1.0, 2.0]) == 1 / 8 and signed_rank_p([-1.0, -2.0]) == 1.0
+    assert np.isnan(signed_rank_p([0.0, 0.0]))
+    rng = np.random.default_rng(12)
+    for _ in range(5):
+        d = np.round(rng.normal(0.3, 1.0, 9), 1)  # rounded: ties are likely
+        d = np.append(d, [0.0, d[0], -d[1]])  # a zero, a tie, a tie of opposite sign
+        nonzero = d[d != 0]
+        ranks = pd.Series(np.abs(nonzero)).rank().to_numpy()
+        w = ranks[nonzero > 0].sum()
+        patterns = np.array([ranks[np.array(signs, bool)].sum() for signs in itertools.product((0, 1), repeat=len(ranks))])
+        assert signed_rank_p(d) == pytest.approx(np.mean(patterns >= w - 1e-9))
+
+
+def test_the_seed_paired_p_pairs_each_seed_with_its_own_reference():
+    """as_stated/'s annealing row against annealing off, seed n with seed n, from the tables."""
+    table = compare(KAISER / "as_stated", shared=KAISER).set_index("quantity")
+    numbers = {n.label: n for n in KAISER2019}
+    on, off = (f"lane, annealing {x}: time on lane (s), last hour of 5 h" for x in ("on", "off"))
+    sweep = load_sweep(KAISER / "as_stated" / "lane_following")
+    seed_of = sweep.groupby("job").seed.first()
+    by_seed = [measure(sweep, numbers[label]).rename(index=seed_of).sort_index() for label in (on, off)]
+    assert list(by_seed[0].index) == list(by_seed[1].index) == sorted(sweep.seed.unique()) and len(by_seed[0]) >= 12
+    assert table.loc[on, "pairs"] == len(by_seed[0]) and table.loc[on, "paired_p"] == signed_rank_p(by_seed[0] - by_seed[1])
+    assert table.loc[on, "paired_p"] < 0.05 and table.loc[off, "pairs"] == 0 and np.isnan(table.loc[off, "paired_p"])
 
 
 @pytest.mark.parametrize("notebook", ["reaching_prior", "lane_annealing"])
