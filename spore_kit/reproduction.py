@@ -39,9 +39,9 @@ class PaperNumber:
     count with w < 0.07 in `snapshots.parquet`, exact where bins do not end at t).
     `met(measured, reference)` says whether issue 12's target is met,
     given the measured mean and the mean of the row labelled `reference` (or None).
-    `paired` names the row this one is claimed to exceed seed by seed (seed n's random policy
-    is seed n's initial network, frozen; annealing on and off start from the same network):
-    `compare` gives the exact one-sided signed-rank p over the seeds both rows have."""
+    `paired`: the target claims this row exceeds `reference` seed by seed (seed n's random
+    policy is seed n's initial network, frozen; annealing on and off start from the same
+    network), and `compare` gives the exact one-sided signed-rank p over the seeds both have."""
 
     label: str
     paper: str  # as the paper gives it
@@ -53,7 +53,7 @@ class PaperNumber:
     target: str = ""
     met: Callable[[float, float | None], bool] | None = None
     reference: str | None = None  # label of the row `met` compares with
-    paired: str | None = None  # label of the row this one should exceed, seed for seed
+    paired: bool = False  # the target claims this row above `reference`, seed for seed
 
 
 _REACH_LAST_HOUR = (4 * HOUR, 5 * HOUR)
@@ -70,11 +70,10 @@ KAISER2019 = [
     PaperNumber("reaching, c_p = 0: reaches per 250 s, last hour of 5 h", "~90", "reaching", "reaching", "reaches",
                 _REACH_LAST_HOUR, {"synapse.cp": 0.0}, ">= 60 and >= 5x random",
                 lambda m, r: m >= 60 and r is not None and m >= 5 * r, "reaching, random policy: reaches per 250 s",
-                "reaching, random policy: reaches per 250 s"),
+                paired=True),
     PaperNumber("reaching, c_p = 0.25: reaches per 250 s, last hour of 5 h", "~60", "reaching", "reaching", "reaches",
                 _REACH_LAST_HOUR, {"synapse.cp": 0.25}, "above random",
-                lambda m, r: r is not None and m > r, "reaching, random policy: reaches per 250 s",
-                "reaching, random policy: reaches per 250 s"),
+                lambda m, r: r is not None and m > r, "reaching, random policy: reaches per 250 s", paired=True),
     PaperNumber("reaching, c_p = 1: reaches per 250 s, last hour of 5 h", "~10", "reaching", "reaching", "reaches",
                 _REACH_LAST_HOUR, {"synapse.cp": 1.0}, "(13 h: within 2x of random)"),
     PaperNumber("reaching, c_p = 1: reaches per 250 s, last hour of 13 h", "~10", "reaching_13h", "reaching",
@@ -94,8 +93,7 @@ KAISER2019 = [
     PaperNumber("lane, annealing on: time on lane (s), last hour of 5 h", "~60", "lane_following", "lane_following",
                 "time_on_lane_s", _LANE_LAST_HOUR, {"synapse.anneal": True}, ">= 40 and >= 3x annealing off",
                 lambda m, r: m >= 40 and r is not None and m >= 3 * r,
-                "lane, annealing off: time on lane (s), last hour of 5 h",
-                "lane, annealing off: time on lane (s), last hour of 5 h"),
+                "lane, annealing off: time on lane (s), last hour of 5 h", paired=True),
     # not in the paper: the distance driven along the right lane per episode, which a policy
     # that stays on the road without following the lane (the annealed seed 1) cannot raise
     PaperNumber("lane, random policy: distance on lane per episode (m)", "(not in the paper)", "random",
@@ -202,10 +200,10 @@ def compare(results: str | Path, numbers: list[PaperNumber] = KAISER2019, shared
 
 
 def _paired(per_seed: dict[str, pd.Series], number: PaperNumber) -> tuple[float, int]:
-    """(one-sided signed-rank p that `number` exceeds its `paired` row, number of seeds both have)."""
-    if number.paired is None or number.label not in per_seed or number.paired not in per_seed:
+    """(one-sided signed-rank p that `number` exceeds its `reference` row, number of seeds both have)."""
+    if not number.paired or number.label not in per_seed or number.reference not in per_seed:
         return float("nan"), 0
-    this, other = per_seed[number.label].align(per_seed[number.paired], join="inner")
+    this, other = per_seed[number.label].align(per_seed[number.reference], join="inner")
     return signed_rank_p(this - other), len(this)
 
 
