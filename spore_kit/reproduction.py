@@ -213,7 +213,7 @@ def markdown(table: pd.DataFrame) -> str:
     lines = ["| quantity | paper | spore-kit: mean +- s.e.m. (n) | per seed | target | met | seed-paired p (pairs) |",
              "|---|---|---|---|---|---|---|"]
     for d in table.to_dict("records"):
-        measured = "no data" if d["n"] == 0 else f"{_number(d['mean'])} +- {_number(d['sem'])} ({d['n']})"
+        measured = _measured(d)
         paired = f"{d['paired_p']:.2g} ({d['pairs']})" if d["pairs"] else ""
         lines.append(f"| {d['quantity']} | {d['paper']} | {measured} | {d['per_seed']} | {d['target']} "
                      f"| {_verdict(d['met'])} | {paired} |")
@@ -235,13 +235,17 @@ def overview(tables: dict[str, pd.DataFrame]) -> str:
         for table in tables.values():
             d = table.iloc[i]
             paired = f", paired p = {d['paired_p']:.2g}" if d["pairs"] else ""
-            cells.append("no data" if d["n"] == 0 else
-                         f"{_number(d['mean'])} +- {_number(d['sem'])} ({d['n']}) {_verdict(d['met'])}{paired}")
+            cells.append(_measured(d) if d["n"] == 0 else f"{_measured(d)} {_verdict(d['met'])}{paired}")
         lines.append(f"| {first.quantity.iloc[i]} | {first.paper.iloc[i]} | {first.target.iloc[i]} | " + " | ".join(cells) + " |")
     counts = [f"{sum(t.met.iloc[i] is True for i in scored)} of {sum(t.met.iloc[i] is not None for i in scored)}"
               for t in tables.values()]
     lines.append("| targets met | | | " + " | ".join(counts) + " |")
     return "\n".join(lines) + "\n"
+
+
+def _measured(d) -> str:
+    """A row's "mean +- s.e.m. (n)", or "no data"."""
+    return "no data" if d["n"] == 0 else f"{_number(d['mean'])} +- {_number(d['sem'])} ({d['n']})"
 
 
 def _verdict(met: bool | None) -> str:
