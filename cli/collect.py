@@ -8,7 +8,8 @@ exit status is 1; they are never dropped silently (the bins a killed job wrote a
 It also runs by itself at the end of every multirun (`spore_kit_cli.callbacks`).
 
 Beside it (or in `--into OUT`), `snapshots.parquet` holds every job's synapse snapshots at a few times
-(`--snapshots`, default: up to 4 spread from the first to the last; theta and w as float32)
+(`--snapshots`, default: up to 4 spread from the first to the last; theta and w as float32,
+theta only where w is Eq. 8 of it)
 and `jobs.yaml` each job's composed config and group choices: the three files are the
 whole sweep for `spore-kit-report` and the notebooks, small enough to keep in `results/`.
 Several sweep directories with `--into OUT` are joined into one (e.g. seeds run later); one of
@@ -21,12 +22,13 @@ import argparse
 import sys
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import yaml
 from hydra.core.override_parser.overrides_parser import OverridesParser
 
 from spore_kit.plots import spread_times
-from spore_kit.sweeps import JOBS, SNAPSHOTS, hydra_choices, load_sweep
+from spore_kit.sweeps import JOBS, SNAPSHOTS, hydra_choices, load_sweep, read_snapshots, weights_of_theta
 from spore_kit.runtime.tables import at_times, write_table, write_text
 from spore_kit_cli import jobs
 
@@ -35,21 +37,28 @@ __all__ = ["collect", "collect_into", "main"]
 
 def _swept(job: Path) -> dict[str, object]:
     """The job's command-line overrides as {key: value}, typed as Hydra reads them (`1e-05`
-    is a float, which YAML 1.1 would leave a string), plus the task it ran."""
+    is a float, which YAML 1.1 would leave a string), plus the task and policy it ran (an
+    experiment preset may choose them: `policy=random` is how a reference is found)."""
     overrides = yaml.safe_load((job / ".hydra" / "overrides.yaml").read_text()) or []
     values: dict[str, object] = {o.key_or_group: o.value() for o in OverridesParser.create().parse_overrides(overrides)}
-    values.setdefault("task", hydra_choices(job).get("task"))
+    choices = hydra_choices(job)
+    for group in ("task", "policy"):
+        if choices.get(group) is not None:
+            values.setdefault(group, choices[group])
     return values
 
 
 def _expected_jobs(directory: Path) -> int:
-    """How many jobs the sweep recorded in `multirun.yaml` expands to (0 if it is absent)."""
+    """How many jobs the sweep recorded in `multirun.yaml` expands to (0 if it is absent): its
+    config's `hydra.sweeper.params` (an experiment preset's sweep), then its command line's."""
     from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
 
     record = directory / "multirun.yaml"
     if not record.exists():
         return 0
-    overrides = yaml.safe_load(record.read_text())["hydra"]["overrides"]["task"] or []
+    hydra = yaml.safe_load(record.read_text())["hydra"]
+    params = (hydra.get("sweeper") or {}).get("params") or {}
+    overrides = [f"{key}={value}" for key, value in params.items()] + (hydra["overrides"]["task"] or [])
     batches = BasicSweeper.split_arguments(OverridesParser.create().parse_overrides(overrides), None)
     return sum(len(batch) for batch in batches)
 
@@ -98,6 +107,17 @@ def snapshots(directory: Path, jobs: list[int], times: list[float] | None = None
     return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=["job", "t_s", "pre", "post", "k", "theta", "w"])
 
 
+def _theta_only(shots: pd.DataFrame, records: dict[int, dict]) -> pd.DataFrame:
+    """`shots` without w where every job's w is Eq. 8 of its theta to float32's precision
+    (SPORE, static: `sweeps.read_snapshots` derives it again), halving the file; as it is
+    otherwise (R-STDP's w is its own)."""
+    for job, rows in shots.groupby("job"):
+        derived = weights_of_theta(rows.astype({"theta": "float64"}), records[int(job)]["config"])
+        if derived is None or not np.allclose(rows.w, derived, rtol=1e-6, atol=1e-12):
+            return shots
+    return shots.drop(columns="w")
+
+
 def job_records(directory: Path, jobs: list[int]) -> dict[int, dict]:
     """{job: {config, choices}} from each job's `.hydra/` (what `jobs.yaml` holds)."""
     records = {}
@@ -112,7 +132,7 @@ def _collected(directory: Path, times: list[float] | None) -> tuple[pd.DataFrame
     """A folder `collect_into` wrote (no job directories): its table, its snapshots at `times`
     (all if None), its job records and the requested times it lacks, as problem lines."""
     table = load_sweep(directory)
-    shot = pd.read_parquet(directory / SNAPSHOTS, filters=at_times(times) if times is not None else None)
+    shot = read_snapshots(directory, filters=at_times(times) if times is not None else None)
     records = yaml.safe_load((directory / JOBS).read_text()) or {}
     missing = sorted(set(times or []) - set(shot.t_s))
     problems = [f"{job}: no snapshot at {missing} s in the collected folder" for job in records] if missing else []
@@ -156,8 +176,8 @@ def collect_into(directories, times: list[float] | None = None, into: str | Path
         problems += [f"{int(line.split(':')[0]) + offset}:{line.split(':', 1)[1]} ({directory})" for line in bad]
         offset += max(_expected_jobs(directory), max(jobs, default=-1) + 1)
     table = pd.concat(tables, ignore_index=True)
-    path = write_table(table, out / "sweep.parquet")
-    write_table(pd.concat(shots, ignore_index=True), out / SNAPSHOTS)
+    path = write_table(table, out / "sweep.parquet", compact=True)
+    write_table(_theta_only(pd.concat(shots, ignore_index=True), records), out / SNAPSHOTS, compact=True)
     write_text(out / JOBS, yaml.safe_dump(records, sort_keys=False))
     if copies:  # each joined sweep's multirun.yaml, numbered when there are several
         if out.resolve() in rewritten:  # a collected folder joined into itself: its copies renumbered

@@ -10,13 +10,14 @@ from __future__ import annotations
 import dataclasses
 import inspect
 import re
+from pathlib import Path
 
 from spore_kit import registry
 from spore_kit.compose import SCHEMA_KEY, schema_name
 from spore_kit.errors import ConfigError
 from spore_kit.experiment import Run
 
-__all__ = ["help_text", "field_comments", "field_choices"]
+__all__ = ["help_text", "field_comments", "field_choices", "experiments"]
 
 _FIELD = re.compile(r"^    (\w+)\s*:[^#]*#\s*(.+)$")
 _CHOICES = re.compile(r"must be one of ((?:'[^']*'(?:, )?)+)")
@@ -68,6 +69,14 @@ def _keys(cls: type, values: dict, prefix: str) -> list[str]:
     return lines
 
 
+def experiments() -> list[str]:
+    """The experiment presets packaged under conf/experiment/, as `+experiment=` names."""
+    from importlib.resources import files
+
+    root = Path(str(files("spore_kit_conf") / "experiment"))
+    return sorted(p.relative_to(root).with_suffix("").as_posix() for p in root.rglob("*.yaml"))
+
+
 def help_text(overrides: list[str], usage: str) -> str:
     """The help page for the config that `overrides` compose (`usage`: the command's docstring)."""
     from hydra import compose, initialize_config_module
@@ -82,6 +91,8 @@ def help_text(overrides: list[str], usage: str) -> str:
     for group in sorted(groups):
         options = " | ".join(f"{name}*" if name == choices.get(group) else name for name in sorted(groups[group]))
         lines.append(f"  {group}: {options}")
+    lines += ["", "Experiment presets (spore-kit -m +experiment=NAME; spore-kit-reproduce --run runs the paper's):",
+              "  " + " | ".join(experiments())]
     lines += ["", "Keys of this command's config (key = value  # unit, meaning [choices]):", "  top level:"]
     lines += _keys(Run, {k: v for k, v in data.items() if k not in groups and k != "hydra"}, "")
     for group in sorted(groups):

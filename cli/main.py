@@ -4,6 +4,7 @@ Examples:
     spore-kit                              # the default job
     spore-kit synapse.cp=0.25 duration=60  # override anything
     spore-kit -m synapse.cp=0,1 seed=0,1   # a sweep (hydra/launcher=joblib: in parallel)
+    spore-kit -m +experiment=kaiser2019/reaching_priors   # a preset sweep: the paper's Fig. 5
     spore-kit --cfg job                    # print the composed config and exit
     spore-kit task=lane_following --help   # this page for that command's config
 
@@ -93,3 +94,7 @@ def main() -> None:
         print(help_text(overrides, __doc__), end="")
         return
     _main()
+
+
+if __name__ == "__main__":
+    main()

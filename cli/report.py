@@ -2,27 +2,32 @@
 
 Per task in the sweep: `<task>_learning.png` (its performance metric, e.g. reaches per bin or
 time on lane, the weak-synapse count (w < 0.07) and the active-synapse fraction: mean +- s.e.m.
-over seeds, one line per condition; with `--reference R`, the level of each condition of the
-collected sweep R, e.g. `policy=random,ideal`, as a grey band), `<task>_weights.png` (weight histograms over time, per condition) and, for runs
+over seeds, one line per condition; a per-episode metric such as time on lane, heavy-tailed,
+also as every seed's curve with the median and quartiles on a log axis; with `--reference R`,
+the level of each condition of the collected sweep R, e.g. `policy=random,ideal`, as a grey band), `<task>_weights.png` (weight histograms over time, per condition) and, for runs
 with the pixel encoder and the circular decoder, `<task>_policy.png` (the policy field at the
 snapshot times of the weights figure, per condition, with its colour key); a sweep of one
 such run is a trial, drawn as the paper's Fig. 6 in `<task>_trial.png` (its curve, and the
 policy field at each snapshot time collected, up to 8). `performance.csv` and `performance.md`: per task
 and condition, the performance metric averaged over each job's bins (a per-episode metric such
 as time on lane: over its episodes, `sweeps.job_means`), mean +- s.e.m. over jobs (the baseline
-table of `policy=random,ideal` sweeps). Written into DIR/report/.
+table of `policy=random,ideal` sweeps); `learning_speed.md`: per task and condition, when each
+seed first met the task's criterion and whether its last hour keeps it
+(`spore_kit.learning_speed`). Written into DIR/report/.
 """
 
 from __future__ import annotations
 
 import argparse
+import io
 import sys
 from pathlib import Path
 
 from matplotlib.figure import Figure
 import pandas as pd
+from PIL import Image
 
-from spore_kit import plots, registry
+from spore_kit import learning_speed, plots, registry
 from spore_kit.compose import schema_name
 from spore_kit.sweeps import (conditions, job_choices, job_config, load_sweep, load_synapses, performance_table,
                               reference_level, snapshot_times)
@@ -32,31 +37,41 @@ __all__ = ["report", "main"]
 
 
 def _save(fig, path: Path, tight: bool = True) -> Path:
+    """The figure as a 256-colour PNG (a third of the RGBA file's size, alike to the eye), so
+    that the figures kept in results/ stay small."""
     if tight:
         fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    drawn = io.BytesIO()
+    fig.savefig(drawn, format="png", dpi=110)
+    Image.open(drawn).convert("RGB").quantize(256).save(path, optimize=True)
     return path
 
 
 def _task_figures(directory: Path, sweep: pd.DataFrame, task: str, out: Path,
-                  reference: pd.DataFrame | None = None) -> list[Path]:
+                  reference: pd.DataFrame | None = None, trial: bool = False) -> list[Path]:
+    """The figures of `task`'s rows of the sweep; `trial`: the whole sweep is one run (Fig. 6)."""
     cfg = _task_class(directory, sweep, task)
     performance = cfg.performance
     by = conditions(sweep)
-    fig = Figure(figsize=(15, 4))
-    axes = fig.subplots(1, 3)
+    heavy = performance in cfg.per_episode  # per-episode lengths: a few seeds' laps make the mean
+    fig = Figure(figsize=(20 if heavy else 15, 4))
+    axes = list(fig.subplots(1, 4 if heavy else 3))
     plots.learning_curves(axes[0], sweep, performance, by)
+    if heavy:
+        plots.seed_curves(axes[1], sweep, performance, by)
+        axes[1].set_title(f"{task}: {performance}, every seed, median and quartiles")
     if reference is not None and task in set(reference.task):
         levels = reference[reference.task == task]
         named = conditions(levels) or [c for c in ("policy",) if c in levels]  # "policy=random", not "all runs"
         for i, (label, rows) in enumerate(plots.by_condition(levels, named)):
             mean, sem, n = reference_level(rows, task, performance, cfg.per_episode.get(performance))
-            plots.reference_band(axes[0], mean, sem, f"{label} (n={n})", shade=f"{0.25 + 0.3 * (i % 2):.2f}")
-    axes[0].set_title(f"{task}: {performance}")
-    plots.learning_curves(axes[1], sweep, "weak_synapses", by)
-    axes[1].set_title("weak synapses (w < 0.07)")
-    plots.learning_curves(axes[2], sweep, "active_fraction", by)
-    axes[2].set_title("active synapses (w > 0)")
+            for ax in axes[:2 if heavy else 1]:
+                plots.reference_band(ax, mean, sem, f"{label} (n={n})", shade=f"{0.25 + 0.3 * (i % 2):.2f}")
+    axes[0].set_title(f"{task}: {performance}" + (", mean +- s.e.m." if heavy else ""))
+    plots.learning_curves(axes[-2], sweep, "weak_synapses", by)
+    axes[-2].set_title("weak synapses (w < 0.07)")
+    plots.learning_curves(axes[-1], sweep, "active_fraction", by)
+    axes[-1].set_title("active synapses (w > 0)")
     # one legend under the panels (the first panel's: conditions and reference levels), so
     # that long condition labels of joined sweeps do not cover the curves
     handles, labels = axes[0].get_legend_handles_labels()
@@ -89,7 +104,7 @@ def _task_figures(directory: Path, sweep: pd.DataFrame, task: str, out: Path,
         fig.tight_layout()
         plots.policy_colorbar(fig, axes)
         written.append(_save(fig, out / f"{task}_policy.png", tight=False))
-        if sweep.job.nunique() == 1:  # a sweep of one run is a trial
+        if trial:
             written.append(_save(plots.trial_of(directory, performance), out / f"{task}_trial.png", tight=False))
     return written
 
@@ -104,7 +119,8 @@ def _task_class(directory: Path, sweep: pd.DataFrame, task: str) -> type:
 
 def report(directory: str | Path, reference: str | Path | None = None) -> list[Path]:
     """Draw every figure of the sweep in `directory` (with the level of the collected sweep
-    `reference` in the learning curves); return the files written."""
+    `reference` in the learning curves), write its performance and learning-speed tables;
+    return the files written."""
     directory = Path(directory)
     reference_sweep = load_sweep(reference) if reference is not None else None
     if not (directory / "sweep.parquet").exists():
@@ -116,14 +132,34 @@ def report(directory: str | Path, reference: str | Path | None = None) -> list[P
     out.mkdir(exist_ok=True)
     written = []
     for task, rows in sweep.groupby("task"):
-        written += _task_figures(directory, rows, str(task), out, reference_sweep)
+        written += _task_figures(directory, rows, str(task), out, reference_sweep, trial=sweep.job.nunique() == 1)
     tasks = {str(t): _task_class(directory, sweep, str(t)) for t in sweep.task.unique()}
     table = performance_table(sweep, {t: c.performance for t, c in tasks.items()},
                               {t: c.per_episode.get(c.performance) for t, c in tasks.items()})
     table.to_csv(out / "performance.csv", index=False)
     (out / "performance.md").write_text(_markdown(table))
     print(_markdown(table), end="")
-    return written + [out / "performance.csv", out / "performance.md"]
+    written += [out / "performance.csv", out / "performance.md"]
+    speed = _speeds(sweep, tasks)
+    if speed:
+        (out / "learning_speed.md").write_text(speed)
+        print(speed, end="")
+        written.append(out / "learning_speed.md")
+    return written
+
+
+def _speeds(sweep: pd.DataFrame, tasks: dict[str, type]) -> str:
+    """Per task with a criterion and condition: learning speed and reliability per seed
+    (`spore_kit.learning_speed`), as Markdown; "" if no task has a criterion."""
+    records = []
+    for task, rows in sweep.groupby("task"):
+        cfg = tasks[str(task)]
+        if cfg.criterion is None:
+            continue
+        for label, jobs in plots.by_condition(rows, conditions(sweep)):
+            records.append({"condition": f"{task}: {label}", "criterion": learning_speed.criterion_text(cfg),
+                            **learning_speed.summary(learning_speed.of_task(jobs, cfg))})  # fmt: skip
+    return learning_speed.markdown(records) if records else ""
 
 
 def _markdown(table: pd.DataFrame) -> str:

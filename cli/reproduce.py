@@ -1,25 +1,67 @@
 """`spore-kit-reproduce RESULTS`: the paper's figures and side-by-side table from collected sweeps.
 
-RESULTS holds one folder per arm (`as_stated/`, `baseline/`: a variant of the rule, each
-with the sweeps `reaching/`, `lane_following/`, ...) and the reference `random/` all arms
-share (`spore-kit-collect` output: sweep.parquet, snapshots.parquet, jobs.yaml). Every sweep
-but the reference gets `spore-kit-report`'s figures with the random policy's level drawn in;
-`RESULTS/comparison.md` sets each number of Kaiser et al. 2019 beside each arm's
-(`spore_kit.reproduction`). Nothing is simulated: this redraws from the tables.
+RESULTS holds one folder per arm (`presets/`, the headline: what the task presets run; the
+ablations, e.g. `as_stated/`, `baseline/`, each with the sweeps `reaching/`,
+`lane_following/`, ...) and the reference `random/` all arms share (`spore-kit-collect`
+output: sweep.parquet, snapshots.parquet, jobs.yaml). Every sweep but the reference gets
+`spore-kit-report`'s figures with the random policy's level drawn in; `RESULTS/comparison.md`
+sets each number of Kaiser et al. 2019 beside each arm's (`spore_kit.reproduction`), and each
+arm's learning speed and reliability per seed. Without --run nothing is simulated: this
+redraws from the tables.
+
+With --run, the paper's experiments (conf/experiment/kaiser2019/) run first into RESULTS
+(`random/` and `presets/`), each a `spore-kit -m +experiment=...` sweep with the OVERRIDES
+given (the launcher: hydra/launcher=joblib, the default where installed, or slurm); jobs
+already done there are skipped, so an interrupted reproduction resumes. --quick runs 2 seeds
+for 1 h each and leaves out the 13 h run: the whole pipeline in minutes.
 """
 
 from __future__ import annotations
 
 import argparse
+import importlib.util
+import subprocess
 import sys
 from pathlib import Path
 
-from spore_kit.reproduction import ARMS, arms, compare, markdown, overview, sweeps_in
+from spore_kit import learning_speed
+from spore_kit.reproduction import ARMS, HEADLINE, arms, compare, markdown, overview, speeds, sweeps_in
 from spore_kit_cli.report import report
 
-__all__ = ["reproduce", "main"]
+__all__ = ["EXPERIMENTS", "QUICK", "reproduce", "run", "main"]
 
 REFERENCE = "random"
+# (experiment preset, its sweep's folder in RESULTS), in the order they run
+EXPERIMENTS = [
+    ("kaiser2019/random_policy", REFERENCE),
+    ("kaiser2019/reaching_priors", f"{HEADLINE}/reaching"),
+    ("kaiser2019/lane_annealing", f"{HEADLINE}/lane_following"),
+    ("kaiser2019/reaching_prior_13h", f"{HEADLINE}/reaching_13h"),
+]
+QUICK = ["seed=0,1", "duration=3600"]  # and no 13 h run
+
+
+def _launcher(overrides: list[str]) -> list[str]:
+    """The user's launcher, or joblib's parallel one where it is installed."""
+    if any(o.startswith("hydra/launcher=") for o in overrides):
+        return []
+    return ["hydra/launcher=joblib"] if importlib.util.find_spec("hydra_plugins.hydra_joblib_launcher") else []
+
+
+def run(results: str | Path, quick: bool = False, overrides: list[str] = ()) -> int:
+    """Run every experiment of `EXPERIMENTS` into `results` (`QUICK` sizes first, then
+    `overrides`: the later wins); return the number of sweeps with a failed or missing job."""
+    results = Path(results).resolve()
+    overrides = list(overrides)
+    failed = 0
+    for preset, folder in EXPERIMENTS:
+        if quick and preset.endswith("_13h"):
+            continue
+        command = [sys.executable, "-m", "spore_kit_cli.main", "-m", f"+experiment={preset}",
+                   f"hydra.sweep.dir={results / folder}", *_launcher(overrides), *(QUICK if quick else []), *overrides]
+        print(f"spore-kit-reproduce: {preset} -> {results / folder}", flush=True)
+        failed += subprocess.run(command).returncode != 0
+    return failed
 
 
 def reproduce(results: str | Path) -> list[Path]:
@@ -29,33 +71,46 @@ def reproduce(results: str | Path) -> list[Path]:
     written = []
     for shared in sweeps_in(results):
         written += report(shared)  # the reference's own figures and performance table
-    tables = {}
+    tables, sections = {}, []
     for arm in arms(results):
         for sweep in sweeps_in(arm):
             written += report(sweep, reference if reference.is_dir() else None)
         tables[arm.name] = compare(arm, shared=results)
-    sections = [f"## `{name}/`: {ARMS.get(name, name)}\n\n{markdown(table)}" for name, table in tables.items()]
+        sections.append(f"## `{arm.name}/`: {ARMS.get(arm.name, arm.name)}\n\n{markdown(tables[arm.name])}\n"
+                        f"Learning speed and reliability per seed (`spore_kit.learning_speed`):\n\n"
+                        f"{learning_speed.markdown(speeds(arm, shared=results))}")
     glance = overview(tables) if tables else ""
     print(glance, end="")
     (results / "comparison.md").write_text(
         "# Kaiser et al. 2019 beside spore-kit\n\nWritten by `spore-kit-reproduce " + results.name + "` from the "
-        "collected sweeps in this folder, one table per arm (the reference `" + REFERENCE + "/` is shared); the "
-        "commands that ran them are in `reproduce.md`. A seed-paired p is the exact one-sided Wilcoxon signed-rank "
-        "p that a row exceeds the row its target compares it with, seed n against seed n (seed n's random policy is "
-        "seed n's initial network, frozen; annealing on and off start from the same network).\n\n## The targets at a glance\n\n" + glance + "\n"
-        + "\n".join(sections))
+        "collected sweeps in this folder, one table per arm (the reference `" + REFERENCE + "/` is shared); `"
+        + HEADLINE + "/` is what the task presets run (`spore-kit-reproduce --run`, conf/experiment/kaiser2019/), "
+        "the other arms are ablations, whose commands are in `reproduce.md`. A seed-paired p is the exact one-sided "
+        "Wilcoxon signed-rank p that a row exceeds the row its target compares it with, seed n against seed n (seed "
+        "n's random policy is seed n's initial network, frozen; annealing on and off start from the same network)."
+        "\n\n## The targets at a glance\n\n" + glance + "\n" + "\n".join(sections))
     return written + [results / "comparison.md"]
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="spore-kit-reproduce", description=__doc__.splitlines()[0])
-    ap.add_argument("results", help="a folder of collected sweeps, e.g. results/kaiser2019")
-    args = ap.parse_args(argv)
+    ap = argparse.ArgumentParser(prog="spore-kit-reproduce", description=__doc__.splitlines()[0],
+                                 epilog="e.g. spore-kit-reproduce my_reproduction --run --quick")
+    ap.add_argument("results", help="a folder of collected sweeps, e.g. results/kaiser2019 (with --run: made)")
+    ap.add_argument("--run", action="store_true", help="run the paper's experiments into RESULTS first")
+    ap.add_argument("--quick", action="store_true", help="with --run: 2 seeds x 1 h, no 13 h run (minutes)")
+    ap.add_argument("overrides", nargs="*", metavar="OVERRIDE",
+                    help="with --run: passed to every sweep, e.g. hydra/launcher=slurm or seed=0,1,2")
+    args = ap.parse_intermixed_args(argv)  # OVERRIDEs after the flags too
+    if (args.quick or args.overrides) and not args.run:
+        ap.error("--quick and OVERRIDEs go with --run")
+    failed = run(args.results, args.quick, args.overrides) if args.run else 0
     if not Path(args.results).is_dir():
         ap.error(f"results={args.results}: no such folder")
     for path in reproduce(args.results):
         print(f"spore-kit-reproduce: {path}")
-    return 0
+    if failed:
+        print(f"spore-kit-reproduce: {failed} experiment(s) had failed or missing jobs (above)", file=sys.stderr)
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":

@@ -2,15 +2,17 @@
 
 Each `PaperNumber` names a quantity the paper reports (its value read from the text or the
 figures, "~" where read off a curve), the sweep directory under an arm's folder that
-measures it, the condition, and issue 12's target for it. `compare` measures every one from
+measures it, the condition, and the reproduction's target for it. `compare` measures every one from
 the collected tables (`sweep.parquet`) as mean +- s.e.m. over seeds: a window's mean of a
 per-bin metric per seed (each episode once for a per-episode metric such as time on lane),
 or the metric in the bin ending at a time point.
 
-A results folder holds one folder per arm (a variant of the rule run through the same
-sweeps, e.g. `as_stated/`, `baseline/`) beside the reference sweeps all arms share
-(`random/`): `arms` finds them, `compare(arm, shared=results)` reads a sweep the arm lacks
-from the shared folder.
+A results folder holds one folder per arm (the headline `presets/`, what the task presets
+run, and ablations, variants of the rule run through the same sweeps, e.g. `as_stated/`,
+`baseline/`) beside the reference sweeps all arms share (`random/`): `arms` finds them,
+`compare(arm, shared=results)` reads a sweep the arm lacks from the shared folder, then
+from the headline arm. `speeds` gives each arm's learning speed and reliability per seed
+(`spore_kit.learning_speed`).
 """
 
 from __future__ import annotations
@@ -21,11 +23,12 @@ from pathlib import Path
 
 import pandas as pd
 
-from spore_kit import registry
-from spore_kit.sweeps import SNAPSHOTS, job_means, load_sweep, mean_sem, signed_rank_p
+from spore_kit import learning_speed, registry
+from spore_kit.sweeps import SNAPSHOTS, job_means, load_sweep, mean_sem, read_snapshots, signed_rank_p
 from spore_kit.runtime.tables import at_times
 
-__all__ = ["PaperNumber", "KAISER2019", "ARMS", "sweeps_in", "arms", "measure", "compare", "markdown", "overview"]
+__all__ = ["PaperNumber", "KAISER2019", "Speed", "SPEEDS", "ARMS", "HEADLINE", "sweeps_in", "arms", "measure",
+           "compare", "speeds", "markdown", "overview"]
 
 HOUR = 3600.0
 
@@ -37,7 +40,7 @@ class PaperNumber:
     `window` (t0, t1) averages the bins ending in (t0, t1]; a time point is the window
     (t - bin, t]; a window (t, t) is the synapse snapshot at t (`weak_synapses` only: the
     count with w < 0.07 in `snapshots.parquet`, exact where bins do not end at t).
-    `met(measured, reference)` says whether issue 12's target is met,
+    `met(measured, reference)` says whether the target is met,
     given the measured mean and the mean of the row labelled `reference` (or None).
     `paired`: the target claims this row exceeds `reference` seed by seed (seed n's random
     policy is seed n's initial network, frozen; annealing on and off start from the same
@@ -66,7 +69,7 @@ def _within(value: float, fraction: float) -> Callable[[float, float | None], bo
 
 KAISER2019 = [
     PaperNumber("reaching, random policy: reaches per 250 s", "~10 (implied)", "random", "reaching", "reaches",
-                (0, 5 * HOUR), {"policy": "random"}, "(issue 11) 10 +- 5", lambda m, _: 5 <= m <= 15),
+                (0, 5 * HOUR), {"policy": "random"}, "10 +- 5 (calibration)", lambda m, _: 5 <= m <= 15),
     PaperNumber("reaching, c_p = 0: reaches per 250 s, last hour of 5 h", "~90", "reaching", "reaching", "reaches",
                 _REACH_LAST_HOUR, {"synapse.cp": 0.0}, ">= 60 and >= 5x random",
                 lambda m, r: m >= 60 and r is not None and m >= 5 * r, "reaching, random policy: reaches per 250 s",
@@ -86,7 +89,7 @@ KAISER2019 = [
     PaperNumber("reaching, c_p = 0: weak synapses at 5 h", "14753", "reaching", "reaching", "weak_synapses",
                 (5 * HOUR, 5 * HOUR), {"synapse.cp": 0.0}, "14753 +- 30%", _within(14753, 0.3)),
     PaperNumber("lane, random policy: time on lane (s)", "~10", "random", "lane_following", "time_on_lane_s",
-                (0, 5 * HOUR), {"policy": "random"}, "(issue 11) 10 +- 5", lambda m, _: 5 <= m <= 15),
+                (0, 5 * HOUR), {"policy": "random"}, "10 +- 5 (calibration)", lambda m, _: 5 <= m <= 15),
     PaperNumber("lane, annealing off: time on lane (s), last hour of 5 h", "~10", "lane_following", "lane_following",
                 "time_on_lane_s", _LANE_LAST_HOUR, {"synapse.anneal": False}, "within 2x of random",
                 lambda m, r: r is not None and r / 2 <= m <= 2 * r, "lane, random policy: time on lane (s)"),
@@ -112,6 +115,30 @@ KAISER2019 = [
 ]
 
 
+@dataclasses.dataclass(frozen=True)
+class Speed:
+    """A condition whose learning speed and reliability per seed `speeds` measures against its
+    task's criterion (`TaskConfig.criterion`), and what the paper implies for it."""
+
+    label: str
+    sweep: str
+    task: str
+    condition: dict
+    paper: str
+
+
+SPEEDS = [
+    Speed("reaching, c_p = 0", "reaching", "reaching", {"synapse.cp": 0.0},
+          "met within 'a few hours', kept (~90 at 5 h, mean of 8)"),
+    Speed("reaching, c_p = 0.25", "reaching", "reaching", {"synapse.cp": 0.25}, "met by about 5 h (~60 at 5 h)"),
+    Speed("reaching, c_p = 1, 13 h", "reaching_13h", "reaching", {"synapse.cp": 1.0}, "not met in 13 h (~10)"),
+    Speed("lane, annealing on", "lane_following", "lane_following", {"synapse.anneal": True},
+          "met after ~3 h, kept (~60 s at 5 h, mean of 6)"),
+    Speed("lane, annealing off", "lane_following", "lane_following", {"synapse.anneal": False},
+          "improvements 'not retained': kept by none"),
+]
+
+
 WEAK = 0.07  # the paper's weak-synapse threshold, as `metrics.BinnedMetrics`
 
 
@@ -128,28 +155,34 @@ def measure(sweep: pd.DataFrame, number: PaperNumber, directory: Path | None = N
     if t0 == t1:
         if directory is None or not (directory / SNAPSHOTS).exists():
             return pd.Series(dtype=float)
-        snapshot = pd.read_parquet(directory / SNAPSHOTS, columns=["job", "w"], filters=at_times([t0]))
+        snapshot = read_snapshots(directory, filters=at_times([t0]), columns=["job", "w"])
         snapshot = snapshot[snapshot.job.isin(rows.job.unique())]
         return (snapshot.w < WEAK).groupby(snapshot.job).sum().astype(float)
     return job_means(sweep[sweep.job.isin(rows.job.unique())], number.metric,
                      _per_episode(number.task).get(number.metric), (t0, t1))
 
 
+def _task_class(task: str) -> type:
+    registry.import_all()
+    return registry.lookup("task", task)
+
+
 def _per_episode(task: str) -> dict[str, str]:
     """The task class's per-episode metrics (`TaskConfig.per_episode`)."""
-    registry.import_all()
-    return registry.lookup("task", task).per_episode
+    return _task_class(task).per_episode
 
 
-# what each arm of results/kaiser2019 ran (its commands: results/kaiser2019/reproduce.md)
+# the headline arm: exactly what the task presets run (spore-kit-reproduce --run)
+HEADLINE = "presets"
+# what each arm of results/kaiser2019 ran (its commands: results/kaiser2019/reproduce.md); an
+# ablation that changes one task only holds that task's sweeps, the other's are the presets'
 ARMS = {
-    "as_stated": "SPORE as the paper states it: the smoothed task reward, no baseline, no normalisation",
-    "baseline": "SPORE with a reward baseline: r - r_bar, r_bar the running mean over 25 s "
-                "(synapse.baseline_tau=25); reaching's reward also normalised by its running mean over 750 s",
-    "small_gradient": "SPORE as the paper states it with a gradient scale it does not state, c_g = 1e-4 "
-                      "(synapse.c_g=0.0001; the module's default 1), where |c_g g| meets the prior's pull",
-    "tiny_gradient": "SPORE as the paper states it with c_g = 1e-6 (synapse.c_g=0.000001), where c_p = 1 "
-                     "keeps every weight below 0.3 (docs/learning.md section 12); reaching only",
+    "presets": "spore-kit's presets (task=reaching, task=lane_following): SPORE with the paper's parameters; "
+               "the gradient scale it does not state is c_g = 1e-6 for reaching, the module's 1 for lane following",
+    "as_stated": "ablation: the module's c_g = 1 on reaching too (synapse.c_g=1); lane following: the presets",
+    "baseline": "ablation: a reward baseline, r - r_bar, r_bar the running mean over 25 s (synapse.baseline_tau=25), "
+                "c_g = 1; reaching's reward also normalised by its running mean over 750 s",
+    "small_gradient": "ablation: c_g = 1e-4 on both tasks (synapse.c_g=0.0001), where |c_g g| meets the prior's pull",
 }
 
 
@@ -159,15 +192,34 @@ def sweeps_in(folder: str | Path) -> list[Path]:
 
 
 def arms(results: str | Path) -> list[Path]:
-    """The arm folders of a results folder: those holding collected sweeps in sub-folders."""
-    return sorted(p for p in Path(results).iterdir() if p.is_dir() and sweeps_in(p))
+    """The arm folders of a results folder, those holding collected sweeps in sub-folders: the
+    headline arm first, then the ablations, sorted."""
+    found = [p for p in Path(results).iterdir() if p.is_dir() and sweeps_in(p)]
+    return sorted(found, key=lambda p: (p.name != HEADLINE, p.name))
+
+
+def _sweep_path(results: Path, sweep: str, shared: list[Path]) -> Path:
+    """`results/sweep`, or the first of `shared` that holds that sweep (the reference, the
+    headline arm's sweeps for an ablation that lacks them)."""
+    for place in [results, *shared]:
+        if (place / sweep / "sweep.parquet").exists():
+            return place / sweep
+    return results / sweep
+
+
+def _shared(results: Path, shared: str | Path | None) -> list[Path]:
+    """Where a sweep `results` lacks is read: the shared folder, then its headline arm."""
+    if shared is None:
+        return []
+    return [Path(shared)] + ([Path(shared) / HEADLINE] if results.name != HEADLINE else [])
 
 
 def compare(results: str | Path, numbers: list[PaperNumber] = KAISER2019, shared: str | Path | None = None) -> pd.DataFrame:
     """One row per paper number: the paper's value, spore-kit's mean, s.e.m., n, per-seed
     values, the target and whether it is met (None where there is no target or no data), and
     for a `paired` number the signed-rank p and the number of seeds paired (NaN, 0 otherwise).
-    A sweep `results` lacks (the random reference) is read from `shared` if given."""
+    A sweep `results` lacks is read from `shared` if given (the random reference), then from
+    its headline arm (an ablation of one task)."""
     results = Path(results)
     sweeps: dict[str, pd.DataFrame | None] = {}
     places: dict[str, Path] = {}
@@ -175,9 +227,7 @@ def compare(results: str | Path, numbers: list[PaperNumber] = KAISER2019, shared
     rows = []
     for number in numbers:
         if number.sweep not in sweeps:
-            path = results / number.sweep
-            if not (path / "sweep.parquet").exists() and shared is not None:
-                path = Path(shared) / number.sweep
+            path = _sweep_path(results, number.sweep, _shared(results, shared))
             places[number.sweep] = path
             sweeps[number.sweep] = load_sweep(path) if (path / "sweep.parquet").exists() else None
         sweep = sweeps[number.sweep]
@@ -207,6 +257,28 @@ def _paired(per_seed: dict[str, pd.Series], number: PaperNumber) -> tuple[float,
     return signed_rank_p(this - other), len(this)
 
 
+def speeds(results: str | Path, conditions: list[Speed] = SPEEDS, shared: str | Path | None = None) -> list[dict]:
+    """Per condition of `conditions`: its task's criterion, what the paper implies, and per
+    seed the first time it was met and whether the last hour keeps it
+    (`learning_speed.summary` cells; "no data" where the arm has no such runs)."""
+    results = Path(results)
+    rows = []
+    for speed in conditions:
+        path = _sweep_path(results, speed.sweep, _shared(results, shared))
+        task = _task_class(speed.task)
+        cells = {"met": "no data", "median_h": "", "kept": "", "per_seed_h": ""}
+        if (path / "sweep.parquet").exists():
+            sweep = load_sweep(path)
+            picked = sweep[sweep.task == speed.task]
+            for key, value in speed.condition.items():
+                picked = picked[picked[key] == value] if key in picked else picked.iloc[:0]
+            if len(picked):
+                cells = learning_speed.summary(learning_speed.of_task(picked, task))
+        rows.append({"condition": speed.label, "criterion": learning_speed.criterion_text(task), "paper": speed.paper,
+                     **cells})  # fmt: skip
+    return rows
+
+
 def markdown(table: pd.DataFrame) -> str:
     """The comparison as a Markdown table; `seed-paired p` is `compare`'s paired_p (pairs)
     where a row is claimed to exceed another seed for seed."""
@@ -221,7 +293,7 @@ def markdown(table: pd.DataFrame) -> str:
 
 
 def overview(tables: dict[str, pd.DataFrame]) -> str:
-    """Issue 12's targets at a glance, a Markdown table: one row per number with a target that
+    """The targets at a glance, a Markdown table: one row per number with a target that
     some arm measured, one column per arm (`compare`'s tables by arm name): mean +- s.e.m. (n),
     whether it is met and its seed-paired p; a last row counts each arm's targets met of those
     it measured."""

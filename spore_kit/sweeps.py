@@ -3,7 +3,8 @@
 A collected sweep directory holds `sweep.parquet` (every job's metrics), `snapshots.parquet`
 (the jobs' synapse snapshots at a few times) and `jobs.yaml` (each job's composed config and
 group choices), so it can be copied into `results/` without its job directories. Older or
-uncollected directories are read from the job directories instead.
+uncollected directories are read from the job directories instead. Where a rule's w is Eq. 8
+of theta (SPORE, static), the snapshots hold theta only and `read_snapshots` derives w.
 
 A condition is one combination of the swept values other than the seed: curves are averaged
 over the seeds of a condition.
@@ -13,14 +14,16 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import yaml
 
+from spore_kit.rules.weight_map import weights
 from spore_kit.runtime.tables import at_times
 
 __all__ = ["SNAPSHOTS", "JOBS", "conditions", "condition_label", "load_sweep", "load_synapses", "snapshot_times",
            "job_config", "job_choices", "hydra_choices", "full_bins", "job_means", "performance_table",
-           "reference_level", "mean_sem", "signed_rank_p"]
+           "reference_level", "mean_sem", "signed_rank_p", "read_snapshots", "weights_of_theta"]
 
 SNAPSHOTS, JOBS = "snapshots.parquet", "jobs.yaml"
 
@@ -89,6 +92,34 @@ def snapshot_times(directory: str | Path, job: int | str) -> list[float]:
     return sorted(table.t_s.unique())
 
 
+def weights_of_theta(table: pd.DataFrame, config: dict) -> pd.Series | None:
+    """w by Eq. 8 from `table`'s theta with the job's `synapse.w0` and `theta0`, where its
+    rule has that map (theta learned or set, no NaN); None otherwise (R-STDP's own w)."""
+    synapse = config.get("synapse", {})
+    if "w0" not in synapse or "theta0" not in synapse or table.theta.isna().any():
+        return None
+    return pd.Series(weights(table.theta.to_numpy(), synapse["w0"], synapse["theta0"]), index=table.index)
+
+
+def read_snapshots(directory: str | Path, filters=None, columns: list[str] | None = None) -> pd.DataFrame:
+    """Rows of a collected `snapshots.parquet` (a Parquet `filters`; the `columns` wanted, job
+    among them), with w as float32: stored, or derived from theta by Eq. 8 with each job's w0
+    and theta0 (`jobs.yaml`) where the file holds theta only (`spore-kit-collect`)."""
+    import pyarrow.parquet as pq
+
+    directory = Path(directory)
+    stored = set(pq.read_schema(directory / SNAPSHOTS).names)
+    derive = "w" not in stored and (columns is None or "w" in columns)
+    read = None if columns is None else [c for c in columns if c in stored] + (["theta"] * (derive and "theta" not in columns))
+    table = pd.read_parquet(directory / SNAPSHOTS, columns=read, filters=filters)
+    if derive:
+        table["w"] = np.float32(0)
+        for job, rows in table.groupby("job"):
+            table.loc[rows.index, "w"] = weights_of_theta(rows, job_config(directory, job)).astype("float32")
+        table = table[columns] if columns is not None else table
+    return table
+
+
 def load_synapses(directory: str | Path, sweep: pd.DataFrame, times: list[float] | None = None) -> pd.DataFrame:
     """Every collected job's synapse snapshots (only at `times` if given), with the job's
     swept values as columns, like `sweep`: from `snapshots.parquet` where the directory has
@@ -100,7 +131,7 @@ def load_synapses(directory: str | Path, sweep: pd.DataFrame, times: list[float]
     for row in sweep[keys].drop_duplicates("job").itertuples(index=False):
         if collected:
             job = ("job", "==", int(row.job))
-            table = pd.read_parquet(directory / SNAPSHOTS, filters=at_times(times, job) if times is not None else [job])
+            table = read_snapshots(directory, filters=at_times(times, job) if times is not None else [job])
             table = table.drop(columns="job").astype({"theta": "float64", "w": "float64"})
         else:
             table = pd.read_parquet(directory / str(row.job) / "synapses.parquet",

@@ -17,14 +17,20 @@ from spore_kit.experiment import run_experiment
 from spore_kit_cli.collect import _swept, main as collect_main
 
 
-def test_multirun_is_collected_with_swept_columns_and_missing_jobs_listed(tmp_path, capsys):
+def _multirun(tmp_path, *overrides: str):
+    """A real 1 s multirun of `spore-kit` into tmp_path/sweep (collected by its callback)."""
     sweep = tmp_path / "sweep"
     out = subprocess.run(
-        [sys.executable, "-c", "from spore_kit_cli.main import main; main()", "-m", "seed=0,1", "synapse.cp=0.25",
+        [sys.executable, "-c", "from spore_kit_cli.main import main; main()", "-m", *overrides,
          "duration=1", "metrics_bin=0.5", "snapshot_every=0.5", "progress=false", f"hydra.sweep.dir={sweep}"],
         cwd=tmp_path, capture_output=True, text=True, timeout=900,
     )  # fmt: skip
     assert out.returncode == 0, out.stderr
+    return sweep
+
+
+def test_multirun_is_collected_with_swept_columns_and_missing_jobs_listed(tmp_path, capsys):
+    sweep = _multirun(tmp_path, "seed=0,1", "synapse.cp=0.25")
     assert collect_main([str(sweep)]) == 0
     table = pd.read_parquet(sweep / "sweep.parquet")
     assert {"job", "t_s", "metric", "value", "seed", "synapse.cp", "task"} <= set(table.columns)
@@ -56,3 +62,14 @@ def test_swept_values_are_typed_as_hydra_reads_them(tmp_path):
     assert _swept(job) == {"synapse": "rstdp", "synapse.lr": 1e-05, "seed": 2, "synapse.anneal": True, "synapse.b": 1,
                            "task": "reaching"}  # fmt: skip
     assert type(_swept(job)["synapse.lr"]) is float
+
+
+@pytest.mark.slow
+def test_a_rule_whose_w_is_its_own_keeps_w_in_the_collected_snapshots(tmp_path):
+    """SPORE's collected snapshots hold theta only (w is Eq. 8 of it); R-STDP's w is not a map of
+    a theta (theta is NaN), so its snapshots keep w, as the run wrote it (float32)."""
+    sweep = _multirun(tmp_path, "synapse=rstdp", "seed=0")
+    stored = pd.read_parquet(sweep / "snapshots.parquet")
+    own = pd.read_parquet(sweep / "0" / "synapses.parquet")
+    assert "w" in stored.columns and stored.theta.isna().all()
+    np.testing.assert_array_equal(stored.w.to_numpy(), own.w.to_numpy().astype(np.float32))

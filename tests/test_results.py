@@ -12,10 +12,12 @@ import nbformat
 import numpy as np
 import pandas as pd
 import pytest
+import yaml
 from nbclient import NotebookClient
 
-from spore_kit.reproduction import ARMS, KAISER2019, arms, compare, markdown, measure, overview
-from spore_kit.sweeps import full_bins, load_sweep, signed_rank_p
+from spore_kit import learning_speed
+from spore_kit.reproduction import ARMS, HEADLINE, KAISER2019, arms, compare, markdown, measure, overview, speeds
+from spore_kit.sweeps import full_bins, load_sweep, read_snapshots, signed_rank_p
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "results"
@@ -29,9 +31,9 @@ def test_every_results_table_loads(sweep):
     assert table.value.notna().all() and (table.t_s > 0).all()
 
 
-# rows measured on >= 4 seeds (the sweeps of reproduce.md)
-# tiny: reaching only
-ROWS_WITH_4_SEEDS = {"baseline": 16, "as_stated": 16, "small_gradient": 16, "tiny_gradient": 9}
+# rows measured on >= 4 seeds (as_stated/'s lane rows: the presets', which it does not change; an
+# ablation has no 0 h snapshot: seed n's initial network is the presets')
+ROWS_WITH_4_SEEDS = {"presets": 17, "baseline": 15, "as_stated": 16, "small_gradient": 16}
 
 
 @pytest.mark.parametrize("arm", [p.name for p in arms(KAISER)])
@@ -41,6 +43,7 @@ def test_the_comparison_is_what_the_tables_give(arm):
     assert (table.n >= 4).sum() >= ROWS_WITH_4_SEEDS[arm], table[["quantity", "n"]]
     written = (KAISER / "comparison.md").read_text()
     assert f"## `{arm}/`: {ARMS[arm]}\n\n{markdown(table)}" in written  # regenerate: spore-kit-reproduce results/kaiser2019
+    assert learning_speed.markdown(speeds(KAISER / arm, shared=KAISER)) in written
 
 
 def test_the_random_reference_is_drawn_from_the_random_sweep():
@@ -71,11 +74,11 @@ def test_the_signed_rank_p_is_the_share_of_sign_patterns_at_least_as_high():
 
 
 def test_the_seed_paired_p_pairs_each_seed_with_its_own_reference():
-    """as_stated/'s annealing row against annealing off, seed n with seed n, from the tables."""
-    table = compare(KAISER / "as_stated", shared=KAISER).set_index("quantity")
+    """presets/' annealing row against annealing off, seed n with seed n, from the tables."""
+    table = compare(KAISER / HEADLINE, shared=KAISER).set_index("quantity")
     numbers = {n.label: n for n in KAISER2019}
     on, off = (f"lane, annealing {x}: time on lane (s), last hour of 5 h" for x in ("on", "off"))
-    sweep = load_sweep(KAISER / "as_stated" / "lane_following")
+    sweep = load_sweep(KAISER / HEADLINE / "lane_following")
     seed_of = sweep.groupby("job").seed.first()
     by_seed = [measure(sweep, numbers[label]).rename(index=seed_of).sort_index() for label in (on, off)]
     assert list(by_seed[0].index) == list(by_seed[1].index) == sorted(sweep.seed.unique()) and len(by_seed[0]) >= 12
@@ -100,7 +103,18 @@ def test_notebooks_redraw_the_results(notebook, monkeypatch):
 def test_a_missing_sweep_says_what_to_run(tmp_path):
     with pytest.raises(FileNotFoundError, match="spore-kit-collect"):
         load_sweep(tmp_path / "nothing")
-    assert pd.read_parquet(KAISER / "baseline" / "reaching" / "snapshots.parquet").t_s.nunique() >= 3
+    assert sorted(pd.read_parquet(KAISER / HEADLINE / "reaching" / "snapshots.parquet").t_s.unique()) == [0, 3600, 18000]
+
+
+def test_an_ablation_keeps_no_0_h_snapshot():
+    """Seed n's initial network is the presets' in every arm (tests/test_presets.py), so an
+    ablation's snapshots start at 1 h and its 0 h row has no data of its own."""
+    shots = read_snapshots(KAISER / HEADLINE / "reaching", filters=[[("t_s", "==", 0.0)]], columns=["job", "w"])
+    assert len(shots) == 24 * 23040
+    for arm in ("as_stated", "small_gradient", "baseline"):
+        assert 0.0 not in set(pd.read_parquet(KAISER / arm / "reaching" / "snapshots.parquet", columns=["t_s"]).t_s)
+        row = compare(KAISER / arm, shared=KAISER).set_index("quantity").loc["reaching, c_p = 0: weak synapses (w < 0.07) at 0 h"]
+        assert row.n == 0
 
 
 def test_reproduce_redraws_an_arm_from_its_tables(tmp_path):
@@ -120,12 +134,16 @@ def test_reproduce_redraws_an_arm_from_its_tables(tmp_path):
 
 
 def test_the_readme_and_comparison_show_the_targets_at_a_glance():
-    """comparison.md and the README open with the targets at a glance, `overview` of every
-    arm's table, number for number; a row per scored number, a count of each arm's met ones."""
+    """comparison.md opens with the targets at a glance, `overview` of every arm's table (the
+    headline first), number for number; a row per scored number, a count of each arm's met
+    ones. The README shows the paper beside the headline arm alone."""
     tables = {arm.name: compare(arm, shared=KAISER) for arm in arms(KAISER)}
+    assert list(tables)[0] == HEADLINE and set(tables) == set(ARMS)
     glance = overview(tables)
     assert glance in (KAISER / "comparison.md").read_text()  # regenerate: spore-kit-reproduce results/kaiser2019
-    assert glance in (ROOT / "README.md").read_text(), "README: copy the targets at a glance of comparison.md"
+    headline = overview({HEADLINE: tables[HEADLINE]})
+    assert headline in (ROOT / "README.md").read_text(), "README: copy the presets' targets at a glance"
+    assert headline.splitlines()[-1] == "| targets met | | | 9 of 11 |"
     rows = glance.splitlines()
     scored = [n for n in KAISER2019 if n.met is not None]
     assert len(rows) == 2 + len(scored) + 1 and rows[-1].startswith("| targets met |")
@@ -140,3 +158,23 @@ def test_the_readme_shows_the_rule_comparison_as_reported():
     assert set(sweep.task) == {"reaching", "lane_following"} and sweep.groupby("task").job.nunique().min() == 9
     table = (RESULTS / "rules" / "report" / "performance.md").read_text()
     assert table.count("| 3 |") == 6 and table in (ROOT / "README.md").read_text()
+
+
+def test_fresh_seeds_learn_reaching_with_the_presets_alone():
+    """`spore-kit task=reaching synapse.cp=0 duration=18000` on seeds no other committed run
+    used (20-23): the last hour's mean >= 60 reaches per 250 s and >= 5x the same seeds'
+    random policy (results/fresh_seeds, its reproduce.md)."""
+    fresh = RESULTS / "fresh_seeds"
+    table = compare(fresh / HEADLINE, shared=fresh).set_index("quantity")
+    row = table.loc["reaching, c_p = 0: reaches per 250 s, last hour of 5 h"]
+    random = table.loc["reaching, random policy: reaches per 250 s"]
+    assert row.n == random.n == 4 and row.met is True and row["mean"] >= max(60.0, 5 * random["mean"])
+    used = set()
+    for jobs in (RESULTS.rglob("jobs.yaml")):
+        if fresh not in jobs.parents:
+            used |= {int(r["config"]["seed"]) for r in yaml.safe_load(jobs.read_text()).values()}
+    assert not used & set(load_sweep(fresh / HEADLINE / "reaching").seed)
+
+
+def test_results_stay_small_enough_for_every_clone():
+    assert sum(p.stat().st_size for p in RESULTS.rglob("*") if p.is_file()) < 50e6

@@ -16,7 +16,7 @@ import yaml
 import pytest
 from nbclient import NotebookClient
 
-from spore_kit.sweeps import condition_label
+from spore_kit.sweeps import condition_label, read_snapshots
 from spore_kit_cli.collect import main as collect_main
 from spore_kit_cli.report import main as report_main
 
@@ -121,11 +121,13 @@ def test_a_collected_sweep_is_whole_without_its_job_directories(reaching_sweep, 
     assert collect_main([str(lane_sweep), "--into", str(tmp_path / "lane")]) == 0
     assert sorted(p.name for p in (tmp_path / "reaching").iterdir()) == ["jobs.yaml", "multirun.yaml", "snapshots.parquet",
                                                                         "sweep.parquet"]  # fmt: skip
-    snapshots = pd.read_parquet(tmp_path / "reaching" / "snapshots.parquet")
+    assert "w" not in pd.read_parquet(tmp_path / "reaching" / "snapshots.parquet").columns  # SPORE: w is Eq. 8 of theta
+    snapshots = read_snapshots(tmp_path / "reaching")
     assert set(snapshots.job) == {0, 1, 2, 3} and sorted(snapshots.t_s.unique()) == [0.0, 2.0]
     assert sorted(pd.read_parquet(tmp_path / "lane" / "snapshots.parquet").t_s.unique()) == [0.0, 1.0, 2.0]
     whole = pd.read_parquet(sweep / "0" / "synapses.parquet", filters=[("t_s", "in", [0.0, 2.0])])
-    np.testing.assert_allclose(snapshots[snapshots.job == 0].w, whole.w, rtol=1e-6)  # float32
+    np.testing.assert_allclose(snapshots[snapshots.job == 0].theta, whole.theta, rtol=1e-6)  # float32
+    np.testing.assert_allclose(snapshots[snapshots.job == 0].w, whole.w, rtol=1e-6)  # derived again
     assert report_main([str(tmp_path / "reaching"), "--reference", str(tmp_path / "lane")]) == 0
     assert report_main([str(tmp_path / "lane"), "--reference", str(tmp_path / "reaching")]) == 0
     assert _is_figure(tmp_path / "reaching" / "report" / "reaching_policy.png")

@@ -6,6 +6,10 @@ defaults:
 
 tau_e: 1000.0     # episode length 1 s (reaching)
 cp: 0.25          # the paper sweeps 0, 0.25, 1
-# c_g stays the module's 1 (the paper states none). Measured (docs/learning.md section 12):
-# synapse.c_g=0.000001 gives the paper's order of the priors (last hour of 5 h, 4 seeds:
-# c_p = 0: 89.6, 0.25: 35.4, 1: 20.2 reaches per 250 s; results/kaiser2019/tiny_gradient/).
+# The gradient scale c_g: the paper states none; the NEST module's default is 1
+# (synapse.c_g=1 runs it). At c_g = 1 reaching does not learn (last hour of 5 h, c_p = 0:
+# 26.6 +- 15.3 reaches per 250 s on 8 seeds, random 6.5; results/kaiser2019/as_stated/reaching).
+# c_g = 1e-6 is the scale at which the three priors fall in the paper's order (8 seeds: c_p = 0:
+# 87.6 +- 7.2, 0.25: 37.0 +- 3.8, 1: 19.6 +- 1.1; paper ~90, ~60, ~10;
+# results/kaiser2019/presets/reaching; the scan over c_g: results/learning/reaching_gradient_scale).
+c_g: 1.0e-6

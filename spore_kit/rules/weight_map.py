@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 from brian2 import Function, implementation
 
-__all__ = ["sk_weight"]
+__all__ = ["sk_weight", "weights"]
 
 _CPP = """
 static inline double sk_weight(const double theta, const double w0, const double theta0) {
@@ -25,12 +25,14 @@ cdef double sk_weight(double theta, double w0, double theta0):
 """
 
 
-def _python(theta, w0, theta0):
+def weights(theta, w0: float, theta0: float) -> np.ndarray:
+    """Eq. 8 on arrays (float64), as the tables' readers derive w from a stored theta."""
     theta = np.asarray(theta, dtype=np.float64)
-    return np.where(theta >= 0, w0 * np.exp(theta - theta0), 0.0)
+    with np.errstate(over="ignore"):
+        return np.where(theta >= 0, w0 * np.exp(theta - theta0), 0.0)
 
 
-sk_weight = Function(_python, arg_units=[1, 1, 1], return_unit=1, arg_types=["float", "float", "float"],
+sk_weight = Function(weights, arg_units=[1, 1, 1], return_unit=1, arg_types=["float", "float", "float"],
                      return_type="float", stateless=True)  # fmt: skip
 sk_weight = implementation("cpp", _CPP, name="sk_weight")(sk_weight)
 sk_weight = implementation("cython", _CYTHON, name="sk_weight")(sk_weight)

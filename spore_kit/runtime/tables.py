@@ -44,15 +44,19 @@ def clear_interrupted_writes(directory: str | os.PathLike) -> None:
         tmp.unlink(missing_ok=True)
 
 
-def write_table(df: pd.DataFrame, path: str | os.PathLike) -> Path:
+def write_table(df: pd.DataFrame, path: str | os.PathLike, compact: bool = False) -> Path:
     """Write `df` to `path` as Parquet, atomically.
 
     Float columns are not dictionary-encoded: for theta and w (nearly all values distinct)
     pyarrow's dictionary attempt made a snapshot 4x slower to write and 10% larger.
+    `compact`: zstd, floats byte-stream-split, for files kept in `results/` (a collected
+    snapshot 15% smaller than with the default snappy), not for a run's per-bin parts.
     """
-    coded = [c for c in df.columns if not pd.api.types.is_float_dtype(df[c])]
+    floats = [c for c in df.columns if pd.api.types.is_float_dtype(df[c])]
+    coded = [c for c in df.columns if c not in floats]
+    extra = {"compression": "zstd", "use_byte_stream_split": floats} if compact and floats else {}
     with replacing(path) as tmp:
-        df.to_parquet(tmp, index=False, use_dictionary=coded)
+        df.to_parquet(tmp, index=False, use_dictionary=coded, **extra)
     return Path(path)
 
 

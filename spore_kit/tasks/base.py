@@ -49,6 +49,9 @@ class TaskConfig(abc.ABC):
     # metrics that are means over the episodes ended in a bin, each with the count metric of those
     # episodes: a window's mean weights its bins by that count, each episode once (sweeps.job_means)
     per_episode: ClassVar[dict[str, str]] = {}
+    # (level, window_s): the run has learned at the end of the first window of window_s (0: one
+    # bin) whose mean `performance` reaches level (spore_kit.learning_speed); None: no criterion
+    criterion: ClassVar[tuple[float, float] | None] = None
 
     @abc.abstractmethod
     def build(self) -> "Task":

@@ -77,6 +77,7 @@ class LaneFollowing(Schema, TaskConfig):
 
     performance: ClassVar[str] = "time_on_lane_s"  # the metric its learning curves show (paper figures)
     action: ClassVar[str] = "steering_deg"  # what step() takes (decoders/base.py)
+    criterion: ClassVar[tuple[float, float]] = (60.0, 0.0)  # learned: a bin's mean episode >= 60 s (paper, annealed)
     # bin_metrics' episode means; a bin that ends no episode reports the running one, so a plain
     # mean over bins would count a long episode once per bin it spans, at its length so far
     per_episode: ClassVar[dict[str, str]] = {"time_on_lane_s": "resets", "distance_on_lane_m": "resets"}

@@ -73,6 +73,7 @@ class Reaching(Schema, TaskConfig):
 
     performance: ClassVar[str] = "reaches"  # the metric its learning curves show (paper figures)
     action: ClassVar[str] = "velocity_xy"  # what step() takes (decoders/base.py)
+    criterion: ClassVar[tuple[float, float]] = (60.0, 3600.0)  # learned: an hour of >= 60 reaches per 250 s (paper, c_p = 0.25)
 
     arena_m: float = 20.0
     wall_height_m: float = 4.0

@@ -1,0 +1,116 @@
+"""The task presets carry the reproduction's settings, the paper's experiments are presets, and
+the headline arm of results/kaiser2019 is exactly what those presets run."""
+
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+from hydra import compose, initialize_config_module
+from omegaconf import OmegaConf, open_dict
+
+from spore_kit.compose import store_schemas
+from spore_kit.reproduction import HEADLINE
+
+ROOT = Path(__file__).resolve().parents[1]
+KAISER = ROOT / "results" / "kaiser2019"
+HOW_IT_RAN = {"progress", "snapshot_every", "device"}  # keys that do not change what a run computes
+
+
+def _composed(overrides: list[str]) -> tuple[dict, dict]:
+    """(the composed config as plain data, hydra's part) for `overrides`, as `spore-kit` composes it."""
+    store_schemas()
+    with initialize_config_module("spore_kit_conf", version_base="1.3"):
+        cfg = compose("config", overrides=overrides, return_hydra_config=True)
+    hydra = OmegaConf.to_container(cfg.hydra, resolve=False)
+    with open_dict(cfg):
+        del cfg["hydra"]
+    return OmegaConf.to_container(cfg, resolve=True), hydra
+
+
+def test_the_task_presets_compose_to_the_documented_values(compose_config):
+    _, reaching = compose_config(["task=reaching"])
+    _, lane = compose_config(["task=lane_following"])
+    for groups in (reaching, lane):  # the paper's shared SPORE parameters (its Table)
+        rule = groups["synapse"]
+        assert (rule.T, rule.beta, rule.tau_g, rule.theta_min, rule.theta_max) == (0.1, 1e-7, 50000.0, -2.0, 5.0)
+    assert (reaching["synapse"].c_g, reaching["synapse"].tau_e, reaching["synapse"].anneal) == (1e-6, 1000.0, False)
+    assert (lane["synapse"].c_g, lane["synapse"].tau_e, lane["synapse"].anneal, lane["synapse"].cp) == (1.0, 2000.0, True, 0.25)
+    # the module's literal default is one override away
+    assert compose_config(["task=reaching", "synapse.c_g=1"])[1]["synapse"].c_g == 1.0
+
+
+@pytest.mark.parametrize("preset, jobs, sweep", [
+    ("kaiser2019/reaching_priors", 24, {"synapse.cp": "0,0.25,1", "seed": "range(8)"}),
+    ("kaiser2019/reaching_prior_13h", 4, {"seed": "range(4)"}),
+    ("kaiser2019/lane_annealing", 24, {"synapse.anneal": "true,false", "seed": "range(12)"}),
+    ("kaiser2019/random_policy", 24, {"task": "reaching,lane_following", "seed": "range(12)"}),
+])
+def test_each_experiment_preset_carries_its_sweep(preset, jobs, sweep):
+    from hydra._internal.core_plugins.basic_sweeper import BasicSweeper
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+
+    _, hydra = _composed([f"+experiment={preset}"])
+    params = hydra["sweeper"]["params"]
+    assert params == sweep
+    parsed = OverridesParser.create().parse_overrides([f"{k}={v}" for k, v in params.items()])
+    assert sum(len(batch) for batch in BasicSweeper.split_arguments(parsed, None)) == jobs
+    assert hydra["callbacks"]["collect"]["snapshots"][0] == 0  # the initial weights, for the weak counts at 0 h
+
+
+@pytest.mark.parametrize("sweep, preset", [("reaching", "kaiser2019/reaching_priors"),
+                                           ("reaching_13h", "kaiser2019/reaching_prior_13h"),
+                                           ("lane_following", "kaiser2019/lane_annealing")])
+def test_the_headline_arm_is_exactly_what_the_presets_run(sweep, preset):
+    """Every job of presets/<sweep> ran the config that the experiment preset composes today
+    with the job's swept values (the jobs that ran before the reaching preset's c_g = 1e-6 set
+    it on the command line, to the same value), but for keys that only say how it ran."""
+    records = yaml.safe_load((KAISER / HEADLINE / sweep / "jobs.yaml").read_text())
+    base, hydra = _composed([f"+experiment={preset}"])
+    assert len(records) >= 4
+    for record in records.values():
+        _same_but_swept(record["config"], base, list(hydra["sweeper"]["params"]))
+
+
+def test_the_random_reference_is_what_its_preset_runs():
+    records = yaml.safe_load((KAISER / "random" / "jobs.yaml").read_text())
+    bases = {task: _composed(["+experiment=kaiser2019/random_policy", f"task={task}"])[0]
+             for task in ("reaching", "lane_following")}
+    assert len(records) == 24
+    for record in records.values():
+        _same_but_swept(record["config"], bases[record["choices"]["task"]], ["seed"])
+
+
+def _same_but_swept(ran: dict, base: dict, swept: list[str]) -> None:
+    """`ran` equals `base` with `ran`'s values of the `swept` keys (dotted) put in, but for the
+    keys that only say how a run ran."""
+    expected = copy.deepcopy(base)
+    for dotted in swept:
+        *parents, key = dotted.split(".")
+        node, source = expected, ran
+        for part in parents:
+            node, source = node[part], source[part]
+        node[key] = source[key]
+    differ = {k for k in expected if expected[k] != ran.get(k)} - HOW_IT_RAN
+    assert not differ, {k: (expected[k], ran.get(k)) for k in differ}
+
+
+@pytest.mark.slow
+def test_an_ablation_starts_from_the_presets_initial_network(compose_config, tmp_path):
+    """Seed n's initial theta is drawn by the network from the seed alone, whatever the rule's
+    parameters: the presets and an ablation (another c_g, a reward baseline) start alike, so
+    an ablation's folder needs no 0 h snapshot of its own."""
+    from spore_kit.experiment import run_experiment
+
+    short = ["task=lane_following", "seed=3", "duration=0.5", "metrics_bin=0.5", "snapshot_every=0.5", "progress=false"]
+    first = []
+    for variant in ([], ["synapse.c_g=0.0001", "synapse.baseline_tau=25"]):
+        run, groups = compose_config(short + variant)
+        paths = run_experiment(run, out_dir=tmp_path / str(len(first)), **groups)
+        shots = pd.read_parquet(paths["synapses"])
+        first.append(shots[shots.t_s == 0].sort_values(["pre", "post", "k"]).theta.to_numpy())
+    np.testing.assert_array_equal(first[0], first[1])
