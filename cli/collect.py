@@ -112,7 +112,7 @@ def _theta_only(shots: pd.DataFrame, records: dict[int, dict]) -> pd.DataFrame:
     (SPORE, static: `sweeps.read_snapshots` derives it again), halving the file; as it is
     otherwise (R-STDP's w is its own)."""
     for job, rows in shots.groupby("job"):
-        derived = weights_of_theta(rows.astype({"theta": "float64"}), records[int(job)]["config"])
+        derived = weights_of_theta(rows, records[int(job)]["config"])  # float64, from the stored theta
         if derived is None or not np.allclose(rows.w, derived, rtol=1e-6, atol=1e-12):
             return shots
     return shots.drop(columns="w")

@@ -146,11 +146,10 @@ def measure(sweep: pd.DataFrame, number: PaperNumber, directory: Path | None = N
     """Per job of `number`'s task and condition: the mean of its metric over the window
     (`sweeps.job_means`: full bins, or per episode for a per-episode metric; the weak-synapse
     counts from the sweep's `snapshots.parquet` in `directory`)."""
-    rows = sweep[(sweep.task == number.task) & (sweep.metric == number.metric)]
-    for key, value in number.condition.items():
-        if key not in rows:
-            return pd.Series(dtype=float)
-        rows = rows[rows[key] == value]
+    rows = _condition_rows(sweep, number.task, number.condition)
+    rows = rows[rows.metric == number.metric]
+    if rows.empty:
+        return pd.Series(dtype=float)
     t0, t1 = number.window
     if t0 == t1:
         if directory is None or not (directory / SNAPSHOTS).exists():
@@ -160,6 +159,16 @@ def measure(sweep: pd.DataFrame, number: PaperNumber, directory: Path | None = N
         return (snapshot.w < WEAK).groupby(snapshot.job).sum().astype(float)
     return job_means(sweep[sweep.job.isin(rows.job.unique())], number.metric,
                      _per_episode(number.task).get(number.metric), (t0, t1))
+
+
+def _condition_rows(sweep: pd.DataFrame, task: str, condition: dict) -> pd.DataFrame:
+    """`sweep`'s rows of `task` under `condition` ({column: value}); none if a column is absent."""
+    rows = sweep[sweep.task == task]
+    for key, value in condition.items():
+        if key not in rows:
+            return rows.iloc[:0]
+        rows = rows[rows[key] == value]
+    return rows
 
 
 def _task_class(task: str) -> type:
@@ -262,16 +271,15 @@ def speeds(results: str | Path, conditions: list[Speed] = SPEEDS, shared: str | 
     seed the first time it was met and whether the last hour keeps it
     (`learning_speed.summary` cells; "no data" where the arm has no such runs)."""
     results = Path(results)
-    rows = []
+    rows, sweeps = [], {}
     for speed in conditions:
         path = _sweep_path(results, speed.sweep, _shared(results, shared))
+        if path not in sweeps:  # each sweep read once
+            sweeps[path] = load_sweep(path) if (path / "sweep.parquet").exists() else None
         task = _task_class(speed.task)
         cells = {"met": "no data", "median_h": "", "kept": "", "per_seed_h": ""}
-        if (path / "sweep.parquet").exists():
-            sweep = load_sweep(path)
-            picked = sweep[sweep.task == speed.task]
-            for key, value in speed.condition.items():
-                picked = picked[picked[key] == value] if key in picked else picked.iloc[:0]
+        if sweeps[path] is not None:
+            picked = _condition_rows(sweeps[path], speed.task, speed.condition)
             if len(picked):
                 cells = learning_speed.summary(learning_speed.of_task(picked, task))
         rows.append({"condition": speed.label, "criterion": learning_speed.criterion_text(task), "paper": speed.paper,
