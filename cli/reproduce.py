@@ -57,7 +57,8 @@ def run(results: str | Path, quick: bool = False, overrides: list[str] = ()) -> 
     for preset, folder in EXPERIMENTS:
         if quick and preset.endswith("_13h"):
             continue
-        command = [sys.executable, "-m", "spore_kit_cli.main", "-m", f"+experiment={preset}",
+        # -P: the installed spore_kit, not a source tree in the working directory (its kernels may be uncompiled)
+        command = [sys.executable, "-P", "-m", "spore_kit_cli.main", "-m", f"+experiment={preset}",
                    f"hydra.sweep.dir={results / folder}", *_launcher(overrides), *(QUICK if quick else []), *overrides]
         print(f"spore-kit-reproduce: {preset} -> {results / folder}", flush=True)
         failed += subprocess.run(command).returncode != 0
