@@ -17,7 +17,7 @@ from spore_kit.compose import SCHEMA_KEY, schema_name
 from spore_kit.errors import ConfigError
 from spore_kit.experiment import Run
 
-__all__ = ["help_text", "field_comments", "field_choices", "experiments"]
+__all__ = ["help_text", "field_comments", "field_choices", "key_rows", "reference_markdown", "experiments"]
 
 _FIELD = re.compile(r"^    (\w+)\s*:[^#]*#\s*(.+)$")
 _CHOICES = re.compile(r"must be one of ((?:'[^']*'(?:, )?)+)")
@@ -50,23 +50,54 @@ def field_choices(cls: type, name: str) -> list[str] | None:
     return None
 
 
-def _keys(cls: type, values: dict, prefix: str) -> list[str]:
-    """One line per field: key = value, its comment, its choices (nested schemas recursed)."""
-    lines = []
+def key_rows(cls: type, values: dict, prefix: str) -> list[tuple[str, object, str]]:
+    """(key, value, its comment with its choices) per field of `cls` (nested schemas recursed),
+    `values` overriding the defaults: the rows of `--help` and of the configuration reference."""
+    rows = []
     comments = field_comments(cls)
-    hints = {f.name: f for f in dataclasses.fields(cls)}
-    for name, field in hints.items():
-        value = values.get(name, field.default)
+    for field in dataclasses.fields(cls):
+        value = values.get(field.name, field.default)
         nested = field.default_factory if field.default_factory is not dataclasses.MISSING else None
-        if isinstance(value, dict) and nested is not None and dataclasses.is_dataclass(nested):
-            lines += _keys(nested, value, f"{prefix}{name}.")
+        if nested is not None and dataclasses.is_dataclass(nested) and (isinstance(value, dict) or value is dataclasses.MISSING):
+            rows += key_rows(nested, value if isinstance(value, dict) else {}, f"{prefix}{field.name}.")
             continue
-        text = comments.get(name, "")
-        choices = field_choices(cls, name) if isinstance(value, str) else None
+        text = comments.get(field.name, "")
+        choices = field_choices(cls, field.name) if isinstance(value, str) else None
         if choices:
             text = f"{text} [{' | '.join(choices)}]".strip()
-        lines.append(f"    {prefix + name} = {value!r}" + (f"    # {text}" if text else ""))
-    return lines
+        rows.append((prefix + field.name, value, text))
+    return rows
+
+
+def _keys(cls: type, values: dict, prefix: str) -> list[str]:
+    """One help line per field: key = value  # comment [choices]."""
+    return [f"    {key} = {value!r}" + (f"    # {text}" if text else "") for key, value, text in key_rows(cls, values, prefix)]
+
+
+def reference_markdown() -> str:
+    """The configuration reference page: every registered option of every group, each key with
+    its default, unit and meaning, from the same schemas and comments as `--help`."""
+    groups = registry.registered()
+
+    def table(rows) -> list[str]:
+        cells = [f"| `{key}` | `{value!r}` | {text.replace('|', '&#124;')} |" for key, value, text in rows]
+        return ["| key | default | unit, meaning [choices] |", "|---|---|---|", *cells, ""]
+
+    lines = ["# Configuration reference", "",
+             "Generated from the typed schemas at every build of these pages: the same source as "
+             "`spore-kit --help`. The defaults are the schemas' own; a task preset (`task=reaching`, "
+             "`task=lane_following`) sets the paper's values of the other groups, which "
+             "`spore-kit task=NAME --help` and `spore-kit task=NAME --cfg job` print.", "",
+             "## Top level", "", *table(key_rows(Run, {}, ""))]
+    for group in sorted(groups):
+        lines += [f"## `{group}`", ""]
+        for name in sorted(groups[group]):
+            cls = groups[group][name]
+            doc = (inspect.getdoc(cls) or "").split("\n\n")[0].replace("\n", " ")
+            lines += [f"### `{group}={name}`", "", doc, "", *table(key_rows(cls, {}, f"{group}."))]
+    lines += ["## Experiment presets", "", "`spore-kit -m +experiment=NAME`:", "",
+              *[f"- `{name}`" for name in experiments()], ""]
+    return "\n".join(lines)
 
 
 def experiments() -> list[str]:

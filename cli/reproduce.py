@@ -20,15 +20,19 @@ from __future__ import annotations
 
 import argparse
 import importlib.util
+import re
 import subprocess
 import sys
 from pathlib import Path
 
-from spore_kit import learning_speed
-from spore_kit.reproduction import ARMS, HEADLINE, arms, compare, markdown, overview, speeds, sweeps_in
-from spore_kit_cli.report import report
+from matplotlib.figure import Figure
 
-__all__ = ["EXPERIMENTS", "QUICK", "reproduce", "run", "main"]
+from spore_kit import learning_speed, plots, registry
+from spore_kit.reproduction import ARMS, HEADLINE, KAISER2019, arms, compare, markdown, overview, speeds, sweeps_in
+from spore_kit.sweeps import load_sweep, reference_level
+from spore_kit_cli.report import _save, report
+
+__all__ = ["EXPERIMENTS", "QUICK", "headline", "reproduce", "run", "main"]
 
 REFERENCE = "random"
 # (experiment preset, its sweep's folder in RESULTS), in the order they run
@@ -65,6 +69,36 @@ def run(results: str | Path, quick: bool = False, overrides: list[str] = ()) -> 
     return failed
 
 
+def headline(results: Path) -> Path | None:
+    """`headline.png`: the headline arm's learning curves per task (reaching: mean +- s.e.m.;
+    lane following, heavy-tailed: every seed and the median) with the paper's levels (stars at
+    the end of the window the paper reads them in) and the random policy's band."""
+    tasks = [t for t in ("reaching", "lane_following") if (results / HEADLINE / t / "sweep.parquet").exists()]
+    if not tasks:
+        return None
+    registry.import_all()
+    reference = load_sweep(results / REFERENCE) if (results / REFERENCE / "sweep.parquet").exists() else None
+    fig = Figure(figsize=(6.5 * len(tasks), 4.2))
+    for ax, task in zip(fig.subplots(1, len(tasks), squeeze=False)[0], tasks):
+        cfg = registry.lookup("task", task)
+        metric, episodes = cfg.performance, cfg.per_episode.get(cfg.performance)
+        sweep = load_sweep(results / HEADLINE / task)
+        (plots.seed_curves if episodes else plots.learning_curves)(ax, sweep, metric)
+        if reference is not None and task in set(reference.task):
+            mean, sem, n = reference_level(reference[reference.task == task], task, metric, episodes)
+            plots.reference_band(ax, mean, sem, f"random policy (n={n})")
+        for number in KAISER2019:
+            if number.sweep == task and number.metric == metric and re.match(r"~\d", number.paper):
+                level = float(number.paper.lstrip("~"))
+                ax.plot(number.window[1], level, marker="*", ms=13, color="k", ls="none")
+                ax.annotate(f"paper, {number.label.split(': ')[0].split(', ', 1)[1]}: {number.paper}",
+                            (number.window[1], level), xytext=(-6, 4), textcoords="offset points", ha="right",
+                            fontsize="small")
+        ax.set_title(f"{task}: spore-kit's presets beside the paper (stars)")
+        ax.legend(fontsize="small", loc="upper left")
+    return _save(fig, results / "headline.png")
+
+
 def reproduce(results: str | Path) -> list[Path]:
     """Draw every arm's sweeps' figures in `results` and write `comparison.md`; return the files."""
     results = Path(results)
@@ -90,7 +124,8 @@ def reproduce(results: str | Path) -> list[Path]:
         "Wilcoxon signed-rank p that a row exceeds the row its target compares it with, seed n against seed n (seed "
         "n's random policy is seed n's initial network, frozen; annealing on and off start from the same network)."
         "\n\n## The targets at a glance\n\n" + glance + "\n" + "\n".join(sections))
-    return written + [results / "comparison.md"]
+    figure = headline(results)
+    return written + [results / "comparison.md"] + ([figure] if figure else [])
 
 
 def main(argv: list[str] | None = None) -> int:

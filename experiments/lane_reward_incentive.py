@@ -7,7 +7,7 @@ truth (d_err, beta_err), for `--seconds` per start point s:
   never leaves the lane at any start here), and
 - u_turn_only: follow inside the first U-turn (s in [6, 15.42) m), 15 deg left after it: it
   leaves the lane where the U-turn ends, as the learned policies of 20 s per episode do
-  (docs/learning.md section 14).
+  (docs/research-notes.md, note 7).
 If straight earns about as much reward per step as follow, a learner that maximises the
 reward has no reason to learn the curves. It does at the first straight's beginning (s = 0):
 a reset puts the car back on the lane's centre, aligned, where the reward is 1.

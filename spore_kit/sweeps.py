@@ -12,6 +12,8 @@ over the seeds of a condition.
 
 from __future__ import annotations
 
+import copy
+import functools
 from pathlib import Path
 
 import numpy as np
@@ -56,10 +58,16 @@ def condition_label(keys: list[str], values) -> str:
     return ", ".join(f"{k}={v}" for k, v in zip(keys, values) if not pd.isna(v)) or ("defaults" if keys else "all runs")
 
 
+@functools.lru_cache(maxsize=16)
+def _jobs_file(path: Path, mtime_ns: int) -> dict:
+    """A `jobs.yaml`, parsed once per version of the file (a sweep's is megabytes of YAML)."""
+    return yaml.load(path.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+
+
 def _collected_job(directory: Path, job: int | str) -> dict | None:
     """The job's entry of `jobs.yaml` ({config, choices}), or None without that file."""
-    path = directory / JOBS
-    return yaml.safe_load(path.read_text())[int(job)] if path.exists() else None
+    path = (directory / JOBS).resolve()
+    return copy.deepcopy(_jobs_file(path, path.stat().st_mtime_ns)[int(job)]) if path.exists() else None
 
 
 def job_config(directory: str | Path, job: int | str) -> dict:

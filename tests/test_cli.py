@@ -58,7 +58,8 @@ def test_help_lists_the_config_groups(tmp_path):
     for group in ("synapse", "network", "task", "sensor", "encoder", "decoder", "policy"):
         assert f"\n  {group}: " in out.stdout
     assert "  task: lane_following | pattern_matching | reaching*" in out.stdout
-    assert "sensor.model = 'log'    # [gazebo_plugin | log]" in out.stdout  # a key's options
+    assert "sensor.model = 'log'    # log: events at log-intensity crossings" in out.stdout  # its meaning ...
+    assert "the paper-era plugin's gray-level differences [gazebo_plugin | log]" in out.stdout  # ... and options
     assert "duration = 500.0    # simulated seconds" in out.stdout  # its unit, from the schema's comment
     assert "spore-kit -m synapse.cp=0,1 seed=0,1" in out.stdout
 
@@ -66,7 +67,7 @@ def test_help_lists_the_config_groups(tmp_path):
 def test_help_shows_the_keys_of_the_command_it_follows(tmp_path):
     out = _spore_kit("task=lane_following", "--help", cwd=tmp_path)
     assert out.returncode == 0, out.stderr
-    assert "task.vehicle = 'bicycle'    # [bicycle | racecar]" in out.stdout
+    assert "task.vehicle = 'bicycle'    # bicycle: exact kinematic bicycle; racecar: pybullet's racecar with physics [bicycle | racecar]" in out.stdout
     assert "encoder: pixel_axis | pooled*" in out.stdout and "synapse.anneal = True" in out.stdout
 
 
@@ -223,11 +224,11 @@ def test_a_users_preset_of_a_registered_schema_runs(tmp_path):
     assert len(synapses[synapses.t_s == 0]) == 80 * 4 * 10
 
 
-def test_the_readme_device_section_is_the_behaviour(compose_config):
-    """The default device is what the README says it is, and both devices it names exist."""
+def test_the_documented_devices_are_the_behaviour(compose_config):
+    """The default device is what the getting-started page says it is, and both devices it names exist."""
     from spore_kit.runtime import backend
 
-    readme = (Path(__file__).parents[1] / "README.md").read_text()
+    readme = (Path(__file__).parents[1] / "docs" / "getting-started.md").read_text()
     run, _ = compose_config([])
     assert run.device == "standalone" and "`device=standalone` (the default)" in readme
     assert set(backend.DEVICES) == {"standalone", "runtime"} and "`device=runtime` runs" in readme

@@ -52,7 +52,7 @@ def test_ideal_lane_map_steers_away_from_events_near_the_lane_centre(compose_con
 
 
 def test_bad_policy_names_and_files_are_refused_before_anything_runs(compose_config, tmp_path):
-    with pytest.raises(HydraException, match=r"policy/idael"):  # Hydra's own message (issue 15 rephrases)
+    with pytest.raises(HydraException, match=r"policy/idael"):  # Hydra's own message
         compose_config(["policy=idael"])
     with pytest.raises(ConfigError, match=r"policy.path='.*nope.parquet': must be an existing"):
         compose_config(["policy=file", f"policy.path={tmp_path / 'nope.parquet'}"])
@@ -105,7 +105,7 @@ def test_reaching_ideal_beats_random_and_never_stalls(compose_config, tmp_path):
     """60 s, learning off. The ideal map (theta 5, the strongest weights SPORE allows) drives the
     motor neurons hard: with the examples' adaptive threshold they fell silent for good after
     ~30 s; now every 2 s bin has DVS events and motor spikes. Calibration measured ~330 ideal
-    and ~5 random reaches per 250 s (docs/calibration.md): ~80 and ~1 in 60 s; the bounds
+    and ~5 random reaches per 250 s (docs/research-notes.md, note 1): ~80 and ~1 in 60 s; the bounds
     leave 2-3x margins."""
     common = ["duration=60", "metrics_bin=2", "snapshot_every=60", "seed=0", "device=standalone"]
     ideal = _per_bin(compose_config, tmp_path / "ideal", [*common, "policy=ideal", "policy.theta_on=5"], "reaches")

@@ -136,13 +136,16 @@ def test_reproduce_redraws_an_arm_from_its_tables(tmp_path):
 def test_the_readme_and_comparison_show_the_targets_at_a_glance():
     """comparison.md opens with the targets at a glance, `overview` of every arm's table (the
     headline first), number for number; a row per scored number, a count of each arm's met
-    ones. The README shows the paper beside the headline arm alone."""
+    ones. The README and the reproduction page show the paper beside the headline arm alone,
+    and the page the headline arm's learning speed."""
     tables = {arm.name: compare(arm, shared=KAISER) for arm in arms(KAISER)}
     assert list(tables)[0] == HEADLINE and set(tables) == set(ARMS)
     glance = overview(tables)
     assert glance in (KAISER / "comparison.md").read_text()  # regenerate: spore-kit-reproduce results/kaiser2019
     headline = overview({HEADLINE: tables[HEADLINE]})
-    assert headline in (ROOT / "README.md").read_text(), "README: copy the presets' targets at a glance"
+    for page in ("README.md", "docs/reproducing.md"):
+        assert headline in (ROOT / page).read_text(), f"{page}: copy the presets' targets at a glance"
+    assert learning_speed.markdown(speeds(KAISER / HEADLINE, shared=KAISER)) in (ROOT / "docs/reproducing.md").read_text()
     assert headline.splitlines()[-1] == "| targets met | | | 9 of 11 |"
     rows = glance.splitlines()
     scored = [n for n in KAISER2019 if n.met is not None]
@@ -151,13 +154,16 @@ def test_the_readme_and_comparison_show_the_targets_at_a_glance():
     assert counts == [f"{(t.met == True).sum()} of {t.met.notna().sum()}" for t in tables.values()]  # noqa: E712
 
 
-def test_the_readme_shows_the_rule_comparison_as_reported():
-    """The README's rule table is results/rules/report/performance.md, which spore-kit-report
-    writes from results/rules/sweep.parquet (every rule on both tasks, 3 seeds each)."""
+def test_the_research_notes_show_the_rule_comparison_as_reported():
+    """The research notes' rule table is results/rules/report/performance.md, which spore-kit-report
+    writes from results/rules/sweep.parquet (every rule on both tasks, 3 seeds each); their
+    calibration table is results/calibration's."""
     sweep = load_sweep(RESULTS / "rules")
     assert set(sweep.task) == {"reaching", "lane_following"} and sweep.groupby("task").job.nunique().min() == 9
     table = (RESULTS / "rules" / "report" / "performance.md").read_text()
-    assert table.count("| 3 |") == 6 and table in (ROOT / "README.md").read_text()
+    notes = (ROOT / "docs" / "research-notes.md").read_text()
+    assert table.count("| 3 |") == 6 and table in notes
+    assert (RESULTS / "calibration" / "report" / "performance.md").read_text() in notes
 
 
 def test_fresh_seeds_learn_reaching_with_the_presets_alone():
@@ -174,6 +180,24 @@ def test_fresh_seeds_learn_reaching_with_the_presets_alone():
         if fresh not in jobs.parents:
             used |= {int(r["config"]["seed"]) for r in yaml.safe_load(jobs.read_text()).values()}
     assert not used & set(load_sweep(fresh / HEADLINE / "reaching").seed)
+
+
+def test_the_numbers_the_docs_quote_are_the_tables():
+    """Numbers quoted in the docs' prose, each recomputed from the committed tables."""
+    fresh = compare(RESULTS / "fresh_seeds" / HEADLINE, shared=RESULTS / "fresh_seeds").set_index("quantity")
+    presets = compare(KAISER / HEADLINE, shared=KAISER).set_index("quantity")
+    reach, random = "reaching, c_p = 0: reaches per 250 s, last hour of 5 h", "reaching, random policy: reaches per 250 s"
+    lane_random = "lane, random policy: time on lane (s)"
+
+    def quoted(table, row, digits=1):
+        return f"{table.loc[row, 'mean']:.{digits}f} +- {table.loc[row, 'sem']:.{digits}f}"
+
+    reproducing = (ROOT / "docs" / "reproducing.md").read_text().replace("\n", " ")
+    notes = (ROOT / "docs" / "research-notes.md").read_text().replace("\n", " ")
+    assert f"{quoted(fresh, reach)} times per 250 s in the last hour against {quoted(fresh, random)}" in reproducing
+    assert f"{quoted(presets, random, 2)} reaches per 250 s and {quoted(presets, lane_random, 2)} s on the lane" in notes
+    weak = presets.loc["reaching, c_p = 0: weak synapses at 5 h", "mean"]
+    assert f"**Weak synapses at 5 h (c_p = 0)**: {weak:.0f} against" in reproducing
 
 
 def test_results_stay_small_enough_for_every_clone():

@@ -7,4 +7,4 @@ tau_ms: 100.0
 gain: 1.6    # m/s per Hz (the paper gives none). With the task's 6 m/s speed limit, a strong
              # policy moves at the limit and the random policy's motor noise (~20 Hz per
              # neuron) mostly does too, so that it wanders: 0.4 left it pinned to a wall
-             # (docs/calibration.md)
+             # (docs/research-notes.md, note 1)

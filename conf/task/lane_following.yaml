@@ -10,7 +10,7 @@ defaults:
   - override /synapse: spore_lane_following   # the paper's rule settings for this task; synapse=<rule> replaces it
   - _self_
 
-# Calibration (docs/calibration.md, session 14), learning off. The paper measures how long the
+# Calibration (docs/research-notes.md, note 1), learning off. The paper measures how long the
 # car "remains on the right lane until triggering a reset": reset_on=right_lane. From the first
 # straight's beginning, driving straight and restarting earned as much reward per step as
 # following the lane (0.865 against 0.859), from the first U-turn's beginning a quarter of it

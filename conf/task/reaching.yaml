@@ -15,7 +15,7 @@ task:
   # keeps a jittering, nearly still ball unrewarded.
   beta_lim_deg: 45.0
   v_lim_mps: 0.1
-  # Calibrated (docs/calibration.md; the paper is silent): a reach is the ball touching the
+  # Calibrated (docs/research-notes.md, note 1; the paper is silent): a reach is the ball touching the
   # 2 m goal disc (the ideal policy: ~330 reaches per 250 s; with "centre inside" it hovers
   # at 3.6-4.5 m and scores 2-6), resets land >= 6 m from the centre, speed limit 6 m/s.
   reach: overlap

@@ -27,7 +27,7 @@ class Groups(Schema, DecoderConfig):
 
     action: ClassVar[str] = "group_counts"
 
-    n_groups: int = 2
+    n_groups: int = 2  # readout groups: motor neuron i belongs to group i mod n_groups
 
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "n_groups")

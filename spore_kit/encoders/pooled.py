@@ -25,7 +25,7 @@ __all__ = ["Pooled", "PooledEncoder"]
 class Pooled(Schema):
     """Square pooling windows (pixels)."""
 
-    window: int = 8
+    window: int = 8  # pixels per side of a square pooling window: one input neuron per window
 
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "window")

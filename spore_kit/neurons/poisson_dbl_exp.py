@@ -36,19 +36,19 @@ __all__ = ["PoissonDblExp"]
 class PoissonDblExp(Schema):
     """Parameters of the stochastic neuron; defaults are the NEST module's (ms, mV, Hz)."""
 
-    tau_rise_exc: float = 2.0
-    tau_fall_exc: float = 20.0
-    tau_rise_inh: float = 1.0
-    tau_fall_inh: float = 10.0
+    tau_rise_exc: float = 2.0  # ms, rise of the excitatory input current (tau_r,e)
+    tau_fall_exc: float = 20.0  # ms, decay of the excitatory input current (tau_f,e)
+    tau_rise_inh: float = 1.0  # ms, rise of the inhibitory input current
+    tau_fall_inh: float = 10.0  # ms, decay of the inhibitory input current
     dead_time: float = 1.0  # ms; raised to h if 0 < dead_time < h
-    with_reset: bool = True
-    I_e: float = 0.0
-    input_conductance: float = 1.0
+    with_reset: bool = True  # a spike resets V and the input currents to 0
+    I_e: float = 0.0  # constant input current (adds input_conductance*I_e to V)
+    input_conductance: float = 1.0  # scale of I_e in V
     c_1: float = 0.0  # Hz/mV
     c_2: float = 1.238  # Hz
     c_3: float = 0.25  # 1/mV
     target_rate: float = 10.0  # Hz
-    target_adaptation_speed: float = 0.0
+    target_adaptation_speed: float = 0.0  # adaptive threshold E_sfa's speed towards target_rate (0: off)
 
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "tau_rise_exc", "tau_fall_exc", "tau_rise_inh", "tau_fall_inh")

@@ -62,7 +62,7 @@ class RStdpRule(Schema, Rule):
     Wmax: float = 200.0  # upper weight bound (NEST: Wmax)
     lr: float = 1.0  # scale of every weight change (NEST: 1); 0 freezes the weights
     theta0: float = 3.0  # initial w = w0*exp(theta - theta0) for theta >= 0, else 0 (SPORE's map)
-    w0: float = 1.0
+    w0: float = 1.0  # weight scale of the initial map w0*exp(theta - theta0)
 
     pre_equations = "K_plus : 1"
     exports = ("w",)

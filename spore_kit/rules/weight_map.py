@@ -2,7 +2,7 @@
 
 A function rather than the expression `w0*exp(theta - theta0)*int(theta >= 0)`, so that the
 exponential is computed only where theta >= 0 (half of a learned reaching network's 23 040
-synapses are retracted, docs/learning.md section 10); where it is computed, it is the same
+synapses are retracted, docs/research-notes.md, note 5); where it is computed, it is the same
 product, bit for bit.
 """
 

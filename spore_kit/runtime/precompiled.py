@@ -4,7 +4,7 @@ Each of Brian2's ~50 code objects (and main.cpp, network.cpp, run.cpp) spends ~1
 ~1.2 s compile parsing the same headers (objects.h, <random>, <iostream>, ...). Those are
 compiled once into `sk_pch.h.gch` (~2.4 s) and included first (`-include`), after which a
 code object compiles in ~0.3 s. A cold reaching build takes ~15-19 s instead of ~35 s here
-(docs/speed.md), an unchanged model's restart (main.cpp only) ~1 s less. The object code is
+(docs/performance.md), an unchanged model's restart (main.cpp only) ~1 s less. The object code is
 the same: byte-identical objects, but for an assert message's spelling of a header's path in
 four. `synapses_classes.cpp` is compiled as Brian2 writes it (the header would add
 <iostream>'s static initialiser to it), and `objects.cpp` too (the arrays' storage: 8.9 s of

@@ -3,7 +3,7 @@
 Brian2 2.9's generated `Network::run` calls `std::clock()` after every time step, only to
 report the run's duration when it ends. `std::clock` reads CLOCK_PROCESS_CPUTIME_ID, a system
 call (1.1 us per call measured here, beside two other jobs), at every 1 ms step; without it
-lane following's 512-synapse network alone ran 1.7-1.9x faster (docs/speed.md, session 12).
+lane following's 512-synapse network alone ran 1.7-1.9x faster (docs/performance.md).
 The patched loop reads the clock once, after the loop. Which objects run at which step does
 not change, so neither do the results.
 """

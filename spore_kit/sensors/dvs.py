@@ -38,7 +38,7 @@ MODELS = ("log", "gazebo_plugin")
 class DVS(Schema):
     """Configuration of the emulated event camera."""
 
-    model: str = "log"
+    model: str = "log"  # log: events at log-intensity crossings of C; gazebo_plugin: the paper-era plugin's gray-level differences
     contrast_threshold: float = 0.2  # log model: C, in units of ln intensity
     log_eps: float = 1.0  # log model: L = ln(I + log_eps)
     intensity_threshold: int = 10  # gazebo_plugin model: gray levels (the plugin README's 10)

@@ -9,7 +9,7 @@ texture. Ground truth comes from the parametric centre line (`tasks/track.py`).
 A front steering angle in degrees (positive = left), held for the control interval; the
 speed is constant, 0.5 m/s: the paper gives none, and at 0.5 m/s from the start in the first
 U-turn the frozen random weights stay on the right lane 9.8 s, as the paper's random policy
-(~10 s; 0.7 m/s: 4.0 s, 0.35 m/s: 14.8 s; docs/calibration.md, session 14).
+(~10 s; 0.7 m/s: 4.0 s, 0.35 m/s: 14.8 s; docs/research-notes.md, note 1).
 `vehicle=bicycle` (default) is an exact kinematic bicycle; `vehicle=racecar` drives
 pybullet's racecar with physics (steps of `physics_dt`).
 
@@ -29,7 +29,7 @@ centre line or the right edge) or the road (`reset_on=road`: |lateral offset| > 
 puts the car back at the fixed start (`start_s`, right lane centre, along the lane); the agent
 is not told. The paper resets "as soon as the vehicle leaves the track" and measures how long
 it "remains on the right lane until triggering a reset"; with the road reset a car can drive
-on in the left lane, where the reward is ~0 (e^-70*0.25), for hours (docs/calibration.md).
+on in the left lane, where the reward is ~0 (e^-70*0.25), for hours (docs/research-notes.md, note 7).
 The start is the first U-turn's beginning (start_s = 6 m): from the first straight's
 beginning, driving straight until the bend and restarting earned as much reward per step as
 following the lane (0.865 against 0.859), from the U-turn's a quarter of it (0.221 against
@@ -37,7 +37,7 @@ following the lane (0.865 against 0.859), from the U-turn's a quarter of it (0.2
 
 ## Version history
 - v2: reset on leaving the right lane (was: the road, now `reset_on=road`), start in the first
-  U-turn (`start_s` = 6 m, was 0), speed 0.5 m/s (was 0.7), calibrated again (docs/calibration.md).
+  U-turn (`start_s` = 6 m, was 0), speed 0.5 m/s (was 0.7), calibrated again (docs/research-notes.md, note 7).
 - v1: speed 0.7 m/s (was 1 m/s), calibrated against the paper's random policy.
 - v0: first version.
 """
@@ -82,18 +82,18 @@ class LaneFollowing(Schema, TaskConfig):
     # mean over bins would count a long episode once per bin it spans, at its length so far
     per_episode: ClassVar[dict[str, str]] = {"time_on_lane_s": "resets", "distance_on_lane_m": "resets"}
 
-    track: Track = dataclasses.field(default_factory=Track)
-    vehicle: str = "bicycle"
+    track: Track = dataclasses.field(default_factory=Track)  # the track's geometry and markings (task.track.*)
+    vehicle: str = "bicycle"  # bicycle: exact kinematic bicycle; racecar: pybullet's racecar with physics
     speed_mps: float = 0.5  # the paper gives none; calibrated against its random policy (~10 s)
     wheelbase_m: float = 0.325  # pybullet's racecar
     physics_dt: float = 0.002  # s per racecar physics step (the bicycle integrates exactly)
-    width: int = 128
-    height: int = 32
-    camera_height_m: float = 0.3
+    width: int = 128  # camera pixels across (the paper's 128)
+    height: int = 32  # camera pixels down (the paper's 32)
+    camera_height_m: float = 0.3  # m, camera above the ground
     camera_forward_m: float = 0.1  # ahead of the pose reference point
     camera_pitch_deg: float = 20.0  # down from the horizon
     camera_fov_deg: float = 22.0  # vertical field of view
-    renderer: str = "homography"
+    renderer: str = "homography"  # homography: the ground texture warped (fast); tiny: pybullet's TinyRenderer
     reset_on: str = "right_lane"  # leaving the right lane (or the road) restarts (module docstring, Reset)
     start_s: float = 6.0  # arc length of the start along the centre line (m): the first U-turn's beginning
 

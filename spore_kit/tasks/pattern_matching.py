@@ -47,17 +47,17 @@ class PatternMatching(Schema, TaskConfig):
     performance: ClassVar[str] = "reward_mean"  # the raw task reward, mean per bin
     action: ClassVar[str] = "group_counts"  # what step() takes (decoders/base.py)
 
-    n_inputs: int = 50
-    n_patterns: int = 2
-    background_rate_hz: float = 2.0
-    max_rate_hz: float = 60.0
-    gamma_shape: float = 0.2
-    gamma_scale: float = 0.8
-    phase_min_s: float = 0.5
-    phase_max_s: float = 1.0
-    window_s: float = 0.5
+    n_inputs: int = 50  # input neurons (a 1 x n_inputs frame of rates)
+    n_patterns: int = 2  # rate patterns, one readout group each
+    background_rate_hz: float = 2.0  # Hz, every input between patterns
+    max_rate_hz: float = 60.0  # Hz, a pattern's largest rate
+    gamma_shape: float = 0.2  # pattern rates: max_rate*Gamma(shape, scale), clipped
+    gamma_scale: float = 0.8  # pattern rates: max_rate*Gamma(shape, scale), clipped
+    phase_min_s: float = 0.5  # s, shortest phase (pattern or background)
+    phase_max_s: float = 1.0  # s, longest phase
+    window_s: float = 0.5  # s, window of the group rates the reward reads
     reward_scale: float = 0.2  # 1/Hz
-    reward_threshold_hz: float = 25.0
+    reward_threshold_hz: float = 25.0  # Hz, carry at which the reward is one half
 
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "n_inputs", "n_patterns", "max_rate_hz", "gamma_shape", "gamma_scale",

@@ -9,7 +9,7 @@ Planar velocity (vx, vy) in m/s, held for the control interval, set on the ball 
 physics step (like Gazebo's Planar Move plugin); walls stop it. A command faster than
 `max_speed_mps` (6 m/s) is scaled down to it, keeping its direction: a strong policy's
 motor neurons fire at up to hundreds of Hz, which unclipped would carry the ball metres per
-control step (the paper gives no limit; calibration in docs/calibration.md).
+control step (the paper gives no limit; calibration in docs/research-notes.md, note 1).
 
 ## Sensor
 A camera `resolution` x `resolution` (16 x 16) high above the centre, seeing the whole plane
@@ -29,7 +29,7 @@ the goal and the direction the ball moved in the interval, v its mean velocity.
 ball_radius_m + goal_radius_m = 4 m) it counts as a reach; `reach=centre`: when its centre is
 inside the disc (2 m). The paper's "ball of 2 m radius which has to move towards the 2 m
 radius center" leaves it open; a hand-set ideal policy hovers 3.6-4.5 m from the centre and
-almost never gets its centre inside (docs/calibration.md). The ball is then teleported to a
+almost never gets its centre inside (docs/research-notes.md, note 1). The ball is then teleported to a
 uniformly random position at least `reset_min_distance_m` (6 m) from the centre. The agent is
 not told (it only sees the abrupt change in its input).
 
@@ -75,17 +75,17 @@ class Reaching(Schema, TaskConfig):
     action: ClassVar[str] = "velocity_xy"  # what step() takes (decoders/base.py)
     criterion: ClassVar[tuple[float, float]] = (60.0, 3600.0)  # learned: an hour of >= 60 reaches per 250 s (paper, c_p = 0.25)
 
-    arena_m: float = 20.0
-    wall_height_m: float = 4.0
-    ball_radius_m: float = 2.0
-    goal_radius_m: float = 2.0
+    arena_m: float = 20.0  # m, side of the square arena
+    wall_height_m: float = 4.0  # m, height of the walls that stop the ball
+    ball_radius_m: float = 2.0  # m, the paper's 2 m ball
+    goal_radius_m: float = 2.0  # m, the goal disc at the centre (the paper's 2 m)
     reach: str = "overlap"  # overlap: the ball touches the goal disc; centre: its centre is inside
     reset_min_distance_m: float = 6.0  # a reset puts the ball's centre this far from the centre at least
     max_speed_mps: float = 6.0  # the ball's velocity command is clipped to this speed (0: no limit)
-    resolution: int = 16
+    resolution: int = 16  # camera pixels per side (the paper's 16 x 16 DVS)
     physics_dt: float = 0.01  # s per pybullet step; a control interval must be a multiple
-    beta_lim_deg: float = 45.0
-    v_lim_mps: float = 0.1
+    beta_lim_deg: float = 45.0  # degrees, direction error beyond which the reward is 0
+    v_lim_mps: float = 0.1  # m/s, speed below which the reward is 0
     renderer: str = "analytic"  # analytic (ray-sphere, ~7x cheaper) or tiny (pybullet's TinyRenderer)
 
     def check(self) -> Iterator[Violation]:

@@ -36,7 +36,7 @@ DEFAULT_SEGMENTS = (
 class Track(Schema):
     """Track layout and road markings (lengths in m)."""
 
-    segments: list = dataclasses.field(default_factory=lambda: [list(s) for s in DEFAULT_SEGMENTS])
+    segments: list = dataclasses.field(default_factory=lambda: [list(s) for s in DEFAULT_SEGMENTS])  # centre line: ["straight", length] or ["arc", radius, degrees (positive: left)]
     lane_width_m: float = 0.5  # each of the two lanes
     line_width_m: float = 0.04  # edge and centre lines
     dash_m: float = 0.3  # centre-line dash and gap length

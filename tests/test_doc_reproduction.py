@@ -1,32 +1,34 @@
-"""`spore-kit-reproduce --run --quick` end to end at test size: the experiment presets run
-through Hydra's launcher into a results folder, are collected, and the comparison and the
-figures are drawn from them."""
+"""The reproduction page's quick command (`spore-kit-reproduce my_reproduction --run --quick`)
+end to end at test size, as the page shows it (`doc_blocks`)."""
 
 from __future__ import annotations
 
 import pytest
+from doc_blocks import ROOT, run_page
 
 from spore_kit.reproduction import HEADLINE, compare
 from spore_kit.sweeps import load_sweep
 from spore_kit_cli.collect import _expected_jobs
-from spore_kit_cli.reproduce import main as reproduce_main
-
-TINY = ["seed=0", "duration=20", "metrics_bin=5", "snapshot_every=10", "hydra/launcher=basic"]
 
 
 @pytest.mark.slow
 def test_the_quick_reproduction_runs_end_to_end(tmp_path):
-    out = tmp_path / "reproduction"
-    assert reproduce_main([str(out), "--run", "--quick", *TINY]) == 0
+    """The reproduction page's quick command, at test size: the experiment presets run through
+    Hydra's launcher into a results folder, are collected, and the comparison and the figures
+    are drawn from them."""
+    run_page(ROOT / "docs" / "reproducing.md", tmp_path)
+    out = tmp_path / "my_reproduction"
     assert sorted(p.name for p in (out / HEADLINE).iterdir()) == ["lane_following", "reaching"]  # quick: no 13 h
     random, reaching, lane = (load_sweep(out / p) for p in ("random", f"{HEADLINE}/reaching", f"{HEADLINE}/lane_following"))
     assert set(random.task) == {"reaching", "lane_following"} and set(random.policy) == {"random"}
     assert sorted(reaching["synapse.cp"].unique()) == [0, 0.25, 1] and set(reaching.seed) == {0}
     assert set(lane["synapse.anneal"]) == {True, False} and reaching.t_s.max() == lane.t_s.max() == 20.0
     assert _expected_jobs(out / "random") == 2 and _expected_jobs(out / HEADLINE / "reaching") == 3  # its preset's sweep
-    for figure in ("reaching/report/reaching_learning.png", "reaching/report/reaching_weights.png",
-                   "lane_following/report/lane_following_learning.png", "lane_following/report/learning_speed.md"):
-        assert (out / HEADLINE / figure).stat().st_size > 0, figure
+    for figure in ("headline.png", f"{HEADLINE}/reaching/report/reaching_learning.png",
+                   f"{HEADLINE}/reaching/report/reaching_weights.png",
+                   f"{HEADLINE}/lane_following/report/lane_following_learning.png",
+                   f"{HEADLINE}/lane_following/report/learning_speed.md"):
+        assert (out / figure).stat().st_size > 0, figure
     written = (out / "comparison.md").read_text()
     table = compare(out / HEADLINE, shared=out).set_index("quantity")
     assert table.loc["reaching, random policy: reaches per 250 s", "n"] == 1

@@ -1,0 +1,44 @@
+site_name: spore-kit
+site_description: Biologically plausible plasticity rules on simulated robots in closed loop
+docs_dir: docs
+strict: true
+theme:
+  name: material
+  features: [navigation.sections, navigation.top, content.code.copy, search.highlight]
+nav:
+  - Home: index.md
+  - Getting started: getting-started.md
+  - Reproducing Kaiser et al. 2019:
+      - Overview: reproducing.md
+      - The comparison, every arm: reproducing/comparison.md
+  - Sweeps and clusters: sweeps.md
+  - Extending: extending.md
+  - Performance: performance.md
+  - Troubleshooting: troubleshooting.md
+  - Research notes: research-notes.md
+  - Reference:
+      - Configuration: reference/configuration.md
+      - Python API: reference/api.md
+  - Changelog: changelog.md
+hooks:
+  - docs/hooks.py
+exclude_docs: |
+  hooks.py
+  examples/
+markdown_extensions:
+  - admonition
+  - tables
+  - toc: {permalink: true}
+  - pymdownx.superfences
+  - pymdownx.highlight
+  - pymdownx.snippets: {base_path: [docs/examples, .], check_paths: true}
+plugins:
+  - search
+  - mkdocstrings:
+      handlers:
+        python:
+          paths: [.]
+          options: {show_source: false, show_root_heading: true, members_order: source, docstring_style: google,
+                    show_signature_annotations: true, separate_signature: true, heading_level: 2}
+validation:
+  links: {not_found: warn, anchors: warn, absolute_links: warn, unrecognized_links: warn}

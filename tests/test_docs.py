@@ -1,0 +1,57 @@
+"""The documentation stays true: the site builds strictly, the configuration reference covers
+every key with its meaning, and the user-facing text carries no development history."""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+from spore_kit import registry
+from spore_kit_cli.help import key_rows
+
+ROOT = Path(__file__).resolve().parents[1]
+HISTORY = re.compile(r"\b(sessions?|issues?) #?\d+", re.I)
+
+
+def test_the_site_builds_strictly(tmp_path):
+    """`mkdocs build --strict`: a broken link, a missing page or snippet, or an API object
+    that does not resolve fails it; the generated reference lists every registered option."""
+    site = tmp_path / "site"
+    out = subprocess.run([sys.executable, "-P", "-m", "mkdocs", "build", "--strict", "-q", "-d", str(site)],
+                         cwd=ROOT, capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0, out.stderr[-4000:]
+    reference = (site / "reference" / "configuration" / "index.html").read_text()
+    registry.import_all()
+    for group, options in registry.registered().items():
+        for name in options:
+            assert f"{group}={name}" in reference, f"{group}={name} missing from the configuration reference"
+    assert (site / "results" / "kaiser2019" / "headline.png").stat().st_size > 0
+
+
+def test_every_key_has_a_meaning():
+    """Every field of every registered schema carries a comment (unit and meaning), which
+    `--help` and the configuration reference print."""
+    registry.import_all()
+    missing = [key for group, options in registry.registered().items() for cls in options.values()
+               for key, _, text in key_rows(cls, {}, f"{group}.") if not text.strip() or text.startswith("[")]
+    assert not missing, f"fields without a comment: {missing}"
+
+
+def _user_text() -> list[Path]:
+    """README, docs, changelog, configs, results' Markdown and the packages' sources (docstrings
+    are the API reference and --help)."""
+    files = [ROOT / "README.md", ROOT / "CHANGELOG.md", *(ROOT / "docs").rglob("*.md"), *(ROOT / "conf").rglob("*.yaml"),
+             *(ROOT / "results").rglob("*.md"), *(ROOT / "spore_kit").rglob("*.py"), *(ROOT / "cli").rglob("*.py")]
+    return [f for f in files if f.is_file()]
+
+
+def test_the_user_facing_text_names_no_development_history():
+    found = [f"{f.relative_to(ROOT)}: {m.group(0)}" for f in _user_text() for m in HISTORY.finditer(f.read_text())]
+    assert not found, found
+
+
+def test_the_readme_and_the_notes_stay_short():
+    assert len((ROOT / "README.md").read_text()) <= 10_000
+    assert (ROOT / "docs" / "research-notes.md").stat().st_size <= 25_000
