@@ -30,6 +30,27 @@ def test_the_site_builds_strictly(tmp_path):
     assert (site / "results" / "kaiser2019" / "headline.png").stat().st_size > 0
 
 
+def test_the_reference_lists_every_key_that_help_lists():
+    """`spore-kit --help` of commands that select every option of every group: each key it
+    prints is in the generated configuration reference."""
+    from spore_kit.compose import store_schemas
+    from spore_kit_cli.help import help_text, reference_markdown
+
+    store_schemas()  # what spore-kit does before --help
+    reference = reference_markdown()
+    commands = [[]] + [[f"{group}={name}"] for group, options in registry.registered().items() for name in options
+                       if group not in ("task", "synapse")]  # a task selects its synapse preset
+    commands += [[f"task={name}"] for name in registry.registered()["task"]]
+    commands += [[f"synapse={name}"] for name in registry.registered()["synapse"]]
+    keys = set()
+    for overrides in commands:
+        text = help_text(overrides, "usage")
+        keys |= {m.group(1) for m in re.finditer(r"^    (\S+) = ", text, re.M)}
+    assert len(keys) > 100
+    missing = sorted(k for k in keys if f"`{k}`" not in reference)
+    assert not missing, f"keys of --help missing from the reference: {missing}"
+
+
 def test_every_key_has_a_meaning():
     """Every field of every registered schema carries a comment (unit and meaning), which
     `--help` and the configuration reference print."""
