@@ -28,9 +28,11 @@ import yaml
 from hydra.core.override_parser.overrides_parser import OverridesParser
 
 from spore_kit.plots import spread_times
-from spore_kit.sweeps import JOBS, SNAPSHOTS, hydra_choices, load_sweep, read_snapshots, weights_of_theta
+from spore_kit.sweeps import (JOBS, SNAPSHOTS, hydra_choices, load_sweep, read_parquet, read_snapshots, read_yaml,
+                              weights_of_theta)
 from spore_kit.runtime.tables import at_times, write_table, write_text
 from spore_kit_cli import jobs
+from spore_kit_cli.refuse import refusing
 
 __all__ = ["collect", "collect_into", "main"]
 
@@ -39,8 +41,9 @@ def _swept(job: Path) -> dict[str, object]:
     """The job's command-line overrides as {key: value}, typed as Hydra reads them (`1e-05`
     is a float, which YAML 1.1 would leave a string), plus the task and policy it ran (an
     experiment preset may choose them: `policy=random` is how a reference is found)."""
-    overrides = yaml.safe_load((job / ".hydra" / "overrides.yaml").read_text()) or []
-    values: dict[str, object] = {o.key_or_group: o.value() for o in OverridesParser.create().parse_overrides(overrides)}
+    overrides = read_yaml(job / ".hydra" / "overrides.yaml") or []
+    values: dict[str, object] = {o.key_or_group: o.value() for o in OverridesParser.create().parse_overrides(overrides)
+                                 if o.key_or_group not in jobs.HOW_NOT_WHAT}  # resume=true makes no other job
     choices = hydra_choices(job)
     for group in ("task", "policy"):
         if choices.get(group) is not None:
@@ -56,7 +59,7 @@ def _expected_jobs(directory: Path) -> int:
     record = directory / "multirun.yaml"
     if not record.exists():
         return 0
-    hydra = yaml.safe_load(record.read_text())["hydra"]
+    hydra = read_yaml(record)["hydra"]
     params = (hydra.get("sweeper") or {}).get("params") or {}
     overrides = [f"{key}={value}" for key, value in params.items()] + (hydra["overrides"]["task"] or [])
     batches = BasicSweeper.split_arguments(OverridesParser.create().parse_overrides(overrides), None)
@@ -82,7 +85,7 @@ def collect(directory: str | Path) -> tuple[pd.DataFrame, list[str]]:
             if why is None:
                 problems.append(f"{job.name}: no metrics.parquet")
             continue
-        table = pd.read_parquet(metrics)
+        table = read_parquet(metrics)
         for key, value in _swept(job).items():
             table[key] = value
         table.insert(0, "job", int(job.name))
@@ -100,8 +103,8 @@ def snapshots(directory: Path, jobs: list[int], times: list[float] | None = None
         if not path.exists():
             continue
         if times is None:
-            times = spread_times(pd.read_parquet(path, columns=["t_s"]).t_s)
-        table = pd.read_parquet(path, filters=at_times(times))
+            times = spread_times(read_parquet(path, columns=["t_s"]).t_s)
+        table = read_parquet(path, filters=at_times(times))
         table.insert(0, "job", job)
         frames.append(table.astype({"theta": "float32", "w": "float32"}))
     return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=["job", "t_s", "pre", "post", "k", "theta", "w"])
@@ -123,7 +126,7 @@ def job_records(directory: Path, jobs: list[int]) -> dict[int, dict]:
     records = {}
     for job in jobs:
         hydra = directory / str(job) / ".hydra"
-        records[job] = {"config": yaml.safe_load((hydra / "config.yaml").read_text()),
+        records[job] = {"config": read_yaml(hydra / "config.yaml"),
                         "choices": hydra_choices(directory / str(job))}  # fmt: skip
     return records
 
@@ -133,7 +136,7 @@ def _collected(directory: Path, times: list[float] | None) -> tuple[pd.DataFrame
     (all if None), its job records and the requested times it lacks, as problem lines."""
     table = load_sweep(directory)
     shot = read_snapshots(directory, filters=at_times(times) if times is not None else None)
-    records = yaml.safe_load((directory / JOBS).read_text()) or {}
+    records = read_yaml(directory / JOBS) or {}
     missing = sorted(set(times or []) - set(shot.t_s))
     problems = [f"{job}: no snapshot at {missing} s in the collected folder" for job in records] if missing else []
     return table, shot, {int(job): record for job, record in records.items()}, problems
@@ -201,7 +204,7 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     if len(args.directory) > 1 and args.into is None:
         ap.error("several sweep directories are joined into one: give --into OUT")
-    return 1 if collect_into(args.directory, args.snapshots, args.into) else 0
+    return refusing(ap.prog, lambda: 1 if collect_into(args.directory, args.snapshots, args.into) else 0)
 
 
 def _times(text: str) -> list[float]:

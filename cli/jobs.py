@@ -9,14 +9,14 @@ from pathlib import Path
 
 from spore_kit.runtime.tables import write_text
 
-__all__ = ["DONE", "FAILED", "finished", "mark_done", "mark_failed", "status"]
+__all__ = ["DONE", "FAILED", "HOW_NOT_WHAT", "finished", "mark_done", "mark_failed", "status"]
 
 DONE, FAILED = "done.json", "failed.txt"
-_HOW_NOT_WHAT = ("resume", "progress")  # overrides that do not make a job another job
+HOW_NOT_WHAT = ("resume", "progress")  # overrides that do not make a job another job
 
 
 def _job(overrides: list[str]) -> list[str]:
-    return sorted(o for o in overrides if o.split("=", 1)[0].lstrip("+~") not in _HOW_NOT_WHAT)
+    return sorted(o for o in overrides if o.split("=", 1)[0].lstrip("+~") not in HOW_NOT_WHAT)
 
 
 def mark_done(job_dir: str | Path, overrides: list[str]) -> None:

@@ -16,6 +16,7 @@ each job's start, spore-kit its end.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import logging
 import sys
@@ -26,7 +27,8 @@ from hydra.types import RunMode
 from omegaconf import DictConfig
 
 from spore_kit.runtime.checkpoint import CheckpointError
-from spore_kit.errors import ConfigError, Violation
+from spore_kit.runtime.dir_lock import DirectoryLocked, hold
+from spore_kit.errors import ConfigError, Violation, WriteError
 from spore_kit.experiment import run_experiment
 from spore_kit_cli import jobs
 from spore_kit.compose import build_config, store_schemas
@@ -57,9 +59,12 @@ def _main(cfg: DictConfig) -> None:
     if hc.mode != RunMode.MULTIRUN:
         try:
             _run(cfg, out_dir)
-        except (ConfigError, CheckpointError) as err:
+        except (ConfigError, CheckpointError, DirectoryLocked) as err:
             print(f"spore-kit: {err}", file=sys.stderr)
             sys.exit(2)
+        except WriteError as err:  # not the input's fault: exit 1, what was written stays readable
+            print(f"spore-kit: {err}", file=sys.stderr)
+            sys.exit(1)
         jobs.mark_done(out_dir, overrides)
         print(f"spore-kit: results in {out_dir}")
         return
@@ -72,6 +77,9 @@ def _main(cfg: DictConfig) -> None:
         return
     try:
         _run(cfg, out_dir, sweep=True)
+    except DirectoryLocked as err:  # another sweep runs this job: its directory is not ours to mark
+        log.error("job %s refused: %s", hc.job.num, err)
+        return
     except Exception as err:  # one job's failure must not stop the sweep; collection reports it
         jobs.mark_failed(out_dir, err)
         log.error("job %s failed: %s", hc.job.num, err)
@@ -93,7 +101,18 @@ def main() -> None:
     if {"--help", "-h"} & set(sys.argv[1:]):
         print(help_text(overrides, __doc__), end="")
         return
-    _main()
+    # a named output directory is locked before Hydra writes its config there (a sweep's for
+    # the launcher's whole life); the run locks its own directory again (re-entrant)
+    multirun = bool({"-m", "--multirun"} & set(sys.argv[1:]))
+    key = "hydra.sweep.dir=" if multirun else "hydra.run.dir="
+    named = [o.split("=", 1)[1] for o in overrides if o.startswith(key) and "${" not in o]
+    inspecting = bool({"--cfg", "-c", "--info", "-i"} & set(sys.argv[1:]))
+    try:
+        with hold(named[-1]) if named and not inspecting else contextlib.nullcontext():
+            _main()
+    except DirectoryLocked as err:
+        print(f"spore-kit: {err}", file=sys.stderr)
+        sys.exit(2)
 
 
 if __name__ == "__main__":

@@ -32,6 +32,7 @@ from spore_kit.compose import schema_name
 from spore_kit.sweeps import (conditions, job_choices, job_config, load_sweep, load_synapses, performance_table,
                               reference_level, snapshot_times)
 from spore_kit_cli.collect import collect_into
+from spore_kit_cli.refuse import refusing
 
 __all__ = ["report", "main"]
 
@@ -181,9 +182,12 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     if args.reference is not None and not (Path(args.reference) / "sweep.parquet").exists():
         ap.error(f"--reference={args.reference}: no sweep.parquet there (run spore-kit-collect on it first)")
-    for path in report(args.directory, args.reference):
-        print(f"spore-kit-report: {path}")
-    return 0
+    def work() -> int:
+        for path in report(args.directory, args.reference):
+            print(f"spore-kit-report: {path}")
+        return 0
+
+    return refusing(ap.prog, work)
 
 
 if __name__ == "__main__":

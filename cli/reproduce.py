@@ -30,6 +30,7 @@ from matplotlib.figure import Figure
 from spore_kit import learning_speed, plots, registry
 from spore_kit.reproduction import ARMS, HEADLINE, KAISER2019, arms, compare, markdown, overview, speeds, sweeps_in
 from spore_kit.sweeps import load_sweep, reference_level
+from spore_kit_cli.refuse import refusing
 from spore_kit_cli.report import _save, report
 
 __all__ = ["EXPERIMENTS", "QUICK", "headline", "reproduce", "run", "main"]
@@ -142,8 +143,13 @@ def main(argv: list[str] | None = None) -> int:
     failed = run(args.results, args.quick, args.overrides) if args.run else 0
     if not Path(args.results).is_dir():
         ap.error(f"results={args.results}: no such folder")
-    for path in reproduce(args.results):
-        print(f"spore-kit-reproduce: {path}")
+    def draw() -> int:
+        for path in reproduce(args.results):
+            print(f"spore-kit-reproduce: {path}")
+        return 0
+
+    if refusing(ap.prog, draw):
+        return 2
     if failed:
         print(f"spore-kit-reproduce: {failed} experiment(s) had failed or missing jobs (above)", file=sys.stderr)
     return 1 if failed else 0

@@ -161,13 +161,13 @@ class ClosedLoop:
             control step then due. The runtime device runs in chunks of that length (Brian2
             continues a run exactly across `run()` calls); the standalone library saves its
             memory in the control callback (`library_state`).
-        resume_from: a loaded checkpoint to continue from (restored before the runtime device's
+        resume_from: a loaded checkpoint (`Checkpoint.load`) to continue from (restored before the runtime device's
             first chunk, or in the standalone library's first callback).
         """
         t0 = time.perf_counter()
         defaultclock.dt = self.dt_s * second
         bar = None
-        start_s = resume_from["t_s"] if resume_from is not None else 0.0
+        start_s = resume_from.t_s if resume_from is not None else 0.0
 
         def start_bar() -> None:  # when the simulation starts: its rate, ETA and rtf agree
             nonlocal bar, t_run
@@ -193,8 +193,9 @@ class ClosedLoop:
                         "later ones seconds)", brian2.prefs.codegen.runtime.cython.cache_dir or "~/.cython")  # fmt: skip
             net.run(0 * ms, namespace={})  # compile now, so that timing is the run's
             if resume_from is not None:
-                restore_runtime(net, resume_from["network"])
-                self.restore(resume_from["loop"])
+                saved = resume_from.decode(self)
+                restore_runtime(net, saved["network"])
+                self.restore(saved["loop"])
             build_s = time.perf_counter() - t0
             start_bar()
             while self.time_s < duration_s - 1e-9:
@@ -221,8 +222,9 @@ class ClosedLoop:
             def handle(step: int, state) -> None:
                 nonlocal pending
                 if pending is not None:  # the library starts at step 0: put it where the checkpoint was
-                    state.restore(pending["network"])
-                    self.restore(pending["loop"])
+                    saved = pending.decode(self)
+                    state.restore(saved["network"])
+                    self.restore(saved["loop"])
                     pending = None
                 elif step != self.n * self.steps:  # the library and Python must stay in lockstep
                     raise BackendError(f"the simulation is at step {step}, the control loop at {self.n * self.steps}")

@@ -5,7 +5,7 @@ from __future__ import annotations
 import difflib
 from collections.abc import Iterable
 
-__all__ = ["Error", "ConfigError", "BackendError", "NumericalError", "Violation", "choice_error"]
+__all__ = ["Error", "ConfigError", "BackendError", "NumericalError", "ResultsError", "WriteError", "Violation", "choice_error"]
 
 
 class Error(Exception):
@@ -18,6 +18,15 @@ class BackendError(Error):
 
 class NumericalError(Error):
     """A state variable or the reward became NaN or infinite: the run stops, tables so far kept."""
+
+
+class ResultsError(Error):
+    """A results file (a sweep's table, snapshots or job records, a run's tables) cannot be read."""
+
+
+class WriteError(Error):
+    """A result file cannot be written (a full disk, a file-size limit, a read-only directory):
+    the run stops, and every file written before stays whole (writes are atomic)."""
 
 
 class Violation(tuple):

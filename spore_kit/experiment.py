@@ -25,7 +25,8 @@ from spore_kit.runtime import backend
 from spore_kit.registry import name_of
 from spore_kit.runtime.buffers import SharedArrays
 from spore_kit.runtime.cache import cache_root, locked_slot
-from spore_kit.runtime.checkpoint import Checkpoint
+from spore_kit.runtime.checkpoint import Checkpoint, Resume
+from spore_kit.runtime.dir_lock import hold
 from spore_kit.closed_loop import ClosedLoop
 from spore_kit.errors import ConfigError, NumericalError, Violation, choice_error
 from spore_kit.network import FeedforwardNetwork, PlasticNetwork
@@ -67,6 +68,8 @@ class Run(Schema):
 
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "duration", "dt", "control_dt", "metrics_bin", "snapshot_every")
+        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or not 0 <= self.seed < 2**32:
+            yield Violation("seed", self.seed, "must be an integer in [0, 2**32)")
         yield from nonnegative(self, "reward_tau", "reward_norm_tau")
         yield from positive(self, "video_window", "video_fps")
         for start in self.video_starts or ():
@@ -106,10 +109,12 @@ def video_windows(run: Run) -> list[tuple[float, float]]:
     return sorted({(float(s), min(run.duration, float(s) + run.video_window)) for s in starts})
 
 
-def check_compatible(run: Run, task, encoder, synapse: Rule, decoder) -> list[Violation]:
+def check_compatible(run: Run, task, encoder, synapse: Rule, decoder, network, policy: Policy) -> list[Violation]:
     """Rules across groups: control interval vs physics step, rule updates vs dt, sensor vs
-    encoder, the decoder's action kind vs the task's."""
+    encoder, the decoder's action kind vs the task's and its motor count, the policy vs the task."""
     bad = list(getattr(encoder, "check_frame", lambda shape: ())(task.frame_shape))
+    bad += decoder.check_motors(network.n_motor)
+    bad += policy.check_task(task)
     if decoder.action != task.action:
         bad.append(Violation("decoder", name_of("decoder", decoder),
                              f"gives {decoder.action} actions; the task {name_of('task', task)} takes {task.action}"))  # fmt: skip
@@ -138,14 +143,14 @@ def _config_key(run: Run, groups: dict, ignore: tuple[str, ...] = _NOT_DYNAMICS)
     return hashlib.sha1(json.dumps(config, sort_keys=True, default=str).encode()).hexdigest()[:16]
 
 
-def _resume_state(run: Run, checkpoint: Checkpoint | None) -> dict | None:
+def _resume_state(run: Run, checkpoint: Checkpoint | None) -> Resume | None:
     """The checkpoint to continue from, if `resume` is set and there is one."""
     if not (run.resume and checkpoint.exists()):
         return None
     state = checkpoint.load()
-    if state["t_s"] > run.duration + 1e-9:
-        raise ConfigError([Violation("duration", run.duration, f"is before the checkpoint's t = {state['t_s']:g} s")])
-    logger.info("resuming from the checkpoint at t = %g s", state["t_s"])
+    if state.t_s > run.duration + 1e-9:
+        raise ConfigError([Violation("duration", run.duration, f"is before the checkpoint's t = {state.t_s:g} s")])
+    logger.info("resuming from the checkpoint at t = %g s", state.t_s)
     return state
 
 
@@ -158,7 +163,7 @@ def run_experiment(
     `policy` sets the initial theta and whether the synapses learn (a frozen policy runs the
     rule with beta = 0).
     """
-    bad = check_compatible(run, task, encoder, synapse, decoder)
+    bad = check_compatible(run, task, encoder, synapse, decoder, network, policy)
     if bad:
         raise ConfigError(bad)
     if run.duration < run.metrics_bin:
@@ -169,11 +174,12 @@ def run_experiment(
     out = Path(out_dir).resolve()  # the standalone library runs with its project as the cwd
     groups = dict(task=task, sensor=sensor, encoder=encoder, decoder=decoder, network=network, synapse=synapse,
                   policy=policy)  # fmt: skip
-    checkpoint = Checkpoint(out / "checkpoint.pkl", _config_key(run, groups)) if run.checkpoint_every else None
-    resume_from = _resume_state(run, checkpoint)  # before anything is built: a bad file fails fast
+    checkpoint = Checkpoint(out / "checkpoint.npz", _config_key(run, groups)) if run.checkpoint_every else None
     task_seed = np.random.SeedSequence(run.seed)
     shared = SharedArrays()
     with contextlib.ExitStack() as stack:
+        stack.enter_context(hold(out))  # one writer per output directory, for the run's whole life
+        resume_from = _resume_state(run, checkpoint)  # before anything is built: a bad file fails fast
         stack.callback(shared.close)
         cache = cache_root(run.cache_dir)
         if run.device == "standalone":
@@ -200,7 +206,7 @@ def run_experiment(
         paths = {"metrics": out / "metrics.parquet", "synapses": out / "synapses.parquet"}
         snapshots = PartedTable(paths["synapses"])
         clear_interrupted_writes(out)  # what a kill left half-written (metrics, checkpoint)
-        snapshots.keep(below=resume_from["loop"]["saved"] if resume_from else 0)  # no stale parts
+        snapshots.keep(below=resume_from.tree["loop"]["saved"] if resume_from else 0)  # no stale parts
 
         def save(metrics, new_snapshots, first):  # atomically, at every bin end: a killed run keeps its bins
             write_table(metrics, paths["metrics"])

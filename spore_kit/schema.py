@@ -66,6 +66,8 @@ def _type_name(hint: object) -> str:
 def is_multiple(value: float, of: float) -> bool:
     """`value` is a whole multiple of `of` (to rounding): intervals on a step grid."""
     ratio = value / of
+    if not math.isfinite(ratio):
+        return False
     return math.isclose(ratio, round(ratio), rel_tol=0, abs_tol=1e-9 * max(1.0, ratio))
 
 

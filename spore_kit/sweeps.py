@@ -18,12 +18,15 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+import pyarrow as pa
+import pyarrow.parquet as pq
 import yaml
 
+from spore_kit.errors import ResultsError
 from spore_kit.rules.weight_map import weights
 from spore_kit.runtime.tables import at_times
 
-__all__ = ["SNAPSHOTS", "JOBS", "conditions", "condition_label", "load_sweep", "load_synapses", "snapshot_times",
+__all__ = ["SNAPSHOTS", "JOBS", "read_parquet", "read_yaml", "conditions", "condition_label", "load_sweep", "load_synapses", "snapshot_times",
            "job_config", "job_choices", "hydra_choices", "full_bins", "job_means", "performance_table",
            "reference_level", "mean_sem", "signed_rank_p", "read_snapshots", "weights_of_theta"]
 
@@ -32,17 +35,45 @@ SNAPSHOTS, JOBS = "snapshots.parquet", "jobs.yaml"
 _NOT_SWEPT = ("job", "t_s", "metric", "value", "seed", "task")
 
 
+def read_parquet(path: str | Path, **kwargs) -> pd.DataFrame:
+    """`pd.read_parquet(path, **kwargs)`, a file that is not a readable table refused naming it.
+
+    Raises:
+        ResultsError: the file is corrupt, truncated or not Parquet.
+    """
+    try:
+        return pd.read_parquet(path, **kwargs)
+    except (pa.ArrowException, OSError, ValueError) as err:
+        if isinstance(err, FileNotFoundError):
+            raise
+        reason = str(err).splitlines()[0] if str(err) else type(err).__name__
+        raise ResultsError(f"{Path(path).resolve()}: not a readable Parquet table ({reason})") from None
+
+
+def read_yaml(path: str | Path):
+    """A YAML file the project wrote (jobs.yaml, Hydra's records), a corrupt one refused naming it.
+
+    Raises:
+        ResultsError: the file is not valid YAML.
+    """
+    try:
+        return yaml.load(Path(path).read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+    except (yaml.YAMLError, UnicodeDecodeError) as err:
+        raise ResultsError(f"{Path(path).resolve()}: not a readable YAML file ({type(err).__name__})") from None
+
+
 def load_sweep(directory: str | Path) -> pd.DataFrame:
     """The tidy table `spore-kit-collect` wrote: job, t_s, metric, value, swept values, task.
 
     Raises:
         FileNotFoundError: naming the absolute path and what makes the table.
+        ResultsError: the table is not readable.
     """
     path = Path(directory) / "sweep.parquet"
     if not path.exists():
         raise FileNotFoundError(f"no collected sweep at {path.resolve()}: run `spore-kit-collect "
                                 f"{Path(directory).resolve()}` after its multirun (results/kaiser2019/reproduce.md)")
-    return pd.read_parquet(path)
+    return read_parquet(path)
 
 
 def conditions(sweep: pd.DataFrame) -> list[str]:
@@ -61,7 +92,7 @@ def condition_label(keys: list[str], values) -> str:
 @functools.lru_cache(maxsize=16)
 def _jobs_file(path: Path, mtime_ns: int) -> dict:
     """A `jobs.yaml`, parsed once per version of the file (a sweep's is megabytes of YAML)."""
-    return yaml.load(path.read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+    return read_yaml(path)
 
 
 def _collected_job(directory: Path, job: int | str) -> dict | None:
@@ -75,7 +106,7 @@ def job_config(directory: str | Path, job: int | str) -> dict:
     entry = _collected_job(Path(directory), job)
     if entry is not None:
         return entry["config"]
-    return yaml.safe_load((Path(directory) / str(job) / ".hydra" / "config.yaml").read_text())
+    return read_yaml(Path(directory) / str(job) / ".hydra" / "config.yaml")
 
 
 def job_choices(directory: str | Path, job: int | str) -> dict[str, str]:
@@ -86,7 +117,7 @@ def job_choices(directory: str | Path, job: int | str) -> dict[str, str]:
 
 def hydra_choices(job_dir: str | Path) -> dict[str, str]:
     """The group options recorded in a job directory's `.hydra/hydra.yaml`."""
-    hydra = yaml.safe_load((Path(job_dir) / ".hydra" / "hydra.yaml").read_text())
+    hydra = read_yaml(Path(job_dir) / ".hydra" / "hydra.yaml")
     return hydra["hydra"]["runtime"]["choices"]
 
 
@@ -94,9 +125,9 @@ def snapshot_times(directory: str | Path, job: int | str) -> list[float]:
     """The sorted times (s) of the job's synapse snapshots that the directory holds."""
     directory = Path(directory)
     if (directory / SNAPSHOTS).exists():
-        table = pd.read_parquet(directory / SNAPSHOTS, columns=["t_s"], filters=[("job", "==", int(job))])
+        table = read_parquet(directory / SNAPSHOTS, columns=["t_s"], filters=[("job", "==", int(job))])
     else:
-        table = pd.read_parquet(directory / str(job) / "synapses.parquet", columns=["t_s"])
+        table = read_parquet(directory / str(job) / "synapses.parquet", columns=["t_s"])
     return sorted(table.t_s.unique())
 
 
@@ -113,13 +144,14 @@ def read_snapshots(directory: str | Path, filters=None, columns: list[str] | Non
     """Rows of a collected `snapshots.parquet` (a Parquet `filters`; the `columns` wanted, job
     among them), with w as float32: stored, or derived from theta by Eq. 8 with each job's w0
     and theta0 (`jobs.yaml`) where the file holds theta only (`spore-kit-collect`)."""
-    import pyarrow.parquet as pq
-
     directory = Path(directory)
-    stored = set(pq.read_schema(directory / SNAPSHOTS).names)
+    try:
+        stored = set(pq.read_schema(directory / SNAPSHOTS).names)
+    except (pa.ArrowException, OSError) as err:
+        raise ResultsError(f"{(directory / SNAPSHOTS).resolve()}: not a readable Parquet table ({err})") from None
     derive = "w" not in stored and (columns is None or "w" in columns)
     read = None if columns is None else [c for c in columns if c in stored] + (["theta"] * (derive and "theta" not in columns))
-    table = pd.read_parquet(directory / SNAPSHOTS, columns=read, filters=filters)
+    table = read_parquet(directory / SNAPSHOTS, columns=read, filters=filters)
     if derive:
         table["w"] = np.float32(0)
         for job, rows in table.groupby("job"):
@@ -142,7 +174,7 @@ def load_synapses(directory: str | Path, sweep: pd.DataFrame, times: list[float]
             table = read_snapshots(directory, filters=at_times(times, job) if times is not None else [job])
             table = table.drop(columns="job").astype({"theta": "float64", "w": "float64"})
         else:
-            table = pd.read_parquet(directory / str(row.job) / "synapses.parquet",
+            table = read_parquet(directory / str(row.job) / "synapses.parquet",
                                     filters=at_times(times) if times is not None else None)  # fmt: skip
         for key, value in zip(keys, row):
             table[key] = value

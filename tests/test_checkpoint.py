@@ -46,13 +46,13 @@ def killed_and_resumed(request, tmp_path_factory):
     args = [*run, "checkpoint_every=10", f"hydra.run.dir={killed}"]
     proc = subprocess.Popen([*CMD, *args], cwd=root, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.monotonic() + 600
-    while not (killed / "checkpoint.pkl").exists() and proc.poll() is None and time.monotonic() < deadline:
+    while not (killed / "checkpoint.npz").exists() and proc.poll() is None and time.monotonic() < deadline:
         time.sleep(0.02)
     time.sleep(0.3)  # into the next chunk: the kill lands anywhere after the first checkpoint
     proc.send_signal(signal.SIGKILL)
     proc.wait()
     assert not (killed / "done.json").exists(), "the run finished before it was killed: lengthen RUN"
-    at_kill = (killed / "checkpoint.pkl").stat().st_size
+    at_kill = (killed / "checkpoint.npz").stat().st_size
     resumed = _spore_kit(*args, "resume=true", cwd=root)
     assert resumed.returncode == 0, resumed.stderr[-2000:]
     return root, killed, at_kill, resumed.stdout + resumed.stderr, run
@@ -74,17 +74,87 @@ def test_resume_after_sigkill_equals_the_uninterrupted_run(killed_and_resumed):
 def test_a_truncated_checkpoint_is_refused_clearly(killed_and_resumed, tmp_path):
     root, killed, _, _, run = killed_and_resumed
     (tmp_path / "run").mkdir()
-    data = (killed / "checkpoint.pkl").read_bytes()
-    (tmp_path / "run" / "checkpoint.pkl").write_bytes(data[: len(data) // 2])
+    data = (killed / "checkpoint.npz").read_bytes()
+    (tmp_path / "run" / "checkpoint.npz").write_bytes(data[: len(data) // 2])
     out = _spore_kit(*run, "checkpoint_every=10", "resume=true", f"hydra.run.dir={tmp_path / 'run'}", cwd=tmp_path)
     assert out.returncode == 2
     assert "is truncated or corrupt" in out.stderr and "delete it to start the run over" in out.stderr
     assert not (tmp_path / "run" / "metrics.parquet").exists()  # refused before simulating
 
 
+def _refused(run, tmp_path, checkpoint: bytes, name="checkpoint.npz"):
+    """spore-kit resuming from `checkpoint` in a new directory: its stderr, after exit 2 and nothing written."""
+    (tmp_path / "run").mkdir(exist_ok=True)
+    (tmp_path / "run" / name).write_bytes(checkpoint)
+    out = _spore_kit(*run, "checkpoint_every=10", "resume=true", f"hydra.run.dir={tmp_path / 'run'}", cwd=tmp_path)
+    assert out.returncode == 2, out.stderr[-2000:]
+    assert not (tmp_path / "run" / "metrics.parquet").exists()  # refused before simulating
+    return out.stderr
+
+
+def _rewritten(path, change) -> bytes:
+    """The checkpoint's npz with `change(arrays, manifest)` applied, written again."""
+    import io
+    import json
+
+    import numpy as np
+
+    with np.load(path, allow_pickle=False) as stored:
+        arrays = {name: stored[name].copy() for name in stored.files}
+    manifest = json.loads(arrays["manifest"].tobytes())
+    change(arrays, manifest)
+    arrays["manifest"] = np.frombuffer(json.dumps(manifest).encode(), np.uint8)
+    out = io.BytesIO()
+    np.savez(out, **arrays)
+    return out.getvalue()
+
+
+def test_a_tampered_checkpoint_is_refused(killed_and_resumed, tmp_path):
+    _, killed, _, _, run = killed_and_resumed
+
+    def tamper(arrays, manifest):
+        name = next(n for n in arrays if n != "manifest" and arrays[n].size > 0 and arrays[n].dtype.kind == "f")
+        arrays[name] = arrays[name] + 1.0
+
+    stderr = _refused(run, tmp_path, _rewritten(killed / "checkpoint.npz", tamper))
+    assert "does not match its checksum (the file was altered)" in stderr and "checkpoint.npz" in stderr
+    assert len([line for line in stderr.splitlines() if line.startswith("spore-kit:")]) == 1
+
+
+def test_a_checkpoint_of_other_versions_is_refused(killed_and_resumed, tmp_path):
+    _, killed, _, _, run = killed_and_resumed
+    stderr = _refused(run, tmp_path, _rewritten(killed / "checkpoint.npz",
+                                                lambda _, manifest: manifest["versions"].update(brian2="2.5.0")))
+    assert "'brian2': '2.5.0'" in stderr and "resume with those versions" in stderr
+
+
+def test_a_foreign_file_and_a_pickle_checkpoint_are_refused_unread(killed_and_resumed, tmp_path):
+    import pickle
+
+    _, _, _, _, run = killed_and_resumed
+    stderr = _refused(run, tmp_path, b"PK\x03\x04 not a zip at all")
+    assert "is truncated or corrupt" in stderr
+    marker = tmp_path / "unpickled"
+    payload = pickle.dumps(_Touch(str(marker)))  # unpickling it would create `marker`
+    legacy = tmp_path / "legacy"
+    legacy.mkdir()
+    stderr = _refused(run, legacy, payload, name="checkpoint.pkl")
+    assert "a pickle checkpoint of an older spore-kit, never loaded" in stderr and not marker.exists()
+
+
+class _Touch:
+    """A pickle that runs code when loaded: it creates a file."""
+
+    def __init__(self, path):
+        self.path = path
+
+    def __reduce__(self):
+        return (open, (self.path, "w"))
+
+
 def test_a_checkpoint_of_another_seed_is_refused(killed_and_resumed, compose_config, tmp_path):
     _, killed, _, _, run = killed_and_resumed
-    shutil.copy(killed / "checkpoint.pkl", tmp_path / "checkpoint.pkl")
+    shutil.copy(killed / "checkpoint.npz", tmp_path / "checkpoint.npz")
     run, groups = compose_config([*(o for o in run if not o.startswith("seed=")), "seed=6", "checkpoint_every=10", "resume=true"])
     with pytest.raises(CheckpointError, match="belongs to another configuration"):
         run_experiment(run, out_dir=tmp_path, **groups)

@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import math
-import pickle
 
 import numpy as np
 import pandas as pd
 import pytest
+
+from spore_kit.runtime.plain_state import decode, encode
 
 from spore_kit.decoders.groups import Groups
 from spore_kit.errors import ConfigError
@@ -70,7 +71,8 @@ def test_the_task_continues_exactly_after_restore():
     rng = np.random.default_rng(0)
     for _ in range(300):
         task.step(rng.integers(0, 3, 2), DT)
-    saved = pickle.loads(pickle.dumps(task.state()))
+    arrays = {}
+    saved = decode(encode(task.state(), arrays), arrays)  # as a checkpoint holds it: plain data
     actions = rng.integers(0, 3, (500, 2))
     first = [task.step(a, DT) for a in actions]
     task.restore(saved)
@@ -104,8 +106,8 @@ def test_groups_decoder_counts_spikes_by_index_modulo_groups():
     spikes[5, 4] = 2
     assert decoder.decode(spikes).tolist() == [4.0, 1.0]
     assert decoder.motors_for(np.array([1.0, 0.25])).tolist() == [1.0, 0.25, 1.0, 0.25, 1.0, 0.25]
-    with pytest.raises(ValueError, match="n_groups=4"):
-        Groups(n_groups=4).build(3, 1e-3, 10)
+    assert [str(v) for v in Groups(n_groups=4).check_motors(3)] == [
+        "network.n_motor=3: must be at least decoder.n_groups=4"]  # refused before anything is built
 
 
 def test_the_composed_task_is_the_showcase(compose_config):

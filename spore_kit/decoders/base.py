@@ -13,7 +13,10 @@ left), "group_counts" (spikes per readout group).
 from __future__ import annotations
 
 import abc
+from collections.abc import Iterator
 from typing import ClassVar
+
+from spore_kit.errors import Violation
 
 __all__ = ["DecoderConfig"]
 
@@ -22,6 +25,10 @@ class DecoderConfig(abc.ABC):
     """A decoder's configuration (see the module docstring)."""
 
     action: ClassVar[str]  # the kind of action it produces
+
+    def check_motors(self, n_motor: int) -> Iterator[Violation]:
+        """Violations of the network's `n_motor` for this decoder (checked before anything runs)."""
+        return iter(())
 
     @abc.abstractmethod
     def build(self, n_motor: int, dt_s: float, steps: int):

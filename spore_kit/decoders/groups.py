@@ -32,9 +32,11 @@ class Groups(Schema, DecoderConfig):
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "n_groups")
 
-    def build(self, n_motor: int, dt_s: float, steps: int) -> "GroupsDecoder":
+    def check_motors(self, n_motor: int) -> Iterator[Violation]:
         if n_motor < self.n_groups:
-            raise ValueError(f"decoder.n_groups={self.n_groups} needs at least as many motor neurons; network.n_motor={n_motor}")
+            yield Violation("network.n_motor", n_motor, f"must be at least decoder.n_groups={self.n_groups}")
+
+    def build(self, n_motor: int, dt_s: float, steps: int) -> "GroupsDecoder":
         return GroupsDecoder(self.n_groups, n_motor)
 
 

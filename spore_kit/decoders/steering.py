@@ -51,6 +51,10 @@ class Steering(Schema, DecoderConfig):
             if len(b) != len(self.commands_deg) - 1 or b != sorted(b):
                 yield Violation(key, b, f"must be {len(self.commands_deg) - 1} increasing values (one fewer than commands_deg)")
 
+    def check_motors(self, n_motor: int) -> Iterator[Violation]:
+        if n_motor < 2 or n_motor % 2:
+            yield Violation("network.n_motor", n_motor, "must be even: the first half steers left, the second right")
+
     def build(self, n_motor: int, dt_s: float, steps: int) -> "SteeringDecoder":
         return SteeringDecoder(self, n_motor, dt_s, steps)
 

@@ -10,10 +10,12 @@ pre-major (pair = pre*n_motor + post), or None for the network's own seeded rand
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Iterator
 from typing import ClassVar
 
 import numpy as np
 
+from spore_kit.errors import Violation
 from spore_kit.schema import Schema
 
 __all__ = ["Policy", "PolicyContext"]
@@ -51,6 +53,10 @@ class Policy(Schema):
     """Base of the policy schemas."""
 
     learns: ClassVar[bool] = True
+
+    def check_task(self, task) -> Iterator[Violation]:
+        """Violations of the task config `task` for this policy (checked before anything runs)."""
+        return iter(())
 
     def theta(self, context: PolicyContext) -> np.ndarray | None:
         """theta (n_pairs, n_parallel), or None: the network's seeded N(mean, std) draw."""

@@ -102,6 +102,9 @@ class File(Policy):
             want = f"{context.n_input} x {context.n_motor} x {context.n_parallel}"
             raise ConfigError([Violation("policy.path", self.path, f"holds {found} synapses; this network has {want}")])
         theta = rows.theta.to_numpy().reshape(shape)
+        if not np.all(np.isfinite(theta)):
+            bad = int(np.count_nonzero(~np.isfinite(theta)))
+            raise ConfigError([Violation("policy.path", self.path, f"holds {bad} theta values that are NaN or infinite")])
         if self.keep < 1.0:
             flat = theta.reshape(-1).copy()
             lesioned = np.argsort(-flat, kind="stable")[round(self.keep * flat.size) :]  # all but the strongest

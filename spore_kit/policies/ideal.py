@@ -17,7 +17,7 @@ import numpy as np
 
 from spore_kit.errors import Violation
 from spore_kit.policies.base import Policy, PolicyContext
-from spore_kit.registry import register
+from spore_kit.registry import name_of, register
 from spore_kit.schema import finite
 
 __all__ = ["Ideal"]
@@ -35,6 +35,10 @@ class Ideal(Policy):
 
     def check(self) -> Iterator[Violation]:
         yield from finite(self, "theta_on", "theta_off")
+
+    def check_task(self, task) -> Iterator[Violation]:
+        if not task.hand_wired:
+            yield Violation("policy", "ideal", f"needs a task with a hand-wired map; task={name_of('task', task)} has none")
 
     def theta(self, context: PolicyContext) -> np.ndarray:
         regions = context.encoder.regions()

@@ -1,4 +1,4 @@
-"""Checkpoints: everything a run needs to continue exactly, in one file written atomically.
+"""Checkpoints: everything a run needs to continue exactly, in one `.npz` file written atomically.
 
 At each checkpoint (on the runtime device a boundary between chunks of `run()`, on the
 standalone device a control callback), the file holds the network's full state including its
@@ -8,15 +8,23 @@ loop's own state (sensor references, decoder and reward filters, metrics and sna
 far). Resuming rebuilds the same run, restores all of it and continues from the checkpoint's
 time; the tables come out identical to an uninterrupted run's.
 
-The file is a pickle: loading it can execute code, so only resume from checkpoints you wrote.
+The file holds only arrays and plain data (`plain_state`), loaded with `allow_pickle=False`,
+and a JSON manifest: the run's config key, the versions of spore-kit, Brian2 and pybullet,
+and a SHA-256 checksum of every array. A truncated, tampered or foreign file is refused
+before anything is simulated; so is a pickle checkpoint (`checkpoint.pkl`) of older versions,
+which is never unpickled.
 """
 
 from __future__ import annotations
 
 import ctypes
+import dataclasses
+import hashlib
+import importlib.metadata
+import json
 import os
-import pickle
 import tempfile
+import zipfile
 from collections.abc import Callable
 from pathlib import Path
 
@@ -25,11 +33,15 @@ import numpy as np
 from brian2.codegen.generators.cython_generator import _BUFFER_SIZE
 
 from spore_kit.errors import Error
+from spore_kit.runtime.plain_state import StateError, decode, encode
 from spore_kit.runtime.tables import replacing
 
-__all__ = ["Checkpoint", "CheckpointError", "bytes_of", "from_bytes", "runtime_state", "restore_runtime"]
+__all__ = ["Checkpoint", "CheckpointError", "LEGACY", "Resume", "bytes_of", "from_bytes", "runtime_state",
+           "restore_runtime", "versions"]
 
-FORMAT = 2  # 2: the network state by device
+FORMAT = 3  # 3: npz of arrays and a JSON manifest (2: a pickle)
+MANIFEST = "manifest"  # the npz member holding the manifest's JSON bytes
+LEGACY = "checkpoint.pkl"  # older versions' pickle checkpoints: refused, never loaded
 
 
 class CheckpointError(Error):
@@ -87,16 +99,29 @@ def from_bytes(blob: bytes, load: Callable[[str], object]) -> None:
 
 
 def runtime_state(net: brian2.Network) -> dict:
-    """The runtime device's network state: Brian2's store, and its random buffers by value."""
-    return {"network": bytes_of(lambda path: net.store("checkpoint", filename=path)), "random_buffers": _random_buffers()}
+    """The runtime device's network state: Brian2's in-memory store (arrays, clocks, numpy's
+    random state), and its random buffers by value."""
+    net.store("checkpoint")
+    return {"network": net._stored_state.pop("checkpoint"), "random_buffers": _random_buffers()}
 
 
 def restore_runtime(net: brian2.Network, state: dict) -> None:
     """Put `net` (built like the checkpointed run) into `runtime_state`'s state."""
     device = brian2.get_device()
     previous = {kind: int(getattr(device, f"{kind}_buffer")[0]) for kind in _KINDS}
-    from_bytes(state["network"], lambda path: net.restore("checkpoint", filename=path, restore_random_state=True))
+    net._stored_state["checkpoint"] = state["network"]
+    net.restore("checkpoint", restore_random_state=True)
+    del net._stored_state["checkpoint"]
     _restore_random_buffers(state["random_buffers"], previous)
+
+
+def versions() -> dict[str, str]:
+    """The versions a checkpoint must be resumed with (they decide the generated code and the physics)."""
+    return {name: importlib.metadata.version(name) for name in ("spore-kit", "brian2", "pybullet")}
+
+
+def _checksum(array: np.ndarray) -> str:
+    return hashlib.sha256(np.ascontiguousarray(array).view(np.uint8).reshape(-1).data).hexdigest()
 
 
 class Checkpoint:
@@ -109,33 +134,70 @@ class Checkpoint:
     def save(self, network: dict, loop) -> None:
         """Write the `network` state (`runtime_state`, or `LibraryState.save` on the standalone
         device) and the closed `loop`'s, taken before the control step at `loop.time_s`."""
-        state = {"format": FORMAT, "key": self.key, "t_s": loop.time_s, "network": network, "loop": loop.state()}
+        arrays: dict[str, np.ndarray] = {}
+        tree = encode({"network": network, "loop": loop.state()}, arrays)
+        manifest = {"format": FORMAT, "key": self.key, "t_s": loop.time_s, "versions": versions(),
+                    "arrays": {name: _checksum(a) for name, a in arrays.items()}, "state": tree}
+        arrays[MANIFEST] = np.frombuffer(json.dumps(manifest).encode(), np.uint8)
         with replacing(self.path) as tmp, open(tmp, "wb") as f:
-            pickle.dump(state, f, protocol=pickle.HIGHEST_PROTOCOL)
+            np.savez(f, **arrays)
 
     def exists(self) -> bool:
-        return self.path.exists()
+        return self.path.exists() or (self.path.parent / LEGACY).exists()
 
-    def load(self) -> dict:
-        """The checkpoint's contents, checked.
+    def _refuse(self, reason: str, path: Path | None = None) -> CheckpointError:
+        return CheckpointError(f"checkpoint {path or self.path}: {reason}")
+
+    def load(self) -> "Resume":
+        """The checkpoint, checked before anything is built (`Resume.decode` restores it).
 
         Raises:
-            CheckpointError: the file is truncated or corrupt, or from another configuration.
+            CheckpointError: a pickle checkpoint; a truncated, corrupt or tampered file; another
+                configuration or other versions of spore-kit, Brian2 or pybullet.
+        """
+        legacy = self.path.parent / LEGACY
+        if legacy.exists():
+            raise self._refuse("is a pickle checkpoint of an older spore-kit, never loaded (unpickling can run code); "
+                               "delete it to start the run over", legacy)
+        try:
+            with np.load(self.path, allow_pickle=False) as stored:
+                arrays = {name: stored[name] for name in stored.files}
+            manifest = json.loads(arrays.pop(MANIFEST).tobytes())
+        except (OSError, EOFError, ValueError, KeyError, zipfile.BadZipFile) as err:
+            raise self._refuse(f"is truncated or corrupt ({type(err).__name__}: {err}); delete it to start the run over") from err
+        if not isinstance(manifest, dict) or manifest.get("format") != FORMAT:
+            raise self._refuse(f"is not a spore-kit checkpoint of format {FORMAT}")
+        if manifest["key"] != self.key:
+            raise self._refuse("belongs to another configuration (seed or parameters differ); "
+                               "resume with the same config, or use a new output directory")
+        if manifest.get("versions") != versions():
+            raise self._refuse(f"was written by {manifest.get('versions')}, this is {versions()}; resume with those versions")
+        listed = manifest.get("arrays", {})
+        for name in sorted(set(listed) ^ set(arrays)):
+            raise self._refuse(f"array {name!r} is {'missing' if name in listed else 'not in its manifest'}")
+        for name, array in arrays.items():
+            if _checksum(array) != listed[name]:
+                raise self._refuse(f"array {name!r} does not match its checksum (the file was altered)")
+        return Resume(self.path, float(manifest["t_s"]), manifest["state"], arrays)
+
+
+@dataclasses.dataclass(frozen=True)
+class Resume:
+    """A checked checkpoint: its time, and its state to restore into the resumed run."""
+
+    path: Path
+    t_s: float
+    tree: dict
+    arrays: dict[str, np.ndarray]
+
+    def decode(self, loop) -> dict:
+        """{"network": ..., "loop": ...}, the loop's objects and generators restored into those of
+        `loop` (the resumed run's, built the same way).
+
+        Raises:
+            CheckpointError: the state does not fit this run.
         """
         try:
-            with open(self.path, "rb") as f:
-                state = pickle.load(f)
-        except (EOFError, pickle.UnpicklingError, ValueError, TypeError, AttributeError, ImportError) as err:
-            raise CheckpointError(
-                f"checkpoint {self.path} is truncated or corrupt ({type(err).__name__}: {err}); "
-                "delete it to start the run over"
-            ) from err
-        if not isinstance(state, dict) or state.get("format") != FORMAT:
-            raise CheckpointError(f"checkpoint {self.path} is not a spore-kit checkpoint of format {FORMAT}")
-        if state["key"] != self.key:
-            raise CheckpointError(
-                f"checkpoint {self.path} belongs to another configuration (seed or parameters differ); "
-                "resume with the same config, or use a new output directory"
-            )
-        return state
-
+            return decode(self.tree, self.arrays, {"loop": loop.state()})
+        except (StateError, KeyError, TypeError, ValueError) as err:
+            raise CheckpointError(f"checkpoint {self.path}: its state does not fit this run ({err})") from err

@@ -16,25 +16,34 @@ from pathlib import Path
 
 import pandas as pd
 
+from spore_kit.errors import WriteError
+
 __all__ = ["PartedTable", "write_table", "write_text", "replacing", "at_times", "clear_interrupted_writes"]
 
 
 @contextlib.contextmanager
 def replacing(path: str | os.PathLike) -> Iterator[str]:
     """A temp file next to `path` (same file system) to write in the block; renamed onto `path`
-    when the block succeeds, removed when it fails. Permissions are a plain open()'s."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    umask = os.umask(0)
-    os.umask(umask)
-    os.fchmod(fd, 0o666 & ~umask)  # mkstemp makes it private
-    os.close(fd)
+    when the block succeeds, removed when it fails. Permissions are a plain open()'s.
+
+    Raises:
+        WriteError: the file system refused the write (full, a size limit, read-only), naming `path`.
+    """
+    path, tmp = Path(path), None
     try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.fchmod(fd, 0o666 & ~umask)  # mkstemp makes it private
+        os.close(fd)
         yield tmp
         os.replace(tmp, path)
+    except OSError as err:
+        reason = err.strerror or (os.strerror(err.errno) if err.errno else str(err).splitlines()[0])
+        raise WriteError(f"cannot write {path}: {reason}") from err
     finally:
-        if os.path.exists(tmp):
+        if tmp is not None and os.path.exists(tmp):
             os.unlink(tmp)
 
 

@@ -52,6 +52,7 @@ class TaskConfig(abc.ABC):
     # (level, window_s): the run has learned at the end of the first window of window_s (0: one
     # bin) whose mean `performance` reaches level (spore_kit.learning_speed); None: no criterion
     criterion: ClassVar[tuple[float, float] | None] = None
+    hand_wired: ClassVar[bool] = True  # its task has a hand-wired map (`desired_action`) for policy=ideal
 
     @abc.abstractmethod
     def build(self) -> "Task":
@@ -78,7 +79,8 @@ class Task(abc.ABC):
 
     @abc.abstractmethod
     def state(self) -> dict:
-        """Everything needed to continue exactly (simulator state, generator), picklable."""
+        """Everything needed to continue exactly (simulator state, generator), as plain data:
+        arrays, scalars, strings, bytes, numpy generators, lists and dicts (`runtime.plain_state`)."""
 
     @abc.abstractmethod
     def restore(self, state: dict) -> None:

@@ -46,6 +46,7 @@ class PatternMatching(Schema, TaskConfig):
 
     performance: ClassVar[str] = "reward_mean"  # the raw task reward, mean per bin
     action: ClassVar[str] = "group_counts"  # what step() takes (decoders/base.py)
+    hand_wired: ClassVar[bool] = False  # the patterns are drawn at reset: no map before the run
 
     n_inputs: int = 50  # input neurons (a 1 x n_inputs frame of rates)
     n_patterns: int = 2  # rate patterns, one readout group each
