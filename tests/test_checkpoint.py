@@ -1,5 +1,7 @@
-"""Checkpoints on both devices: SIGKILL at a checkpoint's heels, then `resume=true` in a new
-process, gives the uninterrupted run's tables bit for bit; bad checkpoints fail early and clearly."""
+"""Checkpoints on the runtime device (the default device's: test_faults.py): SIGKILL at a
+checkpoint's heels, then `resume=true` in a new process, gives the uninterrupted run's tables
+bit for bit; bad checkpoints (truncated, altered, foreign, of other versions or another seed,
+an older pickle) are refused early, in one line, unread."""
 
 from __future__ import annotations
 
@@ -29,9 +31,9 @@ def _tables(directory):
     return [pd.read_parquet(directory / name) for name in ("metrics.parquet", "synapses.parquet")]
 
 
-# the default job on the default device; the runtime device on lane following, whose network
-# compiles into 18 Cython modules where reaching's needs 46
-DEVICE_TASK = (("runtime", "lane_following"), ("standalone", "reaching"))
+# the runtime device on lane following, whose network compiles into 18 Cython modules where
+# reaching's needs 46; the default device is killed at random moments in test_faults.py
+DEVICE_TASK = (("runtime", "lane_following"),)
 
 
 @pytest.fixture(scope="module", params=[pytest.param(d, marks=pytest.mark.slow, id=d[0]) for d in DEVICE_TASK])

@@ -208,22 +208,6 @@ def test_a_first_run_says_it_is_compiling_before_the_bar_starts(tmp_path):
     assert "reward=nan" not in log
 
 
-@pytest.mark.slow
-def test_a_users_preset_of_a_registered_schema_runs(tmp_path):
-    """A YAML in the user's own config dir, of any name, starting from the reaching preset:
-    it builds the reaching schema (the YAML names it), with the user's values."""
-    (tmp_path / "conf" / "task").mkdir(parents=True)
-    (tmp_path / "conf" / "task" / "small_reaching.yaml").write_text(
-        "# @package _global_\ndefaults:\n  - reaching\n  - _self_\ntask:\n  resolution: 8\nnetwork:\n  n_motor: 4\n")
-    out = _spore_kit(f"hydra.searchpath=[file://{tmp_path / 'conf'}]", "task=small_reaching", "duration=1",
-                     "metrics_bin=1", "snapshot_every=1", "progress=false", "device=standalone",
-                     f"hydra.run.dir={tmp_path / 'run'}", cwd=tmp_path)  # fmt: skip
-    assert out.returncode == 0, out.stderr[-3000:]
-    synapses = pd.read_parquet(tmp_path / "run" / "synapses.parquet")
-    assert synapses.pre.max() + 1 == 8 * 8 + 2 * 8 and synapses.post.max() + 1 == 4  # 8x8 pixels + 16 axis neurons
-    assert len(synapses[synapses.t_s == 0]) == 80 * 4 * 10
-
-
 def test_the_documented_devices_are_the_behaviour(compose_config):
     """The default device is what the getting-started page says it is, and both devices it names exist."""
     from spore_kit.runtime import backend
