@@ -13,7 +13,7 @@ With --run, the paper's experiments (conf/experiment/kaiser2019/) run first into
 (`random/` and `presets/`), each a `spore-kit -m +experiment=...` sweep with the OVERRIDES
 given (the launcher: hydra/launcher=joblib, the default where installed, or slurm); jobs
 already done there are skipped, so an interrupted reproduction resumes. --quick runs 2 seeds
-for 1 h each and leaves out the 13 h run: the whole pipeline in minutes.
+for 30 min each and leaves out the 13 h run: the whole pipeline in minutes.
 """
 
 from __future__ import annotations
@@ -43,7 +43,7 @@ EXPERIMENTS = [
     ("kaiser2019/lane_annealing", f"{HEADLINE}/lane_following"),
     ("kaiser2019/reaching_prior_13h", f"{HEADLINE}/reaching_13h"),
 ]
-QUICK = ["seed=0,1", "duration=3600"]  # and no 13 h run
+QUICK = ["seed=0,1", "duration=1800"]  # and no 13 h run: every stage of the pipeline in minutes
 
 
 def _launcher(overrides: list[str]) -> list[str]:
@@ -134,7 +134,7 @@ def main(argv: list[str] | None = None) -> int:
                                  epilog="e.g. spore-kit-reproduce my_reproduction --run --quick")
     ap.add_argument("results", help="a folder of collected sweeps, e.g. results/kaiser2019 (with --run: made)")
     ap.add_argument("--run", action="store_true", help="run the paper's experiments into RESULTS first")
-    ap.add_argument("--quick", action="store_true", help="with --run: 2 seeds x 1 h, no 13 h run (minutes)")
+    ap.add_argument("--quick", action="store_true", help="with --run: 2 seeds x 30 min, no 13 h run (minutes)")
     ap.add_argument("overrides", nargs="*", metavar="OVERRIDE",
                     help="with --run: passed to every sweep, e.g. hydra/launcher=slurm or seed=0,1,2")
     args = ap.parse_intermixed_args(argv)  # OVERRIDEs after the flags too

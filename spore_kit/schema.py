@@ -33,7 +33,10 @@ def _type_ok(value: object, hint: object) -> bool:
         return isinstance(value, int) and not isinstance(value, bool)
     if hint in (bool, str):
         return isinstance(value, hint)
-    return True  # containers and nested schemas check themselves
+    if hint is list or typing.get_origin(hint) is list:
+        args = typing.get_args(hint)
+        return isinstance(value, (list, tuple)) and all(_type_ok(v, args[0]) for v in value) if args else isinstance(value, (list, tuple))
+    return True  # nested schemas check themselves
 
 
 @dataclasses.dataclass(frozen=True)

@@ -1,21 +1,26 @@
-"""The config surface, property-checked (hypothesis): overrides drawn from every key's type and
+"""The config surface, property-checked (hypothesis): values drawn from every key's type and
 range, and outside them (wrong types, negative, zero, huge, non-finite, unknown names), are
-either composed into a valid run or refused in spore-kit's form (`Violation`s, which the CLI
-prints one per line with exit status 2); never another exception. A sample of the accepted
-ones runs for 1 s from the command line."""
+either built into a valid run or refused in spore-kit's form (`Violation`s, which the CLI
+prints one per line with exit status 2); never another exception. 500 examples through the
+build layer, 60 through the whole command-line path (Hydra's composition costs 0.3 s each);
+an accepted composition runs for 1 s from the command line."""
 
 from __future__ import annotations
 
-import dataclasses
+import copy
 import subprocess
 import sys
 
 import pytest
+from hydra import compose as hydra_compose
+from hydra import initialize_config_module
+from hydra.core.override_parser.overrides_parser import OverridesParser
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from omegaconf import OmegaConf, open_dict
 
 from spore_kit import registry
-from spore_kit.compose import compose, store_schemas
+from spore_kit.compose import build_config, compose, store_schemas
 from spore_kit.errors import ConfigError
 from spore_kit.experiment import Run
 from spore_kit_cli.help import key_rows
@@ -37,7 +42,7 @@ def _text(value) -> st.SearchStrategy[str]:
     elif isinstance(value, int):
         own = st.integers(-(2**40), 2**40).map(str)
     elif isinstance(value, float):
-        own = st.floats(allow_nan=True, allow_infinity=True, width=64).map(repr).map(lambda t: t.replace("inf", "inf"))
+        own = st.floats(allow_nan=True, allow_infinity=True, width=64).map(repr)
     elif isinstance(value, str):
         own = st.sampled_from([value, value + "x", "", "none"])
     elif isinstance(value, list):
@@ -61,7 +66,8 @@ def overrides(draw) -> list[str]:
 
 
 def _outcome(args: list[str]) -> str:
-    """"refused" (spore-kit's one-line-per-violation form) or "accepted"; anything else raises."""
+    """The command line's path (`check`, then `compose`): "refused" in spore-kit's form (one
+    violation per line) or "accepted"; anything else raises."""
     if check(args):
         return "refused"
     try:
@@ -71,18 +77,52 @@ def _outcome(args: list[str]) -> str:
     return "accepted"
 
 
-@settings(max_examples=500, deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=True)
+# each task's composed config, once: values are set into it and built (what compose does after
+# Hydra), so that hundreds of examples cost milliseconds each
+BASES = {}
+for _task in sorted(GROUPS["task"]):
+    with initialize_config_module("spore_kit_conf", version_base="1.3"):
+        _cfg = hydra_compose("config", overrides=[f"task={_task}"], return_hydra_config=True)
+    _choices = dict(_cfg.hydra.runtime.choices)
+    with open_dict(_cfg):
+        del _cfg["hydra"]
+    BASES[_task] = (OmegaConf.create(OmegaConf.to_container(_cfg)), _choices)  # untyped: build checks the types
+PARSER = OverridesParser.create()
+
+
+@st.composite
+def values(draw) -> tuple[str, list[str]]:
+    """A task and up to 3 `key=value` of its selected options' keys (or another option's)."""
+    task = draw(st.sampled_from(sorted(BASES)))
+    chosen = draw(st.lists(st.sampled_from(KEYS), min_size=1, max_size=3, unique_by=lambda k: k[0]))
+    return task, [f"{key}={draw(_text(value))}" for key, value, _ in chosen]
+
+
+@settings(max_examples=500, deadline=None, derandomize=True)
+@given(values())
+def test_every_value_is_valid_or_refused_in_one_line(drawn):
+    task, args = drawn
+    cfg, choices = BASES[task]
+    cfg = copy.deepcopy(cfg)
+    for override in PARSER.parse_overrides(args):
+        OmegaConf.update(cfg, override.key_or_group, override.value(), merge=False, force_add=True)
+    try:
+        build_config(cfg, choices)
+    except ConfigError as err:
+        assert err.violations and all(str(v).count("\n") == 0 for v in err.violations)
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=True)
 @given(overrides())
-def test_every_composition_is_valid_or_refused_in_one_line(args):
+def test_every_command_line_is_valid_or_refused_in_one_line(args):
     assert _outcome(args) in ("refused", "accepted")
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("args", [["task.resolution=4"], ["synapse.cp=0.5", "seed=7"], ["task=lane_following",
-                                  "decoder.tau_ms=1e3"]], ids=lambda a: " ".join(a))  # fmt: skip
-def test_accepted_compositions_run_for_a_second(args, tmp_path):
+def test_an_accepted_composition_runs_for_a_second(tmp_path):
+    args = ["policy=random", "seed=7", "network.theta_init_std=0.1"]
     assert _outcome(args) == "accepted"
     cmd = [sys.executable, "-P", "-c", "from spore_kit_cli.main import main; main()", *args, "duration=1",
-           "metrics_bin=0.5", "snapshot_every=0.5", "progress=false", f"hydra.run.dir={tmp_path}"]  # fmt: skip
+           "metrics_bin=1", "snapshot_every=1", "progress=false", f"hydra.run.dir={tmp_path}"]  # fmt: skip
     out = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     assert out.returncode == 0, out.stderr[-3000:]

@@ -3,6 +3,8 @@ formulation, on real frames of both tasks: the same events and counts, bit for b
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
@@ -28,6 +30,12 @@ def numpy_log_events(ref: np.ndarray, prev: np.ndarray, level: np.ndarray, c: fl
     return pixels, sign.astype(np.int8), t0_s + frac * (t1_s - t0_s)
 
 
+def _libm_log(x: np.ndarray) -> np.ndarray:
+    """ln x per element with the C library's `log`, the kernel's (numpy's SIMD log may differ by
+    an ulp on some CPUs, e.g. with AVX-512), so that the comparison below is exact anywhere."""
+    return np.fromiter(map(math.log, x.tolist()), np.float64, x.size)
+
+
 def numpy_counts(events: Events, t0_s: float, dt_s: float, steps: int, neurons_of_pixel: np.ndarray, width: int):
     """Spike counts in numpy: every neuron of an event's pixel, at the step of its time."""
     step = np.minimum(((events.t_s - t0_s) / dt_s + 1e-9).astype(np.int64), steps - 1)
@@ -51,13 +59,13 @@ def test_kernels_equal_their_numpy_formulation_on_real_frames(task):
         camera.reset(first)
         coder = groups["encoder"].build(env.frame_shape)
         steps, dt_s, c = int(run.control_dt / run.dt), run.dt * 1e-3, groups["sensor"].contrast_threshold
-        ref = prev = np.log(first.astype(np.float64) + groups["sensor"].log_eps).reshape(-1)
+        ref = prev = _libm_log(first.astype(np.float64).reshape(-1) + groups["sensor"].log_eps)
         ref, counts, n_events, multi = ref.copy(), np.zeros((steps, coder.n_neurons), np.int32), 0, 0
         for k in range(400):
             t0 = k * run.control_dt * 1e-3
             frame = env.step(_action(task, k), run.control_dt * 1e-3).frame
             events = camera.events(frame, t0, t0 + run.control_dt * 1e-3)
-            level = np.log(frame.astype(np.float64) + groups["sensor"].log_eps).reshape(-1)
+            level = _libm_log(frame.astype(np.float64).reshape(-1) + groups["sensor"].log_eps)
             pixels, sign, t_s = numpy_log_events(ref, prev, level, c, t0, t0 + run.control_dt * 1e-3)
             prev = level
             assert np.array_equal(events.y * frame.shape[1] + events.x, pixels)

@@ -38,9 +38,9 @@ class Steering(Schema, DecoderConfig):
 
     tau_ms: float = 100.0  # ms, low-pass time constant of the motor activities a_L, a_R
     mode: str = "difference"  # r = a_L - a_R (Hz), or the ratio (a_L - a_R)/(a_L + a_R)
-    boundaries: list = dataclasses.field(default_factory=lambda: [-10.0, -2.5, 2.5, 10.0])  # Hz, decision boundaries of r (difference mode; the paper's)
-    ratio_boundaries: list = dataclasses.field(default_factory=lambda: [-0.5, -0.1, 0.1, 0.5])  # decision boundaries of r in ratio mode
-    commands_deg: list = dataclasses.field(default_factory=lambda: [-30.0, -15.0, 0.0, 15.0, 30.0])  # degrees, steering per interval of r (positive: left)
+    boundaries: list[float] = dataclasses.field(default_factory=lambda: [-10.0, -2.5, 2.5, 10.0])  # Hz, decision boundaries of r (difference mode; the paper's)
+    ratio_boundaries: list[float] = dataclasses.field(default_factory=lambda: [-0.5, -0.1, 0.1, 0.5])  # decision boundaries of r in ratio mode
+    commands_deg: list[float] = dataclasses.field(default_factory=lambda: [-30.0, -15.0, 0.0, 15.0, 30.0])  # degrees, steering per interval of r (positive: left)
 
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "tau_ms")

@@ -18,6 +18,7 @@ brighter) or -1 (OFF). The first frame only sets the reference; a still scene gi
 from __future__ import annotations
 
 import dataclasses
+import math
 from collections.abc import Iterator
 
 import numpy as np
@@ -63,8 +64,9 @@ class EventCamera(Sensor):
         self.previous: np.ndarray | None = None
 
     def _level(self, frame: np.ndarray) -> np.ndarray:
-        if self.cfg.model == "log":
-            return np.log(frame.astype(np.float64) + self.cfg.log_eps)
+        if self.cfg.model == "log":  # the C library's log, the kernel's (numpy's SIMD log differs by ulps on some CPUs)
+            shifted = (np.asarray(frame, np.float64) + self.cfg.log_eps).reshape(-1)
+            return np.fromiter(map(math.log, shifted.tolist()), np.float64, shifted.size).reshape(np.shape(frame))
         return np.clip(np.rint(frame), 0, 255).astype(np.int16)  # uint8 image, signed to subtract
 
     def reset(self, frame: np.ndarray, rng: np.random.Generator | None = None) -> None:
