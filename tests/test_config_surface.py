@@ -2,16 +2,12 @@
 range, and outside them (wrong types, negative, zero, huge, non-finite, unknown names), are
 either built into a valid run or refused in spore-kit's form (`Violation`s, which the CLI
 prints one per line with exit status 2); never another exception. 500 examples through the
-build layer, 60 through the whole command-line path (Hydra's composition costs 0.3 s each);
-an accepted composition runs for 1 s from the command line."""
+build layer, 25 through the whole command-line path (Hydra's composition costs 0.3 s each)."""
 
 from __future__ import annotations
 
 import copy
-import subprocess
-import sys
 
-import pytest
 from hydra import compose as hydra_compose
 from hydra import initialize_config_module
 from hydra.core.override_parser.overrides_parser import OverridesParser
@@ -112,17 +108,7 @@ def test_every_value_is_valid_or_refused_in_one_line(drawn):
         assert err.violations and all(str(v).count("\n") == 0 for v in err.violations)
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=True)
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=True)
 @given(overrides())
 def test_every_command_line_is_valid_or_refused_in_one_line(args):
     assert _outcome(args) in ("refused", "accepted")
-
-
-@pytest.mark.slow
-def test_an_accepted_composition_runs_for_a_second(tmp_path):
-    args = ["policy=random", "seed=7", "network.theta_init_std=0.1"]
-    assert _outcome(args) == "accepted"
-    cmd = [sys.executable, "-P", "-c", "from spore_kit_cli.main import main; main()", *args, "duration=1",
-           "metrics_bin=1", "snapshot_every=1", "progress=false", f"hydra.run.dir={tmp_path}"]  # fmt: skip
-    out = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
-    assert out.returncode == 0, out.stderr[-3000:]

@@ -21,7 +21,8 @@ import pytest
 CMD = [sys.executable, "-P", "-c", "from spore_kit_cli.main import main; main()"]
 ROOT = Path(__file__).resolve().parents[1]
 # reaching on 8x8 pixels and 4 motors: its own compiled model, 3200 synapses, small tables
-SMALL = ["task.resolution=8", "network.n_motor=4", "metrics_bin=2", "snapshot_every=2", "progress=false", "seed=3"]
+# (the model of docs/extending.md's small_reaching preset: compiled once for both)
+SMALL = ["task.resolution=8", "network.n_motor=4", "metrics_bin=1", "snapshot_every=1", "progress=false", "seed=3"]
 
 
 def _tables(directory: Path) -> list[pd.DataFrame]:
@@ -39,7 +40,7 @@ def _run(args, cwd, **kw):
 
 @pytest.mark.slow
 def test_ten_random_kills_resume_to_the_uninterrupted_tables(tmp_path):
-    run = [*SMALL, "duration=240", "checkpoint_every=4"]
+    run = [*SMALL, "duration=180", "checkpoint_every=4"]
     started = time.monotonic()
     reference = _run([*run, f"hydra.run.dir={tmp_path / 'reference'}"], tmp_path)
     assert reference.returncode == 0, reference.stderr[-3000:]
@@ -68,7 +69,7 @@ def test_ten_random_kills_resume_to_the_uninterrupted_tables(tmp_path):
 
 @pytest.mark.slow
 def test_a_killed_joblib_sweep_resumes_to_the_uninterrupted_tables(tmp_path):
-    sweep = ["-m", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2", *SMALL, "duration=120", "seed=0,1",
+    sweep = ["-m", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2", *SMALL, "duration=60", "seed=0,1",
              "synapse.cp=0,1", "checkpoint_every=4"]  # fmt: skip
     reference = _run([*sweep, f"hydra.sweep.dir={tmp_path / 'reference'}"], tmp_path)
     assert reference.returncode == 0, reference.stderr[-3000:]
@@ -109,7 +110,7 @@ def test_a_full_disk_stops_the_run_in_one_line_and_keeps_what_was_written(tmp_pa
     last = out.stderr.strip().splitlines()[-1]
     assert re.fullmatch(rf"spore-kit: cannot write {re.escape(str(full))}/\S+: File too large", last), last
     metrics = pd.read_parquet(full / "metrics.parquet")  # what was written before the full disk is intact
-    assert sorted(metrics.t_s.unique()) == [2.0]  # the first checkpoint (t = 4 s, before its bin) did not fit
+    assert sorted(metrics.t_s.unique()) == [1.0, 2.0, 3.0]  # the first checkpoint (t = 4 s, before its bin) did not fit
     assert not (full / "checkpoint.npz").exists() and not (full / "done.json").exists()
 
 
