@@ -27,8 +27,9 @@ from pathlib import Path
 
 from matplotlib.figure import Figure
 
-from spore_kit import learning_speed, plots, registry
-from spore_kit.reproduction import ARMS, HEADLINE, KAISER2019, arms, compare, markdown, overview, speeds, sweeps_in
+from spore_kit import learning_speed, plots
+from spore_kit.reproduction import (ARMS, HEADLINE, KAISER2019, arms, compare, markdown, overview, speeds, sweeps_in,
+                                    task_class)
 from spore_kit.sweeps import load_sweep, reference_level
 from spore_kit_cli.refuse import refusing
 from spore_kit_cli.report import _save, report
@@ -77,11 +78,10 @@ def headline(results: Path) -> Path | None:
     tasks = [t for t in ("reaching", "lane_following") if (results / HEADLINE / t / "sweep.parquet").exists()]
     if not tasks:
         return None
-    registry.import_all()
     reference = load_sweep(results / REFERENCE) if (results / REFERENCE / "sweep.parquet").exists() else None
     fig = Figure(figsize=(6.5 * len(tasks), 4.2))
     for ax, task in zip(fig.subplots(1, len(tasks), squeeze=False)[0], tasks):
-        cfg = registry.lookup("task", task)
+        cfg = task_class(task)
         metric, episodes = cfg.performance, cfg.per_episode.get(cfg.performance)
         sweep = load_sweep(results / HEADLINE / task)
         (plots.seed_curves if episodes else plots.learning_curves)(ax, sweep, metric)

@@ -28,7 +28,7 @@ from spore_kit.sweeps import SNAPSHOTS, job_means, load_sweep, mean_sem, read_sn
 from spore_kit.runtime.tables import at_times
 
 __all__ = ["PaperNumber", "KAISER2019", "Speed", "SPEEDS", "ARMS", "HEADLINE", "sweeps_in", "arms", "measure",
-           "compare", "speeds", "markdown", "overview"]
+           "compare", "task_class", "speeds", "markdown", "overview"]
 
 HOUR = 3600.0
 
@@ -171,14 +171,15 @@ def _condition_rows(sweep: pd.DataFrame, task: str, condition: dict) -> pd.DataF
     return rows
 
 
-def _task_class(task: str) -> type:
+def task_class(task: str) -> type:
+    """The registered config class of task `task` (its performance metric, per-episode metrics, criterion)."""
     registry.import_all()
     return registry.lookup("task", task)
 
 
 def _per_episode(task: str) -> dict[str, str]:
     """The task class's per-episode metrics (`TaskConfig.per_episode`)."""
-    return _task_class(task).per_episode
+    return task_class(task).per_episode
 
 
 # the headline arm: exactly what the task presets run (spore-kit-reproduce --run)
@@ -276,7 +277,7 @@ def speeds(results: str | Path, conditions: list[Speed] = SPEEDS, shared: str | 
         path = _sweep_path(results, speed.sweep, _shared(results, shared))
         if path not in sweeps:  # each sweep read once
             sweeps[path] = load_sweep(path) if (path / "sweep.parquet").exists() else None
-        task = _task_class(speed.task)
+        task = task_class(speed.task)
         cells = {"met": "no data", "median_h": "", "kept": "", "per_seed_h": ""}
         if sweeps[path] is not None:
             picked = _condition_rows(sweeps[path], speed.task, speed.condition)

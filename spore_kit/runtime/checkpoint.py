@@ -173,7 +173,9 @@ class Checkpoint:
         if manifest.get("versions") != versions():
             raise self._refuse(f"was written by {manifest.get('versions')}, this is {versions()}; resume with those versions")
         listed = manifest.get("arrays", {})
-        for name in sorted(set(listed) ^ set(arrays)):
+        unmatched = sorted(set(listed) ^ set(arrays))
+        if unmatched:
+            name = unmatched[0]
             raise self._refuse(f"array {name!r} is {'missing' if name in listed else 'not in its manifest'}")
         for name, array in arrays.items():
             if _checksum(array) != listed[name]:
