@@ -12,6 +12,7 @@ nav:
       - Overview: reproducing.md
       - The comparison, every arm: reproducing/comparison.md
   - Sweeps and clusters: sweeps.md
+  - Gymnasium: gymnasium.md
   - Extending: extending.md
   - Performance: performance.md
   - Troubleshooting: troubleshooting.md

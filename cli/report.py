@@ -13,7 +13,9 @@ and condition, the performance metric averaged over each job's bins (a per-episo
 as time on lane: over its episodes, `sweeps.job_means`), mean +- s.e.m. over jobs (the baseline
 table of `policy=random,ideal` sweeps); `learning_speed.md`: per task and condition, when each
 seed first met the task's criterion and whether its last hour keeps it
-(`spore_kit.learning_speed`). Written into DIR/report/.
+(`spore_kit.learning_speed`); `against_random.md`, for a sweep of `policy` with `random`: each
+condition minus the random policy of the same seed, over the whole run and its last quarter,
+with the one-sided signed-rank p (`sweeps.against_random`). Written into DIR/report/.
 """
 
 from __future__ import annotations
@@ -29,7 +31,7 @@ from PIL import Image
 
 from spore_kit import learning_speed, plots, registry
 from spore_kit.compose import schema_name
-from spore_kit.sweeps import (conditions, job_choices, job_config, load_sweep, load_synapses, performance_table,
+from spore_kit.sweeps import (against_random, conditions, job_choices, job_config, load_sweep, load_synapses, performance_table,
                               reference_level, snapshot_times)
 from spore_kit_cli.collect import collect_into
 from spore_kit_cli.refuse import refusing
@@ -141,6 +143,12 @@ def report(directory: str | Path, reference: str | Path | None = None) -> list[P
     (out / "performance.md").write_text(_markdown(table))
     print(_markdown(table), end="")
     written += [out / "performance.csv", out / "performance.md"]
+    paired = against_random(sweep, {t: c.performance for t, c in tasks.items()},
+                            {t: c.per_episode.get(c.performance) for t, c in tasks.items()})
+    if not paired.empty:
+        (out / "against_random.md").write_text(_paired_markdown(paired))
+        print(_paired_markdown(paired), end="")
+        written.append(out / "against_random.md")
     speed = _speeds(sweep, tasks)
     if speed:
         (out / "learning_speed.md").write_text(speed)
@@ -171,6 +179,16 @@ def _markdown(table: pd.DataFrame) -> str:
         # a key one of the joined sweeps did not set is that sweep's preset value
         cells = ["default" if pd.isna(d[k]) else str(d[k]) for k in keys]
         lines.append("| " + " | ".join(cells + [f"{d['mean']:.3g} +- {d['sem']:.2g}", str(d["n"]), d["per_job"]]) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def _paired_markdown(table: pd.DataFrame) -> str:
+    """The seed-paired comparison with the random policy as Markdown."""
+    lines = ["| task | condition | metric | pairs | minus random, whole run | p | minus random, last quarter | p |",
+             "|---|---|---|---|---|---|---|---|"]
+    for d in table.to_dict("records"):
+        lines.append(f"| {d['task']} | {d['condition']} | {d['metric']} | {d['pairs']} | {d['difference, all']:.3g} "
+                     f"| {d['p, all']:.2g} | {d['difference, last quarter']:.3g} | {d['p, last quarter']:.2g} |")  # fmt: skip
     return "\n".join(lines) + "\n"
 
 

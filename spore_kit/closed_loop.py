@@ -73,7 +73,8 @@ class ClosedLoop:
         self.bin_every = int(round(bin_s / self.interval_s))
         self.snapshot_every = int(round(snapshot_every_s / self.interval_s))
         self.reward = RewardFilter(reward_tau_s, self.interval_s, reward_norm_tau_s)
-        self.metrics = BinnedMetrics(task.count_names, network.cfg.n_motor, self.interval_s)
+        self.metrics = BinnedMetrics(task.count_names, network.cfg.n_motor, self.interval_s, self.steps,
+                                     network.counts.shape[1], network.footprint_bytes)  # fmt: skip
         self.extra_metrics = extra_metrics or (lambda t_s: {})
         self.save = save or (lambda metrics, snapshots, first: None)
         self.recorder = recorder
@@ -81,6 +82,7 @@ class ClosedLoop:
         self.saved = 0  # snapshots handed to `save` so far
         self.n = 0  # control intervals done
         self.camera.reset(task.reset(rng), rng.spawn(1)[0])  # the sensor's own stream (noisy sensors)
+        self.encoder.reset(rng.spawn(1)[0])  # the encoder's (spawning leaves the others' streams as they were)
 
     def _close_bin(self, t_s: float, live: bool = False) -> None:
         """End a metrics bin (weights exported during the run, or `live` after it), save."""
@@ -106,7 +108,7 @@ class ClosedLoop:
     def state(self) -> dict:
         """The loop's state between control steps (for checkpoints; the network's is Brian2's)."""
         return {
-            "n": self.n, "camera": self.camera, "decoder": self.decoder, "reward": self.reward,
+            "n": self.n, "camera": self.camera, "encoder_rng": self.encoder.rng, "decoder": self.decoder, "reward": self.reward,
             "metrics": self.metrics, "snapshots": self.snapshots, "saved": self.saved, "task": self.task.state(),
             "shared": {name: np.array(a) for name, a in self.network.shared.arrays.items()},
             "counters_at_bin": self.network.counters_at_bin.copy(),
@@ -115,6 +117,7 @@ class ClosedLoop:
     def restore(self, state: dict) -> None:
         """Continue from `state()` of a loop built with the same configuration."""
         self.n, self.camera, self.decoder = state["n"], state["camera"], state["decoder"]
+        self.encoder.rng = state["encoder_rng"]
         self.reward, self.metrics, self.snapshots = state["reward"], state["metrics"], state["snapshots"]
         self.saved = state["saved"]
         self.task.restore(state["task"])
@@ -129,13 +132,14 @@ class ClosedLoop:
         if n % self.snapshot_every == 0:
             self._snapshot(t_s)
         if n > 0:
-            self.metrics.add_motor_spikes(int(spikes.sum()))
+            self.metrics.add_motor_spikes(spikes)
             if n % self.bin_every == 0:
                 self._close_bin(t_s)  # saves the tables, with the snapshot just taken
         action = self.decoder.decode(spikes)
         result = self.task.step(action, self.interval_s)
         events = self.camera.events(result.frame, t_s, t_s + self.interval_s)
         self.encoder.encode(events, t_s, self.dt_s, net.counts)
+        self.metrics.add_input_spikes(net.counts)
         if self.recorder is not None:
             self.recorder.add(t_s, self.task, result.frame, events, spikes)
         if not math.isfinite(result.reward):
@@ -148,7 +152,7 @@ class ClosedLoop:
     def _finish(self) -> None:
         """Account for the last interval after the run: its motor spikes, bin and snapshot."""
         t_s = self.time_s
-        self.metrics.add_motor_spikes(int(self.network.motor_out.sum()))
+        self.metrics.add_motor_spikes(self.network.motor_out)
         self._snapshot(t_s, live=True)  # the control step at t = duration never runs: new
         self._close_bin(t_s, live=True)
 

@@ -83,8 +83,8 @@ def build_config(cfg: DictConfig, choices: dict[str, str]) -> tuple[Run, dict[st
         except ConfigError as err:
             bad.extend(err.violations)
     if not bad:
-        bad = check_compatible(built[""], built["task"], built["encoder"], built["synapse"], built["decoder"],
-                               built["network"], built["policy"])
+        bad = check_compatible(built[""], built["task"], built["sensor"], built["encoder"], built["synapse"],
+                               built["decoder"], built["network"], built["policy"])
     if bad:
         raise ConfigError(bad)
     run = built.pop("")

@@ -109,15 +109,27 @@ def video_windows(run: Run) -> list[tuple[float, float]]:
     return sorted({(float(s), min(run.duration, float(s) + run.video_window)) for s in starts})
 
 
-def check_compatible(run: Run, task, encoder, synapse: Rule, decoder, network, policy: Policy) -> list[Violation]:
+def check_compatible(run: Run, task, sensor, encoder, synapse: Rule, decoder, network, policy: Policy) -> list[Violation]:
     """Rules across groups: control interval vs physics step, rule updates vs dt, sensor vs
-    encoder, the decoder's action kind vs the task's and its motor count, the policy vs the task."""
+    encoder, the decoder's action kind vs the task's and its motor count, the policy vs the
+    task, checkpoints and videos vs what the task and sensor can give."""
+    gives, reads = getattr(sensor, "gives", "events"), getattr(encoder, "reads", "events")
+    if gives != reads:
+        return [Violation("encoder", name_of("encoder", encoder),
+                          f"reads {reads}; sensor={name_of('sensor', sensor)} gives {gives}")]  # fmt: skip
     bad = list(getattr(encoder, "check_frame", lambda shape: ())(task.frame_shape))
     bad += decoder.check_motors(network.n_motor)
     bad += policy.check_task(task)
     if decoder.action != task.action:
         bad.append(Violation("decoder", name_of("decoder", decoder),
                              f"gives {decoder.action} actions; the task {name_of('task', task)} takes {task.action}"))  # fmt: skip
+    else:
+        bad += decoder.check_task(task)
+    if run.checkpoint_every is not None and not task.resumable:
+        bad.append(Violation("checkpoint_every", run.checkpoint_every,
+                             f"needs a task that can save its state; task={name_of('task', task)} cannot"))  # fmt: skip
+    if run.video and gives != "events":
+        bad.append(Violation("video", run.video, f"films address events; sensor={name_of('sensor', sensor)} gives {gives}"))
     physics = getattr(task, "physics_dt", None)
     if physics and not is_multiple(run.control_dt * 1e-3, physics):
         bad.append(Violation("task.physics_dt", physics, f"must divide control_dt={run.control_dt} ms"))
@@ -163,7 +175,7 @@ def run_experiment(
     `policy` sets the initial theta and whether the synapses learn (a frozen policy runs the
     rule with beta = 0).
     """
-    bad = check_compatible(run, task, encoder, synapse, decoder, network, policy)
+    bad = check_compatible(run, task, sensor, encoder, synapse, decoder, network, policy)
     if bad:
         raise ConfigError(bad)
     if run.duration < run.metrics_bin:

@@ -5,6 +5,16 @@ intervals), reward_delivered_mean (after smoothing), every task count (reaches, 
 summed, events (DVS events), motor_rate_hz, and, from the weights at the bin's end,
 weak_synapses (count with w < weak_threshold, the paper's 0.07) and active_fraction (w > 0);
 the rule's diagnostics and the task's metrics come in through `close_bin(extra=...)`.
+
+NeuroBench's metrics (Yik et al. 2025), with its definitions, from the network's own counts:
+- synops_per_s: effective synaptic operations (accumulates) per simulated second: each input
+  spike times the synapses of its neuron with w > 0 (weights at the bin's end; each parallel
+  synapse counts, although the compiled network sums a pair's into one);
+- activation_sparsity: the share of neuron-steps of the network's (motor) neurons without a
+  spike (the input neurons are the data, as NeuroBench counts activations of the model);
+- connection_sparsity: the share of synapses with w = 0 (retracted);
+- footprint_bytes: the bytes of the synapses' state, parameters and traces (NeuroBench's
+  parameters and buffers), without the rule's diagnostic counters.
 """
 
 from __future__ import annotations
@@ -18,9 +28,10 @@ __all__ = ["BinnedMetrics"]
 class BinnedMetrics:
     """Accumulates control intervals and closes bins into tidy rows."""
 
-    def __init__(self, count_names: tuple[str, ...], n_motor: int, interval_s: float, weak_threshold: float = 0.07):
-        self.count_names, self.n_motor, self.interval_s = count_names, n_motor, interval_s
-        self.weak_threshold = weak_threshold
+    def __init__(self, count_names: tuple[str, ...], n_motor: int, interval_s: float, steps: int, n_input: int,
+                 footprint_bytes: int, weak_threshold: float = 0.07):  # fmt: skip
+        self.count_names, self.n_motor, self.interval_s, self.steps = count_names, n_motor, interval_s, steps
+        self.n_input, self.footprint_bytes, self.weak_threshold = n_input, footprint_bytes, weak_threshold
         self.rows: list[tuple[float, str, float]] = []
         self._reset()
 
@@ -30,6 +41,8 @@ class BinnedMetrics:
         self.counts = dict.fromkeys(self.count_names, 0)
         self.events = 0
         self.motor_spikes = 0
+        self.active_motor_steps = 0  # neuron-steps with a spike
+        self.input_spikes = np.zeros(self.n_input, np.int64)  # per input neuron
 
     def add_interval(self, reward: float, delivered: float, counts: dict[str, int], events: int) -> None:
         self.n_intervals += 1
@@ -39,8 +52,14 @@ class BinnedMetrics:
             self.counts[name] += counts.get(name, 0)
         self.events += events
 
-    def add_motor_spikes(self, n: int) -> None:
-        self.motor_spikes += n
+    def add_motor_spikes(self, spikes: np.ndarray) -> None:
+        """The motor spikes of one control interval, (steps, n_motor)."""
+        self.motor_spikes += int(spikes.sum())
+        self.active_motor_steps += int(np.count_nonzero(spikes))
+
+    def add_input_spikes(self, counts: np.ndarray) -> None:
+        """The input spikes of one control interval, (steps, n_input)."""
+        self.input_spikes += counts.sum(axis=0)
 
     @property
     def recent_reward(self) -> float:
@@ -59,6 +78,10 @@ class BinnedMetrics:
             "motor_rate_hz": self.motor_spikes / span / self.n_motor,
             "weak_synapses": float(np.count_nonzero(weights < self.weak_threshold)),
             "active_fraction": float(np.mean(weights > 0)),
+            "synops_per_s": float(self.input_spikes @ (weights.reshape(self.n_input, -1) > 0).sum(axis=1)) / span,
+            "activation_sparsity": 1.0 - self.active_motor_steps / (self.n_motor * self.n_intervals * self.steps),
+            "connection_sparsity": float(np.mean(weights == 0)),
+            "footprint_bytes": float(self.footprint_bytes),
             **(extra or {}),
         }
         self.rows.extend((t_s, name, float(v)) for name, v in values.items())

@@ -23,6 +23,7 @@ from collections.abc import Iterator
 
 import numpy as np
 from brian2 import Hz, Network, NeuronGroup, PoissonGroup, Synapses, ms
+from brian2.core.variables import ArrayVariable
 
 from spore_kit.runtime.buffers import SharedArrays
 from spore_kit.errors import Violation
@@ -134,6 +135,7 @@ class PlasticNetwork:
         reward_in = rule.reward_code("sk_reward(0, 0, 1)", slots * dt_ms)
         self.synapses.run_regularly(reward_in, dt=slots * dt_ms * ms, when="start", order=3, name="sk_reward_in")
         self.network = Network(self.inputs, self.motor, self.synapses, name="sk_network")
+        self.footprint_bytes = self._footprint_bytes()
         if cfg.exploration.enabled:
             visual = np.arange(n_input) if visual_inputs is None else np.asarray(visual_inputs)
             self.network.add(*self._exploration(cfg.exploration, visual, dt_ms))
@@ -152,6 +154,15 @@ class PlasticNetwork:
         drive.connect()
         drive.w = cfg.w_motor
         return noise, neuron, excite, inhibit, drive
+
+    def _footprint_bytes(self) -> int:
+        """Bytes of the plastic synapses' floating-point state (parameters and traces), without
+        the rule's diagnostic counters and the index arrays: per pair, times the pairs (the
+        standalone device creates the synapses only when the binary runs)."""
+        per_pair = sum(np.dtype(v.dtype).itemsize for name, v in self.synapses.variables.items()
+                       if isinstance(v, ArrayVariable) and not v.scalar and not v.read_only and v.owner.name == self.synapses.name
+                       and np.issubdtype(v.dtype, np.floating) and name not in self.rule.counters)  # fmt: skip
+        return per_pair * self._pre.size
 
     def set_reward(self, r: float) -> None:
         """Set the global reward r that the synapses read at this control step."""

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib.metadata
 import shutil
 import subprocess
 import sysconfig
@@ -14,6 +15,7 @@ import pytest
 from hydra.errors import HydraException
 from omegaconf.errors import OmegaConfBaseException
 
+import spore_kit
 from spore_kit.errors import ConfigError
 from spore_kit_cli.main import main as cli_main
 
@@ -31,10 +33,15 @@ def test_installed_under_project_names_only(tmp_path):
     assert out.stdout.strip() == "[False, False, True, True]"
 
 
-def test_the_wheel_holds_every_module_and_config_of_the_tree(tmp_path):
-    """setup.py finds the packages: a new module, kernel (.pyx, installed compiled) or YAML
-    installs with no list to edit."""
-    root = Path(__file__).resolve().parents[1]
+def _wheel_files(tmp_path: Path, root: Path) -> set[str]:
+    """The files a wheel of the tree installs: the installed distribution's record where the
+    package is imported from an installed wheel (CI's `pip install .`), else (an editable
+    install) a wheel built from a copy of the tree."""
+    package = Path(spore_kit.__file__).resolve().parent
+    if package != root / "spore_kit":
+        (info,) = package.parent.glob("spore_kit-*.dist-info")
+        files = importlib.metadata.Distribution.at(info).files
+        return {str(f) for f in files if not str(f).startswith(("spore_kit-", "..")) and "__pycache__" not in str(f)}
     for name in ("spore_kit", "cli", "conf"):
         shutil.copytree(root / name, tmp_path / "src" / name, ignore=shutil.ignore_patterns("__pycache__", "*.c", "*.so"))
     for name in ("setup.py", "pyproject.toml", "README.md"):
@@ -42,7 +49,14 @@ def test_the_wheel_holds_every_module_and_config_of_the_tree(tmp_path):
     subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "-w", str(tmp_path / "out"), str(tmp_path / "src")],
                    check=True, capture_output=True, timeout=300)  # fmt: skip
     (wheel,) = (tmp_path / "out").glob("*.whl")
-    installed = {n for n in zipfile.ZipFile(wheel).namelist() if not n.startswith("spore_kit-")}
+    return {n for n in zipfile.ZipFile(wheel).namelist() if not n.startswith("spore_kit-")}
+
+
+def test_the_wheel_holds_every_module_and_config_of_the_tree(tmp_path):
+    """setup.py finds the packages: a new module, kernel (.pyx, installed compiled) or YAML
+    installs with no list to edit."""
+    root = Path(__file__).resolve().parents[1]
+    installed = _wheel_files(tmp_path, root)
     renamed = {"spore_kit": "spore_kit", "cli": "spore_kit_cli", "conf": "spore_kit_conf"}
     tree = {f"{renamed[top]}/{path.relative_to(root / top).as_posix()}"
             for top in renamed for path in (root / top).rglob("*") if path.suffix in (".py", ".yaml") and "__pycache__" not in path.parts}  # fmt: skip
@@ -152,21 +166,6 @@ def test_run_writes_results_into_hydra_output_dir(tmp_path):
     for name in ("config.yaml", "overrides.yaml"):
         assert (tmp_path / "run" / ".hydra" / name).exists()
     assert (tmp_path / "run" / "summary.png").stat().st_size > 0
-
-
-@pytest.mark.slow
-def test_same_seed_same_tables_across_processes(tmp_path):
-    """Two separate `spore-kit` processes with the same config and seed write equal tables."""
-    tables = []
-    for name in ("a", "b"):
-        out = _spore_kit(
-            "duration=2", "metrics_bin=1", "snapshot_every=1", "seed=11", "progress=false",
-            f"hydra.run.dir={tmp_path}/{name}", cwd=tmp_path,
-        )  # fmt: skip
-        assert out.returncode == 0, out.stderr
-        tables.append([pd.read_parquet(tmp_path / name / f) for f in ("metrics.parquet", "synapses.parquet")])
-    for first, second in zip(*tables):
-        pd.testing.assert_frame_equal(first, second)
 
 
 @pytest.mark.parametrize("override, line", [

@@ -20,8 +20,11 @@ from spore_kit.tasks.base import StepResult, Task, TaskConfig
 import_all()
 REGISTRY = registered()
 TASKS = sorted(REGISTRY["task"])
-# the task whose action kind each decoder produces
-TASK_OF_ACTION = {REGISTRY["task"][t].action: t for t in TASKS}
+# a composition whose task takes each action kind: the tasks' defaults, and task=gym on an
+# environment with a Box action space (its kind depends on the environment)
+ACTION_OF_TASK = {t: compose([f"task={t}"])[1]["task"].action for t in TASKS}
+TASK_OF_ACTION = {a: [f"task={t}"] for t, a in ACTION_OF_TASK.items()}
+TASK_OF_ACTION["box"] = ["task=gym", "task.env_id=Pendulum-v1", "encoder=population"]
 
 
 def _options(group):
@@ -58,6 +61,10 @@ def test_every_task_builds_resets_and_steps_with_its_decoders_action(task):
         assert np.isfinite(result.reward) and set(result.counts) == set(env.count_names)
         # the learning curves' metric is one the tables will hold
         assert cfg.performance in {*env.count_names, *env.bin_metrics(), "reward_mean"}
+        if not cfg.resumable:  # and checkpoint_every is refused for it (test_gym.py)
+            with pytest.raises(NotImplementedError):
+                env.state()
+            return
         state = env.state()
         after = env.step(action, run.control_dt * 1e-3)
         env.restore(state)
@@ -71,14 +78,32 @@ def test_every_task_builds_resets_and_steps_with_its_decoders_action(task):
 def test_every_decoder_drives_the_task_of_its_action_and_no_other(decoder):
     cls = REGISTRY["decoder"][decoder]
     assert issubclass(cls, DecoderConfig) and cls.action in TASK_OF_ACTION, f"no task takes {cls.action}"
-    compose([f"task={TASK_OF_ACTION[cls.action]}", f"decoder={decoder}"])
+    compose([*TASK_OF_ACTION[cls.action], f"decoder={decoder}"])
     for task in TASKS:
-        if REGISTRY["task"][task].action != cls.action:
+        if ACTION_OF_TASK[task] != cls.action:
             with pytest.raises(ConfigError, match=f"decoder='{decoder}': gives {cls.action} actions"):
                 compose([f"task={task}", f"decoder={decoder}"])
 
 
-@pytest.mark.parametrize("sensor", _options("sensor"))
+def test_the_observation_sensor_hands_the_observation_to_a_spike_drawing_encoder():
+    run, groups = compose(["task=gym"])
+    env = groups["task"].build()
+    try:
+        camera, coder = groups["sensor"].build(), groups["encoder"].build(env.frame_shape)
+        rng = np.random.default_rng(1)
+        camera.reset(env.reset(rng), rng)
+        coder.reset(rng)
+        counts = np.zeros((int(run.control_dt / run.dt), coder.n_neurons), np.int32)
+        frame = env.step(np.array([1]), run.control_dt * 1e-3).frame
+        sample = camera.events(frame, 0.0, run.control_dt * 1e-3)
+        assert len(sample) == 0 and np.array_equal(sample.values, frame.reshape(-1))
+        coder.encode(sample, 0.0, run.dt * 1e-3, counts)
+        assert counts.sum() > 0  # 4 values x ~2.5 fields near 100 Hz for 20 ms: ~20 spikes expected
+    finally:
+        env.close()
+
+
+@pytest.mark.parametrize("sensor", [s for s in _options("sensor") if getattr(REGISTRY["sensor"][s], "gives", "events") == "events"])
 def test_every_sensor_turns_frames_into_events(sensor):
     task = "pattern_matching" if sensor == "poisson" else "reaching"
     run, groups = compose([f"task={task}", f"sensor={sensor}"])

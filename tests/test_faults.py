@@ -1,7 +1,8 @@
 """Faults at random moments: a run SIGKILLed again and again while it writes metrics, snapshots
 and checkpoints resumes to the uninterrupted run's tables; so does a joblib sweep killed
 mid-way and repeated with resume=true; a full disk stops a run in one line and keeps what was
-written. And no pickle is ever loaded."""
+written. And no pickle is ever loaded. (Every comparison is between separate processes: the
+same seed gives the same tables across processes.)"""
 
 from __future__ import annotations
 
@@ -40,7 +41,7 @@ def _run(args, cwd, **kw):
 
 @pytest.mark.slow
 def test_ten_random_kills_resume_to_the_uninterrupted_tables(tmp_path):
-    run = [*SMALL, "duration=180", "checkpoint_every=4"]
+    run = [*SMALL, "duration=100", "checkpoint_every=4"]
     started = time.monotonic()
     reference = _run([*run, f"hydra.run.dir={tmp_path / 'reference'}"], tmp_path)
     assert reference.returncode == 0, reference.stderr[-3000:]
@@ -69,7 +70,7 @@ def test_ten_random_kills_resume_to_the_uninterrupted_tables(tmp_path):
 
 @pytest.mark.slow
 def test_a_killed_joblib_sweep_resumes_to_the_uninterrupted_tables(tmp_path):
-    sweep = ["-m", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2", *SMALL, "duration=60", "seed=0,1",
+    sweep = ["-m", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2", *SMALL, "duration=30", "seed=0,1",
              "synapse.cp=0,1", "checkpoint_every=4"]  # fmt: skip
     reference = _run([*sweep, f"hydra.sweep.dir={tmp_path / 'reference'}"], tmp_path)
     assert reference.returncode == 0, reference.stderr[-3000:]

@@ -158,7 +158,8 @@ def test_closed_loop_run_writes_tidy_tables(tmp_path, compose_config):
     metrics = pd.read_parquet(paths["metrics"])
     assert list(metrics.columns) == ["t_s", "metric", "value"]
     assert sorted(metrics.t_s.unique()) == [10.0, 20.0]
-    wanted = {"reward_mean", "reaches", "weak_synapses", "active_fraction", "motor_rate_hz", "events", "learning_rate"}
+    wanted = {"reward_mean", "reaches", "weak_synapses", "active_fraction", "motor_rate_hz", "events", "learning_rate",
+              "synops_per_s", "activation_sparsity", "connection_sparsity", "footprint_bytes"}
     assert wanted <= set(metrics.metric)
     wide = metrics.pivot(index="t_s", columns="metric", values="value")
     assert (wide.motor_rate_hz > 0).all() and (wide.events > 0).all()

@@ -7,7 +7,9 @@ steps)` returns the decoder, whose `decode(spikes)` takes the interval's motor s
 (steps, n_motor) and returns the action (a numpy array) the task holds for the next interval.
 
 Action kinds so far: "velocity_xy" (vx, vy in m/s), "steering_deg" (one angle, positive turns
-left), "group_counts" (spikes per readout group).
+left), "group_counts" (spikes per readout group), "discrete" (an action index), "box" (values in
+[-1, 1] per dimension). A decoder whose sizes must match the task's (`task.action_size`) says so
+in `check_task`.
 """
 
 from __future__ import annotations
@@ -28,6 +30,10 @@ class DecoderConfig(abc.ABC):
 
     def check_motors(self, n_motor: int) -> Iterator[Violation]:
         """Violations of the network's `n_motor` for this decoder (checked before anything runs)."""
+        return iter(())
+
+    def check_task(self, task) -> Iterator[Violation]:
+        """Violations of the task's configuration for this decoder (e.g. its number of actions)."""
         return iter(())
 
     @abc.abstractmethod

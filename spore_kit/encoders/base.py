@@ -3,7 +3,9 @@
 An encoder is a map from pixels to the input neurons their events drive, the same number k
 for every pixel (`neurons_of_pixel`, (height*width, k)); every event, ON or OFF, is one spike
 of each of its pixel's neurons at the network step its time stamp falls into. A new encoder
-builds its map in `__init__`; the counting is shared and compiled (`binning.pyx`).
+builds its map in `__init__`; the counting is shared and compiled (`binning.pyx`). An encoder
+that draws its spikes (`population`) overrides `encode` and uses the generator that the loop
+gives at `reset` (its own stream, spawned from the run's seed, kept in checkpoints).
 """
 
 from __future__ import annotations
@@ -22,6 +24,11 @@ class Encoder:
     shape: tuple[int, int]
     n_neurons: int
     neurons_of_pixel: np.ndarray
+    rng: np.random.Generator | None = None
+
+    def reset(self, rng: np.random.Generator) -> None:
+        """Keep the encoder's own generator (deterministic encoders never draw from it)."""
+        self.rng = rng
 
     def regions(self) -> np.ndarray:
         """(n_neurons, height, width) bool: the pixels whose events each neuron fires for."""

@@ -35,7 +35,8 @@ class StepResult:
     """What one control interval of a task gives back."""
 
     frame: np.ndarray  # (height, width) floats at the end of the interval, for the sensor: a camera's gray
-    # levels 0..255 (float32), or the input rates in Hz that sensor=poisson draws from
+    # levels 0..255 (float32), the input rates in Hz that sensor=poisson draws from, or the
+    # observation (1 x D) that sensor=observation reads
     reward: float  # the task's raw reward r(t) for the interval
     counts: dict[str, int]  # task events in the interval, e.g. {"reaches": 1}
     info: dict[str, float]  # ground truth for analysis (positions, errors), not seen by the agent
@@ -53,6 +54,7 @@ class TaskConfig(abc.ABC):
     # bin) whose mean `performance` reaches level (spore_kit.learning_speed); None: no criterion
     criterion: ClassVar[tuple[float, float] | None] = None
     hand_wired: ClassVar[bool] = True  # its task has a hand-wired map (`desired_action`) for policy=ideal
+    resumable: ClassVar[bool] = True  # its task's `state` continues it exactly (checkpoints)
 
     @abc.abstractmethod
     def build(self) -> "Task":

@@ -1,0 +1,47 @@
+"""Real-time factor of `spore-kit` measured from outside: the wall time of a long run minus
+that of a 1 s run of the same configuration (start-up, build and tables cancel), warm caches.
+
+    python benchmarks/from_outside.py "task=gym" "task=reaching seed=3" --seconds 300
+
+Each configuration first runs once for 1 s to fill the compile cache; then the 1 s and the
+long run are timed `--repeats` times each, and the best of each is used. Run it with
+nothing else on the machine: a second job halves the numbers.
+"""
+
+from __future__ import annotations
+
+import argparse
+import shlex
+import subprocess
+import sys
+import tempfile
+import time
+
+
+def wall_s(overrides: list[str], seconds: float) -> float:
+    """Wall time of one `spore-kit` run of `seconds` simulated seconds (its output thrown away)."""
+    with tempfile.TemporaryDirectory() as out:
+        command = [sys.executable, "-P", "-m", "spore_kit_cli.main", *overrides, f"duration={seconds:g}",
+                   f"metrics_bin={seconds:g}", f"snapshot_every={seconds:g}", "progress=false", f"hydra.run.dir={out}"]  # fmt: skip
+        start = time.perf_counter()
+        subprocess.run(command, check=True, capture_output=True)
+        return time.perf_counter() - start
+
+
+def main(argv: list[str] | None = None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("configs", nargs="+", help="overrides of one configuration, quoted together")
+    ap.add_argument("--seconds", type=float, default=300.0, help="simulated seconds of the long run")
+    ap.add_argument("--repeats", type=int, default=2)
+    args = ap.parse_args(argv)
+    for config in args.configs:
+        overrides = shlex.split(config)
+        wall_s(overrides, 1.0)  # compile into the cache
+        short = min(wall_s(overrides, 1.0) for _ in range(args.repeats))
+        long = min(wall_s(overrides, args.seconds) for _ in range(args.repeats))
+        rtf = (args.seconds - 1.0) / (long - short)
+        print(f"{config}: {args.seconds:g} s run {long:.1f} s, 1 s run {short:.1f} s wall -> {rtf:.1f}x real time")
+
+
+if __name__ == "__main__":
+    main()

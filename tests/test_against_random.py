@@ -1,0 +1,30 @@
+"""The report's seed-paired comparison with the random policy (`sweeps.against_random`)."""
+
+from __future__ import annotations
+
+import pandas as pd
+import pytest
+
+from spore_kit.sweeps import against_random, signed_rank_p
+
+
+def _sweep(levels: dict[tuple[str, int], list[float]]) -> pd.DataFrame:
+    """A collected sweep's rows: one job per (policy, seed), `score` per 10 s bin."""
+    rows = [{"job": job, "task": "gym", "policy": policy, "seed": seed, "t_s": 10.0 * (b + 1), "metric": "score",
+             "value": v} for job, ((policy, seed), values) in enumerate(levels.items()) for b, v in enumerate(values)]  # fmt: skip
+    return pd.DataFrame(rows)
+
+
+def test_each_seed_is_paired_with_its_own_random_policy():
+    learn = {("learn", s): [1.0 + s, 2.0 + s, 5.0 + s, 9.0 + s] for s in range(6)}  # seed s: s higher throughout
+    random = {("random", s): [1.0 + s] * 4 for s in range(6)}
+    table = against_random(_sweep(learn | random), {"gym": "score"})
+    (row,) = table.to_dict("records")
+    assert row["condition"] == "policy=learn" and row["pairs"] == 6
+    assert row["difference, all"] == pytest.approx((0 + 1 + 4 + 8) / 4)  # the seed offsets cancel in pairs
+    assert row["difference, last quarter"] == pytest.approx(8.0)  # the bin ending at 40 s: (30, 40]
+    assert row["p, all"] == pytest.approx(signed_rank_p([3.25] * 6)) == pytest.approx(1 / 64)
+
+
+def test_a_sweep_without_the_random_policy_has_no_comparison():
+    assert against_random(_sweep({("learn", 0): [1.0], ("learn", 1): [2.0]}), {"gym": "score"}).empty
