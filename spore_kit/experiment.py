@@ -199,7 +199,12 @@ def run_experiment(
             # seeds and policies share a project: a policy's theta is an array that the binary
             # reads at start (Brian2's static arrays), so it never changes the compiled code
             model = _config_key(run, {k: v for k, v in groups.items() if k != "policy"}, _NOT_DYNAMICS + ("seed",))
-            directory = str(stack.enter_context(locked_slot(cache / "standalone", model, seed_from="*-*")))
+            # the family: the same network code up to constants (run keys, rule parameters), whose
+            # slots share most compiled objects; a new slot starts from one of them if it can
+            family = _config_key(run, {k: v for k, v in groups.items() if k not in ("policy", "synapse")},
+                                 tuple(dataclasses.asdict(run)))[:8] + name_of("synapse", synapse)  # fmt: skip
+            directory = str(stack.enter_context(locked_slot(cache / "standalone", f"{family}-{model}",
+                                                            seed_from=(f"{family}-*-*", "*-*"))))  # fmt: skip
         else:
             # one Cython cache for all jobs: Brian2 compiles each module under a file lock
             # (codegen.runtime.cython.multiprocess_safe), so parallel jobs compile it once

@@ -31,18 +31,29 @@ def test_a_new_slot_is_seeded_from_the_latest_idle_one_with_file_times(tmp_path)
         _fill(recent, "code_objects/a.cpp", "source", 2_000_000)
         _fill(recent, "results/last_run", "a run's output", 2_000_000)
         _fill(recent, "make.deps", "header dependencies", 2_000_000)
-    with locked_slot(tmp_path, "new", seed_from="*-*") as new:
+    with locked_slot(tmp_path, "new", seed_from=("*-*",)) as new:
         assert (new / "objects.o").read_text() == "recent model"
         assert (new / "code_objects" / "a.cpp").stat().st_mtime == 2_000_000  # make sees it as built
         assert not (new / "results").exists() and not (new / "make.deps").exists()
-    with locked_slot(tmp_path, "new", seed_from="*-*") as reused:  # an existing slot is not refilled
+    with locked_slot(tmp_path, "new", seed_from=("*-*",)) as reused:  # an existing slot is not refilled
         (reused / "objects.o").write_text("compiled here")
-    with locked_slot(tmp_path, "new", seed_from="*-*") as reused:
+    with locked_slot(tmp_path, "new", seed_from=("*-*",)) as reused:
         assert (reused / "objects.o").read_text() == "compiled here"
 
 
 def test_a_slot_in_use_is_never_copied(tmp_path):
     with locked_slot(tmp_path, "busy") as busy:
         _fill(busy, "objects.o", "being written", 1_000_000)
-        with locked_slot(tmp_path, "new", seed_from="*-*") as new:
+        with locked_slot(tmp_path, "new", seed_from=("*-*",)) as new:
             assert [p.name for p in new.iterdir()] == [".lock"]
+
+
+def test_a_new_slot_is_seeded_from_its_family_before_the_latest_of_any(tmp_path):
+    with locked_slot(tmp_path, "fam-a") as kin:
+        _fill(kin, "objects.o", "same network", 1_000_000)
+    with locked_slot(tmp_path, "other-b") as latest:
+        _fill(latest, "objects.o", "another network", 2_000_000)
+    with locked_slot(tmp_path, "fam-c", seed_from=("fam-*-*", "*-*")) as new:
+        assert (new / "objects.o").read_text() == "same network"
+    with locked_slot(tmp_path, "new-d", seed_from=("new-*-*", "*-*")) as new:  # no kin: the latest of any
+        assert (new / "objects.o").read_text() in ("another network", "same network")

@@ -1,29 +1,17 @@
 """Every runnable block of the docs' pages runs as written, at a short duration (`doc_blocks`);
-the README's is `test_doc_readme.py`, the reproduction page's `test_doc_reproduction.py`
-(files of their own: the test workers take a file each)."""
+the README's, the reproduction page's and the extending page's have files of their own
+(`test_doc_readme.py`, `test_doc_reproduction.py`, `test_doc_extending.py`: the test workers
+take a file each)."""
 
 from __future__ import annotations
 
-import numpy as np
-import pandas as pd
 import pytest
 from doc_blocks import run_page, runnable_pages
 
+OWN_FILES = ("README.md", "reproducing.md", "extending.md")
+
 
 @pytest.mark.slow
-@pytest.mark.parametrize("page", [p for p in runnable_pages() if p.name not in ("README.md", "reproducing.md")], ids=lambda p: p.name)
+@pytest.mark.parametrize("page", [p for p in runnable_pages() if p.name not in OWN_FILES], ids=lambda p: p.name)
 def test_the_runnable_blocks_run(page, tmp_path):
     run_page(page, tmp_path)
-    if page.name == "extending.md":  # the user's rule really ran: the preset's w0 = 0.5 of SPORE's map
-        runs = sorted(tmp_path.glob("outputs/*/*/.hydra/overrides.yaml"))
-        half = next(r.parents[1] for r in runs if "synapse=half_weights" in r.read_text())
-        synapses = pd.read_parquet(half / "synapses.parquet")
-        np.testing.assert_allclose(synapses.w, np.where(synapses.theta >= 0, 0.5 * np.exp(synapses.theta - 3.0), 0.0),
-                                   rtol=1e-12)
-        # the preset of a registered schema built Reaching with its values: 8x8 pixels + 16 axis neurons, 4 motors
-        small = next(r.parents[1] for r in runs if "task=small_reaching" in r.read_text())
-        synapses = pd.read_parquet(small / "synapses.parquet")
-        assert synapses.pre.max() + 1 == 8 * 8 + 2 * 8 and synapses.post.max() + 1 == 4
-        assert len(synapses[synapses.t_s == 0]) == 80 * 4 * 10
-
-

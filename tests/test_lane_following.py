@@ -236,6 +236,10 @@ def test_lane_run_writes_tables(tmp_path, compose_config, device):
     assert (wide.reward_mean > 0).all() and (wide.reward_mean <= 1).all()
     syn = pd.read_parquet(paths["synapses"])
     assert len(syn[syn.t_s == 0.0]) == 512
+    if device == "runtime":  # the same seed again: the same tables (the default device's: test_reaching.py)
+        again = run_experiment(run, out_dir=tmp_path / "again", **groups)
+        pd.testing.assert_frame_equal(pd.read_parquet(again["synapses"]), syn)
+        pd.testing.assert_frame_equal(pd.read_parquet(again["metrics"]), pd.read_parquet(paths["metrics"]))
 
 
 class _FailingTask(LaneFollowingTask):

@@ -1,5 +1,5 @@
 """Options defined outside the package, in the user's package of docs/examples/ (its rule,
-sensor and task, which docs/extending.md shows and `test_doc_examples` runs): listed by
+sensor and task, which docs/extending.md shows and `test_doc_extending` runs): listed by
 `--help` once named in SPORE_KIT_PLUGINS, and a module that cannot be imported is named."""
 
 from __future__ import annotations

@@ -178,12 +178,12 @@ def test_closed_loop_run_writes_tidy_tables(tmp_path, compose_config):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("device, task", [("runtime", "lane_following"), ("standalone", "reaching")])
-def test_same_seed_same_tables_other_seed_differs(tmp_path, compose_config, device, task):
+def test_same_seed_same_tables_other_seed_differs(tmp_path, compose_config):
+    """The default device (the runtime device's: test_lane_following.py, where its Cython
+    modules compile)."""
     tables = []
     for seed, sub in ((7, "a"), (7, "b"), (8, "c")):
-        run, groups = compose_config([f"seed={seed}", "duration=2", "metrics_bin=1", "snapshot_every=1", "progress=false",
-                                      f"device={device}", f"task={task}"])  # fmt: skip
+        run, groups = compose_config([f"seed={seed}", "duration=2", "metrics_bin=1", "snapshot_every=1", "progress=false"])
         tables.append(pd.read_parquet(run_experiment(run, out_dir=tmp_path / sub, **groups)["synapses"]))
     pd.testing.assert_frame_equal(tables[0], tables[1])
     assert not tables[0].theta.equals(tables[2].theta)

@@ -10,7 +10,7 @@ defaults:
   - override /encoder: population_cartpole  # another environment: encoder=population encoder.low=[..] encoder.high=[..]
   - override /decoder: argmax
   - override /network: feedforward
-  - override /synapse: spore
+  - override /synapse: spore_gym   # learning from r - r_bar; synapse=<rule> replaces it
   - _self_
 
 task:
@@ -21,10 +21,8 @@ control_dt: 20.0         # CartPole's 20 ms step (its tau): one environment step
 # The reward the synapses learn from (docs/gymnasium.md): on seed 0 over 1200 s, the defaults
 # (reward_tau 1 s, no baseline) left the episodes at 17-20 steps, the random policy's level
 # (17.6); smoothing over 0.2 s (10 steps, the actions before a fall) and learning from r - r_bar
-# (a 10 s running mean: CartPole's reward is 1 but for the falls) took them to 102.
+# (synapse=spore_gym: a 10 s running mean; CartPole's reward is 1 but for the falls) took them to 102.
 reward_tau: 0.2
-synapse:
-  baseline_tau: 10.0
 metrics_bin: 100.0
 snapshot_every: 100.0
 network:

@@ -5,10 +5,10 @@ finished job's slot is taken by the next one, so a sweep compiles each model onc
 parallel worker, not once per job. The lock is `flock`: a killed job releases it. (The
 runtime device's Cython cache needs no slots: Brian2 locks each module it compiles.)
 
-A new slot starts as a copy of the most recently used idle one (`seed_from`), file times
-kept: Brian2 rewrites only the sources whose text changed, so make compiles only those,
-not the whole project (a second worker of a sweep, another seed or metrics bin, another
-model of the same network code).
+A new slot starts as a copy of the most recently used idle one (`seed_from`: globs in order
+of preference, the closest models first), file times kept: Brian2 rewrites only the sources
+whose text changed, so make compiles only those, not the whole project (a second worker of
+a sweep, another seed or metrics bin, another model of the same network code).
 """
 
 from __future__ import annotations
@@ -33,9 +33,10 @@ _NOT_COPIED = (LOCK, "results", "make.deps")  # a run's outputs; header dependen
 
 
 @contextlib.contextmanager
-def locked_slot(parent: Path, key: str, seed_from: str | None = None) -> Iterator[Path]:
+def locked_slot(parent: Path, key: str, seed_from: tuple[str, ...] = ()) -> Iterator[Path]:
     """The first directory `parent/<key>-<slot>` no other process holds, held for the block;
-    a new one is first filled from the latest idle slot matching the glob `seed_from`."""
+    a new one is first filled from the latest idle slot matching the first glob of `seed_from`
+    that matches one, else the next glob's."""
     for slot in itertools.count():
         directory = parent / f"{key}-{slot}"
         directory.mkdir(parents=True, exist_ok=True)
@@ -46,8 +47,8 @@ def locked_slot(parent: Path, key: str, seed_from: str | None = None) -> Iterato
             lock.close()
             continue
         try:
-            if seed_from is not None and not any(p.name != LOCK for p in directory.iterdir()):
-                _seed(directory, sorted(parent.glob(seed_from), key=_last_used, reverse=True))
+            if seed_from and not any(p.name != LOCK for p in directory.iterdir()):
+                _seed(directory, [c for glob in seed_from for c in sorted(parent.glob(glob), key=_last_used, reverse=True)])
             yield directory
         finally:
             lock.close()
