@@ -82,6 +82,11 @@ class Run(Schema):
             yield choice_error("device", self.device, backend.DEVICES)
         if self.dt > 0 and self.control_dt > 0 and not is_multiple(self.control_dt, self.dt):
             yield Violation("control_dt", self.control_dt, f"must be a multiple of dt={self.dt} ms")
+        elif self.device == "standalone" and self.dt > 0 and self.control_dt > 0 and self.duration > 0:
+            late = first_late_tick(self.control_dt, self.dt, self.duration)
+            if late is not None:
+                yield Violation("control_dt", self.control_dt, f"falls off the {self.dt:g} ms step grid of Brian2's standalone "
+                                f"clocks at t = {late:g} s (docs/troubleshooting.md); 10 or 20 ms do not, nor device=runtime")  # fmt: skip
         if self.checkpoint_every is not None:
             yield from positive(self, "checkpoint_every")
         if self.resume and self.checkpoint_every is None:
@@ -101,6 +106,24 @@ class Run(Schema):
     def _exports(self) -> bool:
         """The synapse export interval is defined: bins and snapshots are whole control intervals."""
         return self.control_dt > 0 and all(v > 0 and is_multiple(v * 1e3, self.control_dt) for v in (self.metrics_bin, self.snapshot_every))
+
+
+def first_late_tick(interval_ms: float, dt_ms: float, duration_s: float) -> float | None:
+    """The first time (s) at which a Brian2 standalone clock of `interval_ms` runs after the
+    network step of `dt_ms` it belongs to, or None within `duration_s`. Its C++ loop takes two
+    clocks as simultaneous only within 1e-14 s: n*interval and (n*k)*dt, computed in floating
+    point, part by more than that at large t for some intervals (50 ms from 64.1 s on)."""
+    k = round(interval_ms / dt_ms)
+    if k == 1:
+        return None  # the same product
+    ticks_total, chunk = int(duration_s * 1e3 / interval_ms + 1e-9), 1 << 20
+    for first in range(1, ticks_total + 1, chunk):
+        n = np.arange(first, min(first + chunk, ticks_total + 1), dtype=np.float64)
+        ticks, steps = n * (interval_ms * 1e-3), (n * k) * (dt_ms * 1e-3)
+        late = np.flatnonzero((ticks > steps) & (ticks - steps > 1e-14))
+        if late.size:
+            return float(ticks[late[0]])
+    return None
 
 
 def video_windows(run: Run) -> list[tuple[float, float]]:

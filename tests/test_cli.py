@@ -119,6 +119,7 @@ BAD = [
     ("checkpoint_every=0.005", "checkpoint_every"),
     ("video_fps=0", "video_fps"),
     ("reward_norm_tau=-1", "reward_norm_tau"),
+    ("control_dt=50", "control_dt"),  # Brian2's standalone clocks part at t = 64.1 s (first_late_tick)
 ]
 
 
@@ -129,6 +130,13 @@ def test_bad_override_is_refused_naming_the_key(override, key, compose_config):
     assert key in str(err.value)
     if isinstance(err.value, ConfigError):
         assert [v[0] for v in err.value.violations] == [key]
+
+
+def test_a_control_interval_off_the_standalone_grid_is_refused_with_when(compose_config):
+    with pytest.raises(ConfigError, match=r"control_dt=50.0: falls off the 1 ms step grid of Brian2's standalone clocks at t = 64.1 s"):
+        compose_config(["control_dt=50"])
+    compose_config(["control_dt=50", "duration=60"])  # before it parts
+    compose_config(["control_dt=50", "device=runtime"])  # Brian2's runtime compares clocks relative to dt
 
 
 def test_default_config_builds(compose_config):

@@ -116,7 +116,7 @@ def test_cartpole_runs_on_the_vector_route_with_neurobenchs_metrics(compose_conf
 
 def test_pendulum_runs_on_the_render_route_with_a_box_action(compose_config, tmp_path):
     m = _run(compose_config, tmp_path, ["task.env_id=Pendulum-v1", "task.observe=render", "task.terminal_reward=0",
-                                        "sensor=dvs", "encoder=pooled", "decoder=box", "control_dt=50",
+                                        "sensor=dvs", "encoder=pooled", "decoder=box",
                                         "network.n_motor=8"])  # fmt: skip
     assert (m.events > 0).all()  # the swinging pendulum moves in the frames
     assert (m.reward_mean < 0).all() and (m.reward_mean >= -16.3).all()  # Pendulum's reward range per step

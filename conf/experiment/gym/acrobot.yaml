@@ -2,7 +2,7 @@
 # SPORE against the random policy on Acrobot-v1 (task=gym, vector route), seed for seed:
 #   spore-kit -m +experiment=gym/acrobot hydra/launcher=joblib hydra.launcher.n_jobs=2
 # Its reward is -1 per step until the tip swings above the bar (the episode then ends; at most
-# 500 steps): the environment's reward unchanged (terminal_reward 0). 50 ms per decision.
+# 500 steps): the environment's reward unchanged (terminal_reward 0). 20 ms per decision.
 defaults:
   - override /task: gym
   - override /encoder: population
@@ -17,7 +17,7 @@ decoder:
   n_actions: 3
 network:
   n_motor: 21
-control_dt: 50.0
+control_dt: 20.0
 duration: 3600.0
 metrics_bin: 100.0
 snapshot_every: 1800.0

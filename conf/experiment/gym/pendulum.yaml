@@ -3,7 +3,8 @@
 # torque through decoder=box), seed for seed:
 #   spore-kit -m +experiment=gym/pendulum hydra/launcher=joblib hydra.launcher.n_jobs=2
 # Its reward, -(angle^2 + 0.1 velocity^2 + 0.001 torque^2) per step, never ends an episode
-# (200 steps each): terminal_reward 0. Pendulum's 50 ms step per decision.
+# (200 steps each): terminal_reward 0. 20 ms per decision (at its own 50 ms, Brian2's standalone
+# clocks part after 64 s: docs/troubleshooting.md).
 defaults:
   - override /task: gym
   - override /encoder: population
@@ -15,7 +16,7 @@ task:
 encoder:  # cos and sin of the angle, the angular velocity (rad/s)
   low: [-1.0, -1.0, -8.0]
   high: [1.0, 1.0, 8.0]
-control_dt: 50.0
+control_dt: 20.0
 duration: 3600.0
 metrics_bin: 100.0
 snapshot_every: 1800.0

@@ -2,7 +2,7 @@ hydra:
   run:
     dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}
   sweep:
-    dir: /tmp/cp/sweep
+    dir: /tmp/cp/g_mountaincar
     subdir: ${hydra.job.num}
   launcher:
     _target_: hydra_plugins.hydra_joblib_launcher.joblib_launcher.JoblibLauncher
@@ -130,15 +130,15 @@ hydra:
     hydra:
     - hydra/launcher=joblib
     - hydra.launcher.n_jobs=2
-    - hydra.sweep.dir=/tmp/cp/sweep
+    - hydra.sweep.dir=/tmp/cp/g_mountaincar
     - hydra.mode=MULTIRUN
     task:
-    - +experiment=gym/cartpole
+    - +experiment=gym/mountaincar
     - progress=false
   job:
     name: main
     chdir: false
-    override_dirname: +experiment=gym/cartpole,progress=false
+    override_dirname: +experiment=gym/mountaincar,progress=false
     id: ???
     num: ???
     config_name: config
@@ -165,13 +165,13 @@ hydra:
       provider: schema
     output_dir: ???
     choices:
-      experiment: gym/cartpole
+      experiment: gym/mountaincar
       task: gym
       policy: learn
-      synapse: spore
+      synapse: spore_gym
       network: feedforward
       decoder: argmax
-      encoder: population_cartpole
+      encoder: population
       sensor: observation
       hydra/env: default
       hydra/callbacks: null
@@ -202,7 +202,7 @@ video_fps: 25
 checkpoint_every: null
 resume: false
 network:
-  n_motor: 20
+  n_motor: 21
   synapses_per_pair: 1
   theta_init_mean: 0.8
   theta_init_std: 0.6
@@ -230,7 +230,7 @@ network:
     w_motor: 10.0
   _schema_: feedforward
 decoder:
-  n_actions: 2
+  n_actions: 3
   tau_ms: 20.0
   _schema_: argmax
 policy:
@@ -238,15 +238,11 @@ policy:
 encoder:
   fields: 10
   low:
-  - -2.4
-  - -2.0
-  - -0.21
-  - -2.0
+  - -1.2
+  - -0.07
   high:
-  - 2.4
-  - 2.0
-  - 0.21
-  - 2.0
+  - 0.6
+  - 0.07
   width: 1.0
   max_rate_hz: 100.0
   _schema_: population
@@ -279,11 +275,11 @@ synapse:
   baseline_tau: 10.0
   _schema_: spore
 task:
-  env_id: CartPole-v1
+  env_id: MountainCar-v0
   kwargs: {}
   observe: vector
   env_steps: 1
-  terminal_reward: -1.0
+  terminal_reward: 0.0
   height: 32
   width: 48
   _schema_: gym

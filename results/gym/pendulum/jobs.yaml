@@ -47,23 +47,22 @@
         w_motor: 10.0
       _schema_: feedforward
     decoder:
-      n_actions: 2
-      tau_ms: 20.0
-      _schema_: argmax
+      n_dims: 1
+      tau_ms: 50.0
+      scale_hz: 20.0
+      _schema_: box
     policy:
       _schema_: learn
     encoder:
       fields: 10
       low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
+      - -1.0
+      - -1.0
+      - -8.0
       high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
+      - 1.0
+      - 1.0
+      - 8.0
       width: 1.0
       max_rate_hz: 100.0
       _schema_: population
@@ -96,22 +95,22 @@
       baseline_tau: 10.0
       _schema_: spore
     task:
-      env_id: CartPole-v1
+      env_id: Pendulum-v1
       kwargs: {}
       observe: vector
       env_steps: 1
-      terminal_reward: -1.0
+      terminal_reward: 0.0
       height: 32
       width: 48
       _schema_: gym
   choices:
-    experiment: gym/cartpole
+    experiment: gym/pendulum
     task: gym
     policy: learn
-    synapse: spore
+    synapse: spore_gym
     network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
+    decoder: box
+    encoder: population
     sensor: observation
     hydra/env: default
     hydra/callbacks: null
@@ -171,23 +170,22 @@
         w_motor: 10.0
       _schema_: feedforward
     decoder:
-      n_actions: 2
-      tau_ms: 20.0
-      _schema_: argmax
+      n_dims: 1
+      tau_ms: 50.0
+      scale_hz: 20.0
+      _schema_: box
     policy:
       _schema_: learn
     encoder:
       fields: 10
       low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
+      - -1.0
+      - -1.0
+      - -8.0
       high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
+      - 1.0
+      - 1.0
+      - 8.0
       width: 1.0
       max_rate_hz: 100.0
       _schema_: population
@@ -220,22 +218,22 @@
       baseline_tau: 10.0
       _schema_: spore
     task:
-      env_id: CartPole-v1
+      env_id: Pendulum-v1
       kwargs: {}
       observe: vector
       env_steps: 1
-      terminal_reward: -1.0
+      terminal_reward: 0.0
       height: 32
       width: 48
       _schema_: gym
   choices:
-    experiment: gym/cartpole
+    experiment: gym/pendulum
     task: gym
     policy: learn
-    synapse: spore
+    synapse: spore_gym
     network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
+    decoder: box
+    encoder: population
     sensor: observation
     hydra/env: default
     hydra/callbacks: null
@@ -295,23 +293,22 @@
         w_motor: 10.0
       _schema_: feedforward
     decoder:
-      n_actions: 2
-      tau_ms: 20.0
-      _schema_: argmax
+      n_dims: 1
+      tau_ms: 50.0
+      scale_hz: 20.0
+      _schema_: box
     policy:
       _schema_: learn
     encoder:
       fields: 10
       low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
+      - -1.0
+      - -1.0
+      - -8.0
       high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
+      - 1.0
+      - 1.0
+      - 8.0
       width: 1.0
       max_rate_hz: 100.0
       _schema_: population
@@ -344,22 +341,22 @@
       baseline_tau: 10.0
       _schema_: spore
     task:
-      env_id: CartPole-v1
+      env_id: Pendulum-v1
       kwargs: {}
       observe: vector
       env_steps: 1
-      terminal_reward: -1.0
+      terminal_reward: 0.0
       height: 32
       width: 48
       _schema_: gym
   choices:
-    experiment: gym/cartpole
+    experiment: gym/pendulum
     task: gym
     policy: learn
-    synapse: spore
+    synapse: spore_gym
     network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
+    decoder: box
+    encoder: population
     sensor: observation
     hydra/env: default
     hydra/callbacks: null
@@ -419,23 +416,22 @@
         w_motor: 10.0
       _schema_: feedforward
     decoder:
-      n_actions: 2
-      tau_ms: 20.0
-      _schema_: argmax
+      n_dims: 1
+      tau_ms: 50.0
+      scale_hz: 20.0
+      _schema_: box
     policy:
       _schema_: learn
     encoder:
       fields: 10
       low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
+      - -1.0
+      - -1.0
+      - -8.0
       high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
+      - 1.0
+      - 1.0
+      - 8.0
       width: 1.0
       max_rate_hz: 100.0
       _schema_: population
@@ -468,22 +464,22 @@
       baseline_tau: 10.0
       _schema_: spore
     task:
-      env_id: CartPole-v1
+      env_id: Pendulum-v1
       kwargs: {}
       observe: vector
       env_steps: 1
-      terminal_reward: -1.0
+      terminal_reward: 0.0
       height: 32
       width: 48
       _schema_: gym
   choices:
-    experiment: gym/cartpole
+    experiment: gym/pendulum
     task: gym
     policy: learn
-    synapse: spore
+    synapse: spore_gym
     network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
+    decoder: box
+    encoder: population
     sensor: observation
     hydra/env: default
     hydra/callbacks: null
@@ -543,23 +539,22 @@
         w_motor: 10.0
       _schema_: feedforward
     decoder:
-      n_actions: 2
-      tau_ms: 20.0
-      _schema_: argmax
+      n_dims: 1
+      tau_ms: 50.0
+      scale_hz: 20.0
+      _schema_: box
     policy:
       _schema_: learn
     encoder:
       fields: 10
       low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
+      - -1.0
+      - -1.0
+      - -8.0
       high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
+      - 1.0
+      - 1.0
+      - 8.0
       width: 1.0
       max_rate_hz: 100.0
       _schema_: population
@@ -592,22 +587,22 @@
       baseline_tau: 10.0
       _schema_: spore
     task:
-      env_id: CartPole-v1
+      env_id: Pendulum-v1
       kwargs: {}
       observe: vector
       env_steps: 1
-      terminal_reward: -1.0
+      terminal_reward: 0.0
       height: 32
       width: 48
       _schema_: gym
   choices:
-    experiment: gym/cartpole
+    experiment: gym/pendulum
     task: gym
     policy: learn
-    synapse: spore
+    synapse: spore_gym
     network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
+    decoder: box
+    encoder: population
     sensor: observation
     hydra/env: default
     hydra/callbacks: null
@@ -667,23 +662,22 @@
         w_motor: 10.0
       _schema_: feedforward
     decoder:
-      n_actions: 2
-      tau_ms: 20.0
-      _schema_: argmax
+      n_dims: 1
+      tau_ms: 50.0
+      scale_hz: 20.0
+      _schema_: box
     policy:
       _schema_: learn
     encoder:
       fields: 10
       low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
+      - -1.0
+      - -1.0
+      - -8.0
       high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
+      - 1.0
+      - 1.0
+      - 8.0
       width: 1.0
       max_rate_hz: 100.0
       _schema_: population
@@ -716,22 +710,22 @@
       baseline_tau: 10.0
       _schema_: spore
     task:
-      env_id: CartPole-v1
+      env_id: Pendulum-v1
       kwargs: {}
       observe: vector
       env_steps: 1
-      terminal_reward: -1.0
+      terminal_reward: 0.0
       height: 32
       width: 48
       _schema_: gym
   choices:
-    experiment: gym/cartpole
+    experiment: gym/pendulum
     task: gym
     policy: learn
-    synapse: spore
+    synapse: spore_gym
     network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
+    decoder: box
+    encoder: population
     sensor: observation
     hydra/env: default
     hydra/callbacks: null
@@ -791,23 +785,22 @@
         w_motor: 10.0
       _schema_: feedforward
     decoder:
-      n_actions: 2
-      tau_ms: 20.0
-      _schema_: argmax
+      n_dims: 1
+      tau_ms: 50.0
+      scale_hz: 20.0
+      _schema_: box
     policy:
       _schema_: learn
     encoder:
       fields: 10
       low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
+      - -1.0
+      - -1.0
+      - -8.0
       high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
+      - 1.0
+      - 1.0
+      - 8.0
       width: 1.0
       max_rate_hz: 100.0
       _schema_: population
@@ -840,22 +833,22 @@
       baseline_tau: 10.0
       _schema_: spore
     task:
-      env_id: CartPole-v1
+      env_id: Pendulum-v1
       kwargs: {}
       observe: vector
       env_steps: 1
-      terminal_reward: -1.0
+      terminal_reward: 0.0
       height: 32
       width: 48
       _schema_: gym
   choices:
-    experiment: gym/cartpole
+    experiment: gym/pendulum
     task: gym
     policy: learn
-    synapse: spore
+    synapse: spore_gym
     network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
+    decoder: box
+    encoder: population
     sensor: observation
     hydra/env: default
     hydra/callbacks: null
@@ -915,23 +908,22 @@
         w_motor: 10.0
       _schema_: feedforward
     decoder:
-      n_actions: 2
-      tau_ms: 20.0
-      _schema_: argmax
+      n_dims: 1
+      tau_ms: 50.0
+      scale_hz: 20.0
+      _schema_: box
     policy:
       _schema_: learn
     encoder:
       fields: 10
       low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
+      - -1.0
+      - -1.0
+      - -8.0
       high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
+      - 1.0
+      - 1.0
+      - 8.0
       width: 1.0
       max_rate_hz: 100.0
       _schema_: population
@@ -964,22 +956,22 @@
       baseline_tau: 10.0
       _schema_: spore
     task:
-      env_id: CartPole-v1
+      env_id: Pendulum-v1
       kwargs: {}
       observe: vector
       env_steps: 1
-      terminal_reward: -1.0
+      terminal_reward: 0.0
       height: 32
       width: 48
       _schema_: gym
   choices:
-    experiment: gym/cartpole
+    experiment: gym/pendulum
     task: gym
     policy: learn
-    synapse: spore
+    synapse: spore_gym
     network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
+    decoder: box
+    encoder: population
     sensor: observation
     hydra/env: default
     hydra/callbacks: null
@@ -1039,23 +1031,22 @@
         w_motor: 10.0
       _schema_: feedforward
     decoder:
-      n_actions: 2
-      tau_ms: 20.0
-      _schema_: argmax
+      n_dims: 1
+      tau_ms: 50.0
+      scale_hz: 20.0
+      _schema_: box
     policy:
       _schema_: random
     encoder:
       fields: 10
       low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
+      - -1.0
+      - -1.0
+      - -8.0
       high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
+      - 1.0
+      - 1.0
+      - 8.0
       width: 1.0
       max_rate_hz: 100.0
       _schema_: population
@@ -1088,22 +1079,22 @@
       baseline_tau: 10.0
       _schema_: spore
     task:
-      env_id: CartPole-v1
+      env_id: Pendulum-v1
       kwargs: {}
       observe: vector
       env_steps: 1
-      terminal_reward: -1.0
+      terminal_reward: 0.0
       height: 32
       width: 48
       _schema_: gym
   choices:
-    experiment: gym/cartpole
+    experiment: gym/pendulum
     task: gym
     policy: random
-    synapse: spore
+    synapse: spore_gym
     network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
+    decoder: box
+    encoder: population
     sensor: observation
     hydra/env: default
     hydra/callbacks: null
@@ -1163,23 +1154,22 @@
         w_motor: 10.0
       _schema_: feedforward
     decoder:
-      n_actions: 2
-      tau_ms: 20.0
-      _schema_: argmax
+      n_dims: 1
+      tau_ms: 50.0
+      scale_hz: 20.0
+      _schema_: box
     policy:
       _schema_: random
     encoder:
       fields: 10
       low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
+      - -1.0
+      - -1.0
+      - -8.0
       high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
+      - 1.0
+      - 1.0
+      - 8.0
       width: 1.0
       max_rate_hz: 100.0
       _schema_: population
@@ -1212,22 +1202,22 @@
       baseline_tau: 10.0
       _schema_: spore
     task:
-      env_id: CartPole-v1
+      env_id: Pendulum-v1
       kwargs: {}
       observe: vector
       env_steps: 1
-      terminal_reward: -1.0
+      terminal_reward: 0.0
       height: 32
       width: 48
       _schema_: gym
   choices:
-    experiment: gym/cartpole
+    experiment: gym/pendulum
     task: gym
     policy: random
-    synapse: spore
+    synapse: spore_gym
     network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
+    decoder: box
+    encoder: population
     sensor: observation
     hydra/env: default
     hydra/callbacks: null
@@ -1287,23 +1277,22 @@
         w_motor: 10.0
       _schema_: feedforward
     decoder:
-      n_actions: 2
-      tau_ms: 20.0
-      _schema_: argmax
+      n_dims: 1
+      tau_ms: 50.0
+      scale_hz: 20.0
+      _schema_: box
     policy:
       _schema_: random
     encoder:
       fields: 10
       low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
+      - -1.0
+      - -1.0
+      - -8.0
       high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
+      - 1.0
+      - 1.0
+      - 8.0
       width: 1.0
       max_rate_hz: 100.0
       _schema_: population
@@ -1336,22 +1325,22 @@
       baseline_tau: 10.0
       _schema_: spore
     task:
-      env_id: CartPole-v1
+      env_id: Pendulum-v1
       kwargs: {}
       observe: vector
       env_steps: 1
-      terminal_reward: -1.0
+      terminal_reward: 0.0
       height: 32
       width: 48
       _schema_: gym
   choices:
-    experiment: gym/cartpole
+    experiment: gym/pendulum
     task: gym
     policy: random
-    synapse: spore
+    synapse: spore_gym
     network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
+    decoder: box
+    encoder: population
     sensor: observation
     hydra/env: default
     hydra/callbacks: null
@@ -1411,23 +1400,22 @@
         w_motor: 10.0
       _schema_: feedforward
     decoder:
-      n_actions: 2
-      tau_ms: 20.0
-      _schema_: argmax
+      n_dims: 1
+      tau_ms: 50.0
+      scale_hz: 20.0
+      _schema_: box
     policy:
       _schema_: random
     encoder:
       fields: 10
       low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
+      - -1.0
+      - -1.0
+      - -8.0
       high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
+      - 1.0
+      - 1.0
+      - 8.0
       width: 1.0
       max_rate_hz: 100.0
       _schema_: population
@@ -1460,22 +1448,22 @@
       baseline_tau: 10.0
       _schema_: spore
     task:
-      env_id: CartPole-v1
+      env_id: Pendulum-v1
       kwargs: {}
       observe: vector
       env_steps: 1
-      terminal_reward: -1.0
+      terminal_reward: 0.0
       height: 32
       width: 48
       _schema_: gym
   choices:
-    experiment: gym/cartpole
+    experiment: gym/pendulum
     task: gym
     policy: random
-    synapse: spore
+    synapse: spore_gym
     network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
+    decoder: box
+    encoder: population
     sensor: observation
     hydra/env: default
     hydra/callbacks: null
@@ -1535,23 +1523,22 @@
         w_motor: 10.0
       _schema_: feedforward
     decoder:
-      n_actions: 2
-      tau_ms: 20.0
-      _schema_: argmax
+      n_dims: 1
+      tau_ms: 50.0
+      scale_hz: 20.0
+      _schema_: box
     policy:
       _schema_: random
     encoder:
       fields: 10
       low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
+      - -1.0
+      - -1.0
+      - -8.0
       high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
+      - 1.0
+      - 1.0
+      - 8.0
       width: 1.0
       max_rate_hz: 100.0
       _schema_: population
@@ -1584,22 +1571,22 @@
       baseline_tau: 10.0
       _schema_: spore
     task:
-      env_id: CartPole-v1
+      env_id: Pendulum-v1
       kwargs: {}
       observe: vector
       env_steps: 1
-      terminal_reward: -1.0
+      terminal_reward: 0.0
       height: 32
       width: 48
       _schema_: gym
   choices:
-    experiment: gym/cartpole
+    experiment: gym/pendulum
     task: gym
     policy: random
-    synapse: spore
+    synapse: spore_gym
     network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
+    decoder: box
+    encoder: population
     sensor: observation
     hydra/env: default
     hydra/callbacks: null
@@ -1659,23 +1646,22 @@
         w_motor: 10.0
       _schema_: feedforward
     decoder:
-      n_actions: 2
-      tau_ms: 20.0
-      _schema_: argmax
+      n_dims: 1
+      tau_ms: 50.0
+      scale_hz: 20.0
+      _schema_: box
     policy:
       _schema_: random
     encoder:
       fields: 10
       low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
+      - -1.0
+      - -1.0
+      - -8.0
       high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
+      - 1.0
+      - 1.0
+      - 8.0
       width: 1.0
       max_rate_hz: 100.0
       _schema_: population
@@ -1708,22 +1694,22 @@
       baseline_tau: 10.0
       _schema_: spore
     task:
-      env_id: CartPole-v1
+      env_id: Pendulum-v1
       kwargs: {}
       observe: vector
       env_steps: 1
-      terminal_reward: -1.0
+      terminal_reward: 0.0
       height: 32
       width: 48
       _schema_: gym
   choices:
-    experiment: gym/cartpole
+    experiment: gym/pendulum
     task: gym
     policy: random
-    synapse: spore
+    synapse: spore_gym
     network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
+    decoder: box
+    encoder: population
     sensor: observation
     hydra/env: default
     hydra/callbacks: null
@@ -1783,23 +1769,22 @@
         w_motor: 10.0
       _schema_: feedforward
     decoder:
-      n_actions: 2
-      tau_ms: 20.0
-      _schema_: argmax
+      n_dims: 1
+      tau_ms: 50.0
+      scale_hz: 20.0
+      _schema_: box
     policy:
       _schema_: random
     encoder:
       fields: 10
       low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
+      - -1.0
+      - -1.0
+      - -8.0
       high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
+      - 1.0
+      - 1.0
+      - 8.0
       width: 1.0
       max_rate_hz: 100.0
       _schema_: population
@@ -1832,22 +1817,22 @@
       baseline_tau: 10.0
       _schema_: spore
     task:
-      env_id: CartPole-v1
+      env_id: Pendulum-v1
       kwargs: {}
       observe: vector
       env_steps: 1
-      terminal_reward: -1.0
+      terminal_reward: 0.0
       height: 32
       width: 48
       _schema_: gym
   choices:
-    experiment: gym/cartpole
+    experiment: gym/pendulum
     task: gym
     policy: random
-    synapse: spore
+    synapse: spore_gym
     network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
+    decoder: box
+    encoder: population
     sensor: observation
     hydra/env: default
     hydra/callbacks: null
@@ -1907,23 +1892,22 @@
         w_motor: 10.0
       _schema_: feedforward
     decoder:
-      n_actions: 2
-      tau_ms: 20.0
-      _schema_: argmax
+      n_dims: 1
+      tau_ms: 50.0
+      scale_hz: 20.0
+      _schema_: box
     policy:
       _schema_: random
     encoder:
       fields: 10
       low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
+      - -1.0
+      - -1.0
+      - -8.0
       high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
+      - 1.0
+      - 1.0
+      - 8.0
       width: 1.0
       max_rate_hz: 100.0
       _schema_: population
@@ -1956,22 +1940,22 @@
       baseline_tau: 10.0
       _schema_: spore
     task:
-      env_id: CartPole-v1
+      env_id: Pendulum-v1
       kwargs: {}
       observe: vector
       env_steps: 1
-      terminal_reward: -1.0
+      terminal_reward: 0.0
       height: 32
       width: 48
       _schema_: gym
   choices:
-    experiment: gym/cartpole
+    experiment: gym/pendulum
     task: gym
     policy: random
-    synapse: spore
+    synapse: spore_gym
     network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
+    decoder: box
+    encoder: population
     sensor: observation
     hydra/env: default
     hydra/callbacks: null
