@@ -137,17 +137,19 @@ def report(directory: str | Path, reference: str | Path | None = None) -> list[P
     for task, rows in sweep.groupby("task"):
         written += _task_figures(directory, rows, str(task), out, reference_sweep, trial=sweep.job.nunique() == 1)
     tasks = {str(t): _task_class(directory, sweep, str(t)) for t in sweep.task.unique()}
-    table = performance_table(sweep, {t: c.performance for t, c in tasks.items()},
-                              {t: c.per_episode.get(c.performance) for t, c in tasks.items()})
+    metric_of_task = {t: c.performance for t, c in tasks.items()}
+    episodes_of_task = {t: c.per_episode.get(c.performance) for t, c in tasks.items()}
+    table = performance_table(sweep, metric_of_task, episodes_of_task)
     table.to_csv(out / "performance.csv", index=False)
-    (out / "performance.md").write_text(_markdown(table))
-    print(_markdown(table), end="")
+    text = _markdown(table)
+    (out / "performance.md").write_text(text)
+    print(text, end="")
     written += [out / "performance.csv", out / "performance.md"]
-    paired = against_random(sweep, {t: c.performance for t, c in tasks.items()},
-                            {t: c.per_episode.get(c.performance) for t, c in tasks.items()})
+    paired = against_random(sweep, metric_of_task, episodes_of_task)
     if not paired.empty:
-        (out / "against_random.md").write_text(_paired_markdown(paired))
-        print(_paired_markdown(paired), end="")
+        text = _paired_markdown(paired)
+        (out / "against_random.md").write_text(text)
+        print(text, end="")
         written.append(out / "against_random.md")
     speed = _speeds(sweep, tasks)
     if speed:

@@ -42,7 +42,10 @@ class BinnedMetrics:
         self.events = 0
         self.motor_spikes = 0
         self.active_motor_steps = 0  # neuron-steps with a spike
-        self.input_spikes = np.zeros(self.n_input, np.int64)  # per input neuron
+        # input spikes per (step of the interval, input neuron), summed over the bin's intervals:
+        # an in-place add per control step, 6x cheaper than a reduction; int32 holds a bin of
+        # 25 000 intervals (250 s at 10 ms) up to 85 000 spikes per step and neuron
+        self.input_slots = np.zeros((self.steps, self.n_input), np.int32)
 
     def add_interval(self, reward: float, delivered: float, counts: dict[str, int], events: int) -> None:
         self.n_intervals += 1
@@ -59,7 +62,7 @@ class BinnedMetrics:
 
     def add_input_spikes(self, counts: np.ndarray) -> None:
         """The input spikes of one control interval, (steps, n_input)."""
-        self.input_spikes += counts.sum(axis=0)
+        self.input_slots += counts
 
     @property
     def recent_reward(self) -> float:
@@ -78,7 +81,7 @@ class BinnedMetrics:
             "motor_rate_hz": self.motor_spikes / span / self.n_motor,
             "weak_synapses": float(np.count_nonzero(weights < self.weak_threshold)),
             "active_fraction": float(np.mean(weights > 0)),
-            "synops_per_s": float(self.input_spikes @ (weights.reshape(self.n_input, -1) > 0).sum(axis=1)) / span,
+            "synops_per_s": float(self.input_slots.sum(axis=0, dtype=np.int64) @ (weights.reshape(self.n_input, -1) > 0).sum(axis=1)) / span,
             "activation_sparsity": 1.0 - self.active_motor_steps / (self.n_motor * self.n_intervals * self.steps),
             "connection_sparsity": float(np.mean(weights == 0)),
             "footprint_bytes": float(self.footprint_bytes),

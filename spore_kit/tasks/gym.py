@@ -40,6 +40,8 @@ from spore_kit.tasks.base import StepResult, Task, TaskConfig
 __all__ = ["Gym", "GymTask", "gray"]
 
 ROUTES = ("vector", "render")
+# Gym.resumable is False, so checkpoint_every is refused before a run: state() is never reached
+NO_STATE = "gymnasium environments have no API for their full state (task=gym is not resumable)"
 
 
 @functools.lru_cache(maxsize=32)
@@ -189,10 +191,10 @@ class GymTask(Task):
         return {"episode_return": float(np.mean(returns)), "episode_length": float(np.mean(lengths))}
 
     def state(self) -> dict:
-        raise NotImplementedError("gymnasium environments have no API for their full state (task=gym is not resumable)")
+        raise NotImplementedError(NO_STATE)
 
     def restore(self, state: dict) -> None:
-        raise NotImplementedError("gymnasium environments have no API for their full state (task=gym is not resumable)")
+        raise NotImplementedError(NO_STATE)
 
     def close(self) -> None:
         self.env.close()
