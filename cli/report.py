@@ -84,7 +84,10 @@ def _task_figures(directory: Path, sweep: pd.DataFrame, task: str, out: Path,
     fig.tight_layout(rect=(0, 0.06 * ((len(labels) + 2) // 3) + 0.02, 1, 1))
     written = [_save(fig, out / f"{task}_learning.png", tight=False)]
 
-    first = int(sweep.job.min())
+    # the weights of the jobs with synapses (an agent policy's, e.g. policy=ppo, have none)
+    first = next((int(j) for j in sorted(sweep.job.unique()) if snapshot_times(directory, j)), None)
+    if first is None:
+        return written
     times = plots.spread_times(snapshot_times(directory, first))
     groups = list(plots.by_condition(load_synapses(directory, sweep, times), by))
     fig = Figure(figsize=(4.5 * len(groups), 3.8))

@@ -73,7 +73,7 @@ class ClosedLoop:
         self.bin_every = int(round(bin_s / self.interval_s))
         self.snapshot_every = int(round(snapshot_every_s / self.interval_s))
         self.reward = RewardFilter(reward_tau_s, self.interval_s, reward_norm_tau_s)
-        self.metrics = BinnedMetrics(task.count_names, network.cfg.n_motor, self.interval_s, self.steps,
+        self.metrics = BinnedMetrics(task.count_names, self.interval_s, network.cfg.n_motor, self.steps,
                                      network.counts.shape[1], network.footprint_bytes)  # fmt: skip
         self.extra_metrics = extra_metrics or (lambda t_s: {})
         self.save = save or (lambda metrics, snapshots, first: None)

@@ -21,6 +21,7 @@ from pathlib import Path
 import brian2
 import numpy as np
 
+from spore_kit.agent_run import run_agent
 from spore_kit.runtime import backend
 from spore_kit.registry import name_of
 from spore_kit.runtime.buffers import SharedArrays
@@ -148,6 +149,9 @@ def check_compatible(run: Run, task, sensor, encoder, synapse: Rule, decoder, ne
                              f"gives {decoder.action} actions; the task {name_of('task', task)} takes {task.action}"))  # fmt: skip
     else:
         bad += decoder.check_task(task)
+    if policy.agent:
+        bad += [Violation(key, getattr(run, key), f"is not kept by policy={name_of('policy', policy)}, which trains in one piece")
+                for key in ("checkpoint_every", "video") if getattr(run, key)]  # fmt: skip
     if run.checkpoint_every is not None and not task.resumable:
         bad.append(Violation("checkpoint_every", run.checkpoint_every,
                              f"needs a task that can save its state; task={name_of('task', task)} cannot"))  # fmt: skip
@@ -196,7 +200,7 @@ def run_experiment(
     """Simulate one closed-loop run and write its tables and figure into `out_dir`.
 
     `policy` sets the initial theta and whether the synapses learn (a frozen policy runs the
-    rule with beta = 0).
+    rule with beta = 0); an agent policy trains in the network's place (`agent_run`).
     """
     bad = check_compatible(run, task, sensor, encoder, synapse, decoder, network, policy)
     if bad:
@@ -204,6 +208,8 @@ def run_experiment(
     if run.duration < run.metrics_bin:
         logger.warning("duration=%g s is shorter than metrics_bin=%g s: the tables get one partial bin "
                        "(set metrics_bin=%g or less for a curve)", run.duration, run.metrics_bin, run.duration / 4)  # fmt: skip
+    if policy.agent:
+        return run_agent(run, task=task, sensor=sensor, decoder=decoder, policy=policy, out_dir=out_dir)
     if not policy.learns:
         synapse = synapse.frozen()
     out = Path(out_dir).resolve()  # the standalone library runs with its project as the cwd

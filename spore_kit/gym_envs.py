@@ -10,7 +10,8 @@ command line), one step per control interval:
   reaching, the ball's velocity (vx, vy) in units of max_speed_mps (6 m/s); lane following,
   the steering angle in units of the decoder's largest command (30 deg, positive turns left);
 - reward: the paper's raw reward r(t) of the interval (spore-kit's rules get it smoothed);
-- info: the task's ground truth and its event counts (reaches, resets).
+- info: the task's ground truth, its event counts (reaches, resets) and the interval's DVS
+  event count (`events`).
 The tasks never end; an episode is truncated after `episode_s` of simulated time (the paper's
 250 s metrics bin by default).
 """
@@ -20,10 +21,11 @@ from __future__ import annotations
 import gymnasium
 import numpy as np
 
-from spore_kit.compose import compose
 from spore_kit.sensors.base import Events
 
-__all__ = ["TaskEnv", "event_image"]
+__all__ = ["ACTIONS", "TaskEnv", "event_image"]
+
+ACTIONS = ("velocity_xy", "steering_deg")  # the task actions with a gymnasium space here
 
 
 def event_image(events: Events, shape: tuple[int, int]) -> np.ndarray:
@@ -40,9 +42,21 @@ class TaskEnv(gymnasium.Env):
 
     def __init__(self, task: str = "reaching", overrides: list[str] | tuple[str, ...] = (), episode_s: float = 250.0,
                  render_mode: str | None = None):  # fmt: skip
+        from spore_kit.compose import compose  # it imports the experiment, which runs agents on this env
+
         run, groups = compose([f"task={task}", *overrides])
-        self.cfg, self.sensor_cfg = groups["task"], groups["sensor"]
-        self.interval_s = run.control_dt * 1e-3
+        self._build(groups["task"], groups["sensor"], groups["decoder"], run.control_dt * 1e-3, episode_s, render_mode)
+
+    @classmethod
+    def of(cls, task, sensor, decoder, interval_s: float, episode_s: float = 250.0) -> TaskEnv:
+        """The environment of configs composed already (an agent policy's run, `spore_kit.agent_run`)."""
+        env = cls.__new__(cls)
+        env._build(task, sensor, decoder, interval_s, episode_s, None)
+        return env
+
+    def _build(self, task, sensor, decoder, interval_s: float, episode_s: float, render_mode: str | None) -> None:
+        self.cfg, self.sensor_cfg = task, sensor
+        self.interval_s = interval_s
         self.steps_per_episode = int(round(episode_s / self.interval_s))
         self.metadata = {**self.metadata, "render_fps": int(round(1 / self.interval_s))}
         self.render_mode = render_mode
@@ -50,12 +64,12 @@ class TaskEnv(gymnasium.Env):
         self.sensor = self.sensor_cfg.build()
         shape = self.task.frame_shape
         self.observation_space = gymnasium.spaces.Box(0, 255, (2, *shape), np.uint8)
+        if self.cfg.action not in ACTIONS:
+            raise ValueError(f"a task of {self.cfg.action} actions has no gymnasium space here (only {', '.join(ACTIONS)})")
         if self.cfg.action == "velocity_xy":
             self.scale, dims = self.cfg.max_speed_mps or 6.0, 2
-        elif self.cfg.action == "steering_deg":
-            self.scale, dims = max(abs(c) for c in groups["decoder"].commands_deg), 1
         else:
-            raise ValueError(f"task={task}: its {self.cfg.action} actions have no gymnasium space here")
+            self.scale, dims = max(abs(c) for c in decoder.commands_deg), 1
         self.action_space = gymnasium.spaces.Box(-1.0, 1.0, (dims,), np.float32)
         self.frame = np.zeros(shape, np.float32)
         self.n = 0
@@ -74,7 +88,7 @@ class TaskEnv(gymnasium.Env):
         self.frame = result.frame
         events = self.sensor.events(result.frame, t0, t0 + self.interval_s)
         self.n += 1
-        info = {**result.info, **result.counts}
+        info = {**result.info, **result.counts, "events": len(events)}
         return event_image(events, self.task.frame_shape), float(result.reward), False, self.n >= self.steps_per_episode, info
 
     def render(self):

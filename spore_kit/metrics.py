@@ -28,8 +28,10 @@ __all__ = ["BinnedMetrics"]
 class BinnedMetrics:
     """Accumulates control intervals and closes bins into tidy rows."""
 
-    def __init__(self, count_names: tuple[str, ...], n_motor: int, interval_s: float, steps: int, n_input: int,
-                 footprint_bytes: int, weak_threshold: float = 0.07):  # fmt: skip
+    def __init__(self, count_names: tuple[str, ...], interval_s: float, n_motor: int = 0, steps: int = 0, n_input: int = 0,
+                 footprint_bytes: int = 0, weak_threshold: float = 0.07):  # fmt: skip
+        """A run without a network (an agent policy, `spore_kit.agent_run`) gives none of the
+        network's sizes and closes its bins without weights: its rows are the task's only."""
         self.count_names, self.n_motor, self.interval_s, self.steps = count_names, n_motor, interval_s, steps
         self.n_input, self.footprint_bytes, self.weak_threshold = n_input, footprint_bytes, weak_threshold
         self.rows: list[tuple[float, str, float]] = []
@@ -68,8 +70,9 @@ class BinnedMetrics:
     def recent_reward(self) -> float:
         return self.reward / self.n_intervals if self.n_intervals else float("nan")
 
-    def close_bin(self, t_s: float, weights: np.ndarray, extra: dict[str, float] | None = None) -> None:
-        """End the bin at t_s with the weights in force then; `extra` adds task/rule metrics."""
+    def close_bin(self, t_s: float, weights: np.ndarray | None, extra: dict[str, float] | None = None) -> None:
+        """End the bin at t_s with the weights in force then (None: no network); `extra` adds
+        task/rule metrics."""
         if self.n_intervals == 0:
             return
         span = self.n_intervals * self.interval_s
@@ -78,6 +81,15 @@ class BinnedMetrics:
             "reward_delivered_mean": self.delivered / self.n_intervals,
             **{name: float(n) for name, n in self.counts.items()},
             "events": float(self.events),
+            **(self._network(span, weights) if weights is not None else {}),
+            **(extra or {}),
+        }
+        self.rows.extend((t_s, name, float(v)) for name, v in values.items())
+        self._reset()
+
+    def _network(self, span: float, weights: np.ndarray) -> dict[str, float]:
+        """The network's metrics of the bin: motor rate, weights, NeuroBench's."""
+        return {
             "motor_rate_hz": self.motor_spikes / span / self.n_motor,
             "weak_synapses": float(np.count_nonzero(weights < self.weak_threshold)),
             "active_fraction": float(np.mean(weights > 0)),
@@ -85,10 +97,7 @@ class BinnedMetrics:
             "activation_sparsity": 1.0 - self.active_motor_steps / (self.n_motor * self.n_intervals * self.steps),
             "connection_sparsity": float(np.mean(weights == 0)),
             "footprint_bytes": float(self.footprint_bytes),
-            **(extra or {}),
         }
-        self.rows.extend((t_s, name, float(v)) for name, v in values.items())
-        self._reset()
 
     def table(self) -> pd.DataFrame:
         return pd.DataFrame(self.rows, columns=["t_s", "metric", "value"])

@@ -207,14 +207,15 @@ def trial_of(directory: str | Path, performance: str, most: int = 8) -> Figure:
                         cfg["network"]["n_motor"], f"{performance} per {bin_s:g} s bin", title)
 
 
-def summary_figure(metrics: pd.DataFrame, synapses: pd.DataFrame, path: str | Path, performance: str,
+def summary_figure(metrics: pd.DataFrame, synapses: pd.DataFrame | None, path: str | Path, performance: str,
                    bin_s: float, control_dt_ms: float) -> Path:
-    """Learning curve (`performance` per bin, and mean reward) beside the weight histograms.
+    """Learning curve (`performance` per bin, and mean reward) beside the weight histograms
+    (none without synapses: an agent policy's run).
 
     A last bin shorter than `bin_s` is drawn as an open marker and named: its count is not
     comparable with a full bin's. Few bins are said in the title (set metrics_bin smaller)."""
-    fig = Figure(figsize=(10, 3.8))
-    ax_perf, ax_w = fig.subplots(1, 2)
+    fig = Figure(figsize=(10 if synapses is not None else 5.5, 3.8))
+    ax_perf, *ax_w = fig.subplots(1, 2) if synapses is not None else [fig.subplots(1, 1)]
     wide = metrics.pivot_table(index="t_s", columns="metric", values="value")
     ends = wide.index.to_numpy()
     if performance in wide:
@@ -226,6 +227,15 @@ def summary_figure(metrics: pd.DataFrame, synapses: pd.DataFrame, path: str | Pa
     ax_perf.set_xlabel("simulated time (s), end of bin")
     few = f"; only {len(ends)} bins: metrics_bin={bin_s:g} (s) is coarse for this run" if len(ends) < 4 else ""
     ax_perf.set_title(f"learning curve{few}", fontsize="medium" if few else None)
+    if synapses is not None:
+        _weight_panel(ax_w[0], synapses)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    return Path(path)
+
+
+def _weight_panel(ax_w, synapses: pd.DataFrame) -> None:
+    """The histograms of w at the first and the last snapshot, on a log count axis."""
     times = np.sort(synapses.t_s.unique())
     w_max = max(float(synapses.w.max()), 1e-3)
     bins = np.linspace(0, w_max, 40)
@@ -237,6 +247,3 @@ def summary_figure(metrics: pd.DataFrame, synapses: pd.DataFrame, path: str | Pa
     ax_w.set_ylabel("synapses")
     ax_w.set_title("weights")
     ax_w.legend()
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    return Path(path)

@@ -122,12 +122,15 @@ def hydra_choices(job_dir: str | Path) -> dict[str, str]:
 
 
 def snapshot_times(directory: str | Path, job: int | str) -> list[float]:
-    """The sorted times (s) of the job's synapse snapshots that the directory holds."""
+    """The sorted times (s) of the job's synapse snapshots that the directory holds (none for
+    a job without synapses: an agent policy's)."""
     directory = Path(directory)
     if (directory / SNAPSHOTS).exists():
         table = read_parquet(directory / SNAPSHOTS, columns=["t_s"], filters=[("job", "==", int(job))])
-    else:
+    elif (directory / str(job) / "synapses.parquet").exists():
         table = read_parquet(directory / str(job) / "synapses.parquet", columns=["t_s"])
+    else:
+        return []
     return sorted(table.t_s.unique())
 
 
@@ -163,7 +166,7 @@ def read_snapshots(directory: str | Path, filters=None, columns: list[str] | Non
 def load_synapses(directory: str | Path, sweep: pd.DataFrame, times: list[float] | None = None) -> pd.DataFrame:
     """Every collected job's synapse snapshots (only at `times` if given), with the job's
     swept values as columns, like `sweep`: from `snapshots.parquet` where the directory has
-    one, else from the job directories."""
+    one, else from the job directories (a job without synapses, an agent policy's, has no rows)."""
     directory = Path(directory)
     keys = [c for c in ("job", "task", "seed") if c in sweep] + conditions(sweep)
     collected = (directory / SNAPSHOTS).exists()
@@ -173,13 +176,15 @@ def load_synapses(directory: str | Path, sweep: pd.DataFrame, times: list[float]
             job = ("job", "==", int(row.job))
             table = read_snapshots(directory, filters=at_times(times, job) if times is not None else [job])
             table = table.drop(columns="job").astype({"theta": "float64", "w": "float64"})
-        else:
+        elif (directory / str(row.job) / "synapses.parquet").exists():
             table = read_parquet(directory / str(row.job) / "synapses.parquet",
                                     filters=at_times(times) if times is not None else None)  # fmt: skip
+        else:
+            continue
         for key, value in zip(keys, row):
             table[key] = value
         frames.append(table)
-    return pd.concat(frames, ignore_index=True)
+    return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=[*keys, "t_s", "pre", "post", "k", "theta", "w"])
 
 
 def full_bins(sweep: pd.DataFrame) -> pd.DataFrame:

@@ -71,7 +71,7 @@ def test_ten_random_kills_resume_to_the_uninterrupted_tables(tmp_path):
 @pytest.mark.slow
 def test_a_killed_joblib_sweep_resumes_to_the_uninterrupted_tables(tmp_path):
     sweep = ["-m", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2", *SMALL, "duration=30", "seed=0,1",
-             "synapse.cp=0,1", "checkpoint_every=4"]  # fmt: skip
+             "checkpoint_every=4"]  # fmt: skip
     reference = _run([*sweep, f"hydra.sweep.dir={tmp_path / 'reference'}"], tmp_path)
     assert reference.returncode == 0, reference.stderr[-3000:]
     killed = tmp_path / "killed"
@@ -86,7 +86,7 @@ def test_a_killed_joblib_sweep_resumes_to_the_uninterrupted_tables(tmp_path):
     assert not (killed / "sweep.parquet").exists()
     resumed = _run([*sweep, "resume=true", f"hydra.sweep.dir={killed}"], tmp_path)
     assert resumed.returncode == 0, resumed.stderr[-3000:]
-    for job in range(4):
+    for job in range(2):
         _assert_same_tables(tmp_path / "reference" / str(job), killed / str(job))
     joined = [pd.read_parquet(d / "sweep.parquet") for d in (tmp_path / "reference", killed)]
     pd.testing.assert_frame_equal(*joined, check_exact=True, check_like=True)

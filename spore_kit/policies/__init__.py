@@ -1,1 +1,2 @@
-"""Policies: where the plastic synapses start and whether they learn (learn, random, ideal, file)."""
+"""Policies: where the plastic synapses start and whether they learn (learn, random, ideal, file),
+or a deep-RL agent in the network's place (ppo)."""

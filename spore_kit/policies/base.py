@@ -5,6 +5,9 @@ synapses (the experiment runs the rule with beta = 0, so theta, and thus w, neve
 drift, no prior, no sampling noise), which gives the reference policies of calibration.
 `theta(context)` returns theta per synapse as an (n_pairs, n_parallel) array, pairs ordered
 pre-major (pair = pre*n_motor + post), or None for the network's own seeded random draw.
+An agent policy (`agent = True`, e.g. `policy=ppo`) is a learner of its own: it replaces the
+network and trains on the task's gymnasium environment (`spore_kit.agent_run`), with the same
+metrics table.
 """
 
 from __future__ import annotations
@@ -53,6 +56,7 @@ class Policy(Schema):
     """Base of the policy schemas."""
 
     learns: ClassVar[bool] = True
+    agent: ClassVar[bool] = False  # True: `train(env, steps, seed, on_step)` runs instead of the network
 
     def check_task(self, task) -> Iterator[Violation]:
         """Violations of the task config `task` for this policy (checked before anything runs)."""
