@@ -109,15 +109,19 @@ class Run(Schema):
         return self.control_dt > 0 and all(v > 0 and is_multiple(v * 1e3, self.control_dt) for v in (self.metrics_bin, self.snapshot_every))
 
 
+LATE_TICKS_SCANNED = 1 << 25  # 0.2 s of scanning: 93 h at 10 ms, 466 h at 50 ms
+
+
 def first_late_tick(interval_ms: float, dt_ms: float, duration_s: float) -> float | None:
     """The first time (s) at which a Brian2 standalone clock of `interval_ms` runs after the
-    network step of `dt_ms` it belongs to, or None within `duration_s`. Its C++ loop takes two
-    clocks as simultaneous only within 1e-14 s: n*interval and (n*k)*dt, computed in floating
-    point, part by more than that at large t for some intervals (50 ms from 64.1 s on)."""
+    network step of `dt_ms` it belongs to, or None within `duration_s` (its first
+    `LATE_TICKS_SCANNED` ticks). Its C++ loop takes two clocks as simultaneous only within
+    1e-14 s: n*interval and (n*k)*dt, computed in floating point, part by more than that at
+    large t for some intervals (50 ms from 64.1 s on)."""
     k = round(interval_ms / dt_ms)
-    if k == 1:
-        return None  # the same product
-    ticks_total, chunk = int(duration_s * 1e3 / interval_ms + 1e-9), 1 << 20
+    if k == 1 or not math.isfinite(duration_s):
+        return None  # the same product; an infinite duration is refused on its own
+    ticks_total, chunk = int(min(duration_s * 1e3 / interval_ms + 1e-9, LATE_TICKS_SCANNED)), 1 << 20
     for first in range(1, ticks_total + 1, chunk):
         n = np.arange(first, min(first + chunk, ticks_total + 1), dtype=np.float64)
         ticks, steps = n * (interval_ms * 1e-3), (n * k) * (dt_ms * 1e-3)

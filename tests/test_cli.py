@@ -17,6 +17,7 @@ from omegaconf.errors import OmegaConfBaseException
 
 import spore_kit
 from spore_kit.errors import ConfigError
+from spore_kit.experiment import first_late_tick
 from spore_kit_cli.main import main as cli_main
 
 
@@ -137,6 +138,10 @@ def test_a_control_interval_off_the_standalone_grid_is_refused_with_when(compose
         compose_config(["control_dt=50"])
     compose_config(["control_dt=50", "duration=60"])  # before it parts
     compose_config(["control_dt=50", "device=runtime"])  # Brian2's runtime compares clocks relative to dt
+    # a duration of any size is scanned up to LATE_TICKS_SCANNED ticks (10 ms: 93 h on the grid)
+    assert first_late_tick(50, 1, 1e308) == pytest.approx(64.1) and first_late_tick(10, 1, 1e308) is None
+    with pytest.raises(ConfigError, match=r"duration=inf: must be > 0"):
+        compose_config(["control_dt=20", "duration=inf"])
 
 
 def test_default_config_builds(compose_config):
