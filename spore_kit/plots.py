@@ -229,7 +229,10 @@ def summary_figure(metrics: pd.DataFrame, synapses: pd.DataFrame | None, path: s
     ax_perf.set_title(f"learning curve{few}", fontsize="medium" if few else None)
     if synapses is not None:
         _weight_panel(ax_w[0], synapses)
-    fig.tight_layout()
+    # fixed margins in inches (tight_layout's measuring pass was half the figure's time, and
+    # every run draws one): room for the tick labels, the twin axis' label and the titles
+    width, height = fig.get_size_inches()
+    fig.subplots_adjust(left=0.8 / width, right=1 - 0.8 / width, bottom=0.55 / height, top=1 - 0.4 / height, wspace=0.5)
     fig.savefig(path, dpi=100)
     return Path(path)
 

@@ -1,6 +1,6 @@
 """policy=ppo, the deep-RL anchor: stable-baselines3's PPO in the network's place on the real
 reaching task, a tiny sweep through the command line whose tables the report draws beside
-SPORE's committed reaching sweep and the random policy's level; refusals in one line."""
+a committed SPORE reaching sweep and the random policy's level; refusals in one line."""
 
 from __future__ import annotations
 
@@ -42,14 +42,14 @@ def test_ppo_writes_the_task_metrics_the_report_draws_beside_spore(tmp_path):
     assert (first.reward_mean == first.reward_delivered_mean).all() and (first.events > 0).all()
     pd.testing.assert_frame_equal(first, _metrics(tmp_path / "again"), check_exact=True)  # seeded: the same table
     assert not _metrics(sweep / "1").equals(first)  # another seed, another run
-    # beside SPORE's committed 5 h reaching sweep, with the random policy's level as a band
+    # beside SPORE's committed 13 h reaching sweep (c_p = 1), with the random policy's level as a band
     joined = tmp_path / "joined"
-    assert collect_into([ROOT / "results" / "kaiser2019" / "presets" / "reaching", sweep], times=[0.0, 18000.0],
+    assert collect_into([ROOT / "results" / "kaiser2019" / "presets" / "reaching_13h", sweep], times=[0.0, 46800.0],
                         into=joined) == []  # fmt: skip
     written = {p.name: p for p in report(joined, ROOT / "results" / "kaiser2019" / "random")}
     assert {"reaching_learning.png", "reaching_weights.png", "performance.md", "learning_speed.md"} <= set(written)
     rows = written["performance.md"].read_text().splitlines()
-    assert sum("| ppo |" in r for r in rows) == 1 and sum("| 0.25 |" in r for r in rows) == 1  # PPO, and SPORE's c_p = 0.25
+    assert sum("| ppo |" in r for r in rows) == 1 and sum("| 1.0 |" in r for r in rows) == 1  # PPO, and SPORE's c_p = 1
     speed = [r for r in written["learning_speed.md"].read_text().splitlines() if "policy=ppo" in r]
     assert len(speed) == 1 and "| 60 reaches per 250 s over 1 h | 0 of 2 |" in speed[0]
 
