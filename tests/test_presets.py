@@ -19,6 +19,9 @@ from spore_kit.reproduction import HEADLINE
 ROOT = Path(__file__).resolve().parents[1]
 KAISER = ROOT / "results" / "kaiser2019"
 HOW_IT_RAN = {"progress", "snapshot_every", "device"}  # keys that do not change what a run computes
+# keys added after the committed jobs ran, whose defaults compute what ran then (sensor.noise:
+# off, the ideal DVS, bit for bit: test_event_kernels, test_dvs_noise)
+ADDED_SINCE = {"sensor": {"noise"}}
 
 
 def _composed(overrides: list[str]) -> tuple[dict, dict]:
@@ -95,6 +98,9 @@ def _same_but_swept(ran: dict, base: dict, swept: list[str]) -> None:
         for part in parents:
             node, source = node[part], source[part]
         node[key] = source[key]
+    for group, keys in ADDED_SINCE.items():
+        for key in keys - set(ran.get(group) or {}):
+            expected.get(group, {}).pop(key, None)
     differ = {k for k in expected if expected[k] != ran.get(k)} - HOW_IT_RAN
     assert not differ, {k: (expected[k], ran.get(k)) for k in differ}
 

@@ -13,6 +13,9 @@ Two models, selected by `model`:
 
 The log model's per-frame work is compiled (`log_crossings.pyx`). Polarity is +1 (ON,
 brighter) or -1 (OFF). The first frame only sets the reference; a still scene gives no events.
+
+`noise` (log model) adds a real camera's imperfections after v2e's model (Hu et al. 2021), all
+off by default: per-pixel threshold mismatch, background shot noise and leak events.
 """
 
 from __future__ import annotations
@@ -25,13 +28,29 @@ import numpy as np
 
 from spore_kit.errors import Violation, choice_error
 from spore_kit.registry import register
-from spore_kit.schema import Schema, positive
+from spore_kit.schema import Schema, nonnegative, positive
 from spore_kit.sensors.base import NO_EVENTS, Events, Sensor
 from spore_kit.sensors.log_crossings import log_events
 
-__all__ = ["DVS", "EventCamera"]
+__all__ = ["DVS", "DVSNoise", "EventCamera"]
 
 MODELS = ("log", "gazebo_plugin")
+
+
+@dataclasses.dataclass(frozen=True)
+class DVSNoise(Schema):
+    """A real event camera's imperfections (v2e's model); zero everywhere: the ideal DVS."""
+
+    threshold_sigma: float = 0.0  # s.d. of each pixel's ON and OFF thresholds around C (ln units), drawn once per run, at least 0.01
+    shot_rate_hz: float = 0.0  # background events per pixel and s, half ON, half OFF (Poisson); each resets its pixel's reference
+    leak_rate_hz: float = 0.0  # ON events per pixel and s on a still scene: the reference leaks down by its ON threshold times this per s
+
+    def check(self) -> Iterator[Violation]:
+        yield from nonnegative(self, "threshold_sigma", "shot_rate_hz", "leak_rate_hz")
+
+    @property
+    def on(self) -> bool:
+        return any(v > 0 for v in (self.threshold_sigma, self.shot_rate_hz, self.leak_rate_hz))
 
 
 @register("sensor", "dvs")
@@ -43,10 +62,13 @@ class DVS(Schema):
     contrast_threshold: float = 0.2  # log model: C, in units of ln intensity
     log_eps: float = 1.0  # log model: L = ln(I + log_eps)
     intensity_threshold: int = 10  # gazebo_plugin model: gray levels (the plugin README's 10)
+    noise: DVSNoise = dataclasses.field(default_factory=DVSNoise)  # log model: a real camera's imperfections, off by default
 
     def check(self) -> Iterator[Violation]:
         if self.model not in MODELS:
             yield choice_error("model", self.model, MODELS)
+        elif self.noise.on and self.model != "log":
+            yield Violation("noise", "on", f"is a log model's; model={self.model!r} has none")
         yield from positive(self, "contrast_threshold", "log_eps")
         if not 0 <= self.intensity_threshold < 255:
             yield Violation("intensity_threshold", self.intensity_threshold, "must be in [0, 255)")
@@ -70,10 +92,21 @@ class EventCamera(Sensor):
         return np.clip(np.rint(frame), 0, 255).astype(np.int16)  # uint8 image, signed to subtract
 
     def reset(self, frame: np.ndarray, rng: np.random.Generator | None = None) -> None:
-        """The first frame only initialises the per-pixel reference (no noise: `rng` unused)."""
+        """The first frame only initialises the per-pixel reference; with noise, `rng` draws
+        the pixels' thresholds now and the noise events later (the ideal DVS draws nothing)."""
         self.reference = self._level(frame)
         self.previous = self.reference.copy()  # the log model's levels of the last frame, and its gray levels
         self.previous_gray = np.array(frame, np.float64).reshape(-1)
+        noise, c, n = self.cfg.noise, self.cfg.contrast_threshold, self.reference.size
+        self.rng = rng
+        if noise.on and rng is None:
+            raise ValueError("a noisy DVS needs its generator: reset(frame, rng)")
+        if noise.threshold_sigma > 0:  # v2e: N(C, sigma), clipped at 0.01
+            self.c_on, self.c_off = (np.maximum(0.01, c + noise.threshold_sigma * rng.standard_normal(n)) for _ in "on")
+        else:
+            self.c_on = self.c_off = np.full(n, c)
+        if noise.leak_rate_hz > 0:  # the pixels' leak phases, uniform: no synchronous leak events
+            self.reference -= rng.uniform(0.0, 1.0, self.reference.shape) * self.c_on.reshape(self.reference.shape)
 
     def events(self, frame: np.ndarray, t0_s: float, t1_s: float) -> Events:
         """Events between the previous frame (time t0_s) and `frame` (time t1_s)."""
@@ -88,10 +121,27 @@ class EventCamera(Sensor):
         per-call overhead on 4096 pixels and ~600 events per frame was most of lane
         following's sensor time."""
         gray = np.ascontiguousarray(frame if frame.dtype in (np.float32, np.float64) else frame.astype(np.float64))
-        x, y, polarity, t_s = log_events(gray.reshape(-1), self.reference.reshape(-1), self.previous.reshape(-1),
-                                         self.previous_gray, self.cfg.log_eps, self.cfg.contrast_threshold,
-                                         frame.shape[1], t0_s, t1_s)  # fmt: skip
+        noise, ref = self.cfg.noise, self.reference.reshape(-1)
+        if noise.leak_rate_hz > 0:
+            ref -= self.c_on * (noise.leak_rate_hz * (t1_s - t0_s))
+        x, y, polarity, t_s = log_events(gray.reshape(-1), ref, self.previous.reshape(-1), self.previous_gray,
+                                         self.cfg.log_eps, self.c_on, self.c_off, frame.shape[1], t0_s, t1_s)  # fmt: skip
+        if noise.shot_rate_hz > 0:
+            x, y, polarity, t_s = self._shot_noise((x, y, polarity, t_s), frame.shape[1], t0_s, t1_s)
         return Events(x, y, polarity, t_s) if x.size else NO_EVENTS
+
+    def _shot_noise(self, events, width: int, t0_s: float, t1_s: float):
+        """Poisson background events of `shot_rate_hz` per pixel, half ON, at uniform times in
+        the interval, appended to `events`; a pixel that fires one takes its present level as
+        its reference (v2e)."""
+        rng, ref = self.rng, self.reference.reshape(-1)
+        per_pixel = rng.poisson(self.cfg.noise.shot_rate_hz * (t1_s - t0_s), ref.size)
+        pixels = np.repeat(np.arange(ref.size), per_pixel)
+        ref[pixels] = self.previous.reshape(-1)[pixels]
+        polarity = np.where(rng.random(pixels.size) < 0.5, 1, -1).astype(np.int8)
+        times = t0_s + rng.random(pixels.size) * (t1_s - t0_s)
+        shot = (pixels % width, pixels // width, polarity, times)
+        return tuple(np.concatenate([a, b]) for a, b in zip(events, shot))
 
     def _gazebo_events(self, level: np.ndarray, t1_s: float) -> Events:
         thr = self.cfg.intensity_threshold

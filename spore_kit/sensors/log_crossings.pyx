@@ -13,29 +13,32 @@ from libc.math cimport fabs, log
 
 
 def log_events(const floating[::1] frame, double[::1] ref, double[::1] prev, double[::1] prev_gray,
-               double log_eps, double c, Py_ssize_t width, double t0_s, double t1_s):
+               double log_eps, const double[::1] c_on, const double[::1] c_off, Py_ssize_t width,
+               double t0_s, double t1_s):
     """Events of `frame` (flat gray levels, float32 or float64) against the per-pixel log
     reference `ref`, the previous frame's levels `prev` and its gray levels `prev_gray`, all
     three updated in place: (x, y, polarity, t_s) arrays.
 
     L = ln(I + log_eps); a pixel whose L moved n = floor(|L - ref| / c) thresholds emits n
-    events, the j-th where L crosses ref + sign*j*c, its time interpolated linearly between
-    the levels of the two frames; then ref += sign*n*c and prev = L. A pixel whose gray level
-    did not change keeps its L without a new log (~95% of lane following's pixels per frame).
+    events, c its ON threshold `c_on` where L rose, its OFF threshold `c_off` where it fell;
+    the j-th where L crosses ref + sign*j*c, its time interpolated linearly between the levels
+    of the two frames; then ref += sign*n*c and prev = L. A pixel whose gray level did not
+    change keeps its L without a new log (~95% of lane following's pixels per frame).
     """
     cdef Py_ssize_t n_pix = frame.shape[0], i, k = 0, total = 0
     cdef double[::1] level = np.empty(n_pix)
     cdef long long[::1] count = np.empty(n_pix, np.int64)
-    cdef double gray, delta, sign, ref0, span, frac, span_t = t1_s - t0_s
+    cdef double gray, delta, sign, ref0, span, frac, c, span_t = t1_s - t0_s
     cdef long long n, j
-    if not ref.shape[0] == prev.shape[0] == prev_gray.shape[0] == n_pix:
+    if not ref.shape[0] == prev.shape[0] == prev_gray.shape[0] == c_on.shape[0] == c_off.shape[0] == n_pix:
         raise ValueError(f"a frame of {n_pix} pixels against a reference of {ref.shape[0]}: the sensor was reset "
                          "with a frame of another size")
     for i in range(n_pix):
         gray = frame[i]
         level[i] = prev[i] if gray == prev_gray[i] else log(gray + log_eps)
         prev_gray[i] = gray
-        n = <long long>(fabs(level[i] - ref[i]) / c)  # floor: the argument is >= 0
+        delta = level[i] - ref[i]
+        n = <long long>(fabs(delta) / (c_on[i] if delta > 0 else c_off[i]))  # floor: the argument is >= 0
         count[i] = n
         total += n
     xs, ys = np.empty(total, np.int64), np.empty(total, np.int64)
@@ -48,7 +51,10 @@ def log_events(const floating[::1] frame, double[::1] ref, double[::1] prev, dou
         if n == 0:
             continue
         delta = level[i] - ref[i]
-        sign = 1.0 if delta > 0 else -1.0
+        if delta > 0:
+            sign, c = 1.0, c_on[i]
+        else:
+            sign, c = -1.0, c_off[i]
         ref0 = ref[i]
         ref[i] = ref0 + sign * <double>n * c
         span = level[i] - prev[i] if level[i] != prev[i] else 1.0
