@@ -59,6 +59,7 @@ def test_ppo_writes_the_task_metrics_the_report_draws_beside_spore(tmp_path):
     (["checkpoint_every=500"], "checkpoint_every=500.0: is not kept by policy=ppo, which trains in one piece"),
     (["policy.hidden=[]"], "policy.hidden=[]: needs one or more layer sizes >= 1"),
     (["policy.gamma=1.5"], "policy.gamma=1.5: must be in (0, 1]"),
+    (["policy.batch_size=1"], "policy.batch_size=1: must be >= 2"),
 ])  # fmt: skip
 def test_a_ppo_run_that_cannot_run_is_refused_in_one_line(overrides, message, compose_config):
     with pytest.raises(ConfigError) as err:
