@@ -85,10 +85,10 @@ def _task_figures(directory: Path, sweep: pd.DataFrame, task: str, out: Path,
     written = [_save(fig, out / f"{task}_learning.png", tight=False)]
 
     # the weights of the jobs with synapses (an agent policy's, e.g. policy=ppo, have none)
-    first = next((int(j) for j in sorted(sweep.job.unique()) if snapshot_times(directory, j)), None)
-    if first is None:
+    found = next(((int(j), t) for j in sorted(sweep.job.unique()) if (t := snapshot_times(directory, j))), None)
+    if found is None:
         return written
-    times = plots.spread_times(snapshot_times(directory, first))
+    first, times = found[0], plots.spread_times(found[1])
     groups = list(plots.by_condition(load_synapses(directory, sweep, times), by))
     fig = Figure(figsize=(4.5 * len(groups), 3.8))
     axes = fig.subplots(1, len(groups), squeeze=False)

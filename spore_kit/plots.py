@@ -214,8 +214,10 @@ def summary_figure(metrics: pd.DataFrame, synapses: pd.DataFrame | None, path: s
 
     A last bin shorter than `bin_s` is drawn as an open marker and named: its count is not
     comparable with a full bin's. Few bins are said in the title (set metrics_bin smaller)."""
-    fig = Figure(figsize=(10 if synapses is not None else 5.5, 3.8))
-    ax_perf, *ax_w = fig.subplots(1, 2) if synapses is not None else [fig.subplots(1, 1)]
+    panels = 2 if synapses is not None else 1
+    fig = Figure(figsize=(10 if panels == 2 else 5.5, 3.8))
+    axes = fig.subplots(1, panels, squeeze=False)[0]
+    ax_perf = axes[0]
     wide = metrics.pivot_table(index="t_s", columns="metric", values="value")
     ends = wide.index.to_numpy()
     if performance in wide:
@@ -228,7 +230,7 @@ def summary_figure(metrics: pd.DataFrame, synapses: pd.DataFrame | None, path: s
     few = f"; only {len(ends)} bins: metrics_bin={bin_s:g} (s) is coarse for this run" if len(ends) < 4 else ""
     ax_perf.set_title(f"learning curve{few}", fontsize="medium" if few else None)
     if synapses is not None:
-        _weight_panel(ax_w[0], synapses)
+        _weight_panel(axes[1], synapses)
     # fixed margins in inches (tight_layout's measuring pass was half the figure's time, and
     # every run draws one): room for the tick labels, the twin axis' label and the titles
     width, height = fig.get_size_inches()

@@ -43,12 +43,10 @@ class Ppo(Policy):
     threads: int = 1  # torch threads: one per job, so that parallel jobs do not compete
 
     def check(self) -> Iterator[Violation]:
-        yield from positive(self, "learning_rate", "n_epochs", "episode_s")
+        yield from positive(self, "learning_rate", "n_epochs", "episode_s", "threads")
         for key in ("n_steps", "batch_size"):  # PPO normalises the advantages over them
             if getattr(self, key) < 2:
                 yield Violation(key, getattr(self, key), "must be >= 2")
-        if self.threads < 1:
-            yield Violation("threads", self.threads, "must be >= 1")
         if not 0 < self.gamma <= 1:
             yield Violation("gamma", self.gamma, "must be in (0, 1]")
         if not self.hidden or min(self.hidden) < 1:
