@@ -25,7 +25,7 @@ from spore_kit.agent_run import run_agent
 from spore_kit.runtime import backend
 from spore_kit.registry import name_of
 from spore_kit.runtime.buffers import SharedArrays
-from spore_kit.runtime.cache import cache_root, locked_slot
+from spore_kit.runtime.cache import cache_root
 from spore_kit.runtime.checkpoint import Checkpoint, Resume
 from spore_kit.runtime.dir_lock import hold
 from spore_kit.closed_loop import ClosedLoop
@@ -228,22 +228,16 @@ def run_experiment(
         stack.callback(shared.close)
         cache = cache_root(run.cache_dir)
         if run.device == "standalone":
+            # every run of the same generated code builds in a project slot that holds it
+            # (`backend.code_key`): seeds, durations, policies and rule parameters (run values)
+            # never change the compiled code
             backend.configure(run.target, None, run.seed)
-            # seeds and policies share a project: a policy's theta is an array that the binary
-            # reads at start (Brian2's static arrays), so it never changes the compiled code
-            model = _config_key(run, {k: v for k, v in groups.items() if k != "policy"}, _NOT_DYNAMICS + ("seed",))
-            # the family: the same network code up to constants (run keys, rule parameters), whose
-            # slots share most compiled objects; a new slot starts from one of them if it can
-            family = _config_key(run, {k: v for k, v in groups.items() if k not in ("policy", "synapse")},
-                                 tuple(dataclasses.asdict(run)))[:8] + name_of("synapse", synapse)  # fmt: skip
-            directory = str(stack.enter_context(locked_slot(cache / "standalone", f"{family}-{model}",
-                                                            seed_from=(f"{family}-*-*", "*-*"))))  # fmt: skip
+            stack.enter_context(backend.use_device(run.device, cache=cache / "standalone"))
         else:
             # one Cython cache for all jobs: Brian2 compiles each module under a file lock
             # (codegen.runtime.cython.multiprocess_safe), so parallel jobs compile it once
             backend.configure(run.target, str(cache / "cython"), run.seed)
-            directory = None
-        stack.enter_context(backend.use_device(run.device, directory))
+            stack.enter_context(backend.use_device(run.device))
         brian2.seed(run.seed)  # again: the standalone device records its own seed
         env = task.build()
         stack.callback(env.close)

@@ -40,7 +40,8 @@ from brian2 import Network, NeuronGroup, StateMonitor, Synapses, ms
 from spore_kit.errors import Violation
 from spore_kit.registry import register
 from spore_kit.rules.base import Rule, summed_weight
-from spore_kit.rules.spore import weight_namespace, weight_of
+from spore_kit.rules.spore import WEIGHT_NAMESPACE, weight_constants, weight_of
+from spore_kit.runtime import run_values
 from spore_kit.schema import Schema, finite, nonnegative, ordered, positive
 
 __all__ = ["RStdpRule", "probe"]
@@ -71,7 +72,7 @@ class RStdpRule(Schema, Rule):
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "tau_plus", "tau_minus", "tau_c", "tau_n", "w0")
         yield from nonnegative(self, "lr")
-        yield from finite(self, "A_plus", "A_minus", "b", "theta0")
+        yield from finite(self, "A_plus", "A_minus", "b", "theta0", "Wmin", "Wmax")
         yield from ordered(self, "Wmin", "Wmax")
 
     @property
@@ -116,24 +117,27 @@ class RStdpRule(Schema, Rule):
         lines += [f"W = {summed_weight(n)}", "c = c*sk_c_decay"]
         return "\n".join(lines)
 
-    def namespace(self, dt_ms: float) -> dict[str, object]:
+    def constants(self, dt_ms: float) -> dict[str, float]:
+        """The numbers the synapse code reads: run values (`run_values`), one binary for every value."""
         tau_s = 1.0 / self.tau_c + 1.0 / self.tau_n
         return {
             "sk_n_decay": math.exp(-dt_ms / self.tau_n), "sk_dopamine_in": dt_ms / self.tau_n,
             "sk_kminus_decay": math.exp(-dt_ms / self.tau_minus), "sk_c_decay": math.exp(-dt_ms / self.tau_c),
             "sk_w_n": -math.expm1(-tau_s * dt_ms) / tau_s, "sk_w_b": self.b * -self.tau_c * math.expm1(-dt_ms / self.tau_c),
             "sk_A_plus": self.A_plus, "sk_A_minus": self.A_minus, "sk_lr": self.lr,
-            "sk_Wmin": self.Wmin, "sk_Wmax": self.Wmax, **weight_namespace(self.w0, self.theta0),
+            "sk_Wmin": self.Wmin, "sk_Wmax": self.Wmax, **weight_constants(self.w0, self.theta0),
         }  # fmt: skip
 
     def build_synapses(self, source: NeuronGroup, target: NeuronGroup, *, on_pre: str | None, dt_ms: float,
                        name: str, n: int = 1, model_extra: str = "") -> Synapses:  # fmt: skip
         """Synapses source -> target, `n` per pair: the source carries K+ (`pre_code`) and its
         spike count `n_in`, the target its spike `z`, both of this step."""
+        constants = self.constants(dt_ms)
         model = ["c : 1", "K_minus : 1", "W : 1", "r : 1 (shared)", "n_da : 1 (shared)",
-                 *(f"{v}_{s} : 1" for s in range(n) for v in ("theta", "w")), model_extra]  # fmt: skip
-        syn = Synapses(source, target, model="\n".join(filter(None, model)), on_pre=on_pre,
-                       namespace=self.namespace(dt_ms), name=name)  # fmt: skip
+                 *(f"{v}_{s} : 1" for s in range(n) for v in ("theta", "w")), run_values.declare(constants), model_extra]  # fmt: skip
+        syn = Synapses(source, target, model="\n".join(filter(None, model)), on_pre=on_pre, namespace=dict(WEIGHT_NAMESPACE),
+                       name=name)  # fmt: skip
+        run_values.assign(syn, constants)
         syn.run_regularly(self.step_code(n), dt=dt_ms * ms, when="groups", order=10, name=f"{name}_step")
         return syn
 

@@ -43,25 +43,30 @@ import pandas as pd
 from brian2 import Network, NeuronGroup, StateMonitor, Synapses, ms, second
 
 from spore_kit.errors import Violation
+from spore_kit.runtime import run_values
 from spore_kit.runtime.normal import sk_randn
 from spore_kit.registry import register
 from spore_kit.rules.base import Rule, summed_weight
 from spore_kit.rules.weight_map import sk_weight
 from spore_kit.schema import Schema, nonnegative, ordered, positive, finite
 
-__all__ = ["SporeRule", "probe", "weight_of", "weight_namespace"]
+__all__ = ["SporeRule", "probe", "weight_of", "weight_constants", "WEIGHT_NAMESPACE"]
 
 logger = logging.getLogger(__name__)
 
 
 def weight_of(theta: str) -> str:
-    """Eq. 8 as Brian2 code: w = w0*exp(theta - theta0) if theta >= 0 else 0 (namespace: `weight_namespace`)."""
+    """Eq. 8 as Brian2 code: w = w0*exp(theta - theta0) if theta >= 0 else 0 (reads `weight_constants`)."""
     return f"sk_weight({theta}, sk_w0, sk_theta0)"
 
 
-def weight_namespace(w0: float, theta0: float) -> dict[str, object]:
-    """The constants and the function `weight_of` reads."""
-    return {"sk_w0": w0, "sk_theta0": theta0, "sk_weight": sk_weight}
+def weight_constants(w0: float, theta0: float) -> dict[str, float]:
+    """The numbers `weight_of` reads (run values of the synapses); its function `sk_weight` is
+    `WEIGHT_NAMESPACE`."""
+    return {"sk_w0": w0, "sk_theta0": theta0}
+
+
+WEIGHT_NAMESPACE = {"sk_weight": sk_weight}
 
 
 @register("synapse", "spore")
@@ -251,7 +256,7 @@ class SporeRule(Schema, Rule):
         fresh = {"P": 1, "A": 0} | ({"Ad": 0} if self.c_e != 0 else {})  # shared accumulators, their values after
         lines = [f"{v}_u = {v}" for v in fresh] + [f"{v} = {value}" for v, value in fresh.items()]
         lines += [
-            "beta_t = sk_beta*exp(-sk_anneal*timestep(t, sk_anneal_dt))",
+            "beta_t = sk_beta*exp(-sk_anneal*timestep(t, sk_anneal_s*second))",
             "lr = sk_T_u*beta_t",
             "upd = int(t > 0*second)",
         ]
@@ -261,7 +266,9 @@ class SporeRule(Schema, Rule):
         lines += ["E = 0", "B = 0"] + (["Bd = 0"] if self.c_e != 0 else [])
         return "\n".join(lines)
 
-    def synapse_namespace(self, dt_ms: float) -> dict[str, object]:
+    def synapse_constants(self, dt_ms: float) -> dict[str, float]:
+        """The numbers the synapse code reads: run values (`run_values`), so that another value
+        of a parameter runs the same binary."""
         steps = round(self.T_u / dt_ms)
         return {
             "sk_eu": math.exp(-dt_ms / self.tau_e),
@@ -269,7 +276,7 @@ class SporeRule(Schema, Rule):
             "sk_gu_u": math.exp(-dt_ms / self.tau_g) ** steps,
             "sk_beta": self.beta,
             "sk_anneal": self.anneal_lambda * self.anneal_interval if self.anneal else 0.0,
-            "sk_anneal_dt": self.anneal_interval * second,
+            "sk_anneal_s": self.anneal_interval,
             "sk_T_u": self.T_u,
             "sk_T": self.T,
             "sk_T_g": self.T_g,
@@ -280,8 +287,7 @@ class SporeRule(Schema, Rule):
             "sk_dmax": self.max_param_change,
             "sk_theta_min": self.theta_min,
             "sk_theta_max": self.theta_max,
-            **weight_namespace(self.w0, self.theta0),
-            "sk_randn": sk_randn,
+            **weight_constants(self.w0, self.theta0),
         }
 
     def build_synapses(self, source: NeuronGroup, target: NeuronGroup, *, on_pre: str | None, dt_ms: float,
@@ -294,14 +300,11 @@ class SporeRule(Schema, Rule):
         """
         if not math.isclose(self.T_u / dt_ms, round(self.T_u / dt_ms)):
             raise ValueError(f"T_u={self.T_u} ms is not a multiple of dt={dt_ms} ms")
-        syn = Synapses(
-            source,
-            target,
-            model="\n".join(filter(None, [self.synapse_equations(n), model_extra])),
-            on_pre=on_pre,
-            namespace=self.synapse_namespace(dt_ms),
-            name=name,
-        )
+        constants = self.synapse_constants(dt_ms)
+        model = [self.synapse_equations(n), run_values.declare(constants), model_extra]
+        syn = Synapses(source, target, model="\n".join(filter(None, model)), on_pre=on_pre,
+                       namespace={**WEIGHT_NAMESPACE, "sk_randn": sk_randn}, name=name)  # fmt: skip
+        run_values.assign(syn, constants)
         syn.run_regularly(self.step_code(), dt=dt_ms * ms, when="groups", order=10, name=f"{name}_step")
         syn.run_regularly(self.update_code(n), dt=self.T_u * ms, when="start", order=0, name=f"{name}_update")
         return syn

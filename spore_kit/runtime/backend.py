@@ -7,20 +7,25 @@ to the environment; Brian2's `cpp_standalone` device silently never calls them, 
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import gc
+import hashlib
 import importlib.util
+import json
 import logging
 import os
 import shutil
 import sysconfig
+from pathlib import Path
 
 import brian2
 from brian2.devices.device import RuntimeDevice
 
-from spore_kit.runtime import precompiled, scheduler, standalone
+from spore_kit.runtime import precompiled, run_values, scheduler, standalone
+from spore_kit.runtime.cache import locked_slot
 from spore_kit.errors import BackendError
 
-__all__ = ["configure", "require_runtime_device", "use_device", "standalone_dir", "build_standalone"]
+__all__ = ["configure", "require_runtime_device", "use_device", "code_key", "standalone_dir", "build_standalone"]
 
 logger = logging.getLogger(__name__)
 
@@ -67,52 +72,95 @@ def configure(target: str = "cython", cache_dir: str | None = None, seed: int | 
 
 
 @contextlib.contextmanager
-def use_device(name: str, directory: str | None = None):
+def use_device(name: str, directory: str | None = None, cache: str | Path | None = None):
     """Select Brian2's device for the objects built inside the block; runtime afterwards.
 
     Args:
         name: "runtime" (Cython, in process) or "standalone" (a C++ binary).
         directory: the standalone project directory (kept: an unchanged rebuild is fast).
+        cache: instead of `directory`, a folder of project slots (`cache.locked_slot`): the
+            build takes the slot of the generated code (`code_key`), held for the block, so
+            that every run of the same code, whatever its seed, duration or run values, builds
+            in a project that holds that code already.
     """
     if name not in DEVICES:
         raise BackendError(f"device must be one of {', '.join(DEVICES)}; got {name!r}")
     if name == "runtime":
         yield brian2.get_device()
         return
-    if directory is None:
-        raise BackendError("the standalone device needs a project directory")
+    if (directory is None) == (cache is None):
+        raise BackendError("the standalone device needs a project directory or a cache folder, not both")
     # objects of an earlier build still alive would make Brian2 rename the new ones
     # ("_1" suffixes), and renamed code recompiles
     gc.collect()
-    brian2.set_device("cpp_standalone", directory=directory, build_on_run=False)
+    brian2.set_device("cpp_standalone", build_on_run=False)
+    run_values.start()
     cpp = brian2.prefs.codegen.cpp
     saved = list(cpp.extra_compile_args_gcc), list(cpp.extra_link_args)
     # linked as a shared library that runs in this process (spore_kit.runtime.standalone)
     cpp.extra_compile_args_gcc = saved[0] + standalone.COMPILE_ARGS
     cpp.extra_link_args = saved[1] + standalone.LINK_ARGS
     brian2.prefs.devices.cpp_standalone.extra_make_args_unix = [f"-j{os.cpu_count() or 1}"]
-    _standalone_dirs.append(directory)
+    held = contextlib.ExitStack()
+    _projects.append(_Project(directory, None if cache is None else Path(cache), held))
     try:
-        with scheduler.patched_network_source(brian2.get_device()) as device:
+        with held, scheduler.patched_network_source(brian2.get_device()) as device:
             yield device
     finally:
+        _projects.pop()
         cpp.extra_compile_args_gcc, cpp.extra_link_args = saved
-        _standalone_dirs.pop()
         brian2.device.reinit()
         brian2.set_device("runtime")
         brian2.device.activate()
 
 
-_standalone_dirs: list[str] = []
+@dataclasses.dataclass
+class _Project:
+    directory: str | None  # fixed, or chosen in `cache` at the first `standalone_dir()`
+    cache: Path | None
+    held: contextlib.ExitStack  # the chosen slot's lock, until the device's block ends
+
+
+_projects: list[_Project] = []
+
+
+def code_key(device) -> str:
+    """A hash of what a standalone project compiles besides main.cpp, once the network has been
+    run (code generated): the code objects' sources and the arrays that objects.cpp declares
+    (names, types, fixed sizes), plus the compiler flags. Its first 8 digits hash the arrays
+    alone (objects.h, which every object includes): slots that share them share most objects.
+
+    What it misses costs time only: Brian2 rewrites every source whose text changed, and make
+    compiles those.
+    """
+    arrays = sorted((name, str(var.dtype), None if var in device.dynamic_arrays else var.size)
+                    for var, name in device.arrays.items())  # fmt: skip
+    arrays += sorted((name, str(values.dtype), len(values)) for name, values in device.static_arrays.items())
+    arrays += sorted(name for name in (*device.dynamic_arrays.values(), *device.dynamic_arrays_2d.values()))
+    arrays += sorted(obj.name for obj in (*device.clocks, *device.synapses, *device.networks))
+    code = [(n, c.code.cpp_file, c.code.h_file) for n, c in sorted(device.code_objects.items())]
+    cpp = brian2.prefs.codegen.cpp
+    flags = [cpp.extra_compile_args_gcc, cpp.extra_link_args, cpp.define_macros]
+
+    def digest(value) -> str:
+        return hashlib.sha1(json.dumps(value, default=str).encode()).hexdigest()[:8]
+
+    return digest(arrays) + digest([code, flags])
 
 
 def standalone_dir() -> str:
-    """The project directory of the standalone device `use_device` selected."""
-    return _standalone_dirs[-1]
+    """The project directory of the standalone device `use_device` selected; with a cache
+    folder, the slot of the code generated so far (taken at the first call, after the run)."""
+    project = _projects[-1]
+    if project.directory is None:
+        key = code_key(brian2.get_device())
+        slot = project.held.enter_context(locked_slot(project.cache, key, seed_from=(f"{key[:8]}*-*", "*-*")))
+        project.directory = str(slot)
+    return project.directory
 
 
 def build_standalone(run: bool, environ: dict[str, str] | None = None) -> None:
-    """Generate and compile the standalone project into the directory `use_device` was given
+    """Generate and compile the standalone project into the directory `use_device` gave or chose
     (Brian2's `build` would otherwise write to ./output); run it in process too if `run`,
     with `environ` set (see `standalone.run_library`)."""
     directory = standalone_dir()
@@ -123,7 +171,7 @@ def build_standalone(run: bool, environ: dict[str, str] | None = None) -> None:
     if os.path.exists(os.path.join(directory, "make.deps")):
         # Brian2's makefile regenerates its header dependencies (g++ -MM over every source,
         # ~2 s) whenever main.cpp changes, as it does with each seed or duration; a project
-        # directory holds one model (keyed by its config), whose sources and includes stay
+        # directory holds one model (keyed by its code), whose sources and includes stay
         brian2.prefs.devices.cpp_standalone.extra_make_args_unix += ["-o", "make.deps"]
     try:
         brian2.device.build(directory=directory, compile=True, run=False, with_output=False)

@@ -25,6 +25,7 @@ import brian2
 from brian2 import Function, NeuronGroup, implementation, ms
 
 from spore_kit.errors import BackendError
+from spore_kit.runtime import run_values
 from spore_kit.runtime.library_state import LibraryState
 
 __all__ = ["controller", "run_library", "LINK_ARGS", "COMPILE_ARGS"]
@@ -93,7 +94,7 @@ def run_library(directory: str, handle: Callable[[int, LibraryState], None] | No
     callback = _CALLBACK(call)
     results = os.path.join(os.path.abspath(device.results_dir), "")
     os.makedirs(results, exist_ok=True)
-    argv = [b"main", b"--results_dir", results.encode()]
+    argv = [b"main", b"--results_dir", results.encode(), *(a.encode() for a in run_values.arguments())]
     saved_env, saved_sigint, cwd = dict(os.environ), signal.getsignal(signal.SIGINT), os.getcwd()
     os.environ.update({**(environ or {}), "SK_EXCHANGE_CALLBACK": str(ctypes.cast(callback, ctypes.c_void_p).value)})
     try:
