@@ -1,6 +1,8 @@
 """The noisy DVS (`sensor.noise`) against closed forms: shot noise on a still scene is Poisson
 at its rate, half ON; mismatched thresholds have the configured spread and set each pixel's
-count of a step; leak events come at their rate; off, nothing is drawn."""
+count of a step; leak events come at their rate; the refractory period thins noise to the
+dead-time rate; the low-pass delays a step's events to their exponential times; off, nothing
+is drawn."""
 
 from __future__ import annotations
 
@@ -62,6 +64,33 @@ def test_leak_events_come_at_their_rate_on_a_still_scene():
     # each pixel: floor(rate*T + its phase) events, the phase uniform in [0, 1): 10 or 11, mean rate*T
     assert set(np.unique(counts)) == {10, 11}
     assert abs(counts.mean() - rate * frames * DT) < 4 * 0.5 / math.sqrt(counts.size)
+
+
+def test_the_refractory_period_thins_poisson_noise_to_its_dead_time_rate():
+    rate, tau, frames = 50.0, 0.01, 1000  # 10 s; a non-paralysable dead time: r/(1 + r*tau) = 33.3 Hz
+    events = _still(_camera(shot_rate_hz=rate, refractory_s=tau), frames)
+    pixel, t_s = (np.concatenate([getattr(e, a) for e in events]) for a in ("x", "t_s"))
+    pixel = pixel + SHAPE[1] * np.concatenate([e.y for e in events])
+    expected = rate / (1 + rate * tau) * SHAPE[0] * SHAPE[1] * frames * DT
+    assert abs(pixel.size - expected) < 4 * math.sqrt(expected)  # the count's s.d. is below sqrt(mean) (Fano < 1)
+    order = np.lexsort((t_s, pixel))
+    same = pixel[order][1:] == pixel[order][:-1]
+    assert np.diff(t_s[order])[same].min() >= tau  # no pixel fires twice within tau
+
+
+def test_the_low_pass_delays_a_steps_events_to_the_closed_form_times():
+    cutoff, dt, c = 10.0, 0.001, 0.2  # tau = 15.9 ms, frames every 1 ms
+    tau = 1 / (2 * math.pi * cutoff)
+    camera = DVS(noise=DVSNoise(cutoff_hz=cutoff)).build()
+    camera.reset(np.full(SHAPE, 100.0), np.random.default_rng(1))
+    step = np.full(SHAPE, math.exp(math.log(101.0) + 2.0) - 1.0)  # L up by 2 = 10 thresholds at t = 0
+    events = [camera.events(step, k * dt, (k + 1) * dt) for k in range(100)]
+    t_s = np.concatenate([e.t_s for e in events])
+    first = np.concatenate([e.y * SHAPE[1] + e.x for e in events]) == 0
+    # L_f(t) = 2*(1 - exp(-t/tau)) crosses j*c at -tau*ln(1 - j*c/2); by 100 ms it is 9.96 thresholds up
+    exact = -tau * np.log(1 - np.arange(1, 10) * c / 2.0)
+    assert first.sum() == 9 and t_s.size == 9 * SHAPE[0] * SHAPE[1]
+    assert np.abs(np.sort(t_s[first]) - exact).max() < dt  # linear between frames: within a frame
 
 
 def test_no_noise_draws_nothing_and_a_noisy_gazebo_model_is_refused():

@@ -15,7 +15,11 @@ The log model's per-frame work is compiled (`log_crossings.pyx`). Polarity is +1
 brighter) or -1 (OFF). The first frame only sets the reference; a still scene gives no events.
 
 `noise` (log model) adds a real camera's imperfections after v2e's model (Hu et al. 2021), all
-off by default: per-pixel threshold mismatch, background shot noise and leak events.
+off by default: per-pixel threshold mismatch, background shot noise, leak events, a refractory
+period and the photoreceptor's low-pass. Per frame: low-pass, leak, crossings, shot noise, then
+the refractory period over all of them. Where v2e differs: its low-pass is two stages whose
+bandwidth grows with intensity; here it is one stage at `cutoff_hz`, L_f += (1 - exp(-dt/tau))
+* (L - L_f), tau = 1/(2 pi cutoff_hz), whose step response has a closed form (the tests).
 """
 
 from __future__ import annotations
@@ -30,7 +34,7 @@ from spore_kit.errors import Violation, choice_error
 from spore_kit.registry import register
 from spore_kit.schema import Schema, nonnegative, positive
 from spore_kit.sensors.base import NO_EVENTS, Events, Sensor
-from spore_kit.sensors.log_crossings import log_events
+from spore_kit.sensors.log_crossings import level_events, log_events, refractory_keep
 
 __all__ = ["DVS", "DVSNoise", "EventCamera"]
 
@@ -44,13 +48,15 @@ class DVSNoise(Schema):
     threshold_sigma: float = 0.0  # s.d. of each pixel's ON and OFF thresholds around C (ln units), drawn once per run, at least 0.01
     shot_rate_hz: float = 0.0  # background events per pixel and s, half ON, half OFF (Poisson); each resets its pixel's reference
     leak_rate_hz: float = 0.0  # ON events per pixel and s on a still scene: the reference leaks down by its ON threshold times this per s
+    refractory_s: float = 0.0  # s after an event in which its pixel emits none (its reference still moves)
+    cutoff_hz: float = 0.0  # photoreceptor bandwidth: a first-order low-pass of the log intensity at this corner frequency; 0: none
 
     def check(self) -> Iterator[Violation]:
-        yield from nonnegative(self, "threshold_sigma", "shot_rate_hz", "leak_rate_hz")
+        yield from nonnegative(self, "threshold_sigma", "shot_rate_hz", "leak_rate_hz", "refractory_s", "cutoff_hz")
 
     @property
     def on(self) -> bool:
-        return any(v > 0 for v in (self.threshold_sigma, self.shot_rate_hz, self.leak_rate_hz))
+        return any(v > 0 for v in dataclasses.astuple(self))
 
 
 @register("sensor", "dvs")
@@ -107,6 +113,7 @@ class EventCamera(Sensor):
             self.c_on = self.c_off = np.full(n, c)
         if noise.leak_rate_hz > 0:  # the pixels' leak phases, uniform: no synchronous leak events
             self.reference -= rng.uniform(0.0, 1.0, self.reference.shape) * self.c_on.reshape(self.reference.shape)
+        self.last_event_s = np.full(n, -np.inf)  # each pixel's last emitted event, for the refractory period
 
     def events(self, frame: np.ndarray, t0_s: float, t1_s: float) -> Events:
         """Events between the previous frame (time t0_s) and `frame` (time t1_s)."""
@@ -121,14 +128,24 @@ class EventCamera(Sensor):
         per-call overhead on 4096 pixels and ~600 events per frame was most of lane
         following's sensor time."""
         gray = np.ascontiguousarray(frame if frame.dtype in (np.float32, np.float64) else frame.astype(np.float64))
-        noise, ref = self.cfg.noise, self.reference.reshape(-1)
+        noise, ref, prev, width = self.cfg.noise, self.reference.reshape(-1), self.previous.reshape(-1), frame.shape[1]
         if noise.leak_rate_hz > 0:
             ref -= self.c_on * (noise.leak_rate_hz * (t1_s - t0_s))
-        x, y, polarity, t_s = log_events(gray.reshape(-1), ref, self.previous.reshape(-1), self.previous_gray,
-                                         self.cfg.log_eps, self.c_on, self.c_off, frame.shape[1], t0_s, t1_s)  # fmt: skip
+        if noise.cutoff_hz > 0:  # prev holds the low-passed levels
+            gain = -math.expm1(-(t1_s - t0_s) * 2 * math.pi * noise.cutoff_hz)
+            level = prev + gain * (self._level(gray).reshape(-1) - prev)
+            events = level_events(level, ref, prev, self.c_on, self.c_off, width, t0_s, t1_s)
+        else:
+            events = log_events(gray.reshape(-1), ref, prev, self.previous_gray, self.cfg.log_eps, self.c_on,
+                                self.c_off, width, t0_s, t1_s)  # fmt: skip
         if noise.shot_rate_hz > 0:
-            x, y, polarity, t_s = self._shot_noise((x, y, polarity, t_s), frame.shape[1], t0_s, t1_s)
-        return Events(x, y, polarity, t_s) if x.size else NO_EVENTS
+            events = self._shot_noise(events, width, t0_s, t1_s)
+        if noise.refractory_s > 0:
+            x, y, _, t_s = events
+            pixel = y * width + x
+            keep = refractory_keep(pixel, t_s, np.argsort(t_s, kind="stable"), self.last_event_s, noise.refractory_s)
+            events = tuple(a[keep] for a in events)
+        return Events(*events) if events[0].size else NO_EVENTS
 
     def _shot_noise(self, events, width: int, t0_s: float, t1_s: float):
         """Poisson background events of `shot_rate_hz` per pixel, half ON, at uniform times in
