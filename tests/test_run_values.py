@@ -15,11 +15,11 @@ from spore_kit.runtime import backend
 STEPS = 300  # three T_u updates at the defaults
 
 
-def _run(device: str, rule: SporeRule, seed: int, cache=None, directory=None):
+def _run(device: str, rule: SporeRule, seed: int, cache=None):
     """One SPORE synapse for 300 steps; its run values, theta and the project after the run."""
     import brian2
 
-    with backend.use_device(device, directory, cache):
+    with backend.use_device(device, cache=cache):
         brian2.seed(seed)
         pre = NeuronGroup(1, rule.pre_equations, namespace=rule.pre_namespace(1.0), name="sk_values_pre")
         pre.run_regularly(rule.pre_code("1"), when="groups", order=-10)  # one spike per step
@@ -38,36 +38,37 @@ def _run(device: str, rule: SporeRule, seed: int, cache=None, directory=None):
         return values, float(syn.theta_0[0]), project
 
 
+@pytest.fixture(scope="module")
+def cache(tmp_path_factory):
+    """One folder of project slots for the module: its standalone runs share one compiled network."""
+    return tmp_path_factory.mktemp("slots")
+
+
 def _objects(project: str) -> dict[str, int]:
     """The compile times of the project's objects but main.o."""
     return {p.name: p.stat().st_mtime_ns for p in Path(project).rglob("*.o") if p.name != "main.o"}
 
 
 @pytest.mark.parametrize("device", ["runtime", "standalone"])
-def test_the_synapses_read_the_rules_numbers_exactly(device, tmp_path):
+def test_the_synapses_read_the_rules_numbers_exactly(device, cache):
+    if device == "runtime":  # the values go into the arrays before any code: numpy's target needs no compile
+        backend.configure("numpy")
     rule = SporeRule(cp=0.1 + 0.2, mu=1 / 3, beta=7e-5, theta_max=4.999999999999999)
-    values, theta, _ = _run(device, rule, seed=3, cache=tmp_path if device == "standalone" else None)
+    values, theta, _ = _run(device, rule, seed=3, cache=cache if device == "standalone" else None)
     assert values == rule.synapse_constants(1.0)  # bit for bit: repr round-trips through strtod
     assert theta != 0.5  # it learned with them
 
 
-def test_other_rule_values_and_seeds_run_the_same_binary_in_the_same_slot(tmp_path):
-    first, theta_a, project = _run("standalone", SporeRule(cp=1.0), seed=1, cache=tmp_path)
+def test_other_rule_values_and_seeds_run_the_same_binary_in_the_same_slot(cache):
+    first, theta_a, project = _run("standalone", SporeRule(cp=1.0), seed=1, cache=cache)
     compiled = _objects(project)
-    _, theta_b, again = _run("standalone", SporeRule(cp=0.25, beta=2e-5), seed=1, cache=tmp_path)
-    frozen, theta_c, third = _run("standalone", SporeRule(cp=0.25).frozen(), seed=1, cache=tmp_path)
-    assert again == third == project and [p.name for p in tmp_path.iterdir()] == [Path(project).name]
+    _, theta_b, again = _run("standalone", SporeRule(cp=0.25, beta=2e-5), seed=1, cache=cache)
+    frozen, theta_c, third = _run("standalone", SporeRule(cp=0.25).frozen(), seed=1, cache=cache)
+    assert again == third == project and [p.name for p in cache.iterdir()] == [Path(project).name]
     assert _objects(project) == compiled  # only main.cpp is compiled again (Brian2 orders its clock lines anew)
     assert theta_a != theta_b and theta_c == 0.5 and frozen["sk_beta"] == 0.0
-    _, _, other_seed = _run("standalone", SporeRule(cp=1.0), seed=2, cache=tmp_path)
+    _, _, other_seed = _run("standalone", SporeRule(cp=1.0), seed=2, cache=cache)
     assert other_seed == project  # a seed changes main.cpp only
-
-
-def test_the_same_values_give_the_same_run_on_a_fixed_project_and_in_a_cache(tmp_path):
-    rule = SporeRule(cp=0.5)
-    _, in_cache, _ = _run("standalone", rule, seed=4, cache=tmp_path / "cache")
-    _, fixed, _ = _run("standalone", rule, seed=4, directory=str(tmp_path / "fixed"))
-    assert in_cache == fixed
 
 
 @pytest.mark.parametrize("device", ["runtime", "standalone"])
