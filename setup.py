@@ -2,6 +2,7 @@
 walking it, and cli/ and conf/ under project names, so nothing named plainly `cli` or `conf`
 lands in site-packages; every YAML under conf/ comes along as the config groups' data. The
 environment's per-step kernels (`*.pyx`) compile here, at install, not at a run's start."""
+import os
 from pathlib import Path
 
 from Cython.Build import cythonize
@@ -15,5 +16,9 @@ setup(
     package_dir={"spore_kit_cli": "cli", "spore_kit_conf": "conf"},
     package_data={"spore_kit_conf": ["**/*.yaml"]},
     exclude_package_data={"": ["*.c"]},  # cythonize's intermediate C; the kernels install compiled
-    ext_modules=cythonize(kernels, language_level=3, quiet=True),
+    # Cython's support code (memoryviews, ...) compiles once, in a module the kernels share,
+    # instead of once per kernel: half the build; the kernels compile in parallel
+    ext_modules=cythonize([*kernels, Extension("spore_kit._cython_shared", [])], language_level=3, quiet=True,
+                          shared_utility_qualified_name="spore_kit._cython_shared"),
+    options={"build_ext": {"parallel": os.cpu_count() or 1}},
 )
