@@ -147,6 +147,19 @@ def _is_collected(directory: Path) -> bool:
         p.is_dir() and p.name.isdigit() for p in directory.iterdir())
 
 
+def _conditions(table: pd.DataFrame, records: dict[int, dict]) -> pd.DataFrame:
+    """Joined sweeps' swept columns as the conditions that tell their jobs apart: a top-level
+    run key that one sweep set and another left alone takes the job's composed value; then a
+    column with one value throughout, or of a key that makes no other job (`progress`), goes."""
+    for column in [c for c in table.columns if c not in ("job", "t_s", "metric", "value", "task", "policy")]:
+        if "." not in column and table[column].isna().any():
+            composed = table["job"].map(lambda job: records[int(job)]["config"].get(column))
+            table[column] = table[column].where(table[column].notna(), composed)
+        if column in jobs.HOW_NOT_WHAT or table[column].nunique(dropna=False) == 1:
+            table = table.drop(columns=column)
+    return table
+
+
 def collect_into(directories, times: list[float] | None = None, into: str | Path | None = None) -> list[str]:
     """Write `sweep.parquet`, `snapshots.parquet` (at `times`) and `jobs.yaml` of one sweep
     directory, or of several joined (jobs numbered on: the second sweep's job 0 follows the
@@ -179,6 +192,8 @@ def collect_into(directories, times: list[float] | None = None, into: str | Path
         problems += [f"{int(line.split(':')[0]) + offset}:{line.split(':', 1)[1]} ({directory})" for line in bad]
         offset += max(_expected_jobs(directory), max(jobs, default=-1) + 1)
     table = pd.concat(tables, ignore_index=True)
+    if len(directories) > 1:
+        table = _conditions(table, records)
     path = write_table(table, out / "sweep.parquet", compact=True)
     write_table(_theta_only(pd.concat(shots, ignore_index=True), records), out / SNAPSHOTS, compact=True)
     write_text(out / JOBS, yaml.safe_dump(records, sort_keys=False))

@@ -14,7 +14,7 @@ from pathlib import Path
 from mkdocs.structure.files import File
 
 ROOT = Path(__file__).resolve().parents[1]
-FIGURES = ["results/kaiser2019/headline.png", "results/kaiser2019/presets/*/report/*.png",
+FIGURES = ["results/kaiser2019/headline.png", "results/kaiser2019/presets/*/report/*.png", "results/kaiser2019/ppo/report/*.png",
            "results/rules/report/*.png", "results/gym/*/report/*.png"]
 
 

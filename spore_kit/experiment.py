@@ -229,7 +229,7 @@ def run_experiment(
         cache = cache_root(run.cache_dir)
         if run.device == "standalone":
             # every run of the same generated code builds in a project slot that holds it
-            # (`backend.code_key`): seeds, durations, policies and rule parameters (run values)
+            # (`backend.code_key`): seeds, durations, snapshots and rule parameters (run values)
             # never change the compiled code
             backend.configure(run.target, None, run.seed)
             stack.enter_context(backend.use_device(run.device, cache=cache / "standalone"))

@@ -62,8 +62,8 @@ def test_the_wheel_holds_every_module_and_config_of_the_tree(tmp_path):
     tree = {f"{renamed[top]}/{path.relative_to(root / top).as_posix()}"
             for top in renamed for path in (root / top).rglob("*") if path.suffix in (".py", ".yaml") and "__pycache__" not in path.parts}  # fmt: skip
     kernels = {path.relative_to(root).with_suffix(sysconfig.get_config_var("EXT_SUFFIX")).as_posix()
-               for path in (root / "spore_kit").rglob("*.pyx")}  # fmt: skip
-    assert kernels and installed == tree | kernels
+               for path in (*(root / "spore_kit").rglob("*.pyx"), root / "spore_kit" / "_cython_shared")}  # fmt: skip
+    assert len(kernels) > 1 and installed == tree | kernels  # and Cython's support code, which they share
 
 
 def test_help_lists_the_config_groups(tmp_path):

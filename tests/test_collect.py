@@ -14,7 +14,7 @@ import yaml
 from spore_kit.compose import compose
 from spore_kit.errors import ConfigError
 from spore_kit.experiment import run_experiment
-from spore_kit_cli.collect import _swept, main as collect_main
+from spore_kit_cli.collect import _conditions, _swept, main as collect_main
 
 
 def _multirun(tmp_path, *overrides: str):
@@ -62,6 +62,23 @@ def test_swept_values_are_typed_as_hydra_reads_them(tmp_path):
     assert _swept(job) == {"synapse": "rstdp", "synapse.lr": 1e-05, "seed": 2, "synapse.anneal": True, "synapse.b": 1,
                            "task": "reaching"}  # fmt: skip
     assert type(_swept(job)["synapse.lr"]) is float
+
+
+def test_joined_sweeps_keep_the_columns_that_tell_their_jobs_apart():
+    """Sweep A set device and duration on its command line; sweep B (a preset) composed the same
+    values: those columns go, and so does progress; the swept cp and B's policy stay."""
+    table = pd.DataFrame({"job": [0, 1, 2], "t_s": 1.0, "metric": "reaches", "value": [1.0, 2.0, 3.0],
+                          "task": "reaching", "device": ["standalone", "standalone", None],
+                          "duration": [18000.0, 18000.0, None], "progress": [False, False, None],
+                          "synapse.cp": [0.0, 1.0, None], "snapshot_every": [3600.0, 3600.0, None],
+                          "policy": [None, None, "ppo"]})  # fmt: skip
+    config = {"device": "standalone", "duration": 18000.0, "progress": True, "snapshot_every": 250.0,
+              "synapse": {"cp": 1.0}}  # fmt: skip
+    records = {0: {"config": config}, 1: {"config": config}, 2: {"config": config}}
+    kept = _conditions(table, records)
+    assert list(kept.columns) == ["job", "t_s", "metric", "value", "task", "synapse.cp", "snapshot_every", "policy"]
+    assert kept["snapshot_every"].tolist() == [3600.0, 3600.0, 250.0]  # B's composed value, which differs
+    assert kept["synapse.cp"].isna().tolist() == [False, False, True]  # a group key is not filled in
 
 
 @pytest.mark.slow

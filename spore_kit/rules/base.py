@@ -14,7 +14,7 @@ the plastic input -> motor synapses and says how they are fed and read:
   own updates; `update_period_ms` is a common multiple of their intervals (None: every step).
 - Numbers the synapse code reads are run values (`runtime.run_values`: declared variables the
   standalone binary reads at start), not namespace constants, so that a sweep over a rule
-  parameter, or a frozen policy beside a learning one, runs one compiled binary.
+  parameter, or the random policy beside a learning one, runs one compiled binary.
 - `initialise(synapses, values)`: after connecting, theta_<s> from `values[s]` (a Brian2
   expression or an array per pair); the rule derives w from it. `exports`: the per-synapse
   variables the tables hold (a rule without a learned theta exports only w; theta is NaN).

@@ -4,7 +4,7 @@ A number in a group's namespace is compiled into the generated C++ (`const doubl
 0.25;`), so every value of it is another binary. Declared instead as a `(shared, constant)`
 variable of its group (`declare`) and set with `assign`, it reaches the binary on its command
 line as Brian2's `owner.variable=value`, applied first thing in `main()` (`start`): a sweep over
-a rule parameter, or a frozen policy beside a learning one, runs one binary. `repr` of a float
+a rule parameter, or the random policy beside a learning one, runs one binary. `repr` of a float
 parses back exactly (strtod). On the runtime device `assign` writes the variables' arrays.
 """
 
