@@ -13,6 +13,7 @@ nav:
       - The comparison, every arm: reproducing/comparison.md
   - Sweeps and clusters: sweeps.md
   - Gymnasium: gymnasium.md
+  - Event cameras: event-cameras.md
   - Extending: extending.md
   - Performance: performance.md
   - Troubleshooting: troubleshooting.md
