@@ -39,7 +39,7 @@ from spore_kit.runtime.tables import replacing
 __all__ = ["Checkpoint", "CheckpointError", "LEGACY", "Resume", "bytes_of", "from_bytes", "runtime_state",
            "restore_runtime", "versions"]
 
-FORMAT = 4  # 4: with the encoder's generator; 3: npz of arrays and a JSON manifest; 2: a pickle
+FORMAT = 5  # 5: the rules' run values among the arrays; 4: with the encoder's generator; 3: npz of arrays and a JSON manifest; 2: a pickle
 MANIFEST = "manifest"  # the npz member holding the manifest's JSON bytes
 LEGACY = "checkpoint.pkl"  # older versions' pickle checkpoints: refused, never loaded
 
