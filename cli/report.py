@@ -3,8 +3,8 @@
 Per task in the sweep: `<task>_learning.png` (its performance metric, e.g. reaches per bin or
 time on lane, the weak-synapse count (w < 0.07) and the active-synapse fraction: mean +- s.e.m.
 over seeds, one line per condition; a per-episode metric such as time on lane, heavy-tailed,
-also as every seed's curve with the median and quartiles on a log axis; with `--reference R`,
-the level of each condition of the collected sweep R, e.g. `policy=random,ideal`, as a grey band), `<task>_weights.png` (weight histograms over time, per condition) and, for runs
+also as every seed's curve with the median and quartiles on a log axis (linear for a metric
+that takes values <= 0); with `--reference R`, the level of each condition of the collected sweep R, e.g. `policy=random,ideal`, as a grey band), `<task>_weights.png` (weight histograms over time, per condition) and, for runs
 with the pixel encoder and the circular decoder, `<task>_policy.png` (the policy field at the
 snapshot times of the weights figure, per condition, with its colour key); a sweep of one
 such run is a trial, drawn as the paper's Fig. 6 in `<task>_trial.png` (its curve, and the

@@ -56,17 +56,21 @@ def learning_curves(ax, sweep: pd.DataFrame, metric: str, by: list[str] | None =
 def seed_curves(ax, sweep: pd.DataFrame, metric: str, by: list[str] | None = None) -> None:
     """`metric` per bin vs time for a heavy-tailed metric (time on lane: a few seeds' laps make
     the mean): every seed's curve as a thin line, the median over seeds bold and the quartiles
-    as a band, one colour per condition, on a log axis; full bins only."""
-    for i, (label, rows) in enumerate(by_condition(full_bins(sweep[sweep.metric == metric]), by)):
+    as a band, one colour per condition, on a log axis (linear where a value is <= 0: a return
+    of -1 per step has no log); full bins only."""
+    rows_of = full_bins(sweep[sweep.metric == metric])
+    log = bool((rows_of.value > 0).all())
+    for i, (label, rows) in enumerate(by_condition(rows_of, by)):
         per_seed = rows.pivot_table(index="t_s", columns="job", values="value")
         color = f"C{i % 10}"
         ax.plot(per_seed.index, per_seed.to_numpy(), color=color, lw=0.5, alpha=0.35)
         quartiles = per_seed.quantile([0.25, 0.5, 0.75], axis=1).T
         ax.plot(quartiles.index, quartiles[0.5], color=color, lw=2, label=f"{label}: median (n={per_seed.shape[1]})")
         ax.fill_between(quartiles.index, quartiles[0.25], quartiles[0.75], color=color, alpha=0.2, lw=0)
-    ax.set_yscale("log")
+    if log:
+        ax.set_yscale("log")
     ax.set_xlabel("simulated time (s)")
-    ax.set_ylabel(f"{metric} per bin (log)")
+    ax.set_ylabel(f"{metric} per bin" + (" (log)" if log else ""))
     ax.legend(fontsize="small")
 
 

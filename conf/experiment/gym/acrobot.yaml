@@ -3,6 +3,7 @@
 #   spore-kit -m +experiment=gym/acrobot hydra/launcher=joblib hydra.launcher.n_jobs=2
 # Its reward is -1 per step until the tip swings above the bar (the episode then ends; at most
 # 500 steps): the environment's reward unchanged (terminal_reward 0). 20 ms per decision.
+# Measured (results/gym/acrobot/): not above random at 8 seeds (last 15 min +22, p = 0.098).
 defaults:
   - override /task: gym
   - override /encoder: population
