@@ -148,15 +148,15 @@ def _is_collected(directory: Path) -> bool:
 
 
 def _conditions(table: pd.DataFrame, records: dict[int, dict]) -> pd.DataFrame:
-    """Joined sweeps' swept columns as the conditions that tell their jobs apart: a top-level
-    run key that one sweep set and another left alone takes the job's composed value; then a
-    column with one value throughout, or of a key that makes no other job (`progress`), goes."""
+    """Joined sweeps' swept columns as conditions: a top-level run key that one sweep set and
+    another left alone takes the job's composed value (then a value common to all jobs splits
+    none: `sweeps.conditions`), and a key that makes no other job (`progress`) goes."""
     for column in [c for c in table.columns if c not in ("job", "t_s", "metric", "value", "task", "policy")]:
-        if "." not in column and table[column].isna().any():
+        if column in jobs.HOW_NOT_WHAT:
+            table = table.drop(columns=column)
+        elif "." not in column and table[column].isna().any():
             composed = table["job"].map(lambda job: records[int(job)]["config"].get(column))
             table[column] = table[column].where(table[column].notna(), composed)
-        if column in jobs.HOW_NOT_WHAT or table[column].nunique(dropna=False) == 1:
-            table = table.drop(columns=column)
     return table
 
 

@@ -64,9 +64,11 @@ def test_swept_values_are_typed_as_hydra_reads_them(tmp_path):
     assert type(_swept(job)["synapse.lr"]) is float
 
 
-def test_joined_sweeps_keep_the_columns_that_tell_their_jobs_apart():
+def test_joined_sweeps_fill_the_run_keys_one_sweep_left_alone():
     """Sweep A set device and duration on its command line; sweep B (a preset) composed the same
-    values: those columns go, and so does progress; the swept cp and B's policy stay."""
+    values: filled in, they split no condition; progress goes; the swept cp and B's policy stay."""
+    from spore_kit.sweeps import conditions
+
     table = pd.DataFrame({"job": [0, 1, 2], "t_s": 1.0, "metric": "reaches", "value": [1.0, 2.0, 3.0],
                           "task": "reaching", "device": ["standalone", "standalone", None],
                           "duration": [18000.0, 18000.0, None], "progress": [False, False, None],
@@ -74,11 +76,11 @@ def test_joined_sweeps_keep_the_columns_that_tell_their_jobs_apart():
                           "policy": [None, None, "ppo"]})  # fmt: skip
     config = {"device": "standalone", "duration": 18000.0, "progress": True, "snapshot_every": 250.0,
               "synapse": {"cp": 1.0}}  # fmt: skip
-    records = {0: {"config": config}, 1: {"config": config}, 2: {"config": config}}
-    kept = _conditions(table, records)
-    assert list(kept.columns) == ["job", "t_s", "metric", "value", "task", "synapse.cp", "snapshot_every", "policy"]
-    assert kept["snapshot_every"].tolist() == [3600.0, 3600.0, 250.0]  # B's composed value, which differs
-    assert kept["synapse.cp"].isna().tolist() == [False, False, True]  # a group key is not filled in
+    joined = _conditions(table, {0: {"config": config}, 1: {"config": config}, 2: {"config": config}})
+    assert "progress" not in joined and joined["device"].tolist() == ["standalone"] * 3
+    assert joined["snapshot_every"].tolist() == [3600.0, 3600.0, 250.0]  # B's composed value, which differs
+    assert joined["synapse.cp"].isna().tolist() == [False, False, True]  # a group key is not filled in
+    assert conditions(joined) == ["synapse.cp", "snapshot_every", "policy"]
 
 
 @pytest.mark.slow
