@@ -13,7 +13,8 @@ the plastic input -> motor synapses and says how they are fed and read:
   `on_pre` transmits); `model_extra` is appended to the synapse model. The rule schedules its
   own updates; `update_period_ms` is a common multiple of their intervals (None: every step).
 - Numbers the synapse code reads are run values (`runtime.run_values`: declared variables the
-  standalone binary reads at start), not namespace constants, so that a sweep over a rule
+  standalone binary reads at start; `plastic_synapses` builds synapses so), not namespace
+  constants, so that a sweep over a rule
   parameter, or the random policy beside a learning one, runs one compiled binary.
 - `initialise(synapses, values)`: after connecting, theta_<s> from `values[s]` (a Brian2
   expression or an array per pair); the rule derives w from it. `exports`: the per-synapse
@@ -40,9 +41,21 @@ import numpy as np
 from brian2 import NeuronGroup, Synapses
 
 from spore_kit.errors import Violation
+from spore_kit.runtime import run_values
 from spore_kit.schema import is_multiple
 
-__all__ = ["Rule", "summed_weight"]
+__all__ = ["Rule", "plastic_synapses", "summed_weight"]
+
+
+def plastic_synapses(source: NeuronGroup, target: NeuronGroup, model: Sequence[str], constants: dict[str, float],
+                     namespace: dict[str, object], *, on_pre: str | None, name: str) -> Synapses:  # fmt: skip
+    """Synapses with `model` (empty lines dropped) whose `constants` are run values: declared in
+    the model and assigned (`runtime.run_values`); `namespace` (copied) holds the functions."""
+    lines = [*model, run_values.declare(constants)]
+    syn = Synapses(source, target, model="\n".join(filter(None, lines)), on_pre=on_pre, namespace=dict(namespace),
+                   name=name)  # fmt: skip
+    run_values.assign(syn, constants)
+    return syn
 
 
 def summed_weight(n: int) -> str:

@@ -39,9 +39,8 @@ from brian2 import Network, NeuronGroup, StateMonitor, Synapses, ms
 
 from spore_kit.errors import Violation
 from spore_kit.registry import register
-from spore_kit.rules.base import Rule, summed_weight
+from spore_kit.rules.base import Rule, plastic_synapses, summed_weight
 from spore_kit.rules.spore import WEIGHT_NAMESPACE, weight_constants, weight_of
-from spore_kit.runtime import run_values
 from spore_kit.schema import Schema, finite, nonnegative, ordered, positive
 
 __all__ = ["RStdpRule", "probe"]
@@ -132,12 +131,9 @@ class RStdpRule(Schema, Rule):
                        name: str, n: int = 1, model_extra: str = "") -> Synapses:  # fmt: skip
         """Synapses source -> target, `n` per pair: the source carries K+ (`pre_code`) and its
         spike count `n_in`, the target its spike `z`, both of this step."""
-        constants = self.constants(dt_ms)
         model = ["c : 1", "K_minus : 1", "W : 1", "r : 1 (shared)", "n_da : 1 (shared)",
-                 *(f"{v}_{s} : 1" for s in range(n) for v in ("theta", "w")), run_values.declare(constants), model_extra]  # fmt: skip
-        syn = Synapses(source, target, model="\n".join(filter(None, model)), on_pre=on_pre, namespace=dict(WEIGHT_NAMESPACE),
-                       name=name)  # fmt: skip
-        run_values.assign(syn, constants)
+                 *(f"{v}_{s} : 1" for s in range(n) for v in ("theta", "w")), model_extra]  # fmt: skip
+        syn = plastic_synapses(source, target, model, self.constants(dt_ms), WEIGHT_NAMESPACE, on_pre=on_pre, name=name)
         syn.run_regularly(self.step_code(n), dt=dt_ms * ms, when="groups", order=10, name=f"{name}_step")
         return syn
 

@@ -43,10 +43,9 @@ import pandas as pd
 from brian2 import Network, NeuronGroup, StateMonitor, Synapses, ms, second
 
 from spore_kit.errors import Violation
-from spore_kit.runtime import run_values
 from spore_kit.runtime.normal import sk_randn
 from spore_kit.registry import register
-from spore_kit.rules.base import Rule, summed_weight
+from spore_kit.rules.base import Rule, plastic_synapses, summed_weight
 from spore_kit.rules.weight_map import sk_weight
 from spore_kit.schema import Schema, nonnegative, ordered, positive, finite
 
@@ -300,11 +299,8 @@ class SporeRule(Schema, Rule):
         """
         if not math.isclose(self.T_u / dt_ms, round(self.T_u / dt_ms)):
             raise ValueError(f"T_u={self.T_u} ms is not a multiple of dt={dt_ms} ms")
-        constants = self.synapse_constants(dt_ms)
-        model = [self.synapse_equations(n), run_values.declare(constants), model_extra]
-        syn = Synapses(source, target, model="\n".join(filter(None, model)), on_pre=on_pre,
-                       namespace={**WEIGHT_NAMESPACE, "sk_randn": sk_randn}, name=name)  # fmt: skip
-        run_values.assign(syn, constants)
+        syn = plastic_synapses(source, target, [self.synapse_equations(n), model_extra], self.synapse_constants(dt_ms),
+                               {**WEIGHT_NAMESPACE, "sk_randn": sk_randn}, on_pre=on_pre, name=name)  # fmt: skip
         syn.run_regularly(self.step_code(), dt=dt_ms * ms, when="groups", order=10, name=f"{name}_step")
         syn.run_regularly(self.update_code(n), dt=self.T_u * ms, when="start", order=0, name=f"{name}_update")
         return syn

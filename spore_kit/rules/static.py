@@ -21,9 +21,8 @@ from brian2 import NeuronGroup, Synapses, ms
 
 from spore_kit.errors import Violation
 from spore_kit.registry import register
-from spore_kit.rules.base import Rule, summed_weight
+from spore_kit.rules.base import Rule, plastic_synapses, summed_weight
 from spore_kit.rules.spore import WEIGHT_NAMESPACE, weight_constants, weight_of
-from spore_kit.runtime import run_values
 from spore_kit.schema import Schema, finite, positive
 
 __all__ = ["StaticRule"]
@@ -59,12 +58,9 @@ class StaticRule(Schema, Rule):
 
     def build_synapses(self, source: NeuronGroup, target: NeuronGroup, *, on_pre: str | None, dt_ms: float,
                        name: str, n: int = 1, model_extra: str = "") -> Synapses:  # fmt: skip
-        constants = weight_constants(self.w0, self.theta0)
-        model = ["W : 1", "r : 1 (shared)", *(f"{v}_{s} : 1" for s in range(n) for v in ("theta", "w")),
-                 run_values.declare(constants), model_extra]  # fmt: skip
-        syn = Synapses(source, target, model="\n".join(filter(None, model)), on_pre=on_pre,
-                       namespace=dict(WEIGHT_NAMESPACE), name=name)  # fmt: skip
-        run_values.assign(syn, constants)
+        model = ["W : 1", "r : 1 (shared)", *(f"{v}_{s} : 1" for s in range(n) for v in ("theta", "w")), model_extra]
+        syn = plastic_synapses(source, target, model, weight_constants(self.w0, self.theta0), WEIGHT_NAMESPACE,
+                               on_pre=on_pre, name=name)  # fmt: skip
         code = [f"w_{s} = {weight_of(f'theta_{s}')}" for s in range(n)] + [f"W = {summed_weight(n)}"]
         syn.run_regularly("\n".join(code), dt=self.update_ms * ms, when="start", order=0, name=f"{name}_update")
         return syn
