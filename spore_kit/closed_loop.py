@@ -61,12 +61,12 @@ class ClosedLoop:
         save: called as save(metrics, snapshots, first) at every bin end and at the end, with
             the metrics table so far and the synapse snapshots not saved before, from position
             `first` of the run's snapshot sequence, so that a run that dies keeps what it had.
-        recorder: sees every control interval (e.g. `video.VideoRecorder`), or None.
+        recorders: see every control interval (`video.VideoRecorder`, `event_files.EventWriter`).
     """
 
     def __init__(self, task, camera, encoder, decoder, network: PlasticNetwork, rng, *, dt_ms, control_dt_ms,
                  reward_tau_s, bin_s, snapshot_every_s, reward_norm_tau_s=0.0, extra_metrics=None, save=None,
-                 recorder=None):  # fmt: skip
+                 recorders=()):  # fmt: skip
         self.task, self.camera, self.encoder, self.decoder, self.network = task, camera, encoder, decoder, network
         self.dt_s, self.interval_s = dt_ms * 1e-3, control_dt_ms * 1e-3
         self.steps = int(round(control_dt_ms / dt_ms))
@@ -77,7 +77,7 @@ class ClosedLoop:
                                      network.counts.shape[1], network.footprint_bytes)  # fmt: skip
         self.extra_metrics = extra_metrics or (lambda t_s: {})
         self.save = save or (lambda metrics, snapshots, first: None)
-        self.recorder = recorder
+        self.recorders = tuple(recorders)
         self.snapshots: list[pd.DataFrame] = []
         self.saved = 0  # snapshots handed to `save` so far
         self.n = 0  # control intervals done
@@ -140,8 +140,8 @@ class ClosedLoop:
         events = self.camera.events(result.frame, t_s, t_s + self.interval_s)
         self.encoder.encode(events, t_s, self.dt_s, net.counts)
         self.metrics.add_input_spikes(net.counts)
-        if self.recorder is not None:
-            self.recorder.add(t_s, self.task, result.frame, events, spikes)
+        for recorder in self.recorders:
+            recorder.add(t_s, self.task, result.frame, events, spikes)
         if not math.isfinite(result.reward):
             raise NumericalError(f"the task's reward is {result.reward} at t = {t_s:g} s")
         delivered = self.reward(result.reward)

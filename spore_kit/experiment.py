@@ -37,6 +37,7 @@ from spore_kit.policies.learn import Learn
 from spore_kit.rules.base import Rule
 from spore_kit.schema import Schema, is_multiple, nonnegative, positive
 from spore_kit.runtime.tables import PartedTable, clear_interrupted_writes, write_table, write_text
+from spore_kit.sensors.event_files import EventWriter
 from spore_kit.video import VideoRecorder
 
 __all__ = ["Run", "run_experiment"]
@@ -146,6 +147,7 @@ def check_compatible(run: Run, task, sensor, encoder, synapse: Rule, decoder, ne
         return [Violation("encoder", name_of("encoder", encoder),
                           f"reads {reads}; sensor={name_of('sensor', sensor)} gives {gives}")]  # fmt: skip
     bad = list(getattr(encoder, "check_frame", lambda shape: ())(task.frame_shape))
+    bad += getattr(sensor, "check_frame", lambda shape: ())(task.frame_shape)
     bad += decoder.check_motors(network.n_motor)
     bad += policy.check_task(task)
     if decoder.action != task.action:
@@ -159,6 +161,9 @@ def check_compatible(run: Run, task, sensor, encoder, synapse: Rule, decoder, ne
     if run.checkpoint_every is not None and not task.resumable:
         bad.append(Violation("checkpoint_every", run.checkpoint_every,
                              f"needs a task that can save its state; task={name_of('task', task)} cannot"))  # fmt: skip
+    if getattr(sensor, "record", False) and run.checkpoint_every is not None:
+        bad.append(Violation("sensor.record", True, "cannot resume a recording: drop checkpoint_every, or record a "
+                                                    "run without checkpoints"))  # fmt: skip
     if run.video and gives != "events":
         bad.append(Violation("video", run.video, f"films address events; sensor={name_of('sensor', sensor)} gives {gives}"))
     physics = getattr(task, "physics_dt", None)
@@ -257,18 +262,22 @@ def run_experiment(
             if new_snapshots is not None:
                 snapshots.append(new_snapshots, first)
 
-        recorder = None
+        recorders = []
         if run.video:
-            recorder = VideoRecorder(out / "run.mp4", video_windows(run), run.control_dt * 1e-3, network.n_motor,
-                                     env.frame_shape, run.video_fps)  # fmt: skip
-            stack.callback(recorder.close)  # also when the run fails: what was filmed is kept
+            recorders.append(VideoRecorder(out / "run.mp4", video_windows(run), run.control_dt * 1e-3, network.n_motor,
+                                           env.frame_shape, run.video_fps))  # fmt: skip
+        if getattr(sensor, "record", False):
+            recorders.append(EventWriter(out / "events", env.frame_shape, run.dt * 1e-3, run.control_dt * 1e-3,
+                                         int(round(run.metrics_bin / run.control_dt * 1e3))))  # fmt: skip
+        for recorder in recorders:
+            stack.callback(recorder.close)  # also when the run fails: what was recorded is kept
         loop = ClosedLoop(
             env, sensor.build(), coder, motor_decoder, net,
             np.random.default_rng(task_seed), dt_ms=run.dt, control_dt_ms=run.control_dt,
             reward_tau_s=run.reward_tau, reward_norm_tau_s=run.reward_norm_tau, bin_s=run.metrics_bin,
             snapshot_every_s=run.snapshot_every,
             extra_metrics=lambda t_s: {"learning_rate": float(synapse.learning_rate(t_s)), **env.bin_metrics()},
-            save=save, recorder=recorder,
+            save=save, recorders=recorders,
         )  # fmt: skip
         try:
             result = loop.run(run.duration, progress=run.progress, device=run.device, checkpoint=checkpoint,

@@ -72,7 +72,7 @@ def test_help_lists_the_config_groups(tmp_path):
     assert "powered by Hydra" not in out.stdout and "schema/" not in out.stdout
     for group in ("synapse", "network", "task", "sensor", "encoder", "decoder", "policy"):
         assert f"\n  {group}: " in out.stdout
-    assert "  task: gym | lane_following | pattern_matching | reaching*" in out.stdout
+    assert "  task: gym | labelled_recording | lane_following | pattern_matching | reaching*" in out.stdout
     assert "sensor.model = 'log'    # log: events at log-intensity crossings" in out.stdout  # its meaning ...
     assert "the paper-era plugin's gray-level differences [gazebo_plugin | log]" in out.stdout  # ... and options
     assert "duration = 500.0    # simulated seconds" in out.stdout  # its unit, from the schema's comment
@@ -182,7 +182,8 @@ def test_run_writes_results_into_hydra_output_dir(tmp_path):
 
 
 @pytest.mark.parametrize("override, line", [
-    ("task=lane_folowing", "task='lane_folowing': must be one of 'gym', 'lane_following', 'pattern_matching', 'reaching'. "
+    ("task=lane_folowing", "task='lane_folowing': must be one of 'gym', 'labelled_recording', 'lane_following', "
+                           "'pattern_matching', 'reaching'. "
                            "Did you mean 'lane_following'?"),
     ("duration=abc", "duration='abc': must be a number"),
     ("seed=1.5", "seed='1.5': must be an integer"),

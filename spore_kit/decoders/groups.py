@@ -36,6 +36,11 @@ class Groups(Schema, DecoderConfig):
         if n_motor < self.n_groups:
             yield Violation("network.n_motor", n_motor, f"must be at least decoder.n_groups={self.n_groups}")
 
+    def check_task(self, task) -> Iterator[Violation]:
+        classes = getattr(task, "n_classes", None)  # the labels or patterns the task's reward tells apart
+        if classes is not None and classes > self.n_groups:
+            yield Violation("decoder.n_groups", self.n_groups, f"must be at least the task's {classes} classes")
+
     def build(self, n_motor: int, dt_s: float, steps: int) -> "GroupsDecoder":
         return GroupsDecoder(self.n_groups, n_motor)
 

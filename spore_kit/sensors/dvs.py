@@ -69,6 +69,7 @@ class DVS(Schema):
     log_eps: float = 1.0  # log model: L = ln(I + log_eps)
     intensity_threshold: int = 10  # gazebo_plugin model: gray levels (the plugin README's 10)
     noise: DVSNoise = dataclasses.field(default_factory=DVSNoise)  # log model: a real camera's imperfections, off by default
+    record: bool = False  # write the run's events to events/ in tonic's format (sensors/event_files.py)
 
     def check(self) -> Iterator[Violation]:
         if self.model not in MODELS:

@@ -36,7 +36,7 @@ from spore_kit.registry import register
 from spore_kit.schema import Schema, nonnegative, positive
 from spore_kit.tasks.base import StepResult, Task, TaskConfig
 
-__all__ = ["PatternMatching", "PatternMatchingTask", "pattern_reward"]
+__all__ = ["GroupWindow", "PatternMatching", "PatternMatchingTask", "pattern_reward"]
 
 
 @register("task", "pattern_matching")
@@ -73,6 +73,11 @@ class PatternMatching(Schema, TaskConfig):
     def frame_shape(self) -> tuple[int, int]:
         return (1, self.n_inputs)
 
+    @property
+    def n_classes(self) -> int:
+        """Readout groups the reward tells apart (decoder=groups needs as many)."""
+        return self.n_patterns
+
     def build(self) -> "PatternMatchingTask":
         return PatternMatchingTask(self)
 
@@ -83,6 +88,28 @@ def pattern_reward(rates: np.ndarray, target: int | None, scale: float, threshol
         return 0.0
     carry = float(rates[target] - np.sort(rates)[-2]) if rates.size > 1 else float(rates[target])
     return 1.0 / (1.0 + math.exp(-scale * (carry - threshold_hz))) if carry > 0 else 0.0
+
+
+class GroupWindow:
+    """Each readout group's rate over the last `window_s` (Hz): the group counts of the
+    control intervals in the window, summed, divided by `window_s` (the showcase's readout)."""
+
+    def __init__(self, n_groups: int, window_s: float):
+        self.n_groups, self.window_s = n_groups, window_s
+        self.counts: collections.deque = collections.deque()
+
+    def add(self, counts: np.ndarray, duration_s: float) -> None:
+        self.counts.append(np.asarray(counts, float).reshape(self.n_groups))
+        while len(self.counts) * duration_s > self.window_s + 1e-9:
+            self.counts.popleft()
+
+    def clear(self) -> None:
+        self.counts.clear()
+
+    def rates(self) -> np.ndarray:
+        if not self.counts:
+            return np.zeros(self.n_groups)
+        return np.sum(self.counts, axis=0) / self.window_s
 
 
 class PatternMatchingTask(Task):
@@ -110,21 +137,17 @@ class PatternMatchingTask(Task):
         draw = cfg.max_rate_hz * rng.gamma(cfg.gamma_shape, cfg.gamma_scale, (cfg.n_patterns, cfg.n_inputs))
         self.patterns = np.clip(draw, cfg.background_rate_hz, cfg.max_rate_hz)
         self.t_s, self.target, self.next_switch_s = 0.0, None, self._duration()  # background first
-        self.window: collections.deque = collections.deque()
+        self.window = GroupWindow(cfg.n_patterns, cfg.window_s)
         self.pattern_intervals = self.correct_intervals = 0
         return self._rates()
 
     def group_rates(self) -> np.ndarray:
         """Each group's rate over the window (Hz): its spikes in the window / window_s."""
-        if not self.window:
-            return np.zeros(self.cfg.n_patterns)
-        return np.sum(self.window, axis=0) / self.cfg.window_s
+        return self.window.rates()
 
     def step(self, action: np.ndarray, duration_s: float) -> StepResult:
         cfg = self.cfg
-        self.window.append(np.asarray(action, float).reshape(cfg.n_patterns))
-        while len(self.window) * duration_s > cfg.window_s + 1e-9:
-            self.window.popleft()
+        self.window.add(action, duration_s)
         began = 0
         if self.t_s >= self.next_switch_s - 1e-9:  # a phase starts at this control step
             self.window.clear()
@@ -163,12 +186,13 @@ class PatternMatchingTask(Task):
 
     def state(self) -> dict:
         return {"rng": self.rng, "patterns": self.patterns.copy(), "t_s": self.t_s, "target": self.target,
-                "next_switch_s": self.next_switch_s, "window": [w.copy() for w in self.window],
+                "next_switch_s": self.next_switch_s, "window": [w.copy() for w in self.window.counts],
                 "pattern_intervals": self.pattern_intervals, "correct_intervals": self.correct_intervals}  # fmt: skip
 
     def restore(self, state: dict) -> None:
         self.rng, self.patterns, self.t_s, self.target = state["rng"], state["patterns"].copy(), state["t_s"], state["target"]
-        self.next_switch_s, self.window = state["next_switch_s"], collections.deque(w.copy() for w in state["window"])
+        self.next_switch_s = state["next_switch_s"]
+        self.window.counts = collections.deque(w.copy() for w in state["window"])
         self.pattern_intervals, self.correct_intervals = state["pattern_intervals"], state["correct_intervals"]
 
     def close(self) -> None:
