@@ -15,7 +15,10 @@ table of `policy=random,ideal` sweeps); `learning_speed.md`: per task and condit
 seed first met the task's criterion and whether its last hour keeps it
 (`spore_kit.learning_speed`); `against_random.md`, for a sweep of `policy` with `random`: each
 condition minus the random policy of the same seed, over the whole run and its last quarter,
-with the one-sided signed-rank p (`sweeps.against_random`). Written into DIR/report/.
+with the one-sided signed-rank p (`sweeps.against_random`). With `--against KEY`, for a sweep
+of one numeric key (a noise level, say): `<task>_against.png` (performance against KEY, with the
+reference band) and `against.md`, the table and the value of KEY at which performance first
+falls to half its value at the smallest KEY (`sweeps.half_level`). Written into DIR/report/.
 """
 
 from __future__ import annotations
@@ -31,8 +34,8 @@ from PIL import Image
 
 from spore_kit import learning_speed, plots, registry
 from spore_kit.compose import schema_name
-from spore_kit.sweeps import (against_random, conditions, job_choices, job_config, load_sweep, load_synapses, performance_table,
-                              reference_level, snapshot_times)
+from spore_kit.sweeps import (against_random, conditions, half_level, job_choices, job_config, load_sweep, load_synapses,
+                              performance_table, reference_level, snapshot_times)
 from spore_kit_cli.collect import collect_into
 from spore_kit_cli.refuse import refusing
 
@@ -123,10 +126,10 @@ def _task_class(directory: Path, sweep: pd.DataFrame, task: str) -> type:
     return registry.lookup("task", schema_name(job_config(directory, first), "task", task))
 
 
-def report(directory: str | Path, reference: str | Path | None = None) -> list[Path]:
+def report(directory: str | Path, reference: str | Path | None = None, against: str | None = None) -> list[Path]:
     """Draw every figure of the sweep in `directory` (with the level of the collected sweep
-    `reference` in the learning curves), write its performance and learning-speed tables;
-    return the files written."""
+    `reference` in the learning curves), write its performance and learning-speed tables, and
+    with `against` its performance against that swept key; return the files written."""
     directory = Path(directory)
     reference_sweep = load_sweep(reference) if reference is not None else None
     if not (directory / "sweep.parquet").exists():
@@ -154,12 +157,54 @@ def report(directory: str | Path, reference: str | Path | None = None) -> list[P
         (out / "against_random.md").write_text(text)
         print(text, end="")
         written.append(out / "against_random.md")
+    if against is not None:
+        written += _against(table, against, tasks, reference_sweep, out)
     speed = _speeds(sweep, tasks)
     if speed:
         (out / "learning_speed.md").write_text(speed)
         print(speed, end="")
         written.append(out / "learning_speed.md")
     return written
+
+
+def _against(table: pd.DataFrame, key: str, tasks: dict[str, type], reference: pd.DataFrame | None,
+             out: Path) -> list[Path]:
+    """Per task: performance against the swept `key`, drawn, and where it falls to half."""
+    swept = [c for c in table.columns if c not in ("task", "metric", "mean", "sem", "n", "per_job")]
+    if swept != [key]:
+        raise SystemExit(f"spore-kit-report: --against={key}: the sweep must vary only it (and the seed); "
+                         f"it varies {', '.join(swept) or 'nothing'}")  # fmt: skip
+    lines = [f"| task | {key} | metric | mean +- s.e.m. | n | per job |", "|---|---|---|---|---|---|"]
+    notes, written = [], []
+    for task, rows in table.groupby("task"):
+        rows = rows.assign(**{key: rows[key].astype(float)}).sort_values(key)
+        half = half_level(rows[key], rows["mean"])
+        fig = Figure(figsize=(6.5, 4))
+        ax = fig.subplots()
+        plots.against_value(ax, rows, key, half)
+        if reference is not None and task in set(reference.task):
+            cfg = tasks[str(task)]
+            mean, sem, n = reference_level(reference, str(task), cfg.performance, cfg.per_episode.get(cfg.performance))
+            label = condition_label_of(reference[reference.task == task])
+            plots.reference_band(ax, mean, sem, f"{label} (n={n})")
+        ax.set_title(f"{task}: {rows.metric.iloc[0]} against {key}")
+        written.append(_save(fig, out / f"{task}_against.png"))
+        for d in rows.to_dict("records"):
+            lines.append(f"| {task} | {d[key]:g} | {d['metric']} | {d['mean']:.3g} +- {d['sem']:.2g} | {d['n']} | {d['per_job']} |")
+        first = f"{rows['mean'].iloc[0]:.3g} at {key} = {rows[key].iloc[0]:g}"
+        notes.append(f"- {task}: half of {first} is reached at {key} = {half:.3g}" if half is not None else
+                     f"- {task}: {first}; it does not fall to half up to {key} = {rows[key].iloc[-1]:g}")  # fmt: skip
+    text = "\n".join(lines + [""] + notes) + "\n"
+    (out / "against.md").write_text(text)
+    print(text, end="")
+    return [*written, out / "against.md"]
+
+
+def condition_label_of(sweep: pd.DataFrame) -> str:
+    """The label of a reference sweep's one condition ("policy=random"), or "reference"."""
+    named = conditions(sweep) or [c for c in ("policy",) if c in sweep]
+    labels = [label for label, _ in plots.by_condition(sweep, named)]
+    return labels[0] if len(labels) == 1 else "reference"
 
 
 def _speeds(sweep: pd.DataFrame, tasks: dict[str, type]) -> str:
@@ -202,11 +247,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("directory", help="a multirun directory (multirun/<date>/<time>)")
     ap.add_argument("--reference", metavar="DIR", help="a collected sweep whose level (e.g. policy=random) "
                                                        "is drawn in the learning curves")
+    ap.add_argument("--against", metavar="KEY", help="the sweep's one swept numeric key (e.g. "
+                                                     "sensor.noise.shot_rate_hz): performance against it, and where "
+                                                     "it falls to half")  # fmt: skip
     args = ap.parse_args(argv)
     if args.reference is not None and not (Path(args.reference) / "sweep.parquet").exists():
         ap.error(f"--reference={args.reference}: no sweep.parquet there (run spore-kit-collect on it first)")
     def work() -> int:
-        for path in report(args.directory, args.reference):
+        for path in report(args.directory, args.reference, args.against):
             print(f"spore-kit-report: {path}")
         return 0
 

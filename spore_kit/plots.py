@@ -17,7 +17,7 @@ from spore_kit.sweeps import condition_label, conditions, full_bins, job_config,
 
 __all__ = ["summary_figure", "by_condition", "spread_times", "learning_curves", "seed_curves", "reference_band",
            "weight_histograms",
-           "policy_vectors", "policy_field", "policy_colorbar", "binned_curve", "trial_figure", "trial_of"]
+           "against_value", "policy_vectors", "policy_field", "policy_colorbar", "binned_curve", "trial_figure", "trial_of"]
 
 
 def by_condition(table: pd.DataFrame, by: list[str] | None = None):
@@ -79,6 +79,26 @@ def reference_band(ax, mean: float, sem: float, label: str, shade: str = "0.4") 
     ax.axhline(mean, color=shade, ls="--", lw=1, label=label)
     if sem == sem:  # not NaN
         ax.axhspan(mean - sem, mean + sem, color=shade, alpha=0.2, lw=0)
+    ax.legend(fontsize="small")
+
+
+def against_value(ax, table: pd.DataFrame, key: str, half: float | None = None) -> None:
+    """Performance against a swept value (a `sweeps.performance_table` of one task, one row per
+    value of `key`): mean +- s.e.m. over seeds, the half of its first value dashed and the value
+    that reaches it (`sweeps.half_level`) marked; a symmetric log axis where the values span
+    decades from 0."""
+    rows = table.sort_values(key)
+    x = rows[key].astype(float)
+    ax.errorbar(x, rows["mean"], yerr=rows["sem"].fillna(0), marker="o", capsize=3, color="C0",
+                label=f"{rows.metric.iloc[0]}, mean +- s.e.m. (n={int(rows.n.max())})")  # fmt: skip
+    ax.axhline(rows["mean"].iloc[0] / 2, color="C3", ls=":", lw=1, label="half the first value's")
+    if half is not None:
+        ax.axvline(half, color="C3", ls=":", lw=1)
+    positive = x[x > 0]
+    if x.min() == 0 and len(positive) > 1 and positive.max() / positive.min() >= 20:
+        ax.set_xscale("symlog", linthresh=float(positive.min()))
+    ax.set_xlabel(key)
+    ax.set_ylabel(rows.metric.iloc[0])
     ax.legend(fontsize="small")
 
 

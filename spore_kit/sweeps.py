@@ -272,6 +272,20 @@ def against_random(sweep: pd.DataFrame, metric_of_task: dict[str, str],
     return pd.DataFrame(rows)
 
 
+def half_level(values, means) -> float | None:
+    """Where a performance that falls with a swept quantity (e.g. a noise level) first reaches
+    half its value at the smallest one: linear between the two swept values around it; None if
+    it never falls that far over the values swept."""
+    order = np.argsort(np.asarray(values, float))
+    x, y = np.asarray(values, float)[order], np.asarray(means, float)[order]
+    half = y[0] / 2
+    below = np.flatnonzero(y <= half)
+    if y[0] <= 0 or not below.size:
+        return None
+    i = int(below[0])
+    return float(x[i - 1] + (y[i - 1] - half) / (y[i - 1] - y[i]) * (x[i] - x[i - 1]))
+
+
 def reference_level(sweep: pd.DataFrame, task: str, metric: str,
                     episodes: str | None = None) -> tuple[float, float, int]:
     """A reference sweep's (e.g. `policy=random`) level of `metric` for `task`: each job's

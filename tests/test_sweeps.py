@@ -266,3 +266,28 @@ def test_a_joined_condition_is_named_by_the_keys_its_sweep_set():
     assert condition_label(keys, (np.nan, 25)) == "synapse.baseline_tau=25"
     assert condition_label(keys, (np.nan, np.nan)) == "defaults"
     assert condition_label([], ()) == "all runs"
+
+
+def test_half_level_is_where_the_performance_first_falls_to_half():
+    from spore_kit.sweeps import half_level
+
+    assert half_level([0, 1, 3, 10], [100, 80, 40, 10]) == pytest.approx(2.5)  # 80 -> 40 crosses 50 at 1 + 2 * 30/40
+    assert half_level([3, 0, 1], [40, 100, 80]) == pytest.approx(2.5)  # in any order
+    assert half_level([0, 1, 2], [100, 120, 60]) is None  # never down to 50
+    assert half_level([0, 1], [100, 50]) == 1.0
+
+
+def test_the_report_draws_performance_against_a_swept_value(reaching_sweep, tmp_path):
+    import shutil
+
+    copy = tmp_path / "sweep"
+    shutil.copytree(reaching_sweep[0], copy)
+    assert report_main([str(copy), "--against", "synapse.cp"]) == 0
+    assert _is_figure(copy / "report" / "reaching_against.png")
+    text = (copy / "report" / "against.md").read_text()
+    table = pd.read_csv(copy / "report" / "performance.csv")
+    for row in table.to_dict("records"):
+        assert f"| reaching | {row['synapse.cp']:g} | reaches | {row['mean']:.3g} +- {row['sem']:.2g} | 2 |" in text
+    assert "- reaching: " in text
+    with pytest.raises(SystemExit, match="--against=seed: the sweep must vary only it"):
+        report_main([str(copy), "--against", "seed"])
