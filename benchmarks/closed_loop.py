@@ -95,7 +95,7 @@ def environment_parts(task: str, seconds: float) -> dict[str, float]:
     try:
         rng = np.random.default_rng(0)
         camera = groups["sensor"].build()
-        camera.reset(env.reset(rng))
+        camera.reset(env.reset(rng), rng.spawn(1)[0])  # a noisy sensor draws from its own stream
         coder = groups["encoder"].build(env.frame_shape)
         slots = int(round(run.control_dt / run.dt))
         decoder = groups["decoder"].build(groups["network"].n_motor, run.dt * 1e-3, slots)

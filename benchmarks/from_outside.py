@@ -1,5 +1,6 @@
 """Real-time factor of `spore-kit` measured from outside: the wall time of a long run minus
-that of a 1 s run of the same configuration (start-up, build and tables cancel), warm caches.
+that of a 1 s run of the same configuration (start-up, build and tables cancel), warm caches;
+and, beside it, the closed loop's own (`timing.json`: the simulation without start-up and build).
 
     python benchmarks/from_outside.py "task=gym" "task=reaching seed=3" --seconds 300
 
@@ -11,6 +12,7 @@ nothing else on the machine: a second job halves the numbers.
 from __future__ import annotations
 
 import argparse
+import json
 import shlex
 import subprocess
 import sys
@@ -18,14 +20,17 @@ import tempfile
 import time
 
 
-def wall_s(overrides: list[str], seconds: float) -> float:
-    """Wall time of one `spore-kit` run of `seconds` simulated seconds (its output thrown away)."""
+def wall_s(overrides: list[str], seconds: float) -> tuple[float, float]:
+    """Wall time of one `spore-kit` run of `seconds` simulated seconds, and the real-time factor
+    of its closed loop (timing.json); its output thrown away."""
     with tempfile.TemporaryDirectory() as out:
         command = [sys.executable, "-P", "-m", "spore_kit_cli.main", *overrides, f"duration={seconds:g}",
                    f"metrics_bin={seconds:g}", f"snapshot_every={seconds:g}", "progress=false", f"hydra.run.dir={out}"]  # fmt: skip
         start = time.perf_counter()
         subprocess.run(command, check=True, capture_output=True)
-        return time.perf_counter() - start
+        wall = time.perf_counter() - start
+        with open(f"{out}/timing.json") as f:
+            return wall, json.load(f)["rtf"]
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -37,10 +42,12 @@ def main(argv: list[str] | None = None) -> None:
     for config in args.configs:
         overrides = shlex.split(config)
         wall_s(overrides, 1.0)  # compile into the cache
-        short = min(wall_s(overrides, 1.0) for _ in range(args.repeats))
-        long = min(wall_s(overrides, args.seconds) for _ in range(args.repeats))
+        short = min(wall_s(overrides, 1.0)[0] for _ in range(args.repeats))
+        runs = [wall_s(overrides, args.seconds) for _ in range(args.repeats)]
+        long, loop = min(wall for wall, _ in runs), max(rtf for _, rtf in runs)
         rtf = (args.seconds - 1.0) / (long - short)
-        print(f"{config}: {args.seconds:g} s run {long:.1f} s, 1 s run {short:.1f} s wall -> {rtf:.1f}x real time")
+        print(f"{config}: {args.seconds:g} s run {long:.1f} s, 1 s run {short:.1f} s wall -> {rtf:.1f}x real time "
+              f"(the closed loop alone: {loop:.1f}x)")
 
 
 if __name__ == "__main__":

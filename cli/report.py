@@ -11,7 +11,7 @@ such run is a trial, drawn as the paper's Fig. 6 in `<task>_trial.png` (its curv
 policy field at each snapshot time collected, up to 8). `performance.csv` and `performance.md`: per task
 and condition, the performance metric averaged over each job's bins (a per-episode metric such
 as time on lane: over its episodes, `sweeps.job_means`), mean +- s.e.m. over jobs (the baseline
-table of `policy=random,ideal` sweeps); `learning_speed.md`: per task and condition, when each
+table of `policy=random,ideal` sweeps); `learning_speed.md`: per task and condition whose runs are long enough for the criterion, when each
 seed first met the task's criterion and whether its last hour keeps it
 (`spore_kit.learning_speed`); `against_random.md`, for a sweep of `policy` with `random`: each
 condition minus the random policy of the same seed, over the whole run and its last quarter,
@@ -213,7 +213,7 @@ def _speeds(sweep: pd.DataFrame, tasks: dict[str, type]) -> str:
     records = []
     for task, rows in sweep.groupby("task"):
         cfg = tasks[str(task)]
-        if cfg.criterion is None:
+        if cfg.criterion is None or float(rows.t_s.max()) < cfg.criterion[1]:  # no run long enough to meet it
             continue
         for label, jobs in plots.by_condition(rows, conditions(sweep)):
             records.append({"condition": f"{task}: {label}", "criterion": learning_speed.criterion_text(cfg),

@@ -97,6 +97,7 @@ def against_value(ax, table: pd.DataFrame, key: str, half: float | None = None) 
     positive = x[x > 0]
     if x.min() == 0 and len(positive) > 1 and positive.max() / positive.min() >= 20:
         ax.set_xscale("symlog", linthresh=float(positive.min()))
+        ax.set_xlim(left=0)
     ax.set_xlabel(key)
     ax.set_ylabel(rows.metric.iloc[0])
     ax.legend(fontsize="small")
