@@ -8,8 +8,8 @@ exit status is 1; they are never dropped silently (the bins a killed job wrote a
 It also runs by itself at the end of every multirun (`spore_kit_cli.callbacks`).
 
 Beside it (or in `--into OUT`), `snapshots.parquet` holds every job's synapse snapshots at a few times
-(`--snapshots`, default: up to 4 spread from the first to the last; theta and w as float32,
-theta only where w is Eq. 8 of it)
+(`--snapshots`, default: up to 4 spread from the first to the last, `none` for none; theta and w
+as float32, theta only where w is Eq. 8 of it)
 and `jobs.yaml` each job's composed config and group choices: the three files are the
 whole sweep for `spore-kit-report` and the notebooks, small enough to keep in `results/`.
 Several sweep directories with `--into OUT` are joined into one (e.g. seeds run later); one of
@@ -95,10 +95,10 @@ def collect(directory: str | Path) -> tuple[pd.DataFrame, list[str]]:
 
 
 def snapshots(directory: Path, jobs: list[int], times: list[float] | None = None) -> pd.DataFrame:
-    """The jobs' synapse snapshots at `times` (None: up to 4 of the first job's, spread), one
-    table with a `job` column; theta and w as float32 (the figures need no more)."""
+    """The jobs' synapse snapshots at `times` (None: up to 4 of the first job's, spread; []:
+    none), one table with a `job` column; theta and w as float32 (the figures need no more)."""
     frames = []
-    for job in jobs:
+    for job in jobs if times != [] else ():  # [] (--snapshots none): no snapshots kept
         path = directory / str(job) / "synapses.parquet"
         if not path.exists():
             continue
@@ -135,7 +135,8 @@ def _collected(directory: Path, times: list[float] | None) -> tuple[pd.DataFrame
     """A folder `collect_into` wrote (no job directories): its table, its snapshots at `times`
     (all if None), its job records and the requested times it lacks, as problem lines."""
     table = load_sweep(directory)
-    shot = read_snapshots(directory, filters=at_times(times) if times is not None else None)
+    shot = (read_snapshots(directory, filters=at_times(times) if times is not None else None) if times != []
+            else snapshots(directory, [], []))  # fmt: skip
     records = read_yaml(directory / JOBS) or {}
     missing = sorted(set(times or []) - set(shot.t_s))
     problems = [f"{job}: no snapshot at {missing} s in the collected folder" for job in records] if missing else []
@@ -214,7 +215,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("directory", nargs="+", help="a multirun directory (multirun/<date>/<time>); several: "
                                                   "joined (with --into)")
     ap.add_argument("--snapshots", metavar="T1,T2,...", type=_times,
-                    help="snapshot times (s) to keep in snapshots.parquet (default: up to 4, first to last)")
+                    help="snapshot times (s) to keep in snapshots.parquet (default: up to 4, first to last; "
+                         "none: no snapshots, e.g. for frozen policies)")
     ap.add_argument("--into", metavar="OUT", help="write the collected files into OUT (e.g. results/...) instead")
     args = ap.parse_args(argv)
     if len(args.directory) > 1 and args.into is None:
@@ -223,6 +225,8 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _times(text: str) -> list[float]:
+    if text == "none":
+        return []
     try:
         return [float(t) for t in text.split(",")]
     except ValueError:

@@ -15,7 +15,8 @@ table of `policy=random,ideal` sweeps); `learning_speed.md`: per task and condit
 seed first met the task's criterion and whether its last hour keeps it
 (`spore_kit.learning_speed`); `against_random.md`, for a sweep of `policy` with `random`: each
 condition minus the random policy of the same seed, over the whole run and its last quarter,
-with the one-sided signed-rank p (`sweeps.against_random`). With `--against KEY`, for a sweep
+with the one-sided signed-rank p (`sweeps.against_reference`); `--paired KEY=VALUE` writes the same
+against that condition into `paired.md` (e.g. `sensor=dvs`: a noisy camera against the ideal one). With `--against KEY`, for a sweep
 of one numeric key (a noise level, say): `<task>_against.png` (performance against KEY, with the
 reference band) and `against.md`, the table and the value of KEY at which performance first
 falls to half its value at the smallest KEY (`sweeps.half_level`). Written into DIR/report/.
@@ -34,7 +35,7 @@ from PIL import Image
 
 from spore_kit import learning_speed, plots, registry
 from spore_kit.compose import schema_name
-from spore_kit.sweeps import (against_random, conditions, half_level, job_choices, job_config, load_sweep, load_synapses,
+from spore_kit.sweeps import (against_reference, conditions, half_level, job_choices, job_config, load_sweep, load_synapses,
                               performance_table, reference_level, snapshot_times)
 from spore_kit_cli.collect import collect_into
 from spore_kit_cli.refuse import refusing
@@ -126,10 +127,12 @@ def _task_class(directory: Path, sweep: pd.DataFrame, task: str) -> type:
     return registry.lookup("task", schema_name(job_config(directory, first), "task", task))
 
 
-def report(directory: str | Path, reference: str | Path | None = None, against: str | None = None) -> list[Path]:
+def report(directory: str | Path, reference: str | Path | None = None, against: str | None = None,
+           paired_with: str | None = None) -> list[Path]:
     """Draw every figure of the sweep in `directory` (with the level of the collected sweep
-    `reference` in the learning curves), write its performance and learning-speed tables, and
-    with `against` its performance against that swept key; return the files written."""
+    `reference` in the learning curves), write its performance and learning-speed tables, with
+    `against` its performance against that swept key, and with `paired_with` ("key=value") each
+    condition against that one, seed by seed; return the files written."""
     directory = Path(directory)
     reference_sweep = load_sweep(reference) if reference is not None else None
     if not (directory / "sweep.parquet").exists():
@@ -151,12 +154,17 @@ def report(directory: str | Path, reference: str | Path | None = None, against: 
     (out / "performance.md").write_text(text)
     print(text, end="")
     written += [out / "performance.csv", out / "performance.md"]
-    paired = against_random(sweep, metric_of_task, episodes_of_task)
-    if not paired.empty:
-        text = _paired_markdown(paired)
-        (out / "against_random.md").write_text(text)
-        print(text, end="")
-        written.append(out / "against_random.md")
+    for key, value, name in [("policy", "random", "against_random.md"), *([(*paired_with.split("=", 1), "paired.md")]
+                                                                           if paired_with else [])]:  # fmt: skip
+        paired = against_reference(sweep, metric_of_task, episodes_of_task, key, value)
+        if paired.empty and name == "paired.md":
+            raise SystemExit(f"spore-kit-report: --paired={paired_with}: the sweep does not sweep {key} with {value} "
+                             f"and the seed")  # fmt: skip
+        if not paired.empty:
+            text = _paired_markdown(paired, "random" if name == "against_random.md" else f"{key}={value}")
+            (out / name).write_text(text)
+            print(text, end="")
+            written.append(out / name)
     if against is not None:
         written += _against(table, against, tasks, reference_sweep, out)
     speed = _speeds(sweep, tasks)
@@ -190,8 +198,8 @@ def _against(table: pd.DataFrame, key: str, tasks: dict[str, type], reference: p
         ax.set_title(f"{task}: {rows.metric.iloc[0]} against {key}")
         written.append(_save(fig, out / f"{task}_against.png"))
         for d in rows.to_dict("records"):
-            lines.append(f"| {task} | {d[key]:g} | {d['metric']} | {d['mean']:.3g} +- {d['sem']:.2g} | {d['n']} | {d['per_job']} |")
-        first = f"{rows['mean'].iloc[0]:.3g} at {key} = {rows[key].iloc[0]:g}"
+            lines.append(f"| {task} | {d[key]:g} | {d['metric']} | {d['mean']:.4g} +- {d['sem']:.2g} | {d['n']} | {d['per_job']} |")
+        first = f"{rows['mean'].iloc[0]:.4g} at {key} = {rows[key].iloc[0]:g}"
         notes.append(f"- {task}: half of {first} is reached at {key} = {half:.3g}" if half is not None else
                      f"- {task}: {first}; it does not fall to half up to {key} = {rows[key].iloc[-1]:g}")  # fmt: skip
     text = "\n".join(lines + [""] + notes) + "\n"
@@ -232,9 +240,9 @@ def _markdown(table: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _paired_markdown(table: pd.DataFrame) -> str:
-    """The seed-paired comparison with the random policy as Markdown."""
-    lines = ["| task | condition | metric | pairs | minus random, whole run | p | minus random, last quarter | p |",
+def _paired_markdown(table: pd.DataFrame, reference: str) -> str:
+    """The seed-paired comparison with the `reference` condition (e.g. "policy=random") as Markdown."""
+    lines = [f"| task | condition | metric | pairs | minus {reference}, whole run | p | minus {reference}, last quarter | p |",
              "|---|---|---|---|---|---|---|---|"]
     for d in table.to_dict("records"):
         lines.append(f"| {d['task']} | {d['condition']} | {d['metric']} | {d['pairs']} | {d['difference, all']:.3g} "
@@ -250,11 +258,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--against", metavar="KEY", help="the sweep's one swept numeric key (e.g. "
                                                      "sensor.noise.shot_rate_hz): performance against it, and where "
                                                      "it falls to half")  # fmt: skip
+    ap.add_argument("--paired", metavar="KEY=VALUE", help="each condition minus KEY=VALUE (e.g. sensor=dvs), seed "
+                                                          "by seed, with the signed-rank p, in paired.md")  # fmt: skip
     args = ap.parse_args(argv)
     if args.reference is not None and not (Path(args.reference) / "sweep.parquet").exists():
         ap.error(f"--reference={args.reference}: no sweep.parquet there (run spore-kit-collect on it first)")
     def work() -> int:
-        for path in report(args.directory, args.reference, args.against):
+        for path in report(args.directory, args.reference, args.against, args.paired):
             print(f"spore-kit-report: {path}")
         return 0
 

@@ -28,7 +28,7 @@ from spore_kit.runtime.tables import at_times
 
 __all__ = ["SNAPSHOTS", "JOBS", "read_parquet", "read_yaml", "conditions", "condition_label", "load_sweep", "load_synapses", "snapshot_times",
            "job_config", "job_choices", "hydra_choices", "full_bins", "job_means", "performance_table",
-           "against_random", "reference_level", "mean_sem", "signed_rank_p", "read_snapshots", "weights_of_theta"]
+           "against_reference", "half_level", "reference_level", "mean_sem", "signed_rank_p", "read_snapshots", "weights_of_theta"]
 
 SNAPSHOTS, JOBS = "snapshots.parquet", "jobs.yaml"
 
@@ -243,30 +243,33 @@ def performance_table(sweep: pd.DataFrame, metric_of_task: dict[str, str],
     return pd.DataFrame(rows)
 
 
-def against_random(sweep: pd.DataFrame, metric_of_task: dict[str, str],
-                   episodes_of_task: dict[str, str | None] | None = None) -> pd.DataFrame:
-    """Per task and condition of a sweep that swept `policy` with `random`: its performance
-    minus the random policy's of the same seed and other keys, as job means over the whole run
-    and over its last quarter, with the one-sided signed-rank p that it lies above. Columns:
-    task, condition, metric, pairs, then the mean difference and p of each window."""
+def against_reference(sweep: pd.DataFrame, metric_of_task: dict[str, str],
+                      episodes_of_task: dict[str, str | None] | None = None, key: str = "policy",
+                      value: str = "random") -> pd.DataFrame:
+    """Per task and condition of a sweep that swept `key` with `value` (by default the random
+    policy): its performance minus that of `key=value` with the same seed and other keys, as
+    job means over the whole run and over its last quarter, with the one-sided signed-rank p
+    that it lies above. Columns: task, condition, metric, pairs, then the mean difference and p
+    of each window."""
     by = conditions(sweep)
-    if "policy" not in by or "seed" not in sweep or "random" not in set(sweep.policy):
+    if key not in by or "seed" not in sweep or value not in set(sweep[key].astype(str)):
         return pd.DataFrame()
-    others = [k for k in by if k != "policy"]
-    keys = sweep.groupby("job")[["policy", "seed", *others]].first()
+    others = [k for k in by if k != key]
+    keys = sweep.groupby("job")[[key, "seed", *others]].first()
+    keys["reference"] = keys[key].astype(str) == value
     rows = []
     for task, in_task in sweep.groupby("task"):
         metric, episodes = metric_of_task[str(task)], (episodes_of_task or {}).get(str(task))
         end = float(in_task.t_s.max())
         windows = {"all": None, "last quarter": (0.75 * end, end)}
         means = pd.DataFrame({w: job_means(in_task, metric, episodes, span) for w, span in windows.items()}).join(keys)
-        paired = means[means.policy != "random"].merge(means[means.policy == "random"], on=["seed", *others],
-                                                         suffixes=("", " random"))  # fmt: skip
-        for values, jobs in paired.groupby(["policy", *others], dropna=False):
-            record = {"task": task, "condition": condition_label(["policy", *others], values), "metric": metric,
+        paired = means[~means.reference].merge(means[means.reference].drop(columns=key), on=["seed", *others],
+                                               suffixes=("", " reference"))  # fmt: skip
+        for values, jobs in paired.groupby([key, *others], dropna=False):
+            record = {"task": task, "condition": condition_label([key, *others], values), "metric": metric,
                       "pairs": len(jobs)}  # fmt: skip
             for w in windows:
-                d = jobs[w] - jobs[f"{w} random"]
+                d = jobs[w] - jobs[f"{w} reference"]
                 record |= {f"difference, {w}": float(d.mean()), f"p, {w}": signed_rank_p(d)}
             rows.append(record)
     return pd.DataFrame(rows)

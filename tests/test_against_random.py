@@ -1,11 +1,11 @@
-"""The report's seed-paired comparison with the random policy (`sweeps.against_random`)."""
+"""The report's seed-paired comparison with the random policy (`sweeps.against_reference`)."""
 
 from __future__ import annotations
 
 import pandas as pd
 import pytest
 
-from spore_kit.sweeps import against_random, signed_rank_p
+from spore_kit.sweeps import against_reference, signed_rank_p
 
 
 def _sweep(levels: dict[tuple[str, int], list[float]]) -> pd.DataFrame:
@@ -18,7 +18,7 @@ def _sweep(levels: dict[tuple[str, int], list[float]]) -> pd.DataFrame:
 def test_each_seed_is_paired_with_its_own_random_policy():
     learn = {("learn", s): [1.0 + s, 2.0 + s, 5.0 + s, 9.0 + s] for s in range(6)}  # seed s: s higher throughout
     random = {("random", s): [1.0 + s] * 4 for s in range(6)}
-    table = against_random(_sweep(learn | random), {"gym": "score"})
+    table = against_reference(_sweep(learn | random), {"gym": "score"})
     (row,) = table.to_dict("records")
     assert row["condition"] == "policy=learn" and row["pairs"] == 6
     assert row["difference, all"] == pytest.approx((0 + 1 + 4 + 8) / 4)  # the seed offsets cancel in pairs
@@ -27,4 +27,15 @@ def test_each_seed_is_paired_with_its_own_random_policy():
 
 
 def test_a_sweep_without_the_random_policy_has_no_comparison():
-    assert against_random(_sweep({("learn", 0): [1.0], ("learn", 1): [2.0]}), {"gym": "score"}).empty
+    assert against_reference(_sweep({("learn", 0): [1.0], ("learn", 1): [2.0]}), {"gym": "score"}).empty
+
+
+def test_any_swept_value_can_be_the_reference():
+    """--paired sensor=dvs: a noisy camera's runs against the ideal camera's, seed by seed."""
+    ideal = {("dvs", s): [10.0 + s] * 4 for s in range(5)}
+    noisy = {("dvs_v2e", s): [8.0 + s] * 4 for s in range(5)}
+    sweep = _sweep(ideal | noisy).rename(columns={"policy": "sensor"})
+    (row,) = against_reference(sweep, {"gym": "score"}, key="sensor", value="dvs").to_dict("records")
+    assert row["condition"] == "sensor=dvs_v2e" and row["pairs"] == 5
+    assert row["difference, all"] == pytest.approx(-2.0) and row["p, all"] == pytest.approx(1.0)  # all below: p = 1
+    assert against_reference(sweep, {"gym": "score"}, key="sensor", value="dvs_noisy").empty

@@ -46,6 +46,11 @@ def test_multirun_is_collected_with_swept_columns_and_missing_jobs_listed(tmp_pa
     np.testing.assert_array_equal(replay[replay.t_s == 0].theta.to_numpy(), own.astype(np.float32))
     with pytest.raises(ConfigError, match=r"policy.job=None: must name one of the jobs"):
         compose(["policy=file", f"policy.path={sweep / 'snapshots.parquet'}"])
+    # --snapshots none keeps the metrics and no snapshot (frozen policies: the weights are their file's)
+    assert collect_main([str(sweep), "--snapshots", "none", "--into", str(tmp_path / "bare")]) == 0
+    assert pd.read_parquet(tmp_path / "bare" / "sweep.parquet").equals(table)
+    assert len(pd.read_parquet(tmp_path / "bare" / "snapshots.parquet")) == 0
+    assert collect_main([str(tmp_path / "bare"), "--snapshots", "none", "--into", str(tmp_path / "again")]) == 0
     (sweep / "1" / "metrics.parquet").unlink()  # as if job 1 had died before its first bin
     assert collect_main([str(sweep)]) == 1
     assert "job 1: no metrics.parquet" in capsys.readouterr().err

@@ -20,8 +20,8 @@ ROOT = Path(__file__).resolve().parents[1]
 KAISER = ROOT / "results" / "kaiser2019"
 HOW_IT_RAN = {"progress", "snapshot_every", "device"}  # keys that do not change what a run computes
 # keys added after the committed jobs ran, whose defaults compute what ran then (sensor.noise:
-# off, the ideal DVS, bit for bit: test_event_kernels, test_dvs_noise)
-ADDED_SINCE = {"sensor": {"noise"}}
+# off, the ideal DVS, bit for bit: test_event_kernels, test_dvs_noise; sensor.record: off)
+ADDED_SINCE = {"sensor": {"noise", "record"}}
 
 
 def _composed(overrides: list[str]) -> tuple[dict, dict]:
@@ -86,6 +86,24 @@ def test_the_random_reference_is_what_its_preset_runs():
     assert len(records) == 24
     for record in records.values():
         _same_but_swept(record["config"], bases[record["choices"]["task"]], ["seed"])
+
+
+@pytest.mark.parametrize("sweep, overrides, swept", [
+    ("robust_reaching_mismatch", ["+experiment=event_cameras/robust_reaching"], ["sensor.noise.threshold_sigma", "seed"]),
+    ("robust_reaching_shot", ["+experiment=event_cameras/robust_reaching", "sensor.noise.threshold_sigma=0"],
+     ["sensor.noise.shot_rate_hz", "seed"]),
+    ("robust_lane_mismatch", ["+experiment=event_cameras/robust_lane"], ["sensor.noise.threshold_sigma", "seed"]),
+    ("robust_lane_shot", ["+experiment=event_cameras/robust_lane", "sensor.noise.threshold_sigma=0"],
+     ["sensor.noise.shot_rate_hz", "seed"]),
+])  # fmt: skip
+def test_the_event_camera_results_are_what_their_presets_run(sweep, overrides, swept):
+    """results/event_cameras/<sweep>: every job ran its preset with the command line of
+    results/event_cameras/README.md and the job's swept values."""
+    records = yaml.safe_load((ROOT / "results" / "event_cameras" / sweep / "jobs.yaml").read_text())
+    base, _ = _composed(overrides)
+    assert len(records) >= 16
+    for record in records.values():
+        _same_but_swept(record["config"], base, swept)
 
 
 def _same_but_swept(ran: dict, base: dict, swept: list[str]) -> None:

@@ -202,3 +202,15 @@ def test_the_numbers_the_docs_quote_are_the_tables():
 
 def test_results_stay_small_enough_for_every_clone():
     assert sum(p.stat().st_size for p in RESULTS.rglob("*") if p.is_file()) < 50e6
+
+
+def test_the_event_camera_page_quotes_the_robustness_tables():
+    """docs/event-cameras.md's half-performance levels are what spore-kit-report --against wrote
+    into results/event_cameras/*/report/against.md."""
+    page = (ROOT / "docs" / "event-cameras.md").read_text().replace("\n", " ")
+    for task in ("reaching", "lane"):
+        written = (RESULTS / "event_cameras" / f"robust_{task}_shot" / "report" / "against.md").read_text()
+        half = written.split("is reached at sensor.noise.shot_rate_hz = ")[1].split()[0]
+        assert f"half at {half} Hz per pixel" in page
+        mismatch = (RESULTS / "event_cameras" / f"robust_{task}_mismatch" / "report" / "against.md").read_text()
+        assert "it does not fall to half up to sensor.noise.threshold_sigma = 0.4" in mismatch

@@ -287,7 +287,7 @@ def test_the_report_draws_performance_against_a_swept_value(reaching_sweep, tmp_
     text = (copy / "report" / "against.md").read_text()
     table = pd.read_csv(copy / "report" / "performance.csv")
     for row in table.to_dict("records"):
-        assert f"| reaching | {row['synapse.cp']:g} | reaches | {row['mean']:.3g} +- {row['sem']:.2g} | 2 |" in text
+        assert f"| reaching | {row['synapse.cp']:g} | reaches | {row['mean']:.4g} +- {row['sem']:.2g} | 2 |" in text
     assert "- reaching: " in text
     with pytest.raises(SystemExit, match="--against=seed: the sweep must vary only it"):
         report_main([str(copy), "--against", "seed"])

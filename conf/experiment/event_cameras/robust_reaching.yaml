@@ -27,4 +27,4 @@ hydra:
       seed: range(4)
   callbacks:
     collect:
-      snapshots: [0]
+      snapshots: []   # none: the weights are the policy file's
