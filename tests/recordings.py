@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import functools
 import json
+import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -31,3 +33,14 @@ def labelled_recording(directory: Path, seconds: int = 20, rate_hz: float = 30.0
     np.save(path, np.concatenate(parts))
     path.with_suffix(".json").write_text(json.dumps({"sensor_size": [SIZE, SIZE, 2], "labels": labels}))
     return path
+
+
+@functools.cache
+def sample() -> Path:
+    """One labelled recording per test process (a temporary directory)."""
+    return labelled_recording(Path(tempfile.mkdtemp(prefix="sk_recording_")))
+
+
+def inputs(option: str) -> list[str]:
+    """The overrides an option needs that has no default: a recording to replay."""
+    return [f"sensor.path={sample()}"] if option in ("labelled_recording", "recorded") else []

@@ -5,8 +5,6 @@ rules in tests/test_rules.py."""
 from __future__ import annotations
 
 import dataclasses
-import tempfile
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -18,18 +16,15 @@ from spore_kit.registry import import_all, registered
 from spore_kit.schema import Schema
 from spore_kit.sensors.base import Events, Sensor
 from spore_kit.tasks.base import StepResult, Task, TaskConfig
-from recordings import labelled_recording
+from recordings import inputs
 
 import_all()
 REGISTRY = registered()
 TASKS = sorted(REGISTRY["task"])
-RECORDING = labelled_recording(Path(tempfile.mkdtemp(prefix="sk_conformance_")))
-# what an option needs that has no default: a recording to replay
-INPUTS = {"labelled_recording": [f"sensor.path={RECORDING}"], "recorded": [f"sensor.path={RECORDING}"]}
 # a composition whose task takes each action kind: the tasks' defaults, and task=gym on an
 # environment with a Box action space (its kind depends on the environment)
-ACTION_OF_TASK = {t: compose([f"task={t}", *INPUTS.get(t, [])])[1]["task"].action for t in TASKS}
-TASK_OF_ACTION = {a: [f"task={t}", *INPUTS.get(t, [])] for t, a in ACTION_OF_TASK.items()}
+ACTION_OF_TASK = {t: compose([f"task={t}", *inputs(t)])[1]["task"].action for t in TASKS}
+TASK_OF_ACTION = {a: [f"task={t}", *inputs(t)] for t, a in ACTION_OF_TASK.items()}
 TASK_OF_ACTION["box"] = ["task=gym", "task.env_id=Pendulum-v1", "encoder=population"]
 
 
@@ -52,7 +47,7 @@ def test_every_option_is_a_schema_whose_defaults_are_valid_or_name_what_is_missi
 
 @pytest.mark.parametrize("task", TASKS)
 def test_every_task_builds_resets_and_steps_with_its_decoders_action(task):
-    run, groups = compose([f"task={task}", *INPUTS.get(task, [])])
+    run, groups = compose([f"task={task}", *inputs(task)])
     cfg = groups["task"]
     assert isinstance(cfg, TaskConfig) and cfg.action == groups["decoder"].action
     env = cfg.build()
@@ -88,7 +83,7 @@ def test_every_decoder_drives_the_task_of_its_action_and_no_other(decoder):
     for task in TASKS:
         if ACTION_OF_TASK[task] != cls.action:
             with pytest.raises(ConfigError, match=f"decoder='{decoder}': gives {cls.action} actions"):
-                compose([f"task={task}", *INPUTS.get(task, []), f"decoder={decoder}"])
+                compose([f"task={task}", *inputs(task), f"decoder={decoder}"])
 
 
 def test_the_observation_sensor_hands_the_observation_to_a_spike_drawing_encoder():
@@ -112,7 +107,7 @@ def test_the_observation_sensor_hands_the_observation_to_a_spike_drawing_encoder
 @pytest.mark.parametrize("sensor", [s for s in _options("sensor") if getattr(REGISTRY["sensor"][s], "gives", "events") == "events"])
 def test_every_sensor_turns_frames_into_events(sensor):
     task = {"poisson": "pattern_matching", "recorded": "labelled_recording"}.get(sensor, "reaching")
-    run, groups = compose([f"task={task}", f"sensor={sensor}", *INPUTS.get(sensor, [])])
+    run, groups = compose([f"task={task}", f"sensor={sensor}", *inputs(sensor)])
     env = groups["task"].build()
     try:
         camera = groups["sensor"].build()

@@ -12,6 +12,7 @@ from spore_kit.experiment import run_experiment
 from spore_kit.registry import import_all, registered
 from spore_kit.rules.base import Rule
 from spore_kit.schema import Schema
+from recordings import inputs
 
 import_all()
 RULES = sorted(registered()["synapse"])
@@ -22,7 +23,7 @@ SHORT = ["duration=2", "metrics_bin=1", "snapshot_every=1", "progress=false", "s
 @pytest.mark.parametrize("rule", RULES)
 @pytest.mark.parametrize("task", TASKS)
 def test_every_rule_composes_with_every_task(compose_config, rule, task):
-    _, groups = compose_config([f"task={task}", f"synapse={rule}"])
+    _, groups = compose_config([f"task={task}", *inputs(task), f"synapse={rule}"])
     synapse = groups["synapse"]
     assert isinstance(synapse, Rule) and isinstance(synapse, Schema)
     assert type(synapse) is registered()["synapse"][rule]
