@@ -15,7 +15,7 @@ from mkdocs.structure.files import File
 
 ROOT = Path(__file__).resolve().parents[1]
 FIGURES = ["results/kaiser2019/headline.png", "results/kaiser2019/presets/*/report/*.png", "results/kaiser2019/ppo/report/*.png",
-           "results/rules/report/*.png", "results/gym/*/report/*.png"]
+           "results/rules/report/*.png", "results/gym/*/report/*.png", "results/event_cameras/*/report/*_against.png"]
 
 
 def on_files(files, config):

@@ -214,3 +214,13 @@ def test_the_event_camera_page_quotes_the_robustness_tables():
         assert f"half at {half} Hz per pixel" in page
         mismatch = (RESULTS / "event_cameras" / f"robust_{task}_mismatch" / "report" / "against.md").read_text()
         assert "it does not fall to half up to sensor.noise.threshold_sigma = 0.4" in mismatch
+
+
+def test_the_event_camera_page_quotes_the_learning_under_noise_tables():
+    page = (ROOT / "docs" / "event-cameras.md").read_text().replace("\n", " ")
+    report = RESULTS / "event_cameras" / "learning_v2e" / "report"
+    performance = pd.read_csv(report / "performance.csv").set_index("sensor")
+    for sensor in ("dvs", "dvs_v2e"):
+        assert f"{performance.loc[sensor, 'mean']:.3g} +- {performance.loc[sensor, 'sem']:.2g}" in page
+    paired = (report / "paired.md").read_text().splitlines()[2].split(" | ")
+    assert f"costs {-float(paired[4]):.3g} reaches per 250 s over the whole run and {-float(paired[6]):.3g}" in page
