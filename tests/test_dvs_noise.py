@@ -103,3 +103,12 @@ def test_no_noise_draws_nothing_and_a_noisy_gazebo_model_is_refused():
         DVS(model="gazebo_plugin", noise=DVSNoise(shot_rate_hz=1.0))
     with pytest.raises(ConfigError, match="shot_rate_hz=-1.0: must be >= 0"):
         DVSNoise(shot_rate_hz=-1.0)
+
+
+def test_the_documented_noise_commands_compose():
+    """docs/event-cameras.md's first commands (shown, not run: each would cost a run in CI)."""
+    from spore_kit.compose import compose
+
+    for overrides in (["sensor=dvs_v2e"], ["sensor=dvs_noisy"], ["sensor.noise.shot_rate_hz=2", "sensor.noise.refractory_s=0.001"]):
+        _, groups = compose(overrides)
+        assert groups["sensor"].noise.on
