@@ -2,7 +2,8 @@
 # Learning from a labelled recording, open loop: the pattern-matching task's readout and reward
 # on recorded events (a run's events/, a tonic .npy, an AEDAT4 file; labels in its metadata):
 #   spore-kit task=labelled_recording sensor.path=my_recording.npy decoder.n_groups=3 duration=600
-# One input neuron per pixel, the showcase's network and rule settings (task=pattern_matching).
+# One input neuron per pixel; the showcase's rule settings, readout sizes and reward normalisation
+# (task=pattern_matching), the default motor neurons: a starting point, not tuned for recordings.
 defaults:
   - /schema/task/labelled_recording@task
   - override /sensor: recorded
