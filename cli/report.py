@@ -69,8 +69,7 @@ def _task_figures(directory: Path, sweep: pd.DataFrame, task: str, out: Path,
         axes[1].set_title(f"{task}: {performance}, every seed, median and quartiles")
     if reference is not None and task in set(reference.task):
         levels = reference[reference.task == task]
-        named = conditions(levels) or [c for c in ("policy",) if c in levels]  # "policy=random", not "all runs"
-        for i, (label, rows) in enumerate(plots.by_condition(levels, named)):
+        for i, (label, rows) in enumerate(plots.by_condition(levels, _reference_keys(levels))):
             mean, sem, n = reference_level(rows, task, performance, cfg.per_episode.get(performance))
             for ax in axes[:2 if heavy else 1]:
                 plots.reference_band(ax, mean, sem, f"{label} (n={n})", shade=f"{0.25 + 0.3 * (i % 2):.2f}")
@@ -154,14 +153,16 @@ def report(directory: str | Path, reference: str | Path | None = None, against: 
     (out / "performance.md").write_text(text)
     print(text, end="")
     written += [out / "performance.csv", out / "performance.md"]
-    for key, value, name in [("policy", "random", "against_random.md"), *([(*paired_with.split("=", 1), "paired.md")]
-                                                                           if paired_with else [])]:  # fmt: skip
+    comparisons = [("policy", "random", "against_random.md", "random")]  # (key, value, file, its label)
+    if paired_with:
+        comparisons.append((*paired_with.split("=", 1), "paired.md", paired_with))
+    for key, value, name, label in comparisons:
         paired = against_reference(sweep, metric_of_task, episodes_of_task, key, value)
         if paired.empty and name == "paired.md":
             raise SystemExit(f"spore-kit-report: --paired={paired_with}: the sweep does not sweep {key} with {value} "
                              f"and the seed")  # fmt: skip
         if not paired.empty:
-            text = _paired_markdown(paired, "random" if name == "against_random.md" else f"{key}={value}")
+            text = _paired_markdown(paired, label)
             (out / name).write_text(text)
             print(text, end="")
             written.append(out / name)
@@ -193,7 +194,7 @@ def _against(table: pd.DataFrame, key: str, tasks: dict[str, type], reference: p
         if reference is not None and task in set(reference.task):
             cfg = tasks[str(task)]
             mean, sem, n = reference_level(reference, str(task), cfg.performance, cfg.per_episode.get(cfg.performance))
-            label = condition_label_of(reference[reference.task == task])
+            label = _reference_label(reference[reference.task == task])
             plots.reference_band(ax, mean, sem, f"{label} (n={n})")
         ax.set_title(f"{task}: {rows.metric.iloc[0]} against {key}")
         written.append(_save(fig, out / f"{task}_against.png"))
@@ -208,10 +209,15 @@ def _against(table: pd.DataFrame, key: str, tasks: dict[str, type], reference: p
     return [*written, out / "against.md"]
 
 
-def condition_label_of(sweep: pd.DataFrame) -> str:
+def _reference_keys(levels: pd.DataFrame) -> list[str]:
+    """The keys that name a reference sweep's conditions: its swept ones, or its policy
+    ("policy=random", not "all runs")."""
+    return conditions(levels) or [c for c in ("policy",) if c in levels]
+
+
+def _reference_label(levels: pd.DataFrame) -> str:
     """The label of a reference sweep's one condition ("policy=random"), or "reference"."""
-    named = conditions(sweep) or [c for c in ("policy",) if c in sweep]
-    labels = [label for label, _ in plots.by_condition(sweep, named)]
+    labels = [label for label, _ in plots.by_condition(levels, _reference_keys(levels))]
     return labels[0] if len(labels) == 1 else "reference"
 
 
@@ -261,6 +267,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--paired", metavar="KEY=VALUE", help="each condition minus KEY=VALUE (e.g. sensor=dvs), seed "
                                                           "by seed, with the signed-rank p, in paired.md")  # fmt: skip
     args = ap.parse_args(argv)
+    if args.paired is not None and "=" not in args.paired:
+        ap.error(f"--paired={args.paired}: must be KEY=VALUE, e.g. sensor=dvs")
     if args.reference is not None and not (Path(args.reference) / "sweep.parquet").exists():
         ap.error(f"--reference={args.reference}: no sweep.parquet there (run spore-kit-collect on it first)")
     def work() -> int:

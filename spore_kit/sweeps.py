@@ -263,8 +263,8 @@ def against_reference(sweep: pd.DataFrame, metric_of_task: dict[str, str],
         end = float(in_task.t_s.max())
         windows = {"all": None, "last quarter": (0.75 * end, end)}
         means = pd.DataFrame({w: job_means(in_task, metric, episodes, span) for w, span in windows.items()}).join(keys)
-        paired = means[~means.reference].merge(means[means.reference].drop(columns=key), on=["seed", *others],
-                                               suffixes=("", " reference"))  # fmt: skip
+        paired = means[~means.reference].merge(means[means.reference].drop(columns=[key, "reference"]),
+                                               on=["seed", *others], suffixes=("", " reference"))  # fmt: skip
         for values, jobs in paired.groupby([key, *others], dropna=False):
             record = {"task": task, "condition": condition_label([key, *others], values), "metric": metric,
                       "pairs": len(jobs)}  # fmt: skip

@@ -85,17 +85,18 @@ def write_text(path: str | os.PathLike, text: str) -> Path:
 
 
 class PartedTable:
-    """A directory `path` of parts `part-<index>.parquet`, read in index order as one table.
+    """A directory `path` of parts `part-<index>.parquet`, read in index order as one table
+    (parts of another format, e.g. `.npy` event arrays, with `suffix`; `append` writes Parquet).
 
     `index` is the position of the part's first row block in the writer's sequence, so that
     a run resumed from a checkpoint rewrites exactly the parts it wrote before.
     """
 
-    def __init__(self, path: str | os.PathLike):
-        self.path = Path(path)
+    def __init__(self, path: str | os.PathLike, suffix: str = ".parquet"):
+        self.path, self.suffix = Path(path), suffix
 
     def part(self, index: int) -> Path:
-        return self.path / f"part-{index:08d}.parquet"  # zero-padded: names sort as indices
+        return self.path / f"part-{index:08d}{self.suffix}"  # zero-padded: names sort as indices
 
     def keep(self, below: int) -> None:
         """Remove every part from `index` = `below` on (all with 0; a whole-file table of the
@@ -105,7 +106,7 @@ class PartedTable:
             self.path.unlink()
         self.path.mkdir(parents=True, exist_ok=True)
         clear_interrupted_writes(self.path)
-        for part in self.path.glob("part-*.parquet"):
+        for part in self.path.glob(f"part-*{self.suffix}"):
             if int(part.stem.split("-")[1]) >= below:
                 part.unlink()
 

@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from spore_kit.runtime.tables import clear_interrupted_writes, replacing, write_text
+from spore_kit.runtime.tables import PartedTable, replacing, write_text
 from spore_kit.sensors.base import NO_EVENTS, Events
 
 __all__ = ["EVENTS_DTYPE", "EventWriter", "Recording", "RecordingError", "read_events", "step_of"]
@@ -62,11 +62,8 @@ class EventWriter:
         self.parts: list[np.ndarray] = []
         self.first = 0  # the control step of the part being collected
         self.n = 0
-        if self.directory.exists():  # a new run replaces an old recording whole
-            for old in self.directory.glob("part-*.npy"):
-                old.unlink()
-        self.directory.mkdir(parents=True, exist_ok=True)
-        clear_interrupted_writes(self.directory)
+        self.files = PartedTable(self.directory, ".npy")
+        self.files.keep(below=0)  # a new run replaces an old recording whole
         write_text(self.directory / META, json.dumps({"format": "tonic", "sensor_size": [self.width, self.height, 2],
                                                       "t_unit": "us", "dt_us": self.dt_us}, indent=2) + "\n")  # fmt: skip
 
@@ -86,7 +83,7 @@ class EventWriter:
     def flush(self) -> None:
         """Write the events collected since the last part (a part with none is not written)."""
         if self.parts:
-            with replacing(self.directory / f"part-{self.first:08d}.npy") as tmp, open(tmp, "wb") as f:
+            with replacing(self.files.part(self.first)) as tmp, open(tmp, "wb") as f:
                 np.save(f, np.concatenate(self.parts))  # to the handle: np.save would append .npy to tmp's name
         self.parts, self.first = [], self.n
 
