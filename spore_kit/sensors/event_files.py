@@ -23,10 +23,11 @@ from pathlib import Path
 
 import numpy as np
 
+from spore_kit.encoders.binning import event_steps
 from spore_kit.runtime.tables import PartedTable, replacing, write_text
 from spore_kit.sensors.base import NO_EVENTS, Events
 
-__all__ = ["EVENTS_DTYPE", "EventWriter", "Recording", "RecordingError", "read_events", "step_of"]
+__all__ = ["EVENTS_DTYPE", "EventWriter", "Recording", "RecordingError", "read_events"]
 
 EVENTS_DTYPE = np.dtype([("x", np.int16), ("y", np.int16), ("t", np.int64), ("p", bool)])  # tonic's events_struct
 META = "meta.json"
@@ -38,13 +39,6 @@ class RecordingError(ValueError):
     def __init__(self, file: str | os.PathLike, problem: str):
         self.file, self.problem = Path(file), problem
         super().__init__(f"{file}: {problem}")
-
-
-def step_of(t_s: np.ndarray, t0_s: float, dt_s: float, steps: int) -> np.ndarray:
-    """The network step of each event time in the interval starting at t0_s, as the encoder
-    bins it (`encoders/binning.pyx`): floor((t - t0)/dt), an event at the interval's end in
-    the last step."""
-    return np.minimum(((t_s - t0_s) / dt_s + 1e-9).astype(np.int64), steps - 1)
 
 
 class EventWriter:
@@ -71,7 +65,8 @@ class EventWriter:
         """The events of the control interval starting at t_s, stamped in microseconds."""
         if len(events):
             t_s_events = np.asarray(events.t_s, np.float64)
-            start_us = self.n * self.interval_us + step_of(t_s_events, t_s, self.dt_s, self.steps) * self.dt_us
+            step = event_steps(t_s_events, t_s, self.dt_s, self.steps)  # the encoder's binning, exactly
+            start_us = self.n * self.interval_us + step * self.dt_us
             t_us = np.clip(np.rint(t_s_events * 1e6).astype(np.int64), start_us + 1, start_us + self.dt_us - 1)
             part = np.empty(len(events), EVENTS_DTYPE)
             part["x"], part["y"], part["t"], part["p"] = events.x, events.y, t_us, np.asarray(events.polarity) > 0
