@@ -1,11 +1,14 @@
 """Compiled-code slots on the real file system: exclusive, and a new slot starts as a copy of
-the latest idle one (file times kept, a run's outputs left out), never of one in use."""
+the latest idle one (file times kept, a run's outputs left out), never of one in use, except
+one of the same code whose build is done (waited for)."""
 
 from __future__ import annotations
 
 import os
+import threading
+import time
 
-from spore_kit.runtime.cache import locked_slot
+from spore_kit.runtime.cache import built, locked_slot
 
 
 def _fill(directory, name, text, mtime):
@@ -45,7 +48,7 @@ def test_a_slot_in_use_is_never_copied(tmp_path):
     with locked_slot(tmp_path, "busy") as busy:
         _fill(busy, "objects.o", "being written", 1_000_000)
         with locked_slot(tmp_path, "new", seed_from=("*-*",)) as new:
-            assert [p.name for p in new.iterdir()] == [".lock"]
+            assert sorted(p.name for p in new.iterdir()) == [".building", ".lock"]
 
 
 def test_a_new_slot_is_seeded_from_its_family_before_the_latest_of_any(tmp_path):
@@ -57,3 +60,26 @@ def test_a_new_slot_is_seeded_from_its_family_before_the_latest_of_any(tmp_path)
         assert (new / "objects.o").read_text() == "same network"
     with locked_slot(tmp_path, "new-d", seed_from=("new-*-*", "*-*")) as new:  # no kin: the latest of any
         assert (new / "objects.o").read_text() in ("another network", "same network")
+
+
+def test_a_parallel_job_of_the_same_code_copies_the_held_slot_once_its_build_is_done(tmp_path):
+    building, done_at = threading.Event(), []
+
+    def first_job():
+        with locked_slot(tmp_path, "same", seed_from=("*-*",)) as slot:
+            _fill(slot, "makefile", "the build has begun", 1_000_000)
+            building.set()
+            time.sleep(0.5)
+            _fill(slot, "main", "the binary", 1_000_000)
+            done_at.append(time.monotonic())
+            built(slot)
+            time.sleep(0.5)  # the job runs on, holding its slot
+
+    job = threading.Thread(target=first_job)
+    job.start()
+    assert building.wait(5)
+    with locked_slot(tmp_path, "same", seed_from=("*-*",)) as second:
+        copied_at = time.monotonic()
+        assert second.name == "same-1" and (second / "main").read_text() == "the binary"
+    job.join()
+    assert done_at and copied_at >= done_at[0]

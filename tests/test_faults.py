@@ -42,10 +42,11 @@ def _run(args, cwd, **kw):
 @pytest.mark.slow
 def test_ten_random_kills_resume_to_the_uninterrupted_tables(tmp_path):
     run = [*SMALL, "duration=100", "checkpoint_every=4"]
+    assert _run([*SMALL, "duration=1", f"hydra.run.dir={tmp_path / 'build'}"], tmp_path).returncode == 0  # compiles
     started = time.monotonic()
     reference = _run([*run, f"hydra.run.dir={tmp_path / 'reference'}"], tmp_path)
     assert reference.returncode == 0, reference.stderr[-3000:]
-    wall = time.monotonic() - started  # a whole run's wall time, startup included
+    wall = time.monotonic() - started  # a whole run's wall time, startup included, no compiling
     rng = np.random.default_rng(20261220)
     killed, kills, attempts = tmp_path / "killed", 0, 0
     while kills < 10:

@@ -22,7 +22,7 @@ import brian2
 from brian2.devices.device import RuntimeDevice
 
 from spore_kit.runtime import precompiled, run_values, scheduler, standalone
-from spore_kit.runtime.cache import locked_slot
+from spore_kit.runtime.cache import built, locked_slot
 from spore_kit.errors import BackendError
 
 __all__ = ["configure", "require_runtime_device", "use_device", "code_key", "standalone_dir", "build_standalone"]
@@ -63,6 +63,9 @@ def configure(target: str = "cython", cache_dir: str | None = None, seed: int | 
             )
     require_runtime_device()
     brian2.prefs.codegen.target = target
+    gcc = brian2.prefs.codegen.cpp.extra_compile_args_gcc
+    if "-g0" not in gcc:  # Python's CFLAGS carry -g: debug info slows each Cython module's compile, changes no code
+        brian2.prefs.codegen.cpp.extra_compile_args_gcc = [*gcc, "-g0"]
     brian2.prefs.logging.file_log = False
     if cache_dir is not None:
         os.makedirs(cache_dir, exist_ok=True)
@@ -177,6 +180,7 @@ def build_standalone(run: bool, environ: dict[str, str] | None = None) -> None:
         brian2.device.build(directory=directory, compile=True, run=False, with_output=False)
     finally:
         brian2.prefs.devices.cpp_standalone.extra_make_args_unix = make_args
+        built(Path(directory))  # parallel jobs of this code may copy the project now
     if run:
         standalone.run_library(directory, environ=environ)
 

@@ -9,6 +9,10 @@ A new slot starts as a copy of the most recently used idle one (`seed_from`: glo
 of preference, the closest models first), file times kept: Brian2 rewrites only the sources
 whose text changed, so make compiles only those, not the whole project (a second worker of
 a sweep, another seed or metrics bin, another model of the same network code).
+
+A slot of the same code that another job holds is copied too once that job's build is done
+(`built`): parallel jobs of a model no cache holds yet compile it once, not once per worker;
+the later ones wait for the first build and copy it.
 """
 
 from __future__ import annotations
@@ -20,7 +24,7 @@ import shutil
 from collections.abc import Iterator
 from pathlib import Path
 
-__all__ = ["cache_root", "locked_slot"]
+__all__ = ["cache_root", "locked_slot", "built"]
 
 
 def cache_root(cache_dir: str | None) -> Path:
@@ -29,7 +33,9 @@ def cache_root(cache_dir: str | None) -> Path:
 
 
 LOCK = ".lock"
-_NOT_COPIED = (LOCK, "results", "make.deps")  # a run's outputs; header dependencies are remade
+BUILDING = ".building"  # held by the slot's job until its build is done (`built`)
+_NOT_COPIED = (LOCK, BUILDING, "results", "make.deps")  # a run's outputs; header dependencies are remade
+_building: dict[Path, object] = {}  # slot -> its open build lock, while this process builds there
 
 
 @contextlib.contextmanager
@@ -46,13 +52,28 @@ def locked_slot(parent: Path, key: str, seed_from: tuple[str, ...] = ()) -> Iter
         except BlockingIOError:
             lock.close()
             continue
+        _building[directory] = building = open(directory / BUILDING, "w")
+        fcntl.flock(building, fcntl.LOCK_EX)  # ours: the slot's lock is
         try:
-            if seed_from and not any(p.name != LOCK for p in directory.iterdir()):
-                _seed(directory, [c for glob in seed_from for c in sorted(parent.glob(glob), key=_last_used, reverse=True)])
+            if seed_from and not _project_files(directory):
+                candidates = [c for glob in seed_from for c in sorted(parent.glob(glob), key=_last_used, reverse=True)]
+                _seed(directory, candidates, same_code=f"{key}-")
             yield directory
         finally:
+            built(directory)
             lock.close()
         return
+
+
+def built(directory: Path) -> None:
+    """The build in `directory` is done: jobs of the same code may copy the slot from now on."""
+    building = _building.pop(directory, None)
+    if building is not None:
+        building.close()
+
+
+def _project_files(directory: Path) -> list[Path]:
+    return [p for p in directory.iterdir() if p.name not in (LOCK, BUILDING)]
 
 
 def _last_used(directory: Path) -> float:
@@ -60,18 +81,30 @@ def _last_used(directory: Path) -> float:
     return lock.stat().st_mtime if lock.exists() else 0.0
 
 
-def _seed(directory: Path, candidates: list[Path]) -> None:
-    """Copy the first candidate with content that no process holds (shared lock while copying)."""
+def _seed(directory: Path, candidates: list[Path], same_code: str) -> None:
+    """Copy the first candidate with content that no process holds (shared lock while copying),
+    or that holds the same code (name starting `same_code`) once its build is done."""
     for source in candidates:
         if source == directory or not source.is_dir() or not (source / LOCK).exists():
             continue
         with open(source / LOCK) as lock:
             try:
                 fcntl.flock(lock, fcntl.LOCK_SH | fcntl.LOCK_NB)
-            except BlockingIOError:
-                continue  # in use: its files may be half written
-            if not any(p.name != LOCK for p in source.iterdir()):
-                continue
-            shutil.copytree(source, directory, dirs_exist_ok=True, ignore=lambda d, names: [
-                n for n in names if d == str(source) and n in _NOT_COPIED])  # fmt: skip
-            return
+                done = None
+            except BlockingIOError:  # in use: its files may be half written until its build is done
+                if not source.name.startswith(same_code) or not _project_files(source):
+                    continue  # another model, or a job still choosing its slot: never waited for
+                try:
+                    done = open(source / BUILDING)
+                except FileNotFoundError:
+                    continue  # held by a spore-kit without build locks
+                fcntl.flock(done, fcntl.LOCK_SH)  # waits for that job's build
+            try:
+                if not _project_files(source):
+                    continue
+                shutil.copytree(source, directory, dirs_exist_ok=True, ignore=lambda d, names: [
+                    n for n in names if d == str(source) and n in _NOT_COPIED])  # fmt: skip
+                return
+            finally:
+                if done is not None:
+                    done.close()
