@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import resource
 import tempfile
 import time
@@ -131,6 +132,7 @@ def environment_alone(task: str, seconds: float) -> float:
 
 def nest_baseline(task: str, seconds: float) -> float | None:
     """NEST's stdp_dopamine_synapse network of the task's size: one Simulate, one thread."""
+    os.environ.setdefault("PYNEST_QUIET", "1")  # no banner in the benchmark's output
     try:
         import nest
     except ImportError:

@@ -50,3 +50,17 @@ def test_benchmark_runs_on_a_tiny_duration():
     for line in ("standalone compile: warm", "closed loop, standalone", "closed loop, runtime", "network alone",
                  "environment alone", "NEST", "peak memory"):  # fmt: skip
         assert line in out.stdout, out.stdout
+
+
+def test_the_experiment_set_benchmark_expands_the_reproductions_presets():
+    """benchmarks/experiment_set.py extrapolates from the jobs `spore-kit-reproduce --run` runs:
+    the presets' sweeps expand to the paper's sizes (3 priors x 8 seeds, annealing x 12 seeds)."""
+    out = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "experiment_set.py"), "--list"],
+                         capture_output=True, text=True, timeout=300)  # fmt: skip
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.splitlines() == [
+        "kaiser2019/random_policy 24 jobs of 3600 s = 24 simulated h",
+        "kaiser2019/reaching_priors 24 jobs of 18000 s = 120 simulated h",
+        "kaiser2019/lane_annealing 24 jobs of 18000 s = 120 simulated h",
+        "kaiser2019/reaching_prior_13h 4 jobs of 46800 s = 52 simulated h",
+    ]
