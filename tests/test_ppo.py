@@ -4,6 +4,7 @@ a committed SPORE reaching sweep and the random policy's level; refusals in one 
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -32,9 +33,12 @@ def test_ppo_writes_the_task_metrics_the_report_draws_beside_spore(tmp_path):
     out = subprocess.run([*CMD, "-m", *TINY, "seed=0,1", f"hydra.sweep.dir={sweep}"], cwd=tmp_path,
                          capture_output=True, text=True)  # fmt: skip
     assert out.returncode == 0, out.stderr[-3000:]
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
     again = subprocess.run([*CMD, *TINY, "seed=0", f"hydra.run.dir={tmp_path / 'again'}"], cwd=tmp_path,
-                           capture_output=True, text=True)  # fmt: skip
+                           capture_output=True, text=True, env={**os.environ, "TMPDIR": str(scratch)})  # fmt: skip
     assert again.returncode == 0, again.stderr[-3000:]
+    assert not list(scratch.glob("SB3-*"))  # stable-baselines3's default logger folder is not made
     first = _metrics(sweep / "0")
     # the task's rows, a bin per 10 s; the reward is the paper's raw one, which the agent gets
     assert list(first.index) == [10.0, 20.0]

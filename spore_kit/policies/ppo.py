@@ -64,6 +64,7 @@ class Ppo(Policy):
         import torch
         from stable_baselines3 import PPO
         from stable_baselines3.common.callbacks import BaseCallback
+        from stable_baselines3.common.logger import Logger
 
         class Steps(BaseCallback):
             def _on_step(self) -> bool:
@@ -76,4 +77,5 @@ class Ppo(Policy):
                     n_epochs=self.n_epochs, gamma=self.gamma, gae_lambda=self.gae_lambda, clip_range=self.clip_range,
                     ent_coef=self.ent_coef, policy_kwargs={"net_arch": list(self.hidden)}, seed=seed, device="cpu",
                     verbose=0)  # fmt: skip
+        model.set_logger(Logger(None, []))  # SB3's default makes an empty SB3-<time> folder in /tmp per run
         model.learn(total_timesteps=steps, callback=Steps())
