@@ -25,16 +25,13 @@ from __future__ import annotations
 import argparse
 import importlib.resources
 import itertools
-import subprocess
-import sys
-import tempfile
-import time
 from concurrent.futures import ThreadPoolExecutor
 
 import yaml
 from hydra.core.override_parser.overrides_parser import OverridesParser
 
 from closed_loop import closed_loop, environment_alone, network_alone, nest_baseline
+from from_outside import wall_s
 from spore_kit_cli.reproduce import EXPERIMENTS
 
 PAPER = {"kaiser2019/reaching_priors": 24, "kaiser2019/lane_annealing": 12}  # trials of 5 h in the paper
@@ -51,22 +48,10 @@ def preset_jobs(preset: str) -> tuple[list[list[str]], float, str]:
     return [list(job) for job in itertools.product(*axes)], float(conf["duration"]), task
 
 
-def wall_s(overrides: list[str], seconds: float) -> float:
-    """Wall time of one `spore-kit` run of `seconds` simulated seconds, its output thrown away."""
-    with tempfile.TemporaryDirectory() as out:
-        command = [sys.executable, "-P", "-m", "spore_kit_cli.main", *overrides, f"duration={seconds:g}",
-                   f"metrics_bin={seconds:g}", f"snapshot_every={seconds:g}", "progress=false", f"hydra.run.dir={out}"]  # fmt: skip
-        start = time.perf_counter()
-        out = subprocess.run(command, capture_output=True, text=True)
-        if out.returncode != 0:
-            raise RuntimeError(f"{' '.join(overrides)} failed:\n{out.stderr[-3000:]}")
-        return time.perf_counter() - start
-
-
 def at_once(jobs: list[list[str]], seconds: float) -> float:
     """Mean wall time of `jobs` run at the same time, one process each."""
     with ThreadPoolExecutor(len(jobs)) as pool:
-        walls = list(pool.map(lambda job: wall_s(job, seconds), jobs))
+        walls = [wall for wall, _ in pool.map(lambda job: wall_s(job, seconds), jobs)]
     return sum(walls) / len(walls)
 
 

@@ -27,8 +27,10 @@ def wall_s(overrides: list[str], seconds: float) -> tuple[float, float]:
         command = [sys.executable, "-P", "-m", "spore_kit_cli.main", *overrides, f"duration={seconds:g}",
                    f"metrics_bin={seconds:g}", f"snapshot_every={seconds:g}", "progress=false", f"hydra.run.dir={out}"]  # fmt: skip
         start = time.perf_counter()
-        subprocess.run(command, check=True, capture_output=True)
+        done = subprocess.run(command, capture_output=True, text=True)
         wall = time.perf_counter() - start
+        if done.returncode != 0:
+            raise RuntimeError(f"{' '.join(overrides)} failed:\n{done.stderr[-3000:]}")
         with open(f"{out}/timing.json") as f:
             return wall, json.load(f)["rtf"]
 

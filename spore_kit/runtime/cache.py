@@ -53,7 +53,7 @@ def locked_slot(parent: Path, key: str, seed_from: tuple[str, ...] = ()) -> Iter
             lock.close()
             continue
         _building[directory] = building = open(directory / BUILDING, "w")
-        fcntl.flock(building, fcntl.LOCK_EX)  # ours: the slot's lock is
+        fcntl.flock(building, fcntl.LOCK_EX)  # never waits: only the slot's holder takes it exclusively
         try:
             if seed_from and not _project_files(directory):
                 candidates = [c for glob in seed_from for c in sorted(parent.glob(glob), key=_last_used, reverse=True)]
