@@ -1,6 +1,7 @@
 """Which packages install (metadata: pyproject.toml): every package under spore_kit/, found by
 walking it, and cli/ and conf/ under project names, so nothing named plainly `cli` or `conf`
-lands in site-packages; every YAML under conf/ comes along as the config groups' data. The
+lands in site-packages; every YAML under conf/ comes along as the config groups' data, and the
+standalone device's code templates (spore_kit/runtime/templates) as the runtime's. The
 environment's per-step kernels (`*.pyx`) compile here, at install, not at a run's start."""
 import os
 from pathlib import Path
@@ -14,7 +15,7 @@ kernels = [Extension(str(p.with_suffix("")).replace("/", "."), [str(p)], extra_c
 setup(
     packages=find_packages(include=["spore_kit", "spore_kit.*"]) + ["spore_kit_cli", "spore_kit_conf"],
     package_dir={"spore_kit_cli": "cli", "spore_kit_conf": "conf"},
-    package_data={"spore_kit_conf": ["**/*.yaml"]},
+    package_data={"spore_kit_conf": ["**/*.yaml"], "spore_kit.runtime": ["templates/*.cpp"]},
     exclude_package_data={"": ["*.c"]},  # cythonize's intermediate C; the kernels install compiled
     # Cython's support code (memoryviews, ...) compiles once, in a module the kernels share,
     # instead of once per kernel: half the build; the kernels compile in parallel

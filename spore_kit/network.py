@@ -157,11 +157,12 @@ class PlasticNetwork:
 
     def _footprint_bytes(self) -> int:
         """Bytes of the plastic synapses' floating-point state (parameters and traces), without
-        the rule's diagnostic counters and the index arrays: per pair, times the pairs (the
-        standalone device creates the synapses only when the binary runs)."""
+        the rule's diagnostic counters, its scratch values and the index arrays: per pair, times
+        the pairs (the standalone device creates the synapses only when the binary runs)."""
         per_pair = sum(np.dtype(v.dtype).itemsize for name, v in self.synapses.variables.items()
                        if isinstance(v, ArrayVariable) and not v.scalar and not v.read_only and v.owner.name == self.synapses.name
-                       and np.issubdtype(v.dtype, np.floating) and name not in self.rule.counters)  # fmt: skip
+                       and np.issubdtype(v.dtype, np.floating) and name not in self.rule.counters
+                       and name.rpartition("_")[0] not in self.rule.scratch)  # fmt: skip
         return per_pair * self._pre.size
 
     def set_reward(self, r: float) -> None:

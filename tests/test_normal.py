@@ -37,6 +37,7 @@ def test_sk_randn_is_standard_normal_and_seeded(on_device, device):
     cdf = 0.5 * (1 + np.vectorize(math.erf)(np.sort(x) / math.sqrt(2)))
     ks = np.max(np.maximum(np.arange(1, N + 1) / N - cdf, cdf - np.arange(N) / N))
     assert ks < 1.95 / math.sqrt(N)  # Kolmogorov's 0.1% point
-    assert abs(np.corrcoef(x[:-1], x[1:])[0, 1]) < 4 / math.sqrt(N)
+    for lag in (1, 2, 3, 4, 5, 256):  # across the standalone generator's four streams, within one, across batches
+        assert abs(np.corrcoef(x[:-lag], x[lag:])[0, 1]) < 4 / math.sqrt(N), lag
     assert np.array_equal(x, _draws(on_device, device, seed=11))
     assert not np.array_equal(x, _draws(on_device, device, seed=12))

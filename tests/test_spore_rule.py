@@ -114,6 +114,46 @@ def test_weight_map_at_theta_zero_is_positive_below_is_zero():
     assert (below.w == 0).all()
 
 
+def _lone_pair(shared, rule, theta, tag):
+    """A silent pre-post pair of theta.size parallel synapses (rows of 10), theta_k = theta[k::10]."""
+    pre = spike_source(1, shared.reader("sk_t_none"), rule, 1.0, f"sk_t_{tag}pre")
+    post = NeuronGroup(1, "bap : 1", name=f"sk_t_{tag}post")
+    syn = rule.build_synapses(pre, post, on_pre=None, dt_ms=1.0, name=f"sk_t_{tag}syn", n=10)
+    syn.connect(i=0, j=0, n=theta.size // 10)
+    for k in range(10):
+        setattr(syn, f"theta_{k}", theta[k::10])
+    return pre, post, syn
+
+
+@pytest.mark.parametrize("theta0", [3.0, 0.0, 700.0])
+def test_standalone_weight_map_is_exp_to_the_last_bit(on_device, theta0):
+    """The standalone device maps theta to w with spore-kit's own exp (`weight_map.sk_exp`):
+    within 1.1 ulp of the exact exp of theta - theta0 (mpmath, 40 digits) on the paper's range (theta0 = 3,
+    theta in [0, 5]) and across the double range, and exactly 0 for theta < 0 (Eq. 8)."""
+    import mpmath
+
+    rule = SporeRule(beta=0.0, T=0.0, theta0=theta0, w0=1.0, theta_min=-5.0, theta_max=1500.0)
+    top = 709.0 + min(theta0, 699.0)
+    theta = np.concatenate([np.linspace(0.0, 5.0, 1000), np.linspace(0.0, top, 990), -np.logspace(-12, 0, 10)])
+    shared = SharedArrays()
+    shared.array("sk_t_none", (1, 1), np.int32)
+    with on_device("standalone") as run:
+        defaultclock.dt = 1 * ms
+        pre, post, syn = _lone_pair(shared, rule, theta, "w")
+        run(Network(pre, post, syn), 1 * ms, shared.environ())
+        w = np.empty_like(theta)
+        for k in range(10):
+            w[k::10] = getattr(syn, f"w_{k}")[:]
+    shared.close()
+    mapped = theta >= 0
+    assert (w[~mapped] == 0).all()
+    with mpmath.workdps(40):
+        exact = [mpmath.exp(mpmath.mpf(float(x))) for x in theta[mapped] - theta0]  # of the rounded argument
+        ulps = np.array([float(abs(mpmath.mpf(float(got)) - want)) for got, want in zip(w[mapped], exact)])
+    ulps /= np.spacing(w[mapped])
+    assert ulps.max() <= 1.1, theta[mapped][ulps.argmax()]
+
+
 def test_gradient_is_clipped_at_max_param_change():
     """A huge positive gradient moves theta by exactly T_u*beta*max_param_change per update."""
     n = 2000
@@ -183,13 +223,8 @@ def test_stationary_distribution_is_the_prior(on_device):
     shared.array("sk_t_none", (1, 1), np.int32)
     with on_device("standalone") as run:
         defaultclock.dt = 1 * ms
-        pre = spike_source(1, shared.reader("sk_t_none"), rule, 1.0, "sk_t_pre")
-        post = NeuronGroup(1, "bap : 1", name="sk_t_post")
-        syn = rule.build_synapses(pre, post, on_pre=None, dt_ms=1.0, name="sk_t_syn", n=10)
-        syn.connect(i=0, j=0, n=n_syn // 10)
+        pre, post, syn = _lone_pair(shared, rule, np.full(n_syn, mu), "")
         names = [f"theta_{k}" for k in range(10)]
-        for name in names:
-            setattr(syn, name, mu)
         mon = StateMonitor(syn, names, record=np.arange(n_syn // 10), dt=spacing * rule.T_u * ms, when="start", order=1)
         run(Network(pre, post, syn, mon), (burn_in + spacing * n_samples) * rule.T_u * ms, shared.environ())
         late = mon.t >= burn_in * rule.T_u * ms

@@ -23,6 +23,8 @@ the plastic input -> motor synapses and says how they are fed and read:
   delivered reward `source`, once per control interval.
 - Diagnostics: per-pair `counters` that only grow, turned into per-bin metrics by
   `bin_metrics(increase over the bin)`; `learning_rate(t_s)` for the metrics table.
+- `scratch`: per-synapse variables that hold a value only within one update (SPORE's drawn
+  normals), left out of the network's memory footprint.
 - `frozen()`: the same synapses that no longer learn (the frozen reference policies).
 - `check_timing(dt_ms, checkpoint_every_s, standalone)`: violations of its clock rules, before
   building (`period_key` names the config key of `update_period_ms` in them).
@@ -68,6 +70,7 @@ class Rule(abc.ABC):
 
     pre_equations: str = ""  # variables of the presynaptic (input) neurons
     counters: tuple[str, ...] = ()  # per-pair diagnostics that only grow
+    scratch: tuple[str, ...] = ()  # per-synapse values `<name>_s` held only within one update (not state)
     exports: tuple[str, ...] = ("theta", "w")  # per-synapse variables in the tables
     period_key = "synapse"  # the config key that sets update_period_ms, for messages
 

@@ -44,9 +44,10 @@ from brian2 import Network, NeuronGroup, StateMonitor, Synapses, ms, second
 
 from spore_kit.errors import Violation
 from spore_kit.runtime.normal import sk_randn
+from spore_kit.runtime.vector_loops import element_wise
 from spore_kit.registry import register
 from spore_kit.rules.base import Rule, plastic_synapses, summed_weight
-from spore_kit.rules.weight_map import sk_weight
+from spore_kit.rules.weight_map import sk_kept, sk_weight
 from spore_kit.schema import Schema, nonnegative, ordered, positive, finite
 
 __all__ = ["SporeRule", "probe", "weight_of", "weight_constants", "WEIGHT_NAMESPACE"]
@@ -65,7 +66,7 @@ def weight_constants(w0: float, theta0: float) -> dict[str, float]:
     return {"sk_w0": w0, "sk_theta0": theta0}
 
 
-WEIGHT_NAMESPACE = {"sk_weight": sk_weight}
+WEIGHT_NAMESPACE = {"sk_weight": sk_weight, "sk_kept": sk_kept}
 
 
 @register("synapse", "spore")
@@ -147,6 +148,7 @@ class SporeRule(Schema, Rule):
     # --- per-bin diagnostics: how often the gradient term is clipped -------------------------
 
     counters = ("n_upd", "n_clip", "g_abs")  # per pair, summed over its synapses, never reset
+    scratch = ("gnoise", "noise")  # the normals of the next update (`draw_code`)
 
     @staticmethod
     def bin_metrics(delta: dict[str, float]) -> dict[str, float]:
@@ -206,6 +208,7 @@ class SporeRule(Schema, Rule):
         if self.c_e != 0:
             lines += ["Ad : 1 (shared)", "Bd : 1"]  # undecayed sums of r*P and r*E for the direct term
         per = ["theta", "w", "e0", "g0"] + (["deleted"] if self.delete_retracted else [])
+        per += self._noises()
         lines += [f"{v}_{s} : 1" for s in range(n) for v in per]
         return "\n".join(lines)
 
@@ -225,7 +228,7 @@ class SporeRule(Schema, Rule):
             g_new = f"{g0} + int({w} > 0)*({g_new} - {g0})"
         lines = [f"e_now = P_u*{e0} + {w}*E", f"g_now = {g_new}"]
         if self.T_g > 0:
-            lines.append(f"g_now = g_now + {upd}*sqrt(2*sk_T_g*lr)*sk_randn()")
+            lines.append(f"g_now = g_now + {upd}*sqrt(2*sk_T_g*lr)*gnoise_{s}")
         lines += ["n_upd = n_upd + upd", "n_clip = n_clip + upd*int(abs(sk_c_g*g_now) > sk_dmax)",
                   "g_abs = g_abs + upd*abs(sk_c_g*g_now)"]
         drift = "lr*(sk_cp*(sk_mu - th_old) + clip(sk_c_g*g_now, -sk_dmax, sk_dmax))"
@@ -233,21 +236,31 @@ class SporeRule(Schema, Rule):
             drift += f" + beta_t*sk_c_e*({e0}*Ad_u + {w}*Bd)"
         lines += [
             f"th_old = {th}",
-            f"{th} = {upd}*clip(th_old + {drift} + sqrt(2*sk_T*lr)*sk_randn(), sk_theta_min, sk_theta_max)"
+            f"{th} = {upd}*clip(th_old + {drift} + sqrt(2*sk_T*lr)*noise_{s}, sk_theta_min, sk_theta_max)"
             f" + (1 - {upd})*th_old",
             f"w_old = {w}",
             f"{w} = {weight_of(th)}",
         ]
         if not self.simulate_retracted:
             lines += [
-                f"retract = int({w} == 0)*int(w_old > 0 or t == 0*second)",
-                "e_now = e_now*(1 - retract)",
-                "g_now = g_now*(1 - retract)",
+                f"kept = sk_kept({w}, w_old, upd)",
+                "e_now = e_now*kept",
+                "g_now = g_now*kept",
             ]
         if self.delete_retracted:
             lines.append(f"deleted_{s} = deleted_{s} + (1 - deleted_{s})*int({w} == 0)")
         lines += [f"{e0} = e_now", f"{g0} = g_now"]
         return lines
+
+    def _noises(self) -> list[str]:
+        """The normals of one synapse's update (of g with T_g > 0, of theta), in drawing order."""
+        return (["gnoise"] if self.T_g > 0 else []) + ["noise"]
+
+    def draw_code(self, n: int) -> str:
+        """The normals of every synapse's next update, drawn in their own pass (pair by pair, then
+        synapse by synapse, the order the update reads them), so that the update has no call
+        that keeps state and compiles to vector instructions."""
+        return "\n".join(f"{name}_{s} = sk_randn()" for s in range(n) for name in self._noises())
 
     def update_code(self, n: int) -> str:
         """The T_u update of every synapse of a pair, then fresh accumulators (the shared ones
@@ -301,8 +314,12 @@ class SporeRule(Schema, Rule):
             raise ValueError(f"T_u={self.T_u} ms is not a multiple of dt={dt_ms} ms")
         syn = plastic_synapses(source, target, [self.synapse_equations(n), model_extra], self.synapse_constants(dt_ms),
                                {**WEIGHT_NAMESPACE, "sk_randn": sk_randn}, on_pre=on_pre, name=name)  # fmt: skip
-        syn.run_regularly(self.step_code(), dt=dt_ms * ms, when="groups", order=10, name=f"{name}_step")
-        syn.run_regularly(self.update_code(n), dt=self.T_u * ms, when="start", order=0, name=f"{name}_update")
+        loop = element_wise()  # both write only the pair's own variables
+        syn.run_regularly(self.step_code(), dt=dt_ms * ms, when="groups", order=10, name=f"{name}_step",
+                          codeobj_class=loop)  # fmt: skip
+        syn.run_regularly(self.draw_code(n), dt=self.T_u * ms, when="start", order=-1, name=f"{name}_draw")
+        syn.run_regularly(self.update_code(n), dt=self.T_u * ms, when="start", order=0, name=f"{name}_update",
+                          codeobj_class=loop)  # fmt: skip
         return syn
 
 
