@@ -16,7 +16,10 @@ seed first met the task's criterion and whether its last hour keeps it
 (`spore_kit.learning_speed`); `against_random.md`, for a sweep of `policy` with `random`: each
 condition minus the random policy of the same seed, over the whole run and its last quarter,
 with the one-sided signed-rank p (`sweeps.against_reference`); `--paired KEY=VALUE` writes the same
-against that condition into `paired.md` (e.g. `sensor=dvs`: a noisy camera against the ideal one). With `--against KEY`, for a sweep
+against that condition into `paired.md` (e.g. `sensor=dvs`: a noisy camera against the ideal one);
+`--versus OTHER` writes each condition minus the same condition and seed of the collected sweep
+OTHER (the same experiment on another version, machine or device) into `versus.md`, with the
+two-sided signed-rank p (`sweeps.versus_sweep`). With `--against KEY`, for a sweep
 of one numeric key (a noise level, say): `<task>_against.png` (performance against KEY, with the
 reference band) and `against.md`, the table and the value of KEY at which performance first
 falls to half its value at the smallest KEY (`sweeps.half_level`). Written into DIR/report/.
@@ -36,7 +39,7 @@ from PIL import Image
 from spore_kit import learning_speed, plots, registry
 from spore_kit.compose import schema_name
 from spore_kit.sweeps import (against_reference, conditions, half_level, job_choices, job_config, load_sweep, load_synapses,
-                              performance_table, reference_level, snapshot_times)
+                              performance_table, reference_level, snapshot_times, versus_sweep)
 from spore_kit_cli.collect import collect_into
 from spore_kit_cli.refuse import refusing
 
@@ -127,11 +130,12 @@ def _task_class(directory: Path, sweep: pd.DataFrame, task: str) -> type:
 
 
 def report(directory: str | Path, reference: str | Path | None = None, against: str | None = None,
-           paired_with: str | None = None) -> list[Path]:
+           paired_with: str | None = None, versus: str | Path | None = None) -> list[Path]:
     """Draw every figure of the sweep in `directory` (with the level of the collected sweep
     `reference` in the learning curves), write its performance and learning-speed tables, with
     `against` its performance against that swept key, and with `paired_with` ("key=value") each
-    condition against that one, seed by seed; return the files written."""
+    condition against that one, seed by seed, and with `versus` (a collected sweep) each condition
+    against the same one there; return the files written."""
     directory = Path(directory)
     reference_sweep = load_sweep(reference) if reference is not None else None
     if not (directory / "sweep.parquet").exists():
@@ -166,6 +170,15 @@ def report(directory: str | Path, reference: str | Path | None = None, against: 
             (out / name).write_text(text)
             print(text, end="")
             written.append(out / name)
+    if versus is not None:
+        table = versus_sweep(sweep, load_sweep(versus), metric_of_task, episodes_of_task)
+        if table.empty:
+            raise SystemExit(f"spore-kit-report: --versus={versus}: no job there has a task, condition and seed of this "
+                             "sweep")  # fmt: skip
+        text = _versus_markdown(table, str(versus))
+        (out / "versus.md").write_text(text)
+        print(text, end="")
+        written.append(out / "versus.md")
     if against is not None:
         written += _against(table, against, tasks, reference_sweep, out)
     speed = _speeds(sweep, tasks)
@@ -256,6 +269,18 @@ def _paired_markdown(table: pd.DataFrame, reference: str) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _versus_markdown(table: pd.DataFrame, other: str) -> str:
+    """The seed-paired comparison with the same conditions of the sweep `other` as Markdown."""
+    lines = [f"Each job minus the job of the same task, condition and seed in `{other}`; p: two-sided signed-rank.", "",
+             "| task | condition | metric | pairs | here, whole run | there | difference | p "
+             "| here, last quarter | there | difference | p |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
+    for d in table.to_dict("records"):
+        cells = [f"{d[f'{c}, {w}']:.3g}" if c != "p" else f"{d[f'p, {w}']:.2g}"
+                 for w in ("all", "last quarter") for c in ("this", "other", "difference", "p")]  # fmt: skip
+        lines.append(f"| {d['task']} | {d['condition']} | {d['metric']} | {d['pairs']} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="spore-kit-report", description=__doc__.splitlines()[0])
     ap.add_argument("directory", help="a multirun directory (multirun/<date>/<time>)")
@@ -266,13 +291,18 @@ def main(argv: list[str] | None = None) -> int:
                                                      "it falls to half")  # fmt: skip
     ap.add_argument("--paired", metavar="KEY=VALUE", help="each condition minus KEY=VALUE (e.g. sensor=dvs), seed "
                                                           "by seed, with the signed-rank p, in paired.md")  # fmt: skip
+    ap.add_argument("--versus", metavar="OTHER", help="a collected sweep of the same experiment (another version, "
+                                                      "machine or device): each condition minus its own there, seed "
+                                                      "by seed, with the two-sided signed-rank p, in versus.md")  # fmt: skip
     args = ap.parse_args(argv)
+    if args.versus is not None and not (Path(args.versus) / "sweep.parquet").exists():
+        ap.error(f"--versus={args.versus}: no sweep.parquet there (run spore-kit-collect on it first)")
     if args.paired is not None and "=" not in args.paired:
         ap.error(f"--paired={args.paired}: must be KEY=VALUE, e.g. sensor=dvs")
     if args.reference is not None and not (Path(args.reference) / "sweep.parquet").exists():
         ap.error(f"--reference={args.reference}: no sweep.parquet there (run spore-kit-collect on it first)")
     def work() -> int:
-        for path in report(args.directory, args.reference, args.against, args.paired):
+        for path in report(args.directory, args.reference, args.against, args.paired, args.versus):
             print(f"spore-kit-report: {path}")
         return 0
 

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import copy
 import functools
+import math
 from pathlib import Path
 
 import numpy as np
@@ -28,7 +29,7 @@ from spore_kit.runtime.tables import at_times
 
 __all__ = ["SNAPSHOTS", "JOBS", "read_parquet", "read_yaml", "conditions", "condition_label", "load_sweep", "load_synapses", "snapshot_times",
            "job_config", "job_choices", "hydra_choices", "full_bins", "job_means", "performance_table",
-           "against_reference", "half_level", "reference_level", "mean_sem", "signed_rank_p", "read_snapshots", "weights_of_theta"]
+           "against_reference", "versus_sweep", "half_level", "reference_level", "mean_sem", "signed_rank_p", "read_snapshots", "weights_of_theta"]
 
 SNAPSHOTS, JOBS = "snapshots.parquet", "jobs.yaml"
 
@@ -273,6 +274,54 @@ def against_reference(sweep: pd.DataFrame, metric_of_task: dict[str, str],
                 record |= {f"difference, {w}": float(d.mean()), f"p, {w}": signed_rank_p(d)}
             rows.append(record)
     return pd.DataFrame(rows)
+
+
+def versus_sweep(sweep: pd.DataFrame, other: pd.DataFrame, metric_of_task: dict[str, str],
+                 episodes_of_task: dict[str, str | None] | None = None) -> pd.DataFrame:
+    """Per task and condition of `sweep`: its performance minus that of the same task, condition
+    and seed in the collected sweep `other` (the same experiment run by another version of
+    spore-kit, on another machine or device), as job means over the whole run and over its last
+    quarter, with the two-sided signed-rank p: the two agree where the differences are within
+    noise. Conditions are the keys that vary in either sweep and both record. Columns: task,
+    condition, metric, pairs, then per window this sweep's mean, the other's, the mean
+    difference and p.
+
+    Raises:
+        ResultsError: a task ran for another duration in `other`.
+    """
+    keys = [k for k in dict.fromkeys(conditions(sweep) + conditions(other)) if k in sweep and k in other]
+    rows = []
+    for task, in_task in sweep.groupby("task"):
+        there = other[other.task == task]
+        if there.empty:
+            continue
+        end, end_there = float(in_task.t_s.max()), float(there.t_s.max())
+        if not math.isclose(end, end_there):
+            raise ResultsError(f"{task}: the sweeps ran for {end:g} s and {end_there:g} s: nothing to pair")
+        metric, episodes = metric_of_task[str(task)], (episodes_of_task or {}).get(str(task))
+        windows = {"all": None, "last quarter": (0.75 * end, end)}
+
+        def per_job(rows: pd.DataFrame) -> pd.DataFrame:
+            means = pd.DataFrame({w: job_means(rows, metric, episodes, span) for w, span in windows.items()})
+            ids = rows.groupby("job")[[*keys, "seed"]].first()
+            return means.join(ids.assign(**{f"{k} as text": ids[k].map(_as_text) for k in [*keys, "seed"]}))
+
+        on = [f"{k} as text" for k in [*keys, "seed"]]
+        paired = per_job(in_task).merge(per_job(there).drop(columns=[*keys, "seed"]), on=on, suffixes=("", " other"))
+        for values, jobs in paired.groupby(keys, dropna=False) if keys else [((), paired)]:
+            record = {"task": task, "condition": condition_label(keys, values), "metric": metric, "pairs": len(jobs)}
+            for w in windows:
+                d = jobs[w] - jobs[f"{w} other"]
+                p = min(1.0, 2 * min(signed_rank_p(d), signed_rank_p(-d))) if (d != 0).any() else 1.0  # identical: 1
+                record |= {f"this, {w}": float(jobs[w].mean()), f"other, {w}": float(jobs[f"{w} other"].mean()),
+                           f"difference, {w}": float(d.mean()), f"p, {w}": p}  # fmt: skip
+            rows.append(record)
+    return pd.DataFrame(rows)
+
+
+def _as_text(value) -> str:
+    """A swept value as both sweeps spell it (0.25 and "0.25" alike; unset as empty)."""
+    return "" if pd.isna(value) else str(value)
 
 
 def half_level(values, means) -> float | None:

@@ -1,11 +1,13 @@
-"""The report's seed-paired comparison with the random policy (`sweeps.against_reference`)."""
+"""The report's seed-paired comparisons: with the random policy (`sweeps.against_reference`)
+and with the same sweep run elsewhere (`sweeps.versus_sweep`)."""
 
 from __future__ import annotations
 
 import pandas as pd
 import pytest
 
-from spore_kit.sweeps import against_reference, signed_rank_p
+from spore_kit.errors import ResultsError
+from spore_kit.sweeps import against_reference, signed_rank_p, versus_sweep
 
 
 def _sweep(levels: dict[tuple[str, int], list[float]]) -> pd.DataFrame:
@@ -39,3 +41,21 @@ def test_any_swept_value_can_be_the_reference():
     assert row["condition"] == "sensor=dvs_v2e" and row["pairs"] == 5
     assert row["difference, all"] == pytest.approx(-2.0) and row["p, all"] == pytest.approx(1.0)  # all below: p = 1
     assert against_reference(sweep, {"gym": "score"}, key="sensor", value="dvs_noisy").empty
+
+
+def test_a_sweep_pairs_with_the_same_sweep_run_elsewhere():
+    """--versus OTHER: each job against the job of the same condition and seed there; a key
+    written 0.25 in one table and "0.25" in the other matches; a condition only one sweep ran
+    is left out; the p is two-sided."""
+    here = _sweep({("0.25", s): [5.0 + s, 6.0 + s] for s in range(6)}).rename(columns={"policy": "synapse.cp"})
+    there = _sweep({(cp, s): [5.0 + s + (0.5 if s % 2 else -0.5), 6.0 + s] for cp in (0.0, 0.25) for s in range(6)})
+    there = there.rename(columns={"policy": "synapse.cp"})
+    (row,) = versus_sweep(here, there, {"gym": "score"}).to_dict("records")
+    assert row["condition"] == "synapse.cp=0.25" and row["pairs"] == 6
+    assert row["difference, all"] == pytest.approx(0.0) and row["p, all"] == pytest.approx(1.0)
+    assert row["difference, last quarter"] == 0.0 and row["this, last quarter"] == pytest.approx(8.5)
+    shifted = here.assign(value=here.value + 1.0)
+    (row,) = versus_sweep(shifted, there, {"gym": "score"}).to_dict("records")
+    assert row["p, last quarter"] == pytest.approx(2 * signed_rank_p([1.0] * 6)) == pytest.approx(1 / 32)
+    with pytest.raises(ResultsError, match="20 s and 10 s"):
+        versus_sweep(here, there[there.t_s <= 10.0], {"gym": "score"})

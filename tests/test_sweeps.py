@@ -289,5 +289,9 @@ def test_the_report_draws_performance_against_a_swept_value(reaching_sweep, tmp_
     for row in table.to_dict("records"):
         assert f"| reaching | {row['synapse.cp']:g} | reaches | {row['mean']:.4g} +- {row['sem']:.2g} | 2 |" in text
     assert "- reaching: " in text
+    assert report_main([str(copy), "--versus", str(reaching_sweep[0])]) == 0  # the sweep against itself
+    versus = (copy / "report" / "versus.md").read_text()
+    for cp in table["synapse.cp"]:
+        assert f"| reaching | synapse.cp={cp:g} | reaches | 2 |" in versus and versus.count("| 0 | 1 |") == 2 * len(table)
     with pytest.raises(SystemExit, match="--against=seed: the sweep must vary only it"):
         report_main([str(copy), "--against", "seed"])
