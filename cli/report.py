@@ -171,11 +171,11 @@ def report(directory: str | Path, reference: str | Path | None = None, against: 
             print(text, end="")
             written.append(out / name)
     if versus is not None:
-        table = versus_sweep(sweep, load_sweep(versus), metric_of_task, episodes_of_task)
-        if table.empty:
+        versus_table = versus_sweep(sweep, load_sweep(versus), metric_of_task, episodes_of_task)
+        if versus_table.empty:
             raise SystemExit(f"spore-kit-report: --versus={versus}: no job there has a task, condition and seed of this "
                              "sweep")  # fmt: skip
-        text = _versus_markdown(table, str(versus))
+        text = _versus_markdown(versus_table, str(versus))
         (out / "versus.md").write_text(text)
         print(text, end="")
         written.append(out / "versus.md")

@@ -293,5 +293,7 @@ def test_the_report_draws_performance_against_a_swept_value(reaching_sweep, tmp_
     versus = (copy / "report" / "versus.md").read_text()
     for cp in table["synapse.cp"]:
         assert f"| reaching | synapse.cp={cp:g} | reaches | 2 |" in versus and versus.count("| 0 | 1 |") == 2 * len(table)
+    assert report_main([str(copy), "--against", "synapse.cp", "--versus", str(reaching_sweep[0])]) == 0  # both at once
+    assert (copy / "report" / "against.md").read_text() == text
     with pytest.raises(SystemExit, match="--against=seed: the sweep must vary only it"):
         report_main([str(copy), "--against", "seed"])
