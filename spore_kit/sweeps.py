@@ -244,6 +244,16 @@ def performance_table(sweep: pd.DataFrame, metric_of_task: dict[str, str],
     return pd.DataFrame(rows)
 
 
+WINDOWS = ("all", "last quarter")  # the spans of a run the paired comparisons average over
+
+
+def _window_means(rows: pd.DataFrame, metric: str, episodes: str | None, end: float) -> pd.DataFrame:
+    """Per job (rows), `metric`'s `job_means` over each of `WINDOWS` of a run ending at `end` s:
+    the whole run and its last quarter."""
+    spans = {"all": None, "last quarter": (0.75 * end, end)}
+    return pd.DataFrame({w: job_means(rows, metric, episodes, spans[w]) for w in WINDOWS})
+
+
 def against_reference(sweep: pd.DataFrame, metric_of_task: dict[str, str],
                       episodes_of_task: dict[str, str | None] | None = None, key: str = "policy",
                       value: str = "random") -> pd.DataFrame:
@@ -261,15 +271,13 @@ def against_reference(sweep: pd.DataFrame, metric_of_task: dict[str, str],
     rows = []
     for task, in_task in sweep.groupby("task"):
         metric, episodes = metric_of_task[str(task)], (episodes_of_task or {}).get(str(task))
-        end = float(in_task.t_s.max())
-        windows = {"all": None, "last quarter": (0.75 * end, end)}
-        means = pd.DataFrame({w: job_means(in_task, metric, episodes, span) for w, span in windows.items()}).join(keys)
+        means = _window_means(in_task, metric, episodes, float(in_task.t_s.max())).join(keys)
         paired = means[~means.reference].merge(means[means.reference].drop(columns=[key, "reference"]),
                                                on=["seed", *others], suffixes=("", " reference"))  # fmt: skip
         for values, jobs in paired.groupby([key, *others], dropna=False):
             record = {"task": task, "condition": condition_label([key, *others], values), "metric": metric,
                       "pairs": len(jobs)}  # fmt: skip
-            for w in windows:
+            for w in WINDOWS:
                 d = jobs[w] - jobs[f"{w} reference"]
                 record |= {f"difference, {w}": float(d.mean()), f"p, {w}": signed_rank_p(d)}
             rows.append(record)
@@ -299,10 +307,9 @@ def versus_sweep(sweep: pd.DataFrame, other: pd.DataFrame, metric_of_task: dict[
         if not math.isclose(end, end_there):
             raise ResultsError(f"{task}: the sweeps ran for {end:g} s and {end_there:g} s: nothing to pair")
         metric, episodes = metric_of_task[str(task)], (episodes_of_task or {}).get(str(task))
-        windows = {"all": None, "last quarter": (0.75 * end, end)}
 
         def per_job(rows: pd.DataFrame) -> pd.DataFrame:
-            means = pd.DataFrame({w: job_means(rows, metric, episodes, span) for w, span in windows.items()})
+            means = _window_means(rows, metric, episodes, end)
             ids = rows.groupby("job")[[*keys, "seed"]].first()
             return means.join(ids.assign(**{f"{k} as text": ids[k].map(_as_text) for k in [*keys, "seed"]}))
 
@@ -310,7 +317,7 @@ def versus_sweep(sweep: pd.DataFrame, other: pd.DataFrame, metric_of_task: dict[
         paired = per_job(in_task).merge(per_job(there).drop(columns=[*keys, "seed"]), on=on, suffixes=("", " other"))
         for values, jobs in paired.groupby(keys, dropna=False) if keys else [((), paired)]:
             record = {"task": task, "condition": condition_label(keys, values), "metric": metric, "pairs": len(jobs)}
-            for w in windows:
+            for w in WINDOWS:
                 d = jobs[w] - jobs[f"{w} other"]
                 p = min(1.0, 2 * min(signed_rank_p(d), signed_rank_p(-d))) if (d != 0).any() else 1.0  # identical: 1
                 record |= {f"this, {w}": float(jobs[w].mean()), f"other, {w}": float(jobs[f"{w} other"].mean()),

@@ -25,8 +25,7 @@ def log_events(frame, double[::1] ref, double[::1] prev, double[::1] prev_gray, 
     (~95% of lane following's pixels per frame). The crossings are `level_events`'.
     """
     cdef Frame f
-    _check(frame.shape[0], prev_gray.shape[0], ref, prev, c_on, c_off)
-    f.ref, f.prev, f.c_on, f.c_off = &ref[0], &prev[0], &c_on[0], &c_off[0]
+    _begin(&f, frame.shape[0], prev_gray.shape[0], ref, prev, c_on, c_off)
     # the frame's type chosen here, not by a fused def's dispatcher (a few us per call)
     if frame.dtype.char == "f":  # float32
         _levels[float](frame, prev_gray, log_eps, &f)
@@ -47,9 +46,7 @@ def level_events(const double[::1] level, double[::1] ref, double[::1] prev, con
     """
     cdef Frame f
     cdef Py_ssize_t i
-    _check(level.shape[0], level.shape[0], ref, prev, c_on, c_off)
-    f.ref, f.prev, f.c_on, f.c_off = &ref[0], &prev[0], &c_on[0], &c_off[0]
-    _start(&f, level.shape[0])
+    _begin(&f, level.shape[0], level.shape[0], ref, prev, c_on, c_off)
     for i in range(level.shape[0]):
         _mark(&f, i, level[i])
     return _events(&f, width, t0_s, t1_s)
@@ -66,24 +63,24 @@ cdef struct Frame:
     Py_ssize_t n_fired, total  # pixels that fire, events
 
 
-cdef _check(Py_ssize_t n_pix, Py_ssize_t n_gray, double[::1] ref, double[::1] prev, const double[::1] c_on,
-            const double[::1] c_off):
-    if not n_pix == n_gray == ref.shape[0] == prev.shape[0] == c_on.shape[0] == c_off.shape[0] or n_pix == 0:
-        raise ValueError(f"a frame of {n_pix} pixels against a reference of {ref.shape[0]}: the sensor was reset "
-                         "with a frame of another size")
-
-
 # each frame's scratch for the firing pixels, grown on demand (the kernels hold no other state)
 _fired = np.empty(0, np.int64)
 _was = np.empty(0)
 
 
-cdef _start(Frame* f, Py_ssize_t n_pix):
+cdef _begin(Frame* f, Py_ssize_t n_pix, Py_ssize_t n_gray, double[::1] ref, double[::1] prev, const double[::1] c_on,
+            const double[::1] c_off):
+    """`f` for a frame of `n_pix` pixels (`n_gray` the previous gray levels' count), no pixel
+    marked yet; a sensor reset with a frame of another size is refused."""
     global _fired, _was
+    if not n_pix == n_gray == ref.shape[0] == prev.shape[0] == c_on.shape[0] == c_off.shape[0] or n_pix == 0:
+        raise ValueError(f"a frame of {n_pix} pixels against a reference of {ref.shape[0]}: the sensor was reset "
+                         "with a frame of another size")
     if _fired.shape[0] < n_pix:
         _fired, _was = np.empty(n_pix, np.int64), np.empty(n_pix)
     cdef long long[::1] fired = _fired
     cdef double[::1] was = _was
+    f.ref, f.prev, f.c_on, f.c_off = &ref[0], &prev[0], &c_on[0], &c_off[0]
     f.fired, f.was, f.n_fired, f.total = &fired[0], &was[0], 0, 0
 
 
@@ -105,7 +102,6 @@ cdef _levels(const floating[::1] frame, double[::1] prev_gray, double log_eps, F
     `prev_gray` updated."""
     cdef Py_ssize_t n_pix = frame.shape[0], i
     cdef double gray
-    _start(f, n_pix)
     for i in range(n_pix):
         gray = frame[i]
         _mark(f, i, f.prev[i] if gray == prev_gray[i] else log(gray + log_eps))
