@@ -20,8 +20,8 @@ import pandas as pd
 
 from spore_kit.sweeps import full_bins, job_means
 
-__all__ = ["KEEP_S", "time_to_criterion", "keeps", "bootstrap_interval", "SeedSpeed", "per_seed", "of_task",
-           "summary", "criterion_text", "markdown"]
+__all__ = ["KEEP_S", "time_to_criterion", "keeps", "lost_at", "falls", "below_initial", "bootstrap_interval",
+           "SeedSpeed", "per_seed", "of_task", "summary", "criterion_text", "markdown"]
 
 KEEP_S = 3600.0  # the last hour: what a run keeps
 
@@ -48,6 +48,32 @@ def keeps(last_window: float, first: float, level: float) -> bool:
     """A run keeps the criterion: it met it (`first` finite) and its last window's mean
     (`last_window`) still reaches `level`."""
     return bool(math.isfinite(first) and last_window >= level)
+
+
+def lost_at(curve: pd.Series, level: float, window_s: float) -> float:
+    """When a run that met the criterion lost it for good: the end of the first bin after the
+    last bin at or above `level` (`curve` as in `time_to_criterion`). inf if the last bin still
+    reaches `level`, NaN if the run never met the criterion."""
+    curve = curve.sort_index()
+    first = time_to_criterion(curve, level, window_s)
+    if not math.isfinite(first):
+        return math.nan
+    ends = curve.index.to_numpy(dtype=float)
+    good = np.flatnonzero(curve.to_numpy(dtype=float) >= level)
+    return math.inf if good[-1] == ends.size - 1 else float(ends[good[-1] + 1])
+
+
+def falls(curve: pd.Series, level: float) -> int:
+    """How often `curve` falls from at or above `level` in one bin to below it in the next: a
+    policy found and lost counts once per loss."""
+    above = curve.sort_index().to_numpy(dtype=float) >= level
+    return int(np.sum(above[:-1] & ~above[1:]))
+
+
+def below_initial(last: float, initial: float, fraction: float = 0.5) -> bool:
+    """A run ends below `fraction` of its own initial network's level (`initial`, the same
+    seed's frozen initial weights): learning made the policy worse."""
+    return bool(last < fraction * initial)
 
 
 def bootstrap_interval(values, statistic: Callable[[np.ndarray], float], draws: int = 10_000,

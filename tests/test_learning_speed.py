@@ -8,7 +8,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from spore_kit.learning_speed import bootstrap_interval, keeps, per_seed, time_to_criterion
+from spore_kit.learning_speed import (below_initial, bootstrap_interval, falls, keeps, lost_at, per_seed,
+                                       time_to_criterion)
 
 
 def _curve(values, bin_s=250.0) -> pd.Series:
@@ -70,3 +71,21 @@ def test_the_bootstrap_interval_covers_what_theory_gives():
     assert (high - low) / 2 == pytest.approx(1.96 * math.sqrt(0.3 * 0.7 / 200), rel=0.15)
     assert bootstrap_interval(values, np.mean) == (low, high)
     assert bootstrap_interval([1.0, math.inf, math.inf], np.median)[1] == math.inf  # never met stays unbounded
+
+
+def test_a_policy_found_and_lost_is_lost_after_its_last_good_bin():
+    found_lost = _curve([1, 80, 90, 5, 70, 2, 1])  # met at 500 s, last at the level in the bin ending at 1250
+    assert lost_at(found_lost, 60.0, 0.0) == 1500.0
+    assert falls(found_lost, 60.0) == 2
+    kept = _curve([1, 80, 5, 90])
+    assert lost_at(kept, 60.0, 0.0) == math.inf and falls(kept, 60.0) == 1
+    assert math.isnan(lost_at(_curve([1, 5, 2]), 60.0, 0.0)) and falls(_curve([1, 5, 2]), 60.0) == 0
+    # an hour's window: the first full one (ending at 3750 s, 14 bins of 80 and one of 10) meets
+    # it; the last good bin ends at 3500 s, so the run is lost in the bin ending at 3750 s
+    ramp_down = _curve(np.r_[np.full(14, 80.0), np.full(6, 10.0)])
+    assert time_to_criterion(ramp_down, 60.0, 3600.0) == 3750.0 and lost_at(ramp_down, 60.0, 3600.0) == 3750.0
+
+
+def test_ending_below_half_the_initial_network_is_a_loss():
+    assert below_initial(1.4, 170.0) and not below_initial(90.0, 170.0) and not below_initial(5.0, 3.0)
+    assert below_initial(2.9, 6.0) and not below_initial(3.0, 6.0)  # exactly half is not below it
