@@ -26,7 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-from spore_kit.experiment import Run
+from spore_kit.run import Run
 
 DEFAULT_DEVICE = Run.device  # what `spore-kit` runs without a device flag
 

@@ -15,7 +15,7 @@ from pathlib import Path
 from spore_kit import registry
 from spore_kit.compose import SCHEMA_KEY, schema_name
 from spore_kit.errors import ConfigError
-from spore_kit.experiment import Run
+from spore_kit.run import Run
 
 __all__ = ["help_text", "field_comments", "field_choices", "key_rows", "reference_markdown", "experiments"]
 

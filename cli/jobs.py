@@ -7,12 +7,13 @@ import json
 import traceback
 from pathlib import Path
 
+from spore_kit.run import keys_that
 from spore_kit.runtime.tables import write_text
 
 __all__ = ["DONE", "FAILED", "HOW_NOT_WHAT", "finished", "mark_done", "mark_failed", "status"]
 
 DONE, FAILED = "done.json", "failed.txt"
-HOW_NOT_WHAT = ("resume", "progress")  # overrides that do not make a job another job
+HOW_NOT_WHAT = keys_that("nothing")  # overrides that do not make a job another job (resume, progress)
 
 
 def _job(overrides: list[str]) -> list[str]:

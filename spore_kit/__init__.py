@@ -7,4 +7,4 @@ __version__ = "0.1.0"
 # spore-kit's tasks as gymnasium environments (spore_kit.gym_envs); gymnasium 1.x loads no plugins
 for _name, _task in (("Reaching", "reaching"), ("LaneFollowing", "lane_following")):
     if f"spore_kit/{_name}-v0" not in gymnasium.registry:
-        gymnasium.register(f"spore_kit/{_name}-v0", entry_point="spore_kit.gym_envs:TaskEnv", kwargs={"task": _task})
+        gymnasium.register(f"spore_kit/{_name}-v0", entry_point="spore_kit.compose:task_env", kwargs={"task": _task})

@@ -35,7 +35,7 @@ def run_agent(run, *, task, sensor, decoder, policy, out_dir: str | Path) -> dic
     with contextlib.ExitStack() as stack:
         stack.enter_context(hold(out))
         clear_interrupted_writes(out)
-        env = TaskEnv.of(task, sensor, decoder, interval_s, policy.episode_s)
+        env = TaskEnv(task, sensor, decoder, interval_s, policy.episode_s)
         stack.callback(env.close)
         metrics = BinnedMetrics(env.task.count_names, interval_s)
         bar = stack.enter_context(tqdm(total=round(run.duration, 3), unit="s", desc="simulated", disable=not run.progress,

@@ -17,10 +17,11 @@ from omegaconf import DictConfig, OmegaConf
 
 from spore_kit import registry
 from spore_kit.errors import ConfigError, Violation
-from spore_kit.experiment import Run, check_compatible
+from spore_kit.gym_envs import TaskEnv
+from spore_kit.run import Run, check_compatible
 from spore_kit.schema import Schema, build
 
-__all__ = ["SCHEMA_KEY", "store_schemas", "build_config", "compose", "schema_name"]
+__all__ = ["SCHEMA_KEY", "store_schemas", "build_config", "compose", "schema_name", "task_env"]
 
 
 SCHEMA_KEY = "_schema_"  # in every group's node: the registered name of the dataclass it builds
@@ -111,3 +112,11 @@ def schema_name(config: dict, group: str, choice: str | None = None) -> str | No
     """The registered schema a composed `config`'s `group` builds (its `_schema_`, else `choice`)."""
     node = config.get(group) or {}
     return node.get(SCHEMA_KEY, choice) if isinstance(node, dict) else choice
+
+
+def task_env(task: str = "reaching", overrides: list[str] | tuple[str, ...] = (), episode_s: float = 250.0,
+             render_mode: str | None = None) -> TaskEnv:  # fmt: skip
+    """The task as a gymnasium environment, composed as on the command line (`task=<task>` and
+    `overrides`): the entry point `gymnasium.make("spore_kit/Reaching-v0")` calls."""
+    run, groups = compose([f"task={task}", *overrides])
+    return TaskEnv(groups["task"], groups["sensor"], groups["decoder"], run.control_dt * 1e-3, episode_s, render_mode)

@@ -40,21 +40,10 @@ class TaskEnv(gymnasium.Env):
 
     metadata = {"render_modes": ["rgb_array"]}
 
-    def __init__(self, task: str = "reaching", overrides: list[str] | tuple[str, ...] = (), episode_s: float = 250.0,
+    def __init__(self, task, sensor, decoder, interval_s: float, episode_s: float = 250.0,
                  render_mode: str | None = None):  # fmt: skip
-        from spore_kit.compose import compose  # it imports the experiment, which runs agents on this env
-
-        run, groups = compose([f"task={task}", *overrides])
-        self._build(groups["task"], groups["sensor"], groups["decoder"], run.control_dt * 1e-3, episode_s, render_mode)
-
-    @classmethod
-    def of(cls, task, sensor, decoder, interval_s: float, episode_s: float = 250.0) -> TaskEnv:
-        """The environment of configs composed already (an agent policy's run, `spore_kit.agent_run`)."""
-        env = cls.__new__(cls)
-        env._build(task, sensor, decoder, interval_s, episode_s, None)
-        return env
-
-    def _build(self, task, sensor, decoder, interval_s: float, episode_s: float, render_mode: str | None) -> None:
+        """The environment of composed configs (task, sensor, decoder); by name and overrides, as
+        `gymnasium.make` builds it: `spore_kit.compose.task_env`."""
         self.cfg, self.sensor_cfg = task, sensor
         self.interval_s = interval_s
         self.steps_per_episode = int(round(episode_s / self.interval_s))

@@ -13,6 +13,7 @@ import pandas as pd
 from matplotlib.figure import Figure
 
 from spore_kit.decoders.circular import directions
+from spore_kit.run import keys_that
 from spore_kit.sweeps import condition_label, conditions, full_bins, job_config, load_sweep, load_synapses, snapshot_times
 
 __all__ = ["summary_figure", "by_condition", "spread_times", "learning_curves", "seed_curves", "reference_band",
@@ -211,9 +212,6 @@ def trial_figure(curve: pd.Series, bin_s: float, synapses: pd.DataFrame, times: 
     return fig
 
 
-_HOW_IT_RAN = ("device", "progress", "snapshot_every")  # overrides that do not change what a run computes
-
-
 def trial_of(directory: str | Path, performance: str, most: int = 8) -> Figure:
     """`trial_figure` of the one run a collected sweep holds (pixel encoder, circular decoder),
     at its snapshot times (up to `most`), titled with what the run set."""
@@ -223,7 +221,7 @@ def trial_of(directory: str | Path, performance: str, most: int = 8) -> Figure:
     job = int(sweep.job.iloc[0])
     times = spread_times(snapshot_times(directory, job), most)
     rows = sweep[sweep.metric == performance].sort_values("t_s")
-    keys = [c for c in sweep.columns if c not in ("job", "t_s", "metric", "value") + _HOW_IT_RAN]
+    keys = [c for c in sweep.columns if c not in ("job", "t_s", "metric", "value") + keys_that("record", "nothing")]
     title = condition_label(keys, tuple(rows[keys].iloc[0]))
     cfg = job_config(directory, job)
     size = cfg["task"]["resolution"]

@@ -17,7 +17,7 @@ from omegaconf.errors import OmegaConfBaseException
 
 import spore_kit
 from spore_kit.errors import ConfigError
-from spore_kit.experiment import first_late_tick
+from spore_kit.run import first_late_tick
 from spore_kit_cli.main import main as cli_main
 
 

@@ -1,0 +1,25 @@
+"""The run's keys declare what they change, and every place that must know reads it."""
+
+from __future__ import annotations
+
+import dataclasses
+
+from spore_kit.run import ROLES, Run, keys_that
+from spore_kit_cli.help import field_comments
+from spore_kit_cli.jobs import HOW_NOT_WHAT
+
+
+def test_every_run_key_declares_a_known_role_and_keeps_its_help():
+    roles = {f.name: f.metadata.get("role", "dynamics") for f in dataclasses.fields(Run)}
+    assert set(roles.values()) <= set(ROLES)
+    assert set(field_comments(Run)) == set(roles)  # a declared key still has its --help comment
+
+
+def test_the_roles_split_the_keys_as_checkpoints_sweeps_and_figures_need():
+    # a checkpoint resumes under another duration, cache, video or checkpoint interval, not
+    # another snapshot interval (its parts are on that grid) or seed
+    assert set(keys_that("how", "nothing")) == {"duration", "progress", "cache_dir", "resume", "checkpoint_every",
+                                                "video", "video_window", "video_starts", "video_fps"}
+    assert set(HOW_NOT_WHAT) == {"resume", "progress"}  # a resumed job is the same job
+    assert keys_that("record") == ("snapshot_every",)
+    assert "seed" in keys_that("dynamics") and "device" in keys_that("dynamics")
