@@ -116,7 +116,7 @@ def run_experiment(
         motor_decoder = decoder.build(network.n_motor, run.dt * 1e-3, slots)
         theta = policy.theta(PolicyContext(env, coder, motor_decoder, network))
         net = PlasticNetwork(coder.n_neurons, network, synapse, run.dt, slots, shared, export_every_ms(run),
-                           visual_inputs=getattr(coder, "pixel_neurons", None), theta=theta)  # fmt: skip
+                           visual_inputs=coder.pixel_neurons, theta=theta)  # fmt: skip
         paths = {"metrics": out / "metrics.parquet", "synapses": out / "synapses.parquet"}
         snapshots = PartedTable(paths["synapses"])
         clear_interrupted_writes(out)  # what a kill left half-written (metrics, checkpoint)
@@ -131,7 +131,7 @@ def run_experiment(
         if run.video:
             recorders.append(VideoRecorder(out / "run.mp4", video_windows(run), run.control_dt * 1e-3, network.n_motor,
                                            env.frame_shape, run.video_fps))  # fmt: skip
-        if getattr(sensor, "record", False):
+        if sensor.record:
             recorders.append(EventWriter(out / "events", env.frame_shape, run.dt * 1e-3, run.control_dt * 1e-3,
                                          int(round(run.metrics_bin / run.control_dt * 1e3))))  # fmt: skip
         for recorder in recorders:

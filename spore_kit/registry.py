@@ -15,21 +15,50 @@ import importlib
 import importlib.metadata
 import os
 import pkgutil
+import warnings
 
 from spore_kit.errors import ConfigError, Violation, choice_error
 
-__all__ = ["register", "lookup", "name_of", "registered", "import_all", "PLUGIN_GROUP", "PLUGIN_ENV"]
+__all__ = ["register", "contract", "contracts", "lookup", "name_of", "registered", "import_all", "PLUGIN_GROUP",
+           "PLUGIN_ENV"]
 
 PLUGIN_GROUP = "spore_kit.plugins"  # entry-point group: each entry names a module to import
 PLUGIN_ENV = "SPORE_KIT_PLUGINS"  # comma-separated module names to import
 
 _REGISTRY: dict[str, dict[str, type]] = {}
+_CONTRACTS: dict[str, type] = {}
+
+
+def contract(group: str):
+    """Class decorator: `base` is the config side of `group`'s contract (in the group's `base.py`),
+    which every class registered in the group subclasses."""
+
+    def deco(base: type) -> type:
+        _CONTRACTS[group] = base
+        return base
+
+    return deco
+
+
+def contracts() -> dict[str, type]:
+    """A copy of {group: its contract's config side}."""
+    return dict(_CONTRACTS)
 
 
 def register(group: str, name: str):
-    """Class decorator: `cls` implements `name` in config group `group`."""
+    """Class decorator: `cls` implements `name` in config group `group`. A class that does not
+    subclass its group's contract is lent the contract's declared defaults, with a
+    DeprecationWarning (required from spore-kit 0.2)."""
 
     def deco(cls: type) -> type:
+        base = _CONTRACTS.get(group)
+        if base is not None and not issubclass(cls, base):
+            warnings.warn(f"{cls.__module__}.{cls.__qualname__} ({group}={name}) does not subclass "
+                          f"{base.__module__}.{base.__qualname__}, its group's contract: subclass it (required from "
+                          "spore-kit 0.2)", DeprecationWarning, stacklevel=2)  # fmt: skip
+            for attr, value in vars(base).items():
+                if not attr.startswith("_") and not hasattr(cls, attr):
+                    setattr(cls, attr, value)
         _REGISTRY.setdefault(group, {})[name] = cls
         return cls
 

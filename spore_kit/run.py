@@ -22,8 +22,12 @@ from spore_kit.runtime.backend import DEVICES
 from spore_kit.schema import Schema, is_multiple, nonnegative, positive
 
 if TYPE_CHECKING:
+    from spore_kit.decoders.base import DecoderConfig
+    from spore_kit.encoders.base import EncoderConfig
     from spore_kit.policies.base import Policy
     from spore_kit.rules.base import Rule
+    from spore_kit.sensors.base import SensorConfig
+    from spore_kit.tasks.base import TaskConfig
 
 __all__ = ["Run", "ROLES", "Role", "keys_that", "first_late_tick", "export_every_ms", "check_compatible"]
 
@@ -140,16 +144,17 @@ def export_every_ms(run: Run) -> float:
     return math.gcd(*steps) * run.control_dt
 
 
-def check_compatible(run: Run, task, sensor, encoder, synapse: Rule, decoder, network, policy: Policy) -> list[Violation]:
-    """Rules across groups: control interval vs physics step, rule updates vs dt, sensor vs
-    encoder, the decoder's action kind vs the task's and its motor count, the policy vs the
-    task, checkpoints and videos vs what the task and sensor can give."""
-    gives, reads = getattr(sensor, "gives", "events"), getattr(encoder, "reads", "events")
-    if gives != reads:
+def check_compatible(run: Run, task: TaskConfig, sensor: SensorConfig, encoder: EncoderConfig, synapse: Rule,
+                     decoder: DecoderConfig, network, policy: Policy) -> list[Violation]:  # fmt: skip
+    """Rules across groups, from what each declares in its group's contract (its `base.py`):
+    control interval vs physics step, rule updates vs dt, sensor vs encoder, the decoder's
+    action kind vs the task's and its motor count, the policy vs the task, checkpoints and
+    videos vs what the task and sensor can give."""
+    if sensor.gives != encoder.reads:
         return [Violation("encoder", name_of("encoder", encoder),
-                          f"reads {reads}; sensor={name_of('sensor', sensor)} gives {gives}")]  # fmt: skip
-    bad = list(getattr(encoder, "check_frame", lambda shape: ())(task.frame_shape))
-    bad += getattr(sensor, "check_frame", lambda shape: ())(task.frame_shape)
+                          f"reads {encoder.reads}; sensor={name_of('sensor', sensor)} gives {sensor.gives}")]  # fmt: skip
+    bad = list(encoder.check_frame(task.frame_shape))
+    bad += sensor.check_frame(task.frame_shape)
     bad += decoder.check_motors(network.n_motor)
     bad += policy.check_task(task)
     if decoder.action != task.action:
@@ -163,13 +168,12 @@ def check_compatible(run: Run, task, sensor, encoder, synapse: Rule, decoder, ne
     if run.checkpoint_every is not None and not task.resumable:
         bad.append(Violation("checkpoint_every", run.checkpoint_every,
                              f"needs a task that can save its state; task={name_of('task', task)} cannot"))  # fmt: skip
-    if getattr(sensor, "record", False) and run.checkpoint_every is not None:
+    if sensor.record and run.checkpoint_every is not None:
         bad.append(Violation("sensor.record", True, "cannot resume a recording: drop checkpoint_every, or record a "
                                                     "run without checkpoints"))  # fmt: skip
-    if run.video and gives != "events":
-        bad.append(Violation("video", run.video, f"films address events; sensor={name_of('sensor', sensor)} gives {gives}"))
-    physics = getattr(task, "physics_dt", None)
-    if physics and not is_multiple(run.control_dt * 1e-3, physics):
-        bad.append(Violation("task.physics_dt", physics, f"must divide control_dt={run.control_dt} ms"))
+    if run.video and sensor.gives != "events":
+        bad.append(Violation("video", run.video, f"films address events; sensor={name_of('sensor', sensor)} gives {sensor.gives}"))
+    if task.physics_dt and not is_multiple(run.control_dt * 1e-3, task.physics_dt):
+        bad.append(Violation("task.physics_dt", task.physics_dt, f"must divide control_dt={run.control_dt} ms"))
     bad += synapse.check_timing(run.dt, run.checkpoint_every, run.device == "standalone")
     return bad

@@ -12,7 +12,7 @@ import pytest
 from spore_kit.compose import compose
 from spore_kit.decoders.base import DecoderConfig
 from spore_kit.errors import ConfigError
-from spore_kit.registry import import_all, registered
+from spore_kit.registry import contracts, import_all, registered
 from spore_kit.schema import Schema
 from spore_kit.sensors.base import Events, Sensor
 from spore_kit.tasks.base import StepResult, Task, TaskConfig
@@ -132,3 +132,40 @@ def test_every_sensor_turns_frames_into_events(sensor):
         assert total > 0
     finally:
         env.close()
+
+
+@pytest.mark.parametrize("group", sorted(set(REGISTRY) & set(contracts())))
+def test_every_option_subclasses_its_groups_contract_and_declares_what_others_ask_of_it(group):
+    """What `run.check_compatible` reads is declared on the config side of each group's contract
+    (its `base.py`), never probed: a sensor's `gives`, an encoder's `reads`, a decoder's and a
+    task's `action`, a task's `physics_dt`, frame checks."""
+    base = contracts()[group]
+    declared = {"sensor": ("gives", "record", "check_frame"), "encoder": ("reads", "check_frame"),
+                "decoder": ("action", "check_motors", "check_task"),
+                "task": ("action", "performance", "physics_dt", "resumable", "criterion"),
+                "synapse": ("update_period_ms", "frozen", "check_timing"), "policy": ("agent", "learns", "check_task")}[group]
+    for name, cls in REGISTRY[group].items():
+        assert issubclass(cls, base), f"{group}={name} does not subclass {base.__qualname__}"
+        for attr in declared:
+            assert attr in vars(base) or attr in base.__annotations__, f"{base.__qualname__} declares no {attr}"
+            assert hasattr(cls, attr), f"{group}={name}: {attr}"
+    kinds = {"sensor": "gives", "encoder": "reads"}
+    if group in kinds:
+        assert {getattr(cls, kinds[group]) for cls in REGISTRY[group].values()} == {"events", "observation"}
+
+
+def test_a_plugin_outside_its_groups_contract_is_lent_its_defaults_with_a_deprecation_warning():
+    from spore_kit import registry
+    from spore_kit.sensors.base import SensorConfig
+
+    class OldSensor:  # a plugin written before the contracts: no SensorConfig
+        def build(self):
+            return None
+
+    try:
+        with pytest.warns(DeprecationWarning, match="does not subclass spore_kit.sensors.base.SensorConfig"):
+            registry.register("sensor", "_old_sensor")(OldSensor)
+        assert OldSensor.gives == "events" and OldSensor.record is False
+        assert list(OldSensor().check_frame((4, 4))) == [] and OldSensor.build is not SensorConfig.build
+    finally:
+        registry._REGISTRY["sensor"].pop("_old_sensor", None)

@@ -10,8 +10,8 @@ import sys
 from pathlib import Path
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "docs" / "examples"
-CMD = [sys.executable, "-P", "-c", "from spore_kit_cli.main import main; main()"]
-PLUGINS = "my_lab.scaled_static,my_lab.dropout_dvs,my_lab.beacon"
+CMD = [sys.executable, "-P", "-c", "from spore_kit.cli.main import main; main()"]
+PLUGINS = "my_lab.scaled_static,my_lab.dropout_dvs,my_lab.beacon,my_lab.row_encoder,my_lab.bang_bang"
 
 
 def _run(tmp_path, *args, plugins=PLUGINS):
@@ -22,7 +22,7 @@ def _run(tmp_path, *args, plugins=PLUGINS):
 def test_the_users_options_are_listed(tmp_path):
     listed = _run(tmp_path, f"hydra.searchpath=[file://{EXAMPLES / 'myconf'}]", "task=beacon", "--help")
     assert listed.returncode == 0, listed.stderr[-3000:]
-    assert all(name in listed.stdout for name in ("scaled_static", "dropout_dvs", "beacon*"))
+    assert all(name in listed.stdout for name in ("scaled_static", "dropout_dvs", "beacon*", "rows", "bang_bang"))
     assert "task.rate_hz = 50.0    # Hz, the lit side's inputs" in listed.stdout  # its field comment
 
 

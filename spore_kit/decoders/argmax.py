@@ -14,7 +14,7 @@ from typing import ClassVar
 import numpy as np
 
 from spore_kit.decoders.activity import Activity
-from spore_kit.decoders.base import DecoderConfig
+from spore_kit.decoders.base import Decoder, DecoderConfig
 from spore_kit.errors import Violation
 from spore_kit.registry import register
 from spore_kit.schema import Schema, positive
@@ -47,7 +47,7 @@ class Argmax(Schema, DecoderConfig):
         return ArgmaxDecoder(self, n_motor, dt_s, steps)
 
 
-class ArgmaxDecoder:
+class ArgmaxDecoder(Decoder):
     """Motor spikes of one control interval -> the index of the leading group."""
 
     def __init__(self, cfg: Argmax, n_motor: int, dt_s: float, steps: int):

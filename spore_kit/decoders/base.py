@@ -18,11 +18,15 @@ import abc
 from collections.abc import Iterator
 from typing import ClassVar
 
+import numpy as np
+
 from spore_kit.errors import Violation
+from spore_kit.registry import contract
 
-__all__ = ["DecoderConfig"]
+__all__ = ["DecoderConfig", "Decoder"]
 
 
+@contract("decoder")
 class DecoderConfig(abc.ABC):
     """A decoder's configuration (see the module docstring)."""
 
@@ -37,5 +41,14 @@ class DecoderConfig(abc.ABC):
         return iter(())
 
     @abc.abstractmethod
-    def build(self, n_motor: int, dt_s: float, steps: int):
+    def build(self, n_motor: int, dt_s: float, steps: int) -> "Decoder":
         """The decoder for `n_motor` neurons, network step `dt_s`, `steps` steps per interval."""
+
+
+class Decoder(abc.ABC):
+    """A built decoder (what a decoder schema's `build()` returns). A decoder that serves
+    `policy=ideal` also maps an action to how much each motor neuron serves it, `motors_for`."""
+
+    @abc.abstractmethod
+    def decode(self, spikes: np.ndarray) -> np.ndarray:
+        """The action of the interval's motor spikes (steps, n_motor)."""

@@ -14,7 +14,7 @@ from typing import ClassVar
 import numpy as np
 
 from spore_kit.decoders.activity import Activity
-from spore_kit.decoders.base import DecoderConfig
+from spore_kit.decoders.base import Decoder, DecoderConfig
 from spore_kit.errors import Violation
 from spore_kit.registry import register
 from spore_kit.schema import Schema, positive
@@ -48,7 +48,7 @@ class Box(Schema, DecoderConfig):
         return BoxDecoder(self, n_motor, dt_s, steps)
 
 
-class BoxDecoder:
+class BoxDecoder(Decoder):
     """Motor spikes of one control interval -> n_dims values in [-1, 1]."""
 
     def __init__(self, cfg: Box, n_motor: int, dt_s: float, steps: int):

@@ -13,7 +13,7 @@ from typing import ClassVar
 import numpy as np
 
 from spore_kit.decoders.activity import Activity
-from spore_kit.decoders.base import DecoderConfig
+from spore_kit.decoders.base import Decoder, DecoderConfig
 from spore_kit.errors import Violation
 from spore_kit.registry import register
 from spore_kit.schema import Schema, nonnegative, positive
@@ -45,7 +45,7 @@ class Circular(Schema, DecoderConfig):
         return CircularDecoder(self, n_motor, dt_s, steps)
 
 
-class CircularDecoder:
+class CircularDecoder(Decoder):
     """Motor spikes of one control interval -> planar velocity (m/s)."""
 
     def __init__(self, cfg: Circular, n_motor: int, dt_s: float, steps: int):

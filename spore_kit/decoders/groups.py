@@ -12,7 +12,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from spore_kit.decoders.base import DecoderConfig
+from spore_kit.decoders.base import Decoder, DecoderConfig
 from spore_kit.errors import Violation
 from spore_kit.registry import register
 from spore_kit.schema import Schema, positive
@@ -45,7 +45,7 @@ class Groups(Schema, DecoderConfig):
         return GroupsDecoder(self.n_groups, n_motor)
 
 
-class GroupsDecoder:
+class GroupsDecoder(Decoder):
     """Motor spikes of one interval (steps, n_motor) -> spike counts per group."""
 
     def __init__(self, n_groups: int, n_motor: int):

@@ -19,7 +19,7 @@ from typing import ClassVar
 import numpy as np
 
 from spore_kit.decoders.activity import Activity
-from spore_kit.decoders.base import DecoderConfig
+from spore_kit.decoders.base import Decoder, DecoderConfig
 from spore_kit.errors import Violation, choice_error
 from spore_kit.registry import register
 from spore_kit.schema import Schema, positive
@@ -59,7 +59,7 @@ class Steering(Schema, DecoderConfig):
         return SteeringDecoder(self, n_motor, dt_s, steps)
 
 
-class SteeringDecoder:
+class SteeringDecoder(Decoder):
     """Motor spikes of one control interval -> steering angle (deg)."""
 
     def __init__(self, cfg: Steering, n_motor: int, dt_s: float, steps: int):

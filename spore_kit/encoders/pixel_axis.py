@@ -12,7 +12,7 @@ import dataclasses
 
 import numpy as np
 
-from spore_kit.encoders.base import Encoder
+from spore_kit.encoders.base import Encoder, EncoderConfig
 from spore_kit.registry import register
 from spore_kit.schema import Schema
 
@@ -21,7 +21,7 @@ __all__ = ["PixelAxis", "PixelAxisEncoder"]
 
 @register("encoder", "pixel_axis")
 @dataclasses.dataclass(frozen=True)
-class PixelAxis(Schema):
+class PixelAxis(Schema, EncoderConfig):
     """Pixel neurons plus axis-feature neurons; no parameters beyond the sensor's shape."""
 
     def build(self, frame_shape: tuple[int, int]) -> "PixelAxisEncoder":

@@ -12,7 +12,7 @@ from collections.abc import Iterator
 
 import numpy as np
 
-from spore_kit.encoders.base import Encoder
+from spore_kit.encoders.base import Encoder, EncoderConfig
 from spore_kit.errors import Violation
 from spore_kit.registry import register
 from spore_kit.schema import Schema, positive
@@ -22,7 +22,7 @@ __all__ = ["Pooled", "PooledEncoder"]
 
 @register("encoder", "pooled")
 @dataclasses.dataclass(frozen=True)
-class Pooled(Schema):
+class Pooled(Schema, EncoderConfig):
     """Square pooling windows (pixels)."""
 
     window: int = 8  # pixels per side of a square pooling window: one input neuron per window

@@ -16,7 +16,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from spore_kit.encoders.base import Encoder
+from spore_kit.encoders.base import Encoder, EncoderConfig
 from spore_kit.errors import Violation
 from spore_kit.registry import register
 from spore_kit.schema import Schema, positive
@@ -27,7 +27,7 @@ __all__ = ["Population", "PopulationEncoder"]
 
 @register("encoder", "population")
 @dataclasses.dataclass(frozen=True)
-class Population(Schema):
+class Population(Schema, EncoderConfig):
     """Receptive fields per observation dimension."""
 
     reads: ClassVar[str] = "observation"  # the sensor output it takes (sensor=observation)

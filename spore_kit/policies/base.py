@@ -19,6 +19,7 @@ from typing import ClassVar
 import numpy as np
 
 from spore_kit.errors import Violation
+from spore_kit.registry import contract
 from spore_kit.schema import Schema
 
 __all__ = ["Policy", "PolicyContext"]
@@ -52,6 +53,7 @@ class PolicyContext:
 
 
 @dataclasses.dataclass(frozen=True)
+@contract("policy")
 class Policy(Schema):
     """Base of the policy schemas."""
 

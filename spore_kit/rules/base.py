@@ -43,6 +43,7 @@ import numpy as np
 from brian2 import NeuronGroup, Synapses
 
 from spore_kit.errors import Violation
+from spore_kit.registry import contract
 from spore_kit.runtime import run_values
 from spore_kit.schema import is_multiple
 
@@ -65,6 +66,7 @@ def summed_weight(n: int) -> str:
     return " + ".join(f"w_{s}" for s in range(n))
 
 
+@contract("synapse")
 class Rule(abc.ABC):
     """A plasticity rule (see the module docstring for the contract)."""
 

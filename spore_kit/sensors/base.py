@@ -1,6 +1,9 @@
 """The contract of a sensor: frames of a task -> address events of one control interval.
 
-A sensor is stateful (a DVS keeps a per-pixel reference). `reset(frame, rng)` starts it on
+Config side: a sensor's schema (`@register("sensor", name)`) subclasses `SensorConfig`, which
+declares what it gives (`gives`: address events, or observation samples for
+`encoder=population`), whether the run records its events (`record`), what it asks of the
+task's frame (`check_frame`) and `build()`. Built side: `Sensor`. A sensor is stateful (a DVS keeps a per-pixel reference). `reset(frame, rng)` starts it on
 the task's first frame; `events(frame, t0_s, t1_s)` gives the events of the interval that
 ends with `frame`, stamped inside [t0_s, t1_s]. `rng` is the sensor's own generator (seeded
 from the run's seed) for sensors with noise; deterministic sensors ignore it.
@@ -10,10 +13,17 @@ from __future__ import annotations
 
 import abc
 import dataclasses
+from collections.abc import Iterator
+from typing import ClassVar, Literal
 
 import numpy as np
 
-__all__ = ["Events", "NO_EVENTS", "Sensor"]
+from spore_kit.errors import Violation
+from spore_kit.registry import contract
+
+__all__ = ["Events", "NO_EVENTS", "SensorConfig", "Sensor", "Gives"]
+
+Gives = Literal["events", "observation"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -33,6 +43,22 @@ class Events:
 
 
 NO_EVENTS = Events(np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0, np.int8), np.zeros(0))
+
+
+@contract("sensor")
+class SensorConfig(abc.ABC):
+    """A sensor's configuration (see the module docstring): what others ask of it, declared."""
+
+    gives: ClassVar[Gives] = "events"  # what its built sensor's events() returns (the encoder must read it)
+    record: ClassVar[bool] = False  # the run writes its events to events/ (a field where a sensor can)
+
+    def check_frame(self, shape: tuple[int, int]) -> Iterator[Violation]:
+        """Violations of the task's frame (height, width) for this sensor (checked before anything runs)."""
+        return iter(())
+
+    @abc.abstractmethod
+    def build(self) -> "Sensor":
+        """The sensor, ready for `reset`."""
 
 
 class Sensor(abc.ABC):

@@ -33,7 +33,7 @@ import numpy as np
 from spore_kit.errors import Violation, choice_error
 from spore_kit.registry import register
 from spore_kit.schema import Schema, nonnegative, positive
-from spore_kit.sensors.base import NO_EVENTS, Events, Sensor
+from spore_kit.sensors.base import NO_EVENTS, Events, Sensor, SensorConfig
 from spore_kit.sensors.log_crossings import level_events, log_events, refractory_keep
 
 __all__ = ["DVS", "DVSNoise", "EventCamera"]
@@ -61,7 +61,7 @@ class DVSNoise(Schema):
 
 @register("sensor", "dvs")
 @dataclasses.dataclass(frozen=True)
-class DVS(Schema):
+class DVS(Schema, SensorConfig):
     """Configuration of the emulated event camera."""
 
     model: str = "log"  # log: events at log-intensity crossings of C; gazebo_plugin: the paper-era plugin's gray-level differences

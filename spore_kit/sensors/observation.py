@@ -14,7 +14,7 @@ import numpy as np
 
 from spore_kit.registry import register
 from spore_kit.schema import Schema
-from spore_kit.sensors.base import Sensor
+from spore_kit.sensors.base import Sensor, SensorConfig
 
 __all__ = ["Observation", "ObservationReader", "Sample"]
 
@@ -31,7 +31,7 @@ class Sample:
 
 @register("sensor", "observation")
 @dataclasses.dataclass(frozen=True)
-class Observation(Schema):
+class Observation(Schema, SensorConfig):
     """No parameters: the task's frame holds its observation."""
 
     gives: ClassVar[str] = "observation"  # what its events() returns: Samples, not address events

@@ -14,14 +14,14 @@ import numpy as np
 
 from spore_kit.registry import register
 from spore_kit.schema import Schema
-from spore_kit.sensors.base import Events, Sensor
+from spore_kit.sensors.base import Events, Sensor, SensorConfig
 
 __all__ = ["Poisson", "PoissonSource"]
 
 
 @register("sensor", "poisson")
 @dataclasses.dataclass(frozen=True)
-class Poisson(Schema):
+class Poisson(Schema, SensorConfig):
     """No parameters: the task's frame holds the rates (Hz)."""
 
     def build(self) -> "PoissonSource":

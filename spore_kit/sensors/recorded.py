@@ -16,7 +16,7 @@ import numpy as np
 from spore_kit.errors import Violation
 from spore_kit.registry import register
 from spore_kit.schema import Schema
-from spore_kit.sensors.base import Events, Sensor
+from spore_kit.sensors.base import Events, Sensor, SensorConfig
 from spore_kit.sensors.event_files import RecordingError, read_events
 
 __all__ = ["Recorded", "RecordedEvents"]
@@ -24,7 +24,7 @@ __all__ = ["Recorded", "RecordedEvents"]
 
 @register("sensor", "recorded")
 @dataclasses.dataclass(frozen=True)
-class Recorded(Schema):
+class Recorded(Schema, SensorConfig):
     """Configuration of a replayed recording."""
 
     path: str = ""  # a run's events/ directory, a tonic .npy (sensor_size in <name>.json beside it) or an .aedat4 file

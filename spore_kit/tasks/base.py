@@ -15,6 +15,7 @@ from typing import ClassVar
 import numpy as np
 import pybullet
 
+from spore_kit.registry import contract
 from spore_kit.runtime.checkpoint import bytes_of, from_bytes
 
 __all__ = ["StepResult", "Task", "TaskConfig", "bullet_state", "restore_bullet"]
@@ -42,6 +43,7 @@ class StepResult:
     info: dict[str, float]  # ground truth for analysis (positions, errors), not seen by the agent
 
 
+@contract("task")
 class TaskConfig(abc.ABC):
     """A task's configuration (a `Schema` registered with `@register("task", name)`)."""
 
@@ -53,6 +55,7 @@ class TaskConfig(abc.ABC):
     # (level, window_s): the run has learned at the end of the first window of window_s (0: one
     # bin) whose mean `performance` reaches level (spore_kit.learning_speed); None: no criterion
     criterion: ClassVar[tuple[float, float] | None] = None
+    physics_dt: ClassVar[float | None] = None  # s per physics step, which must divide the control interval (a field where a task has one)
     hand_wired: ClassVar[bool] = True  # its task has a hand-wired map (`desired_action`) for policy=ideal
     resumable: ClassVar[bool] = True  # its task's `state` continues it exactly (checkpoints)
 
