@@ -1,6 +1,7 @@
-"""Which packages install (metadata: pyproject.toml): every package under spore_kit/, found by
-walking it, and cli/ and conf/ under project names, so nothing named plainly `cli` or `conf`
-lands in site-packages; every YAML under conf/ comes along as the config groups' data, and the
+"""Which packages install (metadata: pyproject.toml): every package under spore_kit/ (the
+command-line layer is spore_kit.cli), found by walking it, conf/ under a project name, so
+nothing named plainly `conf` lands in site-packages, and the command-line layer's old name
+`spore_kit_cli` (compat/, deprecated); every YAML under conf/ comes along as the config groups' data, and the
 standalone device's code templates (spore_kit/runtime/templates) as the runtime's. The
 environment's per-step kernels (`*.pyx`) compile here, at install, not at a run's start."""
 import os
@@ -13,8 +14,8 @@ kernels = [Extension(str(p.with_suffix("")).replace("/", "."), [str(p)], extra_c
            for p in sorted(Path("spore_kit").rglob("*.pyx"))]  # fmt: skip
 
 setup(
-    packages=find_packages(include=["spore_kit", "spore_kit.*"]) + ["spore_kit_cli", "spore_kit_conf"],
-    package_dir={"spore_kit_cli": "cli", "spore_kit_conf": "conf"},
+    packages=find_packages(include=["spore_kit", "spore_kit.*"]) + ["spore_kit_conf", "spore_kit_cli"],
+    package_dir={"spore_kit_conf": "conf", "spore_kit_cli": "compat/spore_kit_cli"},
     package_data={"spore_kit_conf": ["**/*.yaml"], "spore_kit.runtime": ["templates/*.cpp"]},
     exclude_package_data={"": ["*.c"]},  # cythonize's intermediate C; the kernels install compiled
     # Cython's support code (memoryviews, ...) compiles once, in a module the kernels share,

@@ -1,6 +1,6 @@
 """Wall time of the paper's whole experiment set on this machine, extrapolated from short runs.
 
-The set is what `spore-kit-reproduce --run` runs (`spore_kit_cli.reproduce.EXPERIMENTS`): each
+The set is what `spore-kit-reproduce --run` runs (`spore_kit.cli.reproduce.EXPERIMENTS`): each
 preset's jobs are its sweeper's parameter product, each of the preset's duration. For every
 preset, `--cores` of its jobs (spread over the product) run at once, one per core as a sweep
 runs them, first for 1 s and then for `--seconds`; from outside, a job's wall time is its
@@ -32,7 +32,7 @@ from hydra.core.override_parser.overrides_parser import OverridesParser
 
 from closed_loop import closed_loop, environment_alone, network_alone, nest_baseline
 from from_outside import wall_s
-from spore_kit_cli.reproduce import EXPERIMENTS
+from spore_kit.cli.reproduce import EXPERIMENTS
 
 PAPER = {"kaiser2019/reaching_priors": 24, "kaiser2019/lane_annealing": 12}  # trials of 5 h in the paper
 

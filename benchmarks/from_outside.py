@@ -24,7 +24,7 @@ def wall_s(overrides: list[str], seconds: float) -> tuple[float, float]:
     """Wall time of one `spore-kit` run of `seconds` simulated seconds, and the real-time factor
     of its closed loop (timing.json); its output thrown away."""
     with tempfile.TemporaryDirectory() as out:
-        command = [sys.executable, "-P", "-m", "spore_kit_cli.main", *overrides, f"duration={seconds:g}",
+        command = [sys.executable, "-P", "-m", "spore_kit.cli.main", *overrides, f"duration={seconds:g}",
                    f"metrics_bin={seconds:g}", f"snapshot_every={seconds:g}", "progress=false", f"hydra.run.dir={out}"]  # fmt: skip
         start = time.perf_counter()
         done = subprocess.run(command, capture_output=True, text=True)

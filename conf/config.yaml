@@ -36,4 +36,4 @@ hydra:
     chdir: false
   callbacks:
     collect:    # joins the jobs' metrics into sweep.parquet when a multirun ends
-      _target_: spore_kit_cli.callbacks.CollectSweep
+      _target_: spore_kit.cli.callbacks.CollectSweep

@@ -1,6 +1,6 @@
 """MkDocs hooks: the pages generated at every build, so that they cannot drift from their source.
 
-- `reference/configuration.md`: from the typed schemas (`spore_kit_cli.help.reference_markdown`,
+- `reference/configuration.md`: from the typed schemas (`spore_kit.cli.help.reference_markdown`,
   the source of `spore-kit --help`);
 - `reproducing/comparison.md`: `results/kaiser2019/comparison.md`, which `spore-kit-reproduce` wrote;
 - `changelog.md`: `CHANGELOG.md`;
@@ -20,7 +20,7 @@ FIGURES = ["results/kaiser2019/headline.png", "results/kaiser2019/presets/*/repo
 
 def on_files(files, config):
     from spore_kit import registry
-    from spore_kit_cli.help import reference_markdown
+    from spore_kit.cli.help import reference_markdown
 
     registry.import_all()
     pages = {

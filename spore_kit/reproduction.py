@@ -27,8 +27,8 @@ from spore_kit import learning_speed, registry
 from spore_kit.sweeps import SNAPSHOTS, job_means, load_sweep, mean_sem, read_snapshots, signed_rank_p
 from spore_kit.runtime.tables import at_times
 
-__all__ = ["PaperNumber", "KAISER2019", "Speed", "SPEEDS", "ARMS", "HEADLINE", "sweeps_in", "arms", "measure",
-           "compare", "task_class", "speeds", "markdown", "overview"]
+__all__ = ["PaperNumber", "KAISER2019", "Speed", "SPEEDS", "KEEPS", "KEEP_SHARE", "ARMS", "HEADLINE", "sweeps_in",
+           "arms", "measure", "compare", "task_class", "seed_speeds", "speeds", "markdown", "overview"]
 
 HOUR = 3600.0
 
@@ -57,6 +57,7 @@ class PaperNumber:
     met: Callable[[float, float | None], bool] | None = None
     reference: str | None = None  # label of the row `met` compares with
     paired: bool = False  # the target claims this row above `reference`, seed for seed
+    heavy: bool = False  # heavy-tailed over seeds (a few seeds lap for hours): the median beside the mean
 
 
 _REACH_LAST_HOUR = (4 * HOUR, 5 * HOUR)
@@ -89,14 +90,14 @@ KAISER2019 = [
     PaperNumber("reaching, c_p = 0: weak synapses at 5 h", "14753", "reaching", "reaching", "weak_synapses",
                 (5 * HOUR, 5 * HOUR), {"synapse.cp": 0.0}, "14753 +- 30%", _within(14753, 0.3)),
     PaperNumber("lane, random policy: time on lane (s)", "~10", "random", "lane_following", "time_on_lane_s",
-                (0, 5 * HOUR), {"policy": "random"}, "10 +- 5 (calibration)", lambda m, _: 5 <= m <= 15),
+                (0, 5 * HOUR), {"policy": "random"}, "10 +- 5 (calibration)", lambda m, _: 5 <= m <= 15, heavy=True),
     PaperNumber("lane, annealing off: time on lane (s), last hour of 5 h", "~10", "lane_following", "lane_following",
                 "time_on_lane_s", _LANE_LAST_HOUR, {"synapse.anneal": False}, "within 2x of random",
-                lambda m, r: r is not None and r / 2 <= m <= 2 * r, "lane, random policy: time on lane (s)"),
+                lambda m, r: r is not None and r / 2 <= m <= 2 * r, "lane, random policy: time on lane (s)", heavy=True),
     PaperNumber("lane, annealing on: time on lane (s), last hour of 5 h", "~60", "lane_following", "lane_following",
                 "time_on_lane_s", _LANE_LAST_HOUR, {"synapse.anneal": True}, ">= 40 and >= 3x annealing off",
                 lambda m, r: m >= 40 and r is not None and m >= 3 * r,
-                "lane, annealing off: time on lane (s), last hour of 5 h", paired=True),
+                "lane, annealing off: time on lane (s), last hour of 5 h", paired=True, heavy=True),
     # not in the paper: the distance driven along the right lane per episode, which a policy
     # that stays on the road without following the lane (the annealed seed 1) cannot raise
     PaperNumber("lane, random policy: distance on lane per episode (m)", "(not in the paper)", "random",
@@ -137,6 +138,8 @@ SPEEDS = [
     Speed("lane, annealing off", "lane_following", "lane_following", {"synapse.anneal": False},
           "improvements 'not retained': kept by none"),
 ]
+# the keep rates at a glance, against the share of seeds a bench should keep its criterion on
+KEEPS, KEEP_SHARE = [SPEEDS[0], SPEEDS[3]], 0.75
 
 
 WEAK = 0.07  # the paper's weak-synapse threshold, as `metrics.BinnedMetrics`
@@ -246,6 +249,7 @@ def compare(results: str | Path, numbers: list[PaperNumber] = KAISER2019, shared
             per_seed[number.label] = per_job.rename(index=sweep.groupby("job").seed.first())
         mean, sem, n = mean_sem(per_job)
         rows.append({"quantity": number.label, "paper": number.paper, "mean": mean, "sem": sem, "n": n,
+                     "median": float(per_job.median()) if number.heavy and len(per_job) else float("nan"),
                      "per_seed": ", ".join(_number(v) for v in per_job), "target": number.target})  # fmt: skip
     table = pd.DataFrame(rows)
     means = dict(zip(table.quantity, table["mean"]))
@@ -267,25 +271,29 @@ def _paired(per_seed: dict[str, pd.Series], number: PaperNumber) -> tuple[float,
     return signed_rank_p(this - other), len(this)
 
 
-def speeds(results: str | Path, conditions: list[Speed] = SPEEDS, shared: str | Path | None = None) -> list[dict]:
-    """Per condition of `conditions`: its task's criterion, what the paper implies, and per
-    seed the first time it was met and whether the last hour keeps it
-    (`learning_speed.summary` cells; "no data" where the arm has no such runs)."""
+def seed_speeds(results: str | Path, conditions: list[Speed] = SPEEDS,
+                shared: str | Path | None = None) -> list[learning_speed.SeedSpeed | None]:  # fmt: skip
+    """Per condition of `conditions`: its `learning_speed.SeedSpeed` over the arm's seeds
+    (None where the arm has no such runs)."""
     results = Path(results)
-    rows, sweeps = [], {}
+    out, sweeps = [], {}
     for speed in conditions:
         path = _sweep_path(results, speed.sweep, _shared(results, shared))
         if path not in sweeps:  # each sweep read once
             sweeps[path] = load_sweep(path) if (path / "sweep.parquet").exists() else None
-        task = task_class(speed.task)
-        cells = {"met": "no data", "median_h": "", "kept": "", "per_seed_h": ""}
-        if sweeps[path] is not None:
-            picked = _condition_rows(sweeps[path], speed.task, speed.condition)
-            if len(picked):
-                cells = learning_speed.summary(learning_speed.of_task(picked, task))
-        rows.append({"condition": speed.label, "criterion": learning_speed.criterion_text(task), "paper": speed.paper,
-                     **cells})  # fmt: skip
-    return rows
+        picked = _condition_rows(sweeps[path], speed.task, speed.condition) if sweeps[path] is not None else []
+        out.append(learning_speed.of_task(picked, task_class(speed.task)) if len(picked) else None)
+    return out
+
+
+def speeds(results: str | Path, conditions: list[Speed] = SPEEDS, shared: str | Path | None = None) -> list[dict]:
+    """Per condition of `conditions`: its task's criterion, what the paper implies, and per
+    seed the first time it was met and whether the last hour keeps it
+    (`learning_speed.summary` cells; "no data" where the arm has no such runs)."""
+    empty = {"met": "no data", "median_h": "", "kept": "", "per_seed_h": ""}
+    return [{"condition": speed.label, "criterion": learning_speed.criterion_text(task_class(speed.task)),
+             "paper": speed.paper, **(learning_speed.summary(got) if got is not None else empty)}
+            for speed, got in zip(conditions, seed_speeds(results, conditions, shared))]  # fmt: skip
 
 
 def markdown(table: pd.DataFrame) -> str:
@@ -301,16 +309,19 @@ def markdown(table: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
-def overview(tables: dict[str, pd.DataFrame]) -> str:
+def overview(tables: dict[str, pd.DataFrame], keeps: dict[str, list] | None = None) -> str:
     """The targets at a glance, a Markdown table: one row per number with a target that
     some arm measured, one column per arm (`compare`'s tables by arm name): mean +- s.e.m. (n),
-    whether it is met and its seed-paired p; a last row counts each arm's targets met of those
-    it measured."""
+    whether it is met and its seed-paired p; then per condition of `KEEPS` the share of seeds
+    that keep its criterion through the last hour with its 95% bootstrap interval (`keeps`:
+    `seed_speeds(arm, KEEPS)` by arm), against `KEEP_SHARE`; a last row counts each arm's
+    targets met of those it measured."""
     names = list(tables)
     first = tables[names[0]]
     scored = [i for i in range(len(first)) if any(t.met.iloc[i] is not None for t in tables.values())]
     lines = ["| quantity | paper | target | " + " | ".join(f"`{a}/`" for a in names) + " |",
              "|---|---|---|" + "---|" * len(names)]
+    met = {name: [table.met.iloc[i] for i in scored] for name, table in tables.items()}
     for i in scored:
         cells = []
         for table in tables.values():
@@ -318,15 +329,31 @@ def overview(tables: dict[str, pd.DataFrame]) -> str:
             paired = f", paired p = {d['paired_p']:.2g}" if d["pairs"] else ""
             cells.append(_measured(d) if d["n"] == 0 else f"{_measured(d)} {_verdict(d['met'])}{paired}")
         lines.append(f"| {first.quantity.iloc[i]} | {first.paper.iloc[i]} | {first.target.iloc[i]} | " + " | ".join(cells) + " |")
-    counts = [f"{sum(t.met.iloc[i] is True for i in scored)} of {sum(t.met.iloc[i] is not None for i in scored)}"
-              for t in tables.values()]
+    for k, speed in enumerate(KEEPS if keeps else []):
+        cells = []
+        for name in names:
+            got = keeps[name][k]
+            if got is None:
+                cells.append("no data")
+                continue
+            lo, hi = got.share_kept_interval()
+            met[name].append(got.share_kept() >= KEEP_SHARE)
+            cells.append(f"{got.share_kept():.0%} [{lo:.0%}, {hi:.0%}] ({int(got.kept.sum())} of {got.n}) "
+                         f"{_verdict(met[name][-1])}")
+        criterion = learning_speed.criterion_text(task_class(speed.task))
+        lines.append(f"| {speed.label}: seeds that keep {criterion} through the last hour, 95% bootstrap | "
+                     f"{speed.paper} | >= {KEEP_SHARE:.0%} of seeds | " + " | ".join(cells) + " |")
+    counts = [f"{sum(v is True for v in met[name])} of {sum(v is not None for v in met[name])}" for name in names]
     lines.append("| targets met | | | " + " | ".join(counts) + " |")
     return "\n".join(lines) + "\n"
 
 
 def _measured(d) -> str:
-    """A row's "mean +- s.e.m. (n)", or "no data"."""
-    return "no data" if d["n"] == 0 else f"{_number(d['mean'])} +- {_number(d['sem'])} ({d['n']})"
+    """A row's "mean +- s.e.m. (n)", its median after it for a heavy-tailed row, or "no data"."""
+    if d["n"] == 0:
+        return "no data"
+    median = f", median {_number(d['median'])}" if d["median"] == d["median"] else ""
+    return f"{_number(d['mean'])} +- {_number(d['sem'])} ({d['n']}){median}"
 
 
 def _verdict(met: bool | None) -> str:

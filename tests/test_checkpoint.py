@@ -20,7 +20,7 @@ from spore_kit.errors import ConfigError
 from spore_kit.experiment import run_experiment
 
 RUN = ["duration=60", "metrics_bin=2", "snapshot_every=2", "progress=false", "seed=5"]
-CMD = [sys.executable, "-c", "from spore_kit_cli.main import main; main()"]
+CMD = [sys.executable, "-c", "from spore_kit.cli.main import main; main()"]
 
 
 def _spore_kit(*args, cwd):

@@ -18,18 +18,18 @@ from omegaconf.errors import OmegaConfBaseException
 import spore_kit
 from spore_kit.errors import ConfigError
 from spore_kit.run import first_late_tick
-from spore_kit_cli.main import main as cli_main
+from spore_kit.cli.main import main as cli_main
 
 
 def _spore_kit(*args, cwd):
     return subprocess.run(
-        [sys.executable, "-c", "from spore_kit_cli.main import main; main()", *args],
+        [sys.executable, "-c", "from spore_kit.cli.main import main; main()", *args],
         cwd=cwd, capture_output=True, text=True, timeout=600,
     )  # fmt: skip
 
 
 def test_installed_under_project_names_only(tmp_path):
-    probe = "import importlib.util as u; print([bool(u.find_spec(n)) for n in ('cli', 'conf', 'spore_kit_cli', 'spore_kit_conf')])"
+    probe = "import importlib.util as u; print([bool(u.find_spec(n)) for n in ('cli', 'conf', 'spore_kit.cli', 'spore_kit_conf')])"
     out = subprocess.run([sys.executable, "-c", probe], cwd=tmp_path, capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[False, False, True, True]"
 
@@ -43,7 +43,7 @@ def _wheel_files(tmp_path: Path, root: Path) -> set[str]:
         (info,) = package.parent.glob("spore_kit-*.dist-info")
         files = importlib.metadata.Distribution.at(info).files
         return {str(f) for f in files if not str(f).startswith(("spore_kit-", "..")) and "__pycache__" not in str(f)}
-    for name in ("spore_kit", "cli", "conf"):
+    for name in ("spore_kit", "conf", "compat"):
         shutil.copytree(root / name, tmp_path / "src" / name, ignore=shutil.ignore_patterns("__pycache__", "*.c", "*.so"))
     for name in ("setup.py", "pyproject.toml", "README.md"):
         shutil.copy(root / name, tmp_path / "src" / name)
@@ -58,7 +58,7 @@ def test_the_wheel_holds_every_module_and_config_of_the_tree(tmp_path):
     template (.cpp) or YAML installs with no list to edit."""
     root = Path(__file__).resolve().parents[1]
     installed = _wheel_files(tmp_path, root)
-    renamed = {"spore_kit": "spore_kit", "cli": "spore_kit_cli", "conf": "spore_kit_conf"}
+    renamed = {"spore_kit": "spore_kit", "conf": "spore_kit_conf", "compat/spore_kit_cli": "spore_kit_cli"}
     tree = {f"{renamed[top]}/{path.relative_to(root / top).as_posix()}"
             for top in renamed for path in (root / top).rglob("*") if path.suffix in (".py", ".yaml", ".cpp") and "__pycache__" not in path.parts}  # fmt: skip
     kernels = {path.relative_to(root).with_suffix(sysconfig.get_config_var("EXT_SUFFIX")).as_posix()
@@ -208,7 +208,7 @@ def test_a_first_run_says_it_is_compiling_before_the_bar_starts(tmp_path):
     """An empty cache: a line names the compile step and where it is cached before the
     progress bar appears; the bar never shows a NaN reward."""
     out = subprocess.run(
-        [sys.executable, "-c", "from spore_kit_cli.main import main; main()", "task=pattern_matching", "duration=2",
+        [sys.executable, "-c", "from spore_kit.cli.main import main; main()", "task=pattern_matching", "duration=2",
          "metrics_bin=1", "snapshot_every=1", "device=standalone", f"cache_dir={tmp_path / 'cache'}",
          f"hydra.run.dir={tmp_path / 'run'}"],
         cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=600,
@@ -230,3 +230,15 @@ def test_the_documented_devices_are_the_behaviour(compose_config):
     assert run.device == "standalone" and "`device=standalone` (the default)" in readme
     assert set(backend.DEVICES) == {"standalone", "runtime"} and "`device=runtime` runs" in readme
     assert "Both devices checkpoint" in readme
+
+
+def test_the_old_name_of_the_command_line_layer_still_imports_with_a_deprecation_warning():
+    import importlib
+    import sys
+
+    import spore_kit.cli.main
+
+    sys.modules.pop("spore_kit_cli", None)
+    with pytest.warns(DeprecationWarning, match="spore_kit_cli is now spore_kit.cli"):
+        old = importlib.import_module("spore_kit_cli.main")
+    assert old is spore_kit.cli.main

@@ -14,14 +14,14 @@ import yaml
 from spore_kit.compose import compose
 from spore_kit.errors import ConfigError
 from spore_kit.experiment import run_experiment
-from spore_kit_cli.collect import _conditions, _swept, main as collect_main
+from spore_kit.cli.collect import _conditions, _swept, main as collect_main
 
 
 def _multirun(tmp_path, *overrides: str):
     """A real 1 s multirun of `spore-kit` into tmp_path/sweep (collected by its callback)."""
     sweep = tmp_path / "sweep"
     out = subprocess.run(
-        [sys.executable, "-c", "from spore_kit_cli.main import main; main()", "-m", *overrides,
+        [sys.executable, "-c", "from spore_kit.cli.main import main; main()", "-m", *overrides,
          "duration=1", "metrics_bin=0.5", "snapshot_every=0.5", "progress=false", f"hydra.sweep.dir={sweep}"],
         cwd=tmp_path, capture_output=True, text=True, timeout=900,
     )  # fmt: skip

@@ -19,8 +19,8 @@ from spore_kit import registry
 from spore_kit.compose import build_config, compose, store_schemas
 from spore_kit.errors import ConfigError
 from spore_kit.run import Run
-from spore_kit_cli.help import key_rows
-from spore_kit_cli.overrides import check
+from spore_kit.cli.help import key_rows
+from spore_kit.cli.overrides import check
 
 store_schemas()
 GROUPS = registry.registered()

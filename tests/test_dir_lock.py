@@ -13,7 +13,7 @@ import pytest
 
 from spore_kit.runtime.dir_lock import DirectoryLocked, hold
 
-CMD = [sys.executable, "-P", "-c", "from spore_kit_cli.main import main; main()"]
+CMD = [sys.executable, "-P", "-c", "from spore_kit.cli.main import main; main()"]
 HOLDER = "import sys, time\nfrom spore_kit.runtime.dir_lock import hold\nwith hold(sys.argv[1]):\n    print('held', flush=True)\n    time.sleep(600)\n"
 
 

@@ -8,7 +8,7 @@ from doc_blocks import ROOT, run_page
 
 from spore_kit.reproduction import HEADLINE, compare
 from spore_kit.sweeps import load_sweep
-from spore_kit_cli.collect import _expected_jobs
+from spore_kit.cli.collect import _expected_jobs
 
 
 @pytest.mark.slow

@@ -9,7 +9,7 @@ import sys
 from pathlib import Path
 
 from spore_kit import registry
-from spore_kit_cli.help import key_rows
+from spore_kit.cli.help import key_rows
 
 ROOT = Path(__file__).resolve().parents[1]
 HISTORY = re.compile(r"\b(sessions?|issues?) #?\d+", re.I)
@@ -34,7 +34,7 @@ def test_the_reference_lists_every_key_that_help_lists():
     """`spore-kit --help` of commands that select every option of every group: each key it
     prints is in the generated configuration reference."""
     from spore_kit.compose import store_schemas
-    from spore_kit_cli.help import help_text, reference_markdown
+    from spore_kit.cli.help import help_text, reference_markdown
 
     store_schemas()  # what spore-kit does before --help
     reference = reference_markdown()

@@ -17,7 +17,7 @@ from spore_kit.compose import compose
 from spore_kit.errors import ConfigError
 from spore_kit.experiment import run_experiment
 from spore_kit.sensors.event_files import EVENTS_DTYPE, EventWriter, read_events
-from spore_kit_cli.main import main as cli_main
+from spore_kit.cli.main import main as cli_main
 from recordings import labelled_recording
 
 RUN = ["task=reaching", "sensor=dvs_v2e", "duration=4", "metrics_bin=1", "snapshot_every=2", "progress=false", "seed=5"]

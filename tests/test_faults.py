@@ -19,7 +19,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-CMD = [sys.executable, "-P", "-c", "from spore_kit_cli.main import main; main()"]
+CMD = [sys.executable, "-P", "-c", "from spore_kit.cli.main import main; main()"]
 ROOT = Path(__file__).resolve().parents[1]
 # reaching on 8x8 pixels and 4 motors: its own compiled model, 3200 synapses, small tables
 # (the model of docs/extending.md's small_reaching preset: compiled once for both)

@@ -13,8 +13,8 @@ import pandas as pd
 import pytest
 
 from spore_kit.errors import ConfigError
-from spore_kit_cli.collect import collect_into
-from spore_kit_cli.report import report
+from spore_kit.cli.collect import collect_into
+from spore_kit.cli.report import report
 
 ROOT = Path(__file__).resolve().parents[1]
 CMD = [str(Path(sys.executable).parent / "spore-kit")]

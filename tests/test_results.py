@@ -16,7 +16,8 @@ import yaml
 from nbclient import NotebookClient
 
 from spore_kit import learning_speed
-from spore_kit.reproduction import ARMS, HEADLINE, KAISER2019, arms, compare, markdown, measure, overview, speeds
+from spore_kit.reproduction import (ARMS, HEADLINE, KAISER2019, KEEP_SHARE, KEEPS, arms, compare, markdown, measure,
+                                    overview, seed_speeds, speeds)
 from spore_kit.sweeps import full_bins, load_sweep, read_snapshots, signed_rank_p
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -120,7 +121,7 @@ def test_an_ablation_keeps_no_0_h_snapshot():
 def test_reproduce_redraws_an_arm_from_its_tables(tmp_path):
     """`spore-kit-reproduce` on a copy holding one arm's sweep and the shared reference: each
     sweep's figures, and comparison.md with the arm's table as `compare` measures it."""
-    from spore_kit_cli.reproduce import main as reproduce_main
+    from spore_kit.cli.reproduce import main as reproduce_main
 
     results = tmp_path / "kaiser2019"
     for part in ("random", "small_gradient/lane_following"):
@@ -140,18 +141,21 @@ def test_the_readme_and_comparison_show_the_targets_at_a_glance():
     and the page the headline arm's learning speed."""
     tables = {arm.name: compare(arm, shared=KAISER) for arm in arms(KAISER)}
     assert list(tables)[0] == HEADLINE and set(tables) == set(ARMS)
-    glance = overview(tables)
+    keeps = {arm.name: seed_speeds(arm, KEEPS, shared=KAISER) for arm in arms(KAISER)}
+    glance = overview(tables, keeps)
     assert glance in (KAISER / "comparison.md").read_text()  # regenerate: spore-kit-reproduce results/kaiser2019
-    headline = overview({HEADLINE: tables[HEADLINE]})
+    headline = overview({HEADLINE: tables[HEADLINE]}, {HEADLINE: keeps[HEADLINE]})
     for page in ("README.md", "docs/reproducing.md"):
         assert headline in (ROOT / page).read_text(), f"{page}: copy the presets' targets at a glance"
     assert learning_speed.markdown(speeds(KAISER / HEADLINE, shared=KAISER)) in (ROOT / "docs/reproducing.md").read_text()
-    assert headline.splitlines()[-1] == "| targets met | | | 9 of 11 |"
+    assert headline.splitlines()[-1] == "| targets met | | | 10 of 13 |"
     rows = glance.splitlines()
     scored = [n for n in KAISER2019 if n.met is not None]
-    assert len(rows) == 2 + len(scored) + 1 and rows[-1].startswith("| targets met |")
+    assert len(rows) == 2 + len(scored) + len(KEEPS) + 1 and rows[-1].startswith("| targets met |")
     counts = [cell.strip() for cell in rows[-1].strip("|").split("|")][3:]
-    assert counts == [f"{(t.met == True).sum()} of {t.met.notna().sum()}" for t in tables.values()]  # noqa: E712
+    kept = {name: [s is not None and s.share_kept() >= KEEP_SHARE for s in keeps[name]] for name in tables}
+    assert counts == [f"{(t.met == True).sum() + sum(kept[name])} of {t.met.notna().sum() + sum(s is not None for s in keeps[name])}"
+                      for name, t in tables.items()]  # noqa: E712
 
 
 def test_the_research_notes_show_the_rule_comparison_as_reported():

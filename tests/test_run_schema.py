@@ -5,8 +5,8 @@ from __future__ import annotations
 import dataclasses
 
 from spore_kit.run import ROLES, Run, keys_that
-from spore_kit_cli.help import field_comments
-from spore_kit_cli.jobs import HOW_NOT_WHAT
+from spore_kit.cli.help import field_comments
+from spore_kit.cli.jobs import HOW_NOT_WHAT
 
 
 def test_every_run_key_declares_a_known_role_and_keeps_its_help():

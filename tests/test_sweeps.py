@@ -17,8 +17,8 @@ import pytest
 from nbclient import NotebookClient
 
 from spore_kit.sweeps import condition_label, read_snapshots
-from spore_kit_cli.collect import main as collect_main
-from spore_kit_cli.report import main as report_main
+from spore_kit.cli.collect import main as collect_main
+from spore_kit.cli.report import main as report_main
 
 NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
 SHORT = ["duration=2", "metrics_bin=1", "snapshot_every=1", "progress=false", "device=standalone"]
@@ -26,7 +26,7 @@ SHORT = ["duration=2", "metrics_bin=1", "snapshot_every=1", "progress=false", "d
 
 def _spore_kit(*args, cwd):
     return subprocess.run(
-        [sys.executable, "-c", "from spore_kit_cli.main import main; main()", *args],
+        [sys.executable, "-c", "from spore_kit.cli.main import main; main()", *args],
         cwd=cwd, capture_output=True, text=True, timeout=1200,
     )  # fmt: skip
 

@@ -30,10 +30,10 @@ from spore_kit.runtime.checkpoint import CheckpointError
 from spore_kit.runtime.dir_lock import DirectoryLocked, hold
 from spore_kit.errors import ConfigError, Violation, WriteError
 from spore_kit.experiment import run_experiment
-from spore_kit_cli import jobs
+from spore_kit.cli import jobs
 from spore_kit.compose import build_config, store_schemas
-from spore_kit_cli.help import help_text
-from spore_kit_cli.overrides import check, command_line_overrides
+from spore_kit.cli.help import help_text
+from spore_kit.cli.overrides import check, command_line_overrides
 
 log = logging.getLogger("spore_kit")
 

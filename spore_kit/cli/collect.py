@@ -5,7 +5,7 @@ the swept values (the job's overrides) and the task become columns of `DIR/sweep
 next to `job`, `t_s`, `metric`, `value`. Jobs that failed, were killed or are unfinished
 (no done marker), have no metrics, or are missing from the numbering are listed and the
 exit status is 1; they are never dropped silently (the bins a killed job wrote are kept).
-It also runs by itself at the end of every multirun (`spore_kit_cli.callbacks`).
+It also runs by itself at the end of every multirun (`spore_kit.cli.callbacks`).
 
 Beside it (or in `--into OUT`), `snapshots.parquet` holds every job's synapse snapshots at a few times
 (`--snapshots`, default: up to 4 spread from the first to the last, `none` for none; theta and w
@@ -31,8 +31,8 @@ from spore_kit.plots import spread_times
 from spore_kit.sweeps import (JOBS, SNAPSHOTS, hydra_choices, load_sweep, read_parquet, read_snapshots, read_yaml,
                               weights_of_theta)
 from spore_kit.runtime.tables import at_times, write_table, write_text
-from spore_kit_cli import jobs
-from spore_kit_cli.refuse import refusing
+from spore_kit.cli import jobs
+from spore_kit.cli.refuse import refusing
 
 __all__ = ["collect", "collect_into", "main"]
 

@@ -40,8 +40,8 @@ from spore_kit import learning_speed, plots, registry
 from spore_kit.compose import schema_name
 from spore_kit.sweeps import (against_reference, conditions, half_level, job_choices, job_config, load_sweep, load_synapses,
                               performance_table, reference_level, snapshot_times, versus_sweep)
-from spore_kit_cli.collect import collect_into
-from spore_kit_cli.refuse import refusing
+from spore_kit.cli.collect import collect_into
+from spore_kit.cli.refuse import refusing
 
 __all__ = ["report", "main"]
 

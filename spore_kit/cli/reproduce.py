@@ -28,11 +28,11 @@ from pathlib import Path
 from matplotlib.figure import Figure
 
 from spore_kit import learning_speed, plots
-from spore_kit.reproduction import (ARMS, HEADLINE, KAISER2019, arms, compare, markdown, overview, speeds, sweeps_in,
-                                    task_class)
+from spore_kit.reproduction import (ARMS, HEADLINE, KAISER2019, KEEPS, arms, compare, markdown, overview, seed_speeds,
+                                    speeds, sweeps_in, task_class)
 from spore_kit.sweeps import load_sweep, reference_level
-from spore_kit_cli.refuse import refusing
-from spore_kit_cli.report import _save, report
+from spore_kit.cli.refuse import refusing
+from spore_kit.cli.report import _save, report
 
 __all__ = ["EXPERIMENTS", "QUICK", "headline", "reproduce", "run", "main"]
 
@@ -64,7 +64,7 @@ def run(results: str | Path, quick: bool = False, overrides: list[str] = ()) -> 
         if quick and preset.endswith("_13h"):
             continue
         # -P: the installed spore_kit, not a source tree in the working directory (its kernels may be uncompiled)
-        command = [sys.executable, "-P", "-m", "spore_kit_cli.main", "-m", f"+experiment={preset}",
+        command = [sys.executable, "-P", "-m", "spore_kit.cli.main", "-m", f"+experiment={preset}",
                    f"hydra.sweep.dir={results / folder}", *_launcher(overrides), *(QUICK if quick else []), *overrides]
         print(f"spore-kit-reproduce: {preset} -> {results / folder}", flush=True)
         failed += subprocess.run(command).returncode != 0
@@ -107,15 +107,16 @@ def reproduce(results: str | Path) -> list[Path]:
     written = []
     for shared in sweeps_in(results):
         written += report(shared)  # the reference's own figures and performance table
-    tables, sections = {}, []
+    tables, keeps, sections = {}, {}, []
     for arm in arms(results):
         for sweep in sweeps_in(arm):
             written += report(sweep, reference if reference.is_dir() else None)
         tables[arm.name] = compare(arm, shared=results)
+        keeps[arm.name] = seed_speeds(arm, KEEPS, shared=results)
         sections.append(f"## `{arm.name}/`: {ARMS.get(arm.name, arm.name)}\n\n{markdown(tables[arm.name])}\n"
                         f"Learning speed and reliability per seed (`spore_kit.learning_speed`):\n\n"
                         f"{learning_speed.markdown(speeds(arm, shared=results))}")
-    glance = overview(tables) if tables else ""
+    glance = overview(tables, keeps) if tables else ""
     print(glance, end="")
     (results / "comparison.md").write_text(
         "# Kaiser et al. 2019 beside spore-kit\n\nWritten by `spore-kit-reproduce " + results.name + "` from the "

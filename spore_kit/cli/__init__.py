@@ -1,0 +1,1 @@
+"""Command-line layer of spore-kit: Hydra entry points, one module per command."""
