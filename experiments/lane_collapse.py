@@ -3,7 +3,8 @@
 `spore_kit.walk.heat` measures a snapshot interval's mean squared theta step in units of what
 the temperature T alone gives (2 T beta dt). This reads
 
-- one traced run (`--trace`: a job directory with dense snapshots) and draws, against time, its
+- one traced run (`--trace`: a job directory with dense snapshots, or an earlier --out, which
+  keeps the trace's intervals, metrics and config) and draws, against time, its
   time on lane per episode and the heat of its active and its retracted synapses;
 - collected sweeps (`--arm LABEL=DIR`, snapshots every hour or half hour) and gives per arm
   the heat of the active synapses in the intervals where the policy laps (>= the task's
@@ -29,7 +30,7 @@ from matplotlib.figure import Figure
 
 from spore_kit import learning_speed
 from spore_kit.sweeps import job_config, job_means, load_sweep, read_snapshots
-from spore_kit.runtime.tables import write_text
+from spore_kit.runtime.tables import write_table, write_text
 from spore_kit.walk import heat, steps_between
 
 LEVEL, EPISODES = 60.0, "resets"  # lane following's criterion: 60 s per episode (TaskConfig.criterion)
@@ -53,15 +54,23 @@ def intervals(snapshots: pd.DataFrame, metrics: pd.DataFrame, synapse: dict) -> 
         h = heat(steps_between(snapshots, t0, t1), t1 - t0, beta, synapse["T"], synapse["theta_min"],
                  synapse["theta_max"])  # fmt: skip
         inside = metrics.assign(job=0)
-        lane = job_means(inside, "time_on_lane_s", EPISODES, (t0, t1))
-        clipped = job_means(inside, "clipped_fraction", None, (t0, t1))
+        window = (t0, max(t1, float(inside.t_s[inside.t_s >= t1 - 1e-9].min())))  # at least the bin ending after t1
+        lane = job_means(inside, "time_on_lane_s", EPISODES, window)
+        clipped = job_means(inside, "clipped_fraction", None, window) / job_means(inside, "active_fraction", None, window)
         rows.append({"t0": t0, "t1": t1, **h, "time_on_lane_s": float(lane.iloc[0]) if len(lane) else math.nan,
                      "clipped_fraction": float(clipped.iloc[0]) if len(clipped) else math.nan})
     return pd.DataFrame(rows)
 
 
+TRACE = ("trace_intervals.parquet", "trace_metrics.parquet", "trace_config.yaml")  # what --out keeps of the trace
+
+
 def trace(directory: Path) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
-    """A job directory's intervals, its metrics and composed config."""
+    """A traced job directory's intervals, its metrics and composed config; or the three as an
+    earlier call wrote them into its --out (`TRACE`), which needs no snapshots."""
+    if not (directory / "synapses.parquet").exists():
+        parts, metrics, config = (directory / name for name in TRACE)
+        return pd.read_parquet(parts), pd.read_parquet(metrics), yaml.safe_load(config.read_text())
     config = yaml.safe_load((directory / ".hydra" / "config.yaml").read_text())
     metrics = pd.read_parquet(directory / "metrics.parquet")
     snapshots = pd.read_parquet(directory / "synapses.parquet")
@@ -96,14 +105,15 @@ def arm_row(label: str, parts: pd.DataFrame, seeds: pd.DataFrame) -> dict:
     def median(values) -> str:
         return f"{np.nanmedian(values):.3g}" if len(values) else "-"
 
-    return {"arm": label, "seeds": len(seeds), "met": f"{int(np.isfinite(seeds.first_s).sum())}",
+    return {"arm": label, "seeds": len(seeds), "interval (s)": f"{np.median(parts.t1 - parts.t0):g}",
+            "met": f"{int(np.isfinite(seeds.first_s).sum())}",
             "kept": f"{seeds.kept.mean():.0%} [{lo:.0%}, {hi:.0%}] ({int(seeds.kept.sum())} of {len(seeds)})",
-            "median last hour (s)": median(seeds.last_hour),
+            "median last hour (s)": f"{np.nanmedian(seeds.last_hour):.0f}" if len(seeds) else "-",
             "falls per seed": median(seeds.falls),
             "heat, lapping": median(parts.active[laps]), "heat, not lapping": median(parts.active[~laps]),
             "heat, retracted": median(parts.retracted),
-            "clipped, lapping": median(parts.clipped_fraction[laps]),
-            "clipped, not lapping": median(parts.clipped_fraction[~laps]),
+            "clipped (active), lapping": median(parts.clipped_fraction[laps]),
+            "clipped (active), not lapping": median(parts.clipped_fraction[~laps]),
             "intervals lapping / not": f"{int(laps.sum())} / {int((~laps).sum())}"}  # fmt: skip
 
 
@@ -129,13 +139,14 @@ def figure(trace_parts: pd.DataFrame, trace_metrics: pd.DataFrame, config: dict,
     b.plot(mid, trace_parts.retracted, color="C2", label="retracted synapses: the temperature T alone")
     b.axhline(1.0, color="0.4", ls="--", lw=1, label="a walk at the paper's T = 0.1")
     b.set_yscale("log")
-    b.set_ylabel(f"heat: mean square step / (2 T beta dt), dt = {trace_parts.t1.iloc[0] - trace_parts.t0.iloc[0]:g} s")
+    b.set_ylabel(f"heat per {trace_parts.t1.iloc[0] - trace_parts.t0.iloc[0]:g} s (step^2 / 2 T beta dt)")
     b.set_title("(b) the same run: the walk stays hot while it laps", fontsize="medium")
+    b.legend(fontsize="small")
+    laps = trace_parts.time_on_lane_s >= LEVEL
+    b.scatter(mid[laps], trace_parts.active[laps], s=9, color="C0", zorder=3, label="while it laps (>= 60 s per episode)")
     b.legend(fontsize="small")
     for ax in (a, b):
         ax.set_xlabel("simulated time (s)")
-        for t0, t1 in zip(trace_parts.t0[trace_parts.time_on_lane_s >= LEVEL], trace_parts.t1[trace_parts.time_on_lane_s >= LEVEL]):
-            ax.axvspan(t0, t1, color="C0", alpha=0.08, lw=0)
     positions = np.arange(len(arms))
     for offset, (laps, color, name) in enumerate(((True, "C0", "intervals that lap"), (False, "C3", "intervals that do not"))):
         values = [parts.active[(parts.time_on_lane_s >= LEVEL) == laps].dropna().to_numpy() for parts in arms.values()]
@@ -144,15 +155,15 @@ def figure(trace_parts: pd.DataFrame, trace_metrics: pd.DataFrame, config: dict,
                       label=name if x == 0 else None)  # fmt: skip
     c.axhline(1.0, color="0.4", ls="--", lw=1)
     c.set_yscale("log")
-    c.set_xticks(positions, list(arms), fontsize="small")
+    c.set_xticks(positions, list(arms), fontsize="small", rotation=15, ha="right")
     c.set_ylabel("heat of the active synapses per interval")
     c.set_title("(c) every seed and interval: lapping does not cool the walk", fontsize="medium")
     c.legend(fontsize="small")
     for x, parts in zip(positions, arms.values()):
         d.scatter(np.full(len(parts), x) + np.linspace(-0.2, 0.2, len(parts)), parts.clipped_fraction, s=8,
                   c=np.where(parts.time_on_lane_s >= LEVEL, "C0", "C3"), alpha=0.6)  # fmt: skip
-    d.set_xticks(positions, list(arms), fontsize="small")
-    d.set_ylabel("share of theta updates with |c_g g| clipped")
+    d.set_xticks(positions, list(arms), fontsize="small", rotation=15, ha="right")
+    d.set_ylabel("clipped share of active updates")
     d.set_title("(d) the gradient term sits at its clip (blue: lapping)", fontsize="medium")
     fig.savefig(path, dpi=110)
 
@@ -174,13 +185,19 @@ def main(argv: list[str] | None = None) -> None:
             records.append(arm_row(name, parts[parts.anneal == anneal], seeds[seeds.anneal == anneal]))
             per_seed.append(seeds[seeds.anneal == anneal].assign(arm=name))
     args.out.mkdir(parents=True, exist_ok=True)
+    write_table(trace_parts, args.out / TRACE[0], compact=True)
+    write_table(trace_metrics, args.out / TRACE[1], compact=True)
+    write_text(args.out / TRACE[2], yaml.safe_dump(config, sort_keys=False))
     figure(trace_parts, trace_metrics, config, arms, args.out / "collapse.png")
     seeds = pd.concat(per_seed, ignore_index=True)[["arm", "seed", "first_s", "lost_s", "falls", "last_hour", "kept"]]
     text = ["# Why lane following loses its laps", "",
             f"Traced run: seed {config['seed']}, heat per {trace_parts.t1.iloc[0] - trace_parts.t0.iloc[0]:g} s "
             f"(median of its intervals): active synapses {np.nanmedian(trace_parts.active):.3g} while lapping "
             f"{np.nanmedian(trace_parts.active[trace_parts.time_on_lane_s >= LEVEL]):.3g}, retracted "
-            f"{np.nanmedian(trace_parts.retracted):.3g}.", "", "## Per arm", "", markdown(records),
+            f"{np.nanmedian(trace_parts.retracted):.3g}.", "", "## Per arm", "",
+            "Heat over each arm's snapshot interval (its median in the table): a persistent drift grows with the "
+            "interval and the bounds cap it, so arms compare at equal intervals; the tuning arms ran on seeds "
+            "100-103, the committed arms on 0-11.", "", markdown(records),
             "## Per seed", "", markdown(seeds.round(3).to_dict("records"))]  # fmt: skip
     write_text(args.out / "summary.md", "\n".join(text))
 
