@@ -2,7 +2,7 @@
 command-line layer is spore_kit.cli), found by walking it, conf/ under a project name, so
 nothing named plainly `conf` lands in site-packages, and the command-line layer's old name
 `spore_kit_cli` (compat/, deprecated); every YAML under conf/ comes along as the config groups' data, and the
-standalone device's code templates (spore_kit/runtime/templates) as the runtime's. The
+generated code's templates (spore_kit/runtime/templates, support_code) as the runtime's. The
 environment's per-step kernels (`*.pyx`) compile here, at install, not at a run's start."""
 import os
 from pathlib import Path
@@ -16,7 +16,7 @@ kernels = [Extension(str(p.with_suffix("")).replace("/", "."), [str(p)], extra_c
 setup(
     packages=find_packages(include=["spore_kit", "spore_kit.*"]) + ["spore_kit_conf", "spore_kit_cli"],
     package_dir={"spore_kit_conf": "conf", "spore_kit_cli": "compat/spore_kit_cli"},
-    package_data={"spore_kit_conf": ["**/*.yaml"], "spore_kit.runtime": ["templates/*.cpp"]},
+    package_data={"spore_kit_conf": ["**/*.yaml"], "spore_kit.runtime": ["templates/*.cpp", "support_code/*"]},
     exclude_package_data={"": ["*.c"]},  # cythonize's intermediate C; the kernels install compiled
     # Cython's support code (memoryviews, ...) compiles once, in a module the kernels share,
     # instead of once per kernel: half the build; the kernels compile in parallel

@@ -55,12 +55,12 @@ def _wheel_files(tmp_path: Path, root: Path) -> set[str]:
 
 def test_the_wheel_holds_every_module_and_config_of_the_tree(tmp_path):
     """setup.py finds the packages: a new module, kernel (.pyx, installed compiled), code
-    template (.cpp) or YAML installs with no list to edit."""
+    template (.cpp, .cython) or YAML installs with no list to edit."""
     root = Path(__file__).resolve().parents[1]
     installed = _wheel_files(tmp_path, root)
     renamed = {"spore_kit": "spore_kit", "conf": "spore_kit_conf", "compat/spore_kit_cli": "spore_kit_cli"}
     tree = {f"{renamed[top]}/{path.relative_to(root / top).as_posix()}"
-            for top in renamed for path in (root / top).rglob("*") if path.suffix in (".py", ".yaml", ".cpp") and "__pycache__" not in path.parts}  # fmt: skip
+            for top in renamed for path in (root / top).rglob("*") if path.suffix in (".py", ".yaml", ".cpp", ".cython") and "__pycache__" not in path.parts}  # fmt: skip
     kernels = {path.relative_to(root).with_suffix(sysconfig.get_config_var("EXT_SUFFIX")).as_posix()
                for path in (*(root / "spore_kit").rglob("*.pyx"), root / "spore_kit" / "_cython_shared")}  # fmt: skip
     assert len(kernels) > 1 and installed == tree | kernels  # and Cython's support code, which they share

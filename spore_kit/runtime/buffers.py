@@ -17,64 +17,11 @@ import tempfile
 import numpy as np
 from brian2 import Function, implementation
 
+from spore_kit.runtime.templating import render
+
 __all__ = ["SharedArrays", "ring_buffer_function"]
 
 _KINDS = {np.dtype(np.int32): ("int", "int32_t", "integer"), np.dtype(np.float64): ("double", "double", "float")}
-
-_CY_READ = """
-cdef {ctype} {name}(int i, long k, int n):
-    global _namespace{key}, _namespace_num{key}
-    cdef long slots = _namespace_num{key} // n
-    return _namespace{key}[(k % slots) * n + i]
-"""
-
-_CY_WRITE = """
-cdef int {name}(int i, long k, int n, {ctype} value):
-    global _namespace{key}, _namespace_num{key}
-    cdef long slots = _namespace_num{key} // n
-    _namespace{key}[(k % slots) * n + i] = value
-    return 0
-"""
-
-_CPP_MAP = """
-#include <cstdint>
-#include <cstdlib>
-#include <cstdio>
-#include <fcntl.h>
-#include <sys/mman.h>
-#include <sys/stat.h>
-#include <unistd.h>
-static {cpptype}* _sk_ptr_{name} = 0;
-static long _sk_len_{name} = 0;
-static inline {cpptype}* _sk_map_{name}() {{
-    if (!_sk_ptr_{name}) {{
-        const char* path = getenv("{env}");
-        int fd = path ? open(path, O_RDWR) : -1;
-        struct stat st;
-        if (fd < 0 || fstat(fd, &st) != 0) {{ fprintf(stderr, "spore-kit: cannot open buffer {env}\\n"); exit(3); }}
-        _sk_len_{name} = st.st_size / sizeof({cpptype});
-        _sk_ptr_{name} = ({cpptype}*) mmap(0, st.st_size, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
-        close(fd);
-    }}
-    return _sk_ptr_{name};
-}}
-"""
-
-_CPP_READ = _CPP_MAP + """
-static inline {cpptype} {name}(int i, int64_t k, int n) {{
-    {cpptype}* b = _sk_map_{name}();
-    return b[(k % (_sk_len_{name} / n)) * n + i];
-}}
-"""
-
-_CPP_WRITE = _CPP_MAP + """
-static inline int {name}(int i, int64_t k, int n, {cpptype} value) {{
-    {cpptype}* b = _sk_map_{name}();
-    b[(k % (_sk_len_{name} / n)) * n + i] = value;
-    return 0;
-}}
-"""
-
 
 def _function(name: str, buffer: np.ndarray, write: bool, env: str | None) -> Function:
     if buffer.ndim != 2 or not buffer.flags.c_contiguous:
@@ -101,10 +48,10 @@ def _function(name: str, buffer: np.ndarray, write: bool, env: str | None) -> Fu
         return_type="integer" if write else brian_type,
         stateless=False,
     )
-    cy = (_CY_WRITE if write else _CY_READ).format(ctype=ctype, name=name, key=key)
+    cy = render("shared_write.cython" if write else "shared_read.cython", ctype=ctype, name=name, key=key)
     func = implementation("cython", cy, namespace={key: flat}, name=name)(func)
     if env is not None:
-        cpp = (_CPP_WRITE if write else _CPP_READ).format(cpptype=cpptype, name=name, env=env)
+        cpp = render("shared_write.cpp" if write else "shared_read.cpp", cpptype=cpptype, name=name, env=env)
         func = implementation("cpp", cpp, name=name)(func)
     return func
 

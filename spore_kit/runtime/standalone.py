@@ -27,27 +27,13 @@ from brian2 import Function, NeuronGroup, implementation, ms
 from spore_kit.errors import BackendError
 from spore_kit.runtime import run_values
 from spore_kit.runtime.library_state import LibraryState
+from spore_kit.runtime.templating import render
 
 __all__ = ["controller", "run_library", "LINK_ARGS", "COMPILE_ARGS"]
 
 COMPILE_ARGS = ["-fPIC"]
 LINK_ARGS = ["-shared", "-Wl,-Bsymbolic"]  # bind the library's own symbols to itself
 
-_CPP = r"""
-#include <cstdint>
-#include <cstdlib>
-typedef int (*_sk_callback_t)(int64_t);
-static _sk_callback_t _sk_callback = 0;
-static inline int sk_exchange(int64_t k) {
-    if (!_sk_callback) {
-        const char* address = getenv("SK_EXCHANGE_CALLBACK");
-        _sk_callback = address ? (_sk_callback_t) strtoull(address, 0, 10) : 0;
-    }
-    if (!_sk_callback || _sk_callback(k) != 0)
-        Network::_globally_stopped = true;
-    return 0;
-}
-"""
 
 _CALLBACK = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_int64)
 _loads = itertools.count()
@@ -56,7 +42,7 @@ _loads = itertools.count()
 def controller(control_dt_ms: float, order: int) -> NeuronGroup:
     """A group whose only job is to call `sk_exchange` (the Python control step) every interval."""
     func = Function(lambda k: 0, arg_units=[1], arg_types=["integer"], return_unit=1, return_type="integer", stateless=False)
-    func = implementation("cpp", _CPP, name="sk_exchange")(func)
+    func = implementation("cpp", render("sk_exchange.cpp"), name="sk_exchange")(func)
     group = NeuronGroup(1, "", namespace={"sk_exchange": func}, name="sk_controller")
     group.run_regularly("_done = sk_exchange(t_in_timesteps)", dt=control_dt_ms * ms, when="start", order=order)
     return group
