@@ -18,7 +18,7 @@ import numpy as np
 
 from spore_kit.errors import Violation, choice_error
 from spore_kit.registry import name_of
-from spore_kit.runtime.backend import DEVICES
+from spore_kit.runtime.devices import DEVICES
 from spore_kit.schema import Schema, is_multiple, nonnegative, positive
 
 if TYPE_CHECKING:

@@ -24,7 +24,7 @@ import pyarrow.parquet as pq
 import yaml
 
 from spore_kit.errors import ResultsError
-from spore_kit.rules.weight_map import weights
+from spore_kit.rules.theta_to_w import weights
 from spore_kit.runtime.tables import at_times
 
 __all__ = ["SNAPSHOTS", "JOBS", "read_parquet", "read_yaml", "conditions", "condition_label", "load_sweep", "load_synapses", "snapshot_times",

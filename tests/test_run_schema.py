@@ -23,3 +23,16 @@ def test_the_roles_split_the_keys_as_checkpoints_sweeps_and_figures_need():
     assert set(HOW_NOT_WHAT) == {"resume", "progress"}  # a resumed job is the same job
     assert keys_that("record") == ("snapshot_every",)
     assert "seed" in keys_that("dynamics") and "device" in keys_that("dynamics")
+
+
+def test_reading_results_needs_no_brian2():
+    """The results side (tables, statistics, figures, the reproduction) imports neither Brian2
+    nor a plugin's simulator: a fresh interpreter imports it and Brian2 stays unloaded."""
+    import subprocess
+    import sys
+
+    code = ("import sys, spore_kit.sweeps, spore_kit.plots, spore_kit.learning_speed, spore_kit.reproduction, "
+            "spore_kit.walk; print('brian2' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert out.stdout.strip().splitlines()[-1] == "False"

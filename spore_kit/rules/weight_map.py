@@ -14,15 +14,10 @@ from __future__ import annotations
 import numpy as np
 from brian2 import Function, implementation
 
+from spore_kit.rules.theta_to_w import weights
 from spore_kit.runtime.templating import render
 
 __all__ = ["sk_weight", "sk_kept", "weights"]
-
-def weights(theta, w0: float, theta0: float) -> np.ndarray:
-    """Eq. 8 on arrays (float64), as the tables' readers derive w from a stored theta."""
-    theta = np.asarray(theta, dtype=np.float64)
-    with np.errstate(over="ignore"):
-        return np.where(theta >= 0, w0 * np.exp(theta - theta0), 0.0)
 
 
 def _kept(w, w_old, upd) -> np.ndarray:

@@ -24,12 +24,11 @@ from brian2.devices.device import RuntimeDevice
 from spore_kit.runtime import precompiled, run_values, scheduler, standalone
 from spore_kit.runtime.cache import built, locked_slot
 from spore_kit.errors import BackendError
+from spore_kit.runtime.devices import DEVICES
 
 __all__ = ["configure", "require_runtime_device", "use_device", "code_key", "standalone_dir", "build_standalone"]
 
 logger = logging.getLogger(__name__)
-
-DEVICES = ("runtime", "standalone")
 
 
 def _compiler() -> str | None:
