@@ -20,6 +20,7 @@ writes `summary.md` (the tables) and `collapse.png` into --out.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import math
 from pathlib import Path
 
@@ -29,6 +30,7 @@ import yaml
 from matplotlib.figure import Figure
 
 from spore_kit import learning_speed
+from spore_kit.rules.spore import SporeRule
 from spore_kit.sweeps import job_config, job_means, load_sweep, read_snapshots
 from spore_kit.runtime.tables import write_table, write_text
 from spore_kit.walk import heat, steps_between
@@ -36,23 +38,19 @@ from spore_kit.walk import heat, steps_between
 LEVEL, EPISODES = 60.0, "resets"  # lane following's criterion: 60 s per episode (TaskConfig.criterion)
 
 
-def beta_at(synapse: dict, t_s: float) -> float:
-    """The annealed learning rate in force at t (SporeRule.beta_at, from a composed config)."""
-    if not synapse["anneal"]:
-        return synapse["beta"]
-    steps = math.floor(t_s / synapse["anneal_interval"] + 1e-9)
-    return synapse["beta"] * math.exp(-synapse["anneal_lambda"] * synapse["anneal_interval"] * steps)
+def rule_of(synapse: dict) -> SporeRule:
+    """The SPORE rule of a composed config's synapse group (its schema's fields)."""
+    return SporeRule(**{f.name: synapse[f.name] for f in dataclasses.fields(SporeRule) if f.name in synapse})
 
 
 def intervals(snapshots: pd.DataFrame, metrics: pd.DataFrame, synapse: dict) -> pd.DataFrame:
     """Per interval between consecutive snapshots of one job: its heat (`walk.heat`, beta the
     mean over the interval's updates), time on lane per episode and clipped share over it."""
-    times = sorted(snapshots.t_s.unique())
+    times, rule = sorted(snapshots.t_s.unique()), rule_of(synapse)
     rows = []
     for t0, t1 in zip(times[:-1], times[1:]):
-        beta = float(np.mean([beta_at(synapse, t) for t in np.arange(t0, t1, synapse["T_u"] * 1e-3)]))
-        h = heat(steps_between(snapshots, t0, t1), t1 - t0, beta, synapse["T"], synapse["theta_min"],
-                 synapse["theta_max"])  # fmt: skip
+        beta = float(np.mean(rule.beta_at(np.arange(t0, t1, rule.T_u * 1e-3))))
+        h = heat(steps_between(snapshots, t0, t1), t1 - t0, beta, rule.T, rule.theta_min, rule.theta_max)
         inside = metrics.assign(job=0)
         window = (t0, max(t1, float(inside.t_s[inside.t_s >= t1 - 1e-9].min())))  # at least the bin ending after t1
         lane = job_means(inside, "time_on_lane_s", EPISODES, window)
