@@ -23,7 +23,7 @@ from pathlib import Path
 import pandas as pd
 
 from spore_kit import registry
-from spore_kit.sweeps import job_config, job_means, load_sweep
+from spore_kit.results import job_config, job_means, load_sweep
 from spore_kit.runtime.tables import write_text
 
 HOUR = 3600.0

@@ -31,7 +31,7 @@ from matplotlib.figure import Figure
 
 from spore_kit import learning_speed
 from spore_kit.rules.spore import SporeRule
-from spore_kit.sweeps import job_config, job_means, load_sweep, read_snapshots
+from spore_kit.results import job_config, job_means, load_sweep, read_snapshots
 from spore_kit.runtime.tables import write_table, write_text
 from spore_kit.walk import heat, steps_between
 

@@ -1,7 +1,7 @@
 """The run of an agent policy (`policy=ppo`): a learner in the network's place, on the same
 task and sensor, writing the same `metrics.parquet` (the task's rows: reward, counts, events
-and the task's bin metrics; no network, so none of the network's), `summary.png` and
-`timing.json` into the output directory, a bin at a time (a killed run keeps its bins)."""
+and the task's bin metrics; no network, so none of the network's) and `timing.json` into the
+output directory, a bin at a time (a killed run keeps its bins)."""
 
 from __future__ import annotations
 
@@ -17,7 +17,6 @@ from tqdm import tqdm
 from spore_kit.errors import NumericalError
 from spore_kit.gym_envs import TaskEnv
 from spore_kit.metrics import BinnedMetrics
-from spore_kit.plots import summary_figure
 from spore_kit.runtime.dir_lock import hold
 from spore_kit.runtime.tables import clear_interrupted_writes, write_table, write_text
 
@@ -58,8 +57,6 @@ def run_agent(run, *, task, sensor, decoder, policy, out_dir: str | Path) -> dic
         t0 = time.perf_counter()
         policy.train(env, steps, run.seed, on_step)
         wall = time.perf_counter() - t0
-    table = metrics.table()
-    paths["summary"] = summary_figure(table, None, out / "summary.png", task.performance, run.metrics_bin, run.control_dt)
     timing = {"wall_s": wall, "simulated_s": run.duration, "rtf": run.duration / wall}
     write_text(out / "timing.json", json.dumps(timing, indent=2))
     logger.info("simulated %.1f s at %.1fx real time", run.duration, timing["rtf"])

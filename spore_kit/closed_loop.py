@@ -19,7 +19,6 @@ import logging
 import math
 import os
 import time
-from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
@@ -36,14 +35,7 @@ from spore_kit.reward import RewardFilter
 
 logger = logging.getLogger(__name__)
 
-__all__ = ["ClosedLoop", "LoopResult"]
-
-
-@dataclass
-class LoopResult:
-    metrics: pd.DataFrame
-    synapses: pd.DataFrame
-    timing: dict[str, float]
+__all__ = ["ClosedLoop"]
 
 
 class ClosedLoop:
@@ -96,9 +88,6 @@ class ClosedLoop:
 
     def _snapshot(self, t_s: float, live: bool = False) -> None:
         self.snapshots.append(pd.DataFrame({"t_s": t_s, **self.network.state(live)}))
-
-    def synapse_table(self) -> pd.DataFrame:
-        return pd.concat(self.snapshots, ignore_index=True)
 
     @property
     def time_s(self) -> float:
@@ -157,7 +146,7 @@ class ClosedLoop:
         self._close_bin(t_s, live=True)
 
     def run(self, duration_s: float, progress: bool = True, device: str = "runtime", checkpoint=None,
-            checkpoint_every_s: float | None = None, resume_from: dict | None = None) -> LoopResult:  # fmt: skip
+            checkpoint_every_s: float | None = None, resume_from: dict | None = None) -> dict[str, float]:  # fmt: skip
         """Simulate up to `duration_s` (a multiple of the control interval) in one `run()`.
 
         device: "runtime" or "standalone" (then Brian2's cpp_standalone device must be active).
@@ -167,6 +156,8 @@ class ClosedLoop:
             memory in the control callback (`library_state`).
         resume_from: a loaded checkpoint (`Checkpoint.load`) to continue from (restored before the runtime device's
             first chunk, or in the standalone library's first callback).
+
+        Returns the timing (build_s, run_s, rtf); the tables were saved at every bin end (`save`).
         """
         t0 = time.perf_counter()
         defaultclock.dt = self.dt_s * second
@@ -245,8 +236,4 @@ class ClosedLoop:
         if bar is not None:
             bar.close()
         self._finish()
-        return LoopResult(
-            self.metrics.table(),
-            self.synapse_table(),
-            {"build_s": build_s, "run_s": run_s, "rtf": (duration_s - start_s) / run_s if run_s > 0 else math.inf},
-        )
+        return {"build_s": build_s, "run_s": run_s, "rtf": (duration_s - start_s) / run_s if run_s > 0 else math.inf}

@@ -4,7 +4,9 @@
 `run_experiment` takes it with the built config groups and writes, into an output directory,
 `metrics.parquet` (t_s, metric, value), `synapses.parquet` (t_s, pre, post, k, theta, w; a
 directory of part files, one per bin, that `pd.read_parquet` reads as one table),
-`summary.png`, `timing.json` and, with `video`, `run.mp4`. Usable from Python without Hydra; the CLI only composes.
+`timing.json` and, with `video`, `run.mp4` (`spore_kit.results` names the files). Usable from
+Python without Hydra; the CLI only composes, and draws `summary.png` from the tables
+(`plots.summary_of`).
 """
 
 from __future__ import annotations
@@ -28,7 +30,6 @@ from spore_kit.runtime.dir_lock import hold
 from spore_kit.closed_loop import ClosedLoop
 from spore_kit.errors import ConfigError, NumericalError, Violation
 from spore_kit.network import FeedforwardNetwork, PlasticNetwork
-from spore_kit.plots import summary_figure
 from spore_kit.policies.base import Policy, PolicyContext
 from spore_kit.policies.learn import Learn
 from spore_kit.rules.base import Rule
@@ -71,7 +72,7 @@ def run_experiment(
     run: Run, *, task, sensor, encoder, decoder, network: FeedforwardNetwork, synapse: Rule,
     policy: Policy = Learn(), out_dir: str | Path,
 ) -> dict[str, Path]:
-    """Simulate one closed-loop run and write its tables and figure into `out_dir`.
+    """Simulate one closed-loop run and write its tables into `out_dir`.
 
     `policy` sets the initial theta and whether the synapses learn (a frozen policy runs the
     rule with beta = 0); an agent policy trains in the network's place (`agent_run`).
@@ -145,14 +146,12 @@ def run_experiment(
             save=save, recorders=recorders,
         )  # fmt: skip
         try:
-            result = loop.run(run.duration, progress=run.progress, device=run.device, checkpoint=checkpoint,
+            timing = loop.run(run.duration, progress=run.progress, device=run.device, checkpoint=checkpoint,
                               checkpoint_every_s=run.checkpoint_every, resume_from=resume_from)  # fmt: skip
         except NumericalError as err:
             if checkpoint is not None and checkpoint.exists():
                 raise NumericalError(f"{err}; the last checkpoint before it is kept: {checkpoint.path}") from err
             raise
-    paths["summary"] = summary_figure(result.metrics, result.synapses, out / "summary.png", task.performance,
-                                      run.metrics_bin, run.control_dt)  # fmt: skip
-    write_text(out / "timing.json", json.dumps(result.timing, indent=2))
-    logger.info("simulated %.1f s at %.1fx real time", run.duration, result.timing["rtf"])
+    write_text(out / "timing.json", json.dumps(timing, indent=2))
+    logger.info("simulated %.1f s at %.1fx real time", run.duration, timing["rtf"])
     return paths

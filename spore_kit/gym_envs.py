@@ -23,9 +23,7 @@ import numpy as np
 
 from spore_kit.sensors.base import Events
 
-__all__ = ["ACTIONS", "TaskEnv", "event_image"]
-
-ACTIONS = ("velocity_xy", "steering_deg")  # the task actions with a gymnasium space here
+__all__ = ["TaskEnv", "event_image"]
 
 
 def event_image(events: Events, shape: tuple[int, int]) -> np.ndarray:
@@ -53,13 +51,10 @@ class TaskEnv(gymnasium.Env):
         self.sensor = self.sensor_cfg.build()
         shape = self.task.frame_shape
         self.observation_space = gymnasium.spaces.Box(0, 255, (2, *shape), np.uint8)
-        if self.cfg.action not in ACTIONS:
-            raise ValueError(f"a task of {self.cfg.action} actions has no gymnasium space here (only {', '.join(ACTIONS)})")
-        if self.cfg.action == "velocity_xy":
-            self.scale, dims = self.cfg.max_speed_mps or 6.0, 2
-        else:
-            self.scale, dims = max(abs(c) for c in decoder.commands_deg), 1
-        self.action_space = gymnasium.spaces.Box(-1.0, 1.0, (dims,), np.float32)
+        if not self.cfg.agent_dims:  # the task declares its agent action (TaskConfig.agent_dims)
+            raise ValueError(f"a task of {self.cfg.action} actions declares no agent action (agent_dims = 0)")
+        self.scale = self.cfg.agent_scale(decoder)
+        self.action_space = gymnasium.spaces.Box(-1.0, 1.0, (self.cfg.agent_dims,), np.float32)
         self.frame = np.zeros(shape, np.float32)
         self.n = 0
 

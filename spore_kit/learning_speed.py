@@ -18,7 +18,7 @@ from collections.abc import Callable
 import numpy as np
 import pandas as pd
 
-from spore_kit.sweeps import full_bins, job_means
+from spore_kit.results import full_bins, job_means
 
 __all__ = ["KEEP_S", "time_to_criterion", "keeps", "lost_at", "falls", "below_initial", "bootstrap_interval",
            "SeedSpeed", "per_seed", "of_task", "summary", "criterion_text", "markdown"]

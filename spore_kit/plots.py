@@ -14,9 +14,11 @@ from matplotlib.figure import Figure
 
 from spore_kit.decoders.circular import directions
 from spore_kit.run import keys_that
-from spore_kit.sweeps import condition_label, conditions, full_bins, job_config, load_sweep, load_synapses, snapshot_times
+from spore_kit.results import (METRICS, SYNAPSES, condition_label, conditions, full_bins, job_config, load_sweep,
+                               load_synapses, read_parquet, snapshot_times, spread_times)
+from spore_kit.runtime.tables import at_times
 
-__all__ = ["summary_figure", "by_condition", "spread_times", "learning_curves", "seed_curves", "reference_band",
+__all__ = ["summary_of", "summary_figure", "by_condition", "learning_curves", "seed_curves", "reference_band",
            "weight_histograms",
            "against_value", "policy_vectors", "policy_field", "policy_colorbar", "binned_curve", "trial_figure", "trial_of"]
 
@@ -32,15 +34,9 @@ def by_condition(table: pd.DataFrame, by: list[str] | None = None):
         yield condition_label(by, values), rows
 
 
-def spread_times(times, most: int = 4) -> list[float]:
-    """Up to `most` of the sorted distinct `times`, evenly spread from the first to the last."""
-    times = np.sort(np.unique(times))
-    return list(times[np.unique(np.linspace(0, len(times) - 1, min(most, len(times))).round().astype(int))])
-
-
 def learning_curves(ax, sweep: pd.DataFrame, metric: str, by: list[str] | None = None) -> None:
     """`metric` per bin vs time, mean +- s.e.m. over seeds (one line per condition), full bins
-    only (`sweeps.full_bins`: a run's shorter last bin would read as a drop)."""
+    only (`results.full_bins`: a run's shorter last bin would read as a drop)."""
     for i, (label, rows) in enumerate(by_condition(full_bins(sweep[sweep.metric == metric]), by)):
         per_seed = rows.pivot_table(index="t_s", columns="job", values="value")
         mean = per_seed.mean(axis=1)
@@ -84,9 +80,9 @@ def reference_band(ax, mean: float, sem: float, label: str, shade: str = "0.4") 
 
 
 def against_value(ax, table: pd.DataFrame, key: str, half: float | None = None) -> None:
-    """Performance against a swept value (a `sweeps.performance_table` of one task, one row per
+    """Performance against a swept value (a `results.performance_table` of one task, one row per
     value of `key`): mean +- s.e.m. over seeds, the half of its first value dashed and the value
-    that reaches it (`sweeps.half_level`) marked; a symmetric log axis where the values span
+    that reaches it (`results.half_level`) marked; a symmetric log axis where the values span
     decades from 0."""
     rows = table.sort_values(key)
     x = rows[key].astype(float)
@@ -260,6 +256,19 @@ def summary_figure(metrics: pd.DataFrame, synapses: pd.DataFrame | None, path: s
     fig.subplots_adjust(left=0.8 / width, right=1 - 0.8 / width, bottom=0.55 / height, top=1 - 0.4 / height, wspace=0.5)
     fig.savefig(path, dpi=100)
     return Path(path)
+
+
+def summary_of(job_dir: str | Path, performance: str, bin_s: float, control_dt_ms: float) -> Path:
+    """`summary_figure` of a run's directory, drawn from the tables the run wrote (its metrics and
+    its first and last synapse snapshots, none for an agent policy's run) as `summary.png` there."""
+    job_dir = Path(job_dir)
+    synapses = None
+    if (job_dir / SYNAPSES).exists():
+        times = read_parquet(job_dir / SYNAPSES, columns=["t_s"]).t_s
+        if len(times):
+            synapses = read_parquet(job_dir / SYNAPSES, filters=at_times(sorted({times.min(), times.max()})))
+    return summary_figure(read_parquet(job_dir / METRICS), synapses, job_dir / "summary.png", performance, bin_s,
+                          control_dt_ms)
 
 
 def _weight_panel(ax_w, synapses: pd.DataFrame) -> None:

@@ -24,7 +24,7 @@ from pathlib import Path
 import pandas as pd
 
 from spore_kit import learning_speed, registry
-from spore_kit.sweeps import SNAPSHOTS, job_means, load_sweep, mean_sem, read_snapshots, signed_rank_p
+from spore_kit.results import SNAPSHOTS, job_means, load_sweep, mean_sem, read_snapshots, signed_rank_p
 from spore_kit.runtime.tables import at_times
 
 __all__ = ["PaperNumber", "KAISER2019", "Speed", "SPEEDS", "KEEPS", "KEEP_SHARE", "ARMS", "HEADLINE", "sweeps_in",
@@ -147,7 +147,7 @@ WEAK = 0.07  # the paper's weak-synapse threshold, as `metrics.BinnedMetrics`
 
 def measure(sweep: pd.DataFrame, number: PaperNumber, directory: Path | None = None) -> pd.Series:
     """Per job of `number`'s task and condition: the mean of its metric over the window
-    (`sweeps.job_means`: full bins, or per episode for a per-episode metric; the weak-synapse
+    (`results.job_means`: full bins, or per episode for a per-episode metric; the weak-synapse
     counts from the sweep's `snapshots.parquet` in `directory`)."""
     rows = _condition_rows(sweep, number.task, number.condition)
     rows = rows[rows.metric == number.metric]

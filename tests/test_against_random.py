@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 
 from spore_kit.errors import ResultsError
-from spore_kit.sweeps import against_reference, signed_rank_p, versus_sweep
+from spore_kit.results import against_reference, signed_rank_p, versus_sweep
 
 
 def _sweep(levels: dict[tuple[str, int], list[float]]) -> pd.DataFrame:

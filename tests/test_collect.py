@@ -14,7 +14,8 @@ import yaml
 from spore_kit.compose import compose
 from spore_kit.errors import ConfigError
 from spore_kit.experiment import run_experiment
-from spore_kit.cli.collect import _conditions, _swept, main as collect_main
+from spore_kit.cli.collect import main as collect_main
+from spore_kit.results.collect import joined_conditions, swept
 
 
 def _multirun(tmp_path, *overrides: str):
@@ -64,15 +65,15 @@ def test_swept_values_are_typed_as_hydra_reads_them(tmp_path):
     (job / ".hydra" / "overrides.yaml").write_text(yaml.safe_dump(["synapse=rstdp", "synapse.lr=1e-05", "seed=2",
                                                                  "synapse.anneal=true", "+synapse.b=1"]))  # fmt: skip
     (job / ".hydra" / "hydra.yaml").write_text(yaml.safe_dump({"hydra": {"runtime": {"choices": {"task": "reaching"}}}}))
-    assert _swept(job) == {"synapse": "rstdp", "synapse.lr": 1e-05, "seed": 2, "synapse.anneal": True, "synapse.b": 1,
+    assert swept(job) == {"synapse": "rstdp", "synapse.lr": 1e-05, "seed": 2, "synapse.anneal": True, "synapse.b": 1,
                            "task": "reaching"}  # fmt: skip
-    assert type(_swept(job)["synapse.lr"]) is float
+    assert type(swept(job)["synapse.lr"]) is float
 
 
 def test_joined_sweeps_fill_the_run_keys_one_sweep_left_alone():
     """Sweep A set device and duration on its command line; sweep B (a preset) composed the same
     values: filled in, they split no condition; progress goes; the swept cp and B's policy stay."""
-    from spore_kit.sweeps import conditions
+    from spore_kit.results import conditions
 
     table = pd.DataFrame({"job": [0, 1, 2], "t_s": 1.0, "metric": "reaches", "value": [1.0, 2.0, 3.0],
                           "task": "reaching", "device": ["standalone", "standalone", None],
@@ -81,7 +82,7 @@ def test_joined_sweeps_fill_the_run_keys_one_sweep_left_alone():
                           "policy": [None, None, "ppo"]})  # fmt: skip
     config = {"device": "standalone", "duration": 18000.0, "progress": True, "snapshot_every": 250.0,
               "synapse": {"cp": 1.0}}  # fmt: skip
-    joined = _conditions(table, {0: {"config": config}, 1: {"config": config}, 2: {"config": config}})
+    joined = joined_conditions(table, {0: {"config": config}, 1: {"config": config}, 2: {"config": config}})
     assert "progress" not in joined and joined["device"].tolist() == ["standalone"] * 3
     assert joined["snapshot_every"].tolist() == [3600.0, 3600.0, 250.0]  # B's composed value, which differs
     assert joined["synapse.cp"].isna().tolist() == [False, False, True]  # a group key is not filled in

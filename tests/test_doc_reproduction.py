@@ -7,8 +7,8 @@ import pytest
 from doc_blocks import ROOT, run_page
 
 from spore_kit.reproduction import HEADLINE, compare
-from spore_kit.sweeps import load_sweep
-from spore_kit.cli.collect import _expected_jobs
+from spore_kit.results import load_sweep
+from spore_kit.results.collect import expected_jobs
 
 
 @pytest.mark.slow
@@ -23,7 +23,7 @@ def test_the_quick_reproduction_runs_end_to_end(tmp_path):
     assert set(random.task) == {"reaching", "lane_following"} and set(random.policy) == {"random"}
     assert sorted(reaching["synapse.cp"].unique()) == [0, 0.25, 1] and set(reaching.seed) == {0}
     assert set(lane["synapse.anneal"]) == {True, False} and reaching.t_s.max() == lane.t_s.max() == 20.0
-    assert _expected_jobs(out / "random") == 2 and _expected_jobs(out / HEADLINE / "reaching") == 3  # its preset's sweep
+    assert expected_jobs(out / "random") == 2 and expected_jobs(out / HEADLINE / "reaching") == 3  # its preset's sweep
     for figure in ("headline.png", f"{HEADLINE}/reaching/report/reaching_learning.png",
                    f"{HEADLINE}/reaching/report/reaching_weights.png",
                    f"{HEADLINE}/lane_following/report/lane_following_learning.png",

@@ -17,7 +17,7 @@ from spore_kit.errors import NumericalError
 from spore_kit.experiment import run_experiment
 from spore_kit.sensors.base import Events
 from spore_kit.sensors.dvs import DVS
-from spore_kit.sweeps import job_means
+from spore_kit.results import job_means
 from spore_kit.tasks.lane_following import LaneFollowing, LaneFollowingTask, lane_reward
 from spore_kit.tasks.track import Track, TrackGeometry
 

@@ -13,7 +13,7 @@ import pandas as pd
 import pytest
 
 from spore_kit.errors import ConfigError
-from spore_kit.cli.collect import collect_into
+from spore_kit.results.collect import collect_into
 from spore_kit.cli.report import report
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -59,7 +59,7 @@ def test_ppo_writes_the_task_metrics_the_report_draws_beside_spore(tmp_path):
 
 
 @pytest.mark.parametrize("overrides, message", [
-    (["task=gym"], "policy='ppo': trains on tasks of velocity_xy or steering_deg actions; the task takes discrete"),
+    (["task=gym"], "policy='ppo': trains on tasks of steering_deg or velocity_xy actions; the task takes discrete"),
     (["checkpoint_every=500"], "checkpoint_every=500.0: is not kept by policy=ppo, which trains in one piece"),
     (["policy.hidden=[]"], "policy.hidden=[]: needs one or more layer sizes >= 1"),
     (["policy.gamma=1.5"], "policy.gamma=1.5: must be in (0, 1]"),

@@ -10,6 +10,7 @@ import pytest
 
 from spore_kit.decoders.circular import Circular
 from spore_kit.encoders.pixel_axis import PixelAxisEncoder
+from spore_kit import plots
 from spore_kit.experiment import run_experiment
 from spore_kit.sensors.base import Events
 from spore_kit.sensors.dvs import DVS
@@ -174,7 +175,8 @@ def test_closed_loop_run_writes_tidy_tables(tmp_path, compose_config):
     # theta ~ N(0.8, 0.6) clipped at 0: the clipped mass is Phi(-0.8/0.6) = 0.0912
     assert abs(np.mean(first.theta == 0) - 0.0912) < 4 * np.sqrt(0.0912 * 0.9088 / len(first))
     np.testing.assert_allclose(first.w, np.exp(first.theta - 3.0), rtol=1e-12)  # mapped at t = 0
-    assert paths["summary"].stat().st_size > 10_000
+    figure = plots.summary_of(tmp_path, groups["task"].performance, run.metrics_bin, run.control_dt)  # from the tables
+    assert figure == tmp_path / "summary.png" and figure.stat().st_size > 10_000
 
 
 @pytest.mark.slow

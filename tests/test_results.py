@@ -18,7 +18,7 @@ from nbclient import NotebookClient
 from spore_kit import learning_speed
 from spore_kit.reproduction import (ARMS, HEADLINE, KAISER2019, KEEP_SHARE, KEEPS, arms, compare, markdown, measure,
                                     overview, seed_speeds, speeds)
-from spore_kit.sweeps import full_bins, load_sweep, read_snapshots, signed_rank_p
+from spore_kit.results import full_bins, load_sweep, read_snapshots, signed_rank_p
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "results"

@@ -6,7 +6,7 @@ import dataclasses
 
 from spore_kit.run import ROLES, Run, keys_that
 from spore_kit.cli.help import field_comments
-from spore_kit.cli.jobs import HOW_NOT_WHAT
+from spore_kit.results.markers import HOW_NOT_WHAT
 
 
 def test_every_run_key_declares_a_known_role_and_keeps_its_help():
@@ -31,7 +31,7 @@ def test_reading_results_needs_no_brian2():
     import subprocess
     import sys
 
-    code = ("import sys, spore_kit.sweeps, spore_kit.plots, spore_kit.learning_speed, spore_kit.reproduction, "
+    code = ("import sys, spore_kit.results, spore_kit.plots, spore_kit.learning_speed, spore_kit.reproduction, "
             "spore_kit.walk; print('brian2' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stderr[-2000:]

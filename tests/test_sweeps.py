@@ -16,7 +16,7 @@ import yaml
 import pytest
 from nbclient import NotebookClient
 
-from spore_kit.sweeps import condition_label, read_snapshots
+from spore_kit.results import condition_label, read_snapshots
 from spore_kit.cli.collect import main as collect_main
 from spore_kit.cli.report import main as report_main
 
@@ -148,7 +148,7 @@ def test_a_sweep_of_one_run_is_drawn_as_the_papers_trial_figure(one_run, reachin
     """The paper's Fig. 6: one run's curve with a red line at each collected snapshot time and
     the policy fields (b), (c), ... at those times, all on one strength scale."""
     from spore_kit import plots
-    from spore_kit.sweeps import load_sweep, load_synapses
+    from spore_kit.results import load_sweep, load_synapses
 
     assert report_main([str(one_run)]) == 0
     assert _is_figure(one_run / "report" / "reaching_trial.png")
@@ -172,7 +172,7 @@ def test_a_runs_shorter_last_bin_is_left_out_of_levels_and_curves(compose_config
     """2.5 s in 1 s bins ends with a 0.5 s bin, whose counts are not comparable with a full
     bin's: levels, windows and curves of a per-bin metric take the full bins only."""
     from spore_kit.experiment import run_experiment
-    from spore_kit.sweeps import full_bins, job_means, reference_level
+    from spore_kit.results import full_bins, job_means, reference_level
 
     run, groups = compose_config(["duration=2.5", "metrics_bin=1", "snapshot_every=1", "progress=false", "seed=0"])
     metrics = pd.read_parquet(run_experiment(run, out_dir=tmp_path, **groups)["metrics"])
@@ -194,7 +194,7 @@ def test_the_report_draws_the_reference_level(reaching_sweep):
     from matplotlib.figure import Figure
 
     from spore_kit import plots
-    from spore_kit.sweeps import load_sweep, reference_level
+    from spore_kit.results import load_sweep, reference_level
 
     sweep = load_sweep(reaching_sweep[0])
     mean, sem, n = reference_level(sweep[sweep["synapse.cp"] == 1], "reaching", "reaches")
@@ -269,7 +269,7 @@ def test_a_joined_condition_is_named_by_the_keys_its_sweep_set():
 
 
 def test_half_level_is_where_the_performance_first_falls_to_half():
-    from spore_kit.sweeps import half_level
+    from spore_kit.results import half_level
 
     assert half_level([0, 1, 3, 10], [100, 80, 40, 10]) == pytest.approx(2.5)  # 80 -> 40 crosses 50 at 1 + 2 * 30/40
     assert half_level([3, 0, 1], [40, 100, 80]) == pytest.approx(2.5)  # in any order

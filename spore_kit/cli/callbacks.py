@@ -8,7 +8,7 @@ from typing import Any
 from hydra.experimental.callback import Callback
 from omegaconf import DictConfig
 
-from spore_kit.cli.collect import collect_into
+from spore_kit.results.collect import collect_into
 
 __all__ = ["CollectSweep"]
 

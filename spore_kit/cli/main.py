@@ -30,7 +30,8 @@ from spore_kit.runtime.checkpoint import CheckpointError
 from spore_kit.runtime.dir_lock import DirectoryLocked, hold
 from spore_kit.errors import ConfigError, Violation, WriteError
 from spore_kit.experiment import run_experiment
-from spore_kit.cli import jobs
+from spore_kit.plots import summary_of
+from spore_kit.results import markers
 from spore_kit.compose import build_config, store_schemas
 from spore_kit.cli.help import help_text
 from spore_kit.cli.overrides import check, command_line_overrides
@@ -49,6 +50,7 @@ def _run(cfg: DictConfig, out_dir: str, sweep: bool = False) -> None:
     if sweep:  # parallel jobs' bars would overwrite each other: jobs log their start and end
         run = dataclasses.replace(run, progress=False)
     run_experiment(run, out_dir=out_dir, **groups)
+    summary_of(out_dir, groups["task"].performance, run.metrics_bin, run.control_dt)  # the run's figure, from its tables
 
 
 @hydra.main(version_base="1.3", config_path="pkg://spore_kit_conf", config_name="config")
@@ -65,11 +67,11 @@ def _main(cfg: DictConfig) -> None:
         except WriteError as err:  # not the input's fault: exit 1, what was written stays readable
             print(f"spore-kit: {err}", file=sys.stderr)
             sys.exit(1)
-        jobs.mark_done(out_dir, overrides)
+        markers.mark_done(out_dir, overrides)
         print(f"spore-kit: results in {out_dir}")
         return
     try:
-        done = jobs.finished(out_dir, overrides)
+        done = markers.finished(out_dir, overrides)
     except FileExistsError as err:
         raise ConfigError([Violation("hydra.sweep.dir", hc.sweep.dir, f"{err}: sweep into a new directory")]) from None
     if done:
@@ -81,10 +83,10 @@ def _main(cfg: DictConfig) -> None:
         log.error("job %s refused: %s", hc.job.num, err)
         return
     except Exception as err:  # one job's failure must not stop the sweep; collection reports it
-        jobs.mark_failed(out_dir, err)
+        markers.mark_failed(out_dir, err)
         log.error("job %s failed: %s", hc.job.num, err)
         return
-    jobs.mark_done(out_dir, overrides)
+    markers.mark_done(out_dir, overrides)
     print(f"spore-kit: job {hc.job.num} results in {out_dir}")
 
 

@@ -10,19 +10,19 @@ snapshot times of the weights figure, per condition, with its colour key); a swe
 such run is a trial, drawn as the paper's Fig. 6 in `<task>_trial.png` (its curve, and the
 policy field at each snapshot time collected, up to 8). `performance.csv` and `performance.md`: per task
 and condition, the performance metric averaged over each job's bins (a per-episode metric such
-as time on lane: over its episodes, `sweeps.job_means`), mean +- s.e.m. over jobs (the baseline
+as time on lane: over its episodes, `results.job_means`), mean +- s.e.m. over jobs (the baseline
 table of `policy=random,ideal` sweeps); `learning_speed.md`: per task and condition whose runs are long enough for the criterion, when each
 seed first met the task's criterion and whether its last hour keeps it
 (`spore_kit.learning_speed`); `against_random.md`, for a sweep of `policy` with `random`: each
 condition minus the random policy of the same seed, over the whole run and its last quarter,
-with the one-sided signed-rank p (`sweeps.against_reference`); `--paired KEY=VALUE` writes the same
+with the one-sided signed-rank p (`results.against_reference`); `--paired KEY=VALUE` writes the same
 against that condition into `paired.md` (e.g. `sensor=dvs`: a noisy camera against the ideal one);
 `--versus OTHER` writes each condition minus the same condition and seed of the collected sweep
 OTHER (the same experiment on another version, machine or device) into `versus.md`, with the
-two-sided signed-rank p (`sweeps.versus_sweep`). With `--against KEY`, for a sweep
+two-sided signed-rank p (`results.versus_sweep`). With `--against KEY`, for a sweep
 of one numeric key (a noise level, say): `<task>_against.png` (performance against KEY, with the
 reference band) and `against.md`, the table and the value of KEY at which performance first
-falls to half its value at the smallest KEY (`sweeps.half_level`). Written into DIR/report/.
+falls to half its value at the smallest KEY (`results.half_level`). Written into DIR/report/.
 """
 
 from __future__ import annotations
@@ -38,9 +38,10 @@ from PIL import Image
 
 from spore_kit import learning_speed, plots, registry
 from spore_kit.compose import schema_name
-from spore_kit.sweeps import (against_reference, conditions, half_level, job_choices, job_config, load_sweep, load_synapses,
-                              performance_table, reference_level, snapshot_times, versus_sweep)
-from spore_kit.cli.collect import collect_into
+from spore_kit.results import (against_reference, conditions, half_level, job_choices, job_config, load_sweep,
+                               load_synapses, performance_table, reference_level, snapshot_times, spread_times,
+                               versus_sweep)
+from spore_kit.results.collect import collect_into
 from spore_kit.cli.refuse import refusing
 
 __all__ = ["report", "main"]
@@ -94,7 +95,7 @@ def _task_figures(directory: Path, sweep: pd.DataFrame, task: str, out: Path,
     found = next(((int(j), t) for j in sorted(sweep.job.unique()) if (t := snapshot_times(directory, j))), None)
     if found is None:
         return written
-    first, times = found[0], plots.spread_times(found[1])
+    first, times = found[0], spread_times(found[1])
     groups = list(plots.by_condition(load_synapses(directory, sweep, times), by))
     fig = Figure(figsize=(4.5 * len(groups), 3.8))
     axes = fig.subplots(1, len(groups), squeeze=False)

@@ -30,7 +30,7 @@ from matplotlib.figure import Figure
 from spore_kit import learning_speed, plots
 from spore_kit.reproduction import (ARMS, HEADLINE, KAISER2019, KEEPS, arms, compare, markdown, overview, seed_speeds,
                                     speeds, sweeps_in, task_class)
-from spore_kit.sweeps import load_sweep, reference_level
+from spore_kit.results import load_sweep, reference_level
 from spore_kit.cli.refuse import refusing
 from spore_kit.cli.report import _save, report
 

@@ -16,9 +16,8 @@ from collections.abc import Callable, Iterator
 from typing import ClassVar
 
 from spore_kit.errors import Violation
-from spore_kit.gym_envs import ACTIONS
 from spore_kit.policies.base import Policy
-from spore_kit.registry import register
+from spore_kit.registry import register, registered
 from spore_kit.schema import positive
 
 __all__ = ["Ppo"]
@@ -53,8 +52,9 @@ class Ppo(Policy):
             yield Violation("hidden", list(self.hidden), "needs one or more layer sizes >= 1")
 
     def check_task(self, task) -> Iterator[Violation]:
-        if task.action not in ACTIONS:
-            yield Violation("policy", "ppo", f"trains on tasks of {' or '.join(ACTIONS)} actions; the task takes {task.action}")
+        if not task.agent_dims:  # what tasks declare an agent action (TaskConfig.agent_dims) take
+            kinds = sorted({cls.action for cls in registered()["task"].values() if cls.agent_dims})
+            yield Violation("policy", "ppo", f"trains on tasks of {' or '.join(kinds)} actions; the task takes {task.action}")
         for module in ("stable_baselines3", "torch"):
             if importlib.util.find_spec(module) is None:
                 yield Violation("policy", "ppo", f"needs {module}: pip install 'spore-kit[rl]'")

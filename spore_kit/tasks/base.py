@@ -50,7 +50,7 @@ class TaskConfig(abc.ABC):
     performance: ClassVar[str]  # the metric its learning curves show (a metrics.parquet metric)
     action: ClassVar[str]  # the kind of action `step` takes (decoders.base lists the kinds)
     # metrics that are means over the episodes ended in a bin, each with the count metric of those
-    # episodes: a window's mean weights its bins by that count, each episode once (sweeps.job_means)
+    # episodes: a window's mean weights its bins by that count, each episode once (results.job_means)
     per_episode: ClassVar[dict[str, str]] = {}
     # (level, window_s): the run has learned at the end of the first window of window_s (0: one
     # bin) whose mean `performance` reaches level (spore_kit.learning_speed); None: no criterion
@@ -58,6 +58,11 @@ class TaskConfig(abc.ABC):
     physics_dt: ClassVar[float | None] = None  # s per physics step, which must divide the control interval (a field where a task has one)
     hand_wired: ClassVar[bool] = True  # its task has a hand-wired map (`desired_action`) for policy=ideal
     resumable: ClassVar[bool] = True  # its task's `state` continues it exactly (checkpoints)
+    agent_dims: ClassVar[int] = 0  # dimensions of an agent's action, a gymnasium Box in [-1, 1] (gym_envs); 0: none
+
+    def agent_scale(self, decoder) -> float:
+        """The task's action (its units) of an agent's action 1 (`agent_dims` > 0): the Box times this."""
+        return 1.0
 
     @abc.abstractmethod
     def build(self) -> "Task":

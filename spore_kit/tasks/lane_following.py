@@ -77,6 +77,7 @@ class LaneFollowing(Schema, TaskConfig):
 
     performance: ClassVar[str] = "time_on_lane_s"  # the metric its learning curves show (paper figures)
     action: ClassVar[str] = "steering_deg"  # what step() takes (decoders/base.py)
+    agent_dims: ClassVar[int] = 1  # an agent gives the steering angle in units of `agent_scale`
     criterion: ClassVar[tuple[float, float]] = (60.0, 0.0)  # learned: a bin's mean episode >= 60 s (paper, annealed)
     # bin_metrics' episode means; a bin that ends no episode reports the running one, so a plain
     # mean over bins would count a long episode once per bin it spans, at its length so far
@@ -113,6 +114,10 @@ class LaneFollowing(Schema, TaskConfig):
     @property
     def frame_shape(self) -> tuple[int, int]:
         return (self.height, self.width)
+
+    def agent_scale(self, decoder) -> float:
+        """Degrees of an agent's action 1: the decoder's largest steering command (30 deg)."""
+        return max(abs(c) for c in decoder.commands_deg)
 
     def build(self) -> "LaneFollowingTask":
         return LaneFollowingTask(self)

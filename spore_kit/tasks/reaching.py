@@ -73,6 +73,7 @@ class Reaching(Schema, TaskConfig):
 
     performance: ClassVar[str] = "reaches"  # the metric its learning curves show (paper figures)
     action: ClassVar[str] = "velocity_xy"  # what step() takes (decoders/base.py)
+    agent_dims: ClassVar[int] = 2  # an agent gives (vx, vy) in units of `agent_scale`
     criterion: ClassVar[tuple[float, float]] = (60.0, 3600.0)  # learned: an hour of >= 60 reaches per 250 s (paper, c_p = 0.25)
 
     arena_m: float = 20.0  # m, side of the square arena
@@ -104,6 +105,10 @@ class Reaching(Schema, TaskConfig):
                 "reset_min_distance_m", self.reset_min_distance_m,
                 f"must be in (reach distance, arena_m/2 - ball_radius_m] = ({self.reach_distance_m}, {free}]",
             )  # fmt: skip
+
+    def agent_scale(self, decoder) -> float:
+        """m/s of an agent's action 1: max_speed_mps (6 m/s where it is 0, no limit)."""
+        return self.max_speed_mps or 6.0
 
     @property
     def reach_distance_m(self) -> float:

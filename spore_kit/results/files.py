@@ -1,0 +1,80 @@
+"""The names of a sweep's files and their readers: a job directory's `metrics.parquet`,
+`synapses.parquet` and `.hydra/` records, and a collected sweep's `sweep.parquet`,
+`snapshots.parquet` and `jobs.yaml`. A file that is not readable is refused naming it."""
+
+from __future__ import annotations
+
+import copy
+import functools
+from pathlib import Path
+
+import pandas as pd
+import pyarrow as pa
+import yaml
+
+from spore_kit.errors import ResultsError
+
+__all__ = ["SWEEP", "SNAPSHOTS", "JOBS", "METRICS", "SYNAPSES", "read_parquet", "read_yaml", "job_config",
+           "job_choices", "hydra_choices"]
+
+SWEEP, SNAPSHOTS, JOBS = "sweep.parquet", "snapshots.parquet", "jobs.yaml"  # a collected sweep
+METRICS, SYNAPSES = "metrics.parquet", "synapses.parquet"  # a job directory (what a run writes)
+
+
+def read_parquet(path: str | Path, **kwargs) -> pd.DataFrame:
+    """`pd.read_parquet(path, **kwargs)`, a file that is not a readable table refused naming it.
+
+    Raises:
+        ResultsError: the file is corrupt, truncated or not Parquet.
+    """
+    try:
+        return pd.read_parquet(path, **kwargs)
+    except (pa.ArrowException, OSError, ValueError) as err:
+        if isinstance(err, FileNotFoundError):
+            raise
+        reason = str(err).splitlines()[0] if str(err) else type(err).__name__
+        raise ResultsError(f"{Path(path).resolve()}: not a readable Parquet table ({reason})") from None
+
+
+def read_yaml(path: str | Path):
+    """A YAML file the project wrote (jobs.yaml, Hydra's records), a corrupt one refused naming it.
+
+    Raises:
+        ResultsError: the file is not valid YAML.
+    """
+    try:
+        return yaml.load(Path(path).read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+    except (yaml.YAMLError, UnicodeDecodeError) as err:
+        raise ResultsError(f"{Path(path).resolve()}: not a readable YAML file ({type(err).__name__})") from None
+
+
+@functools.lru_cache(maxsize=16)
+def _jobs_file(path: Path, mtime_ns: int) -> dict:
+    """A `jobs.yaml`, parsed once per version of the file (a sweep's is megabytes of YAML)."""
+    return read_yaml(path)
+
+
+def _collected_job(directory: Path, job: int | str) -> dict | None:
+    """The job's entry of `jobs.yaml` ({config, choices}), or None without that file."""
+    path = (directory / JOBS).resolve()
+    return copy.deepcopy(_jobs_file(path, path.stat().st_mtime_ns)[int(job)]) if path.exists() else None
+
+
+def job_config(directory: str | Path, job: int | str) -> dict:
+    """The composed config a job ran (`jobs.yaml`, or its `.hydra/config.yaml`)."""
+    entry = _collected_job(Path(directory), job)
+    if entry is not None:
+        return entry["config"]
+    return read_yaml(Path(directory) / str(job) / ".hydra" / "config.yaml")
+
+
+def job_choices(directory: str | Path, job: int | str) -> dict[str, str]:
+    """The config group options a job ran with (task, encoder, ...: Hydra's runtime choices)."""
+    entry = _collected_job(Path(directory), job)
+    return entry["choices"] if entry is not None else hydra_choices(Path(directory) / str(job))
+
+
+def hydra_choices(job_dir: str | Path) -> dict[str, str]:
+    """The group options recorded in a job directory's `.hydra/hydra.yaml`."""
+    hydra = read_yaml(Path(job_dir) / ".hydra" / "hydra.yaml")
+    return hydra["hydra"]["runtime"]["choices"]
