@@ -71,7 +71,7 @@ def network_alone(task: str, seconds: float) -> float:
             defaultclock.dt = run.dt * ms
             # 20 Hz per input neuron: closed-loop input rates are 1-60 Hz
             net = PlasticNetwork(n_in, groups["network"], groups["synapse"], run.dt, steps, shared, seconds * 1e3)
-            net.counts[:] = np.random.default_rng(0).poisson(20.0 * run.dt * 1e-3, net.counts.shape)
+            net.counts[:] = np.random.default_rng(0).poisson(20.0 * run.dt_s, net.counts.shape)
             net.set_reward(1.0)
             Network(*net.network.objects).run(seconds * second, namespace={})
             backend.build_standalone(run=False)
@@ -99,9 +99,9 @@ def environment_parts(task: str, seconds: float) -> dict[str, float]:
         camera.reset(env.reset(rng), rng.spawn(1)[0])  # a noisy sensor draws from its own stream
         coder = groups["encoder"].build(env.frame_shape)
         slots = int(round(run.control_dt / run.dt))
-        decoder = groups["decoder"].build(groups["network"].n_motor, run.dt * 1e-3, slots)
+        decoder = groups["decoder"].build(groups["network"].n_motor, run.dt_s, slots)
         counts = np.zeros((slots, coder.n_neurons), np.int32)
-        interval = run.control_dt * 1e-3
+        interval = run.control_s
         n = int(round(seconds / interval))
         spikes = (rng.random((n, slots, groups["network"].n_motor)) < 0.02).astype(np.int32)
         total, events, clock = dict.fromkeys(PARTS, 0.0), 0, time.process_time
@@ -113,7 +113,7 @@ def environment_parts(task: str, seconds: float) -> dict[str, float]:
             t2 = clock()
             ev = camera.events(frame, step * interval, (step + 1) * interval)
             t3 = clock()
-            coder.encode(ev, step * interval, run.dt * 1e-3, counts)
+            coder.encode(ev, step * interval, run.dt_s, counts)
             t4 = clock()
             for key, spent in zip(PARTS, (t1 - t0, t2 - t1, t3 - t2, t4 - t3)):
                 total[key] += spent

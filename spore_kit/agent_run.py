@@ -29,7 +29,7 @@ def run_agent(run, *, task, sensor, decoder, policy, out_dir: str | Path) -> dic
     """Train `policy` (an agent) on the task for `run.duration`, one env step per control interval."""
     out = Path(out_dir).resolve()
     paths = {"metrics": out / "metrics.parquet"}
-    interval_s = run.control_dt * 1e-3
+    interval_s = run.control_s
     steps, bin_every = round(run.duration / interval_s), round(run.metrics_bin / interval_s)
     with contextlib.ExitStack() as stack:
         stack.enter_context(hold(out))

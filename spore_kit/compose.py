@@ -9,6 +9,7 @@ simulation starts.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import typing
 from typing import Any
 
@@ -27,11 +28,43 @@ __all__ = ["SCHEMA_KEY", "store_schemas", "build_config", "compose", "schema_nam
 SCHEMA_KEY = "_schema_"  # in every group's node: the registered name of the dataclass it builds
 
 
+def _omega_type(hint: object) -> object:
+    """An annotation OmegaConf takes: a `Literal` as its values' type (the schema checks the
+    choice when it is built), a nested schema as its `_omega_view`."""
+    if typing.get_origin(hint) is typing.Literal:
+        return type(typing.get_args(hint)[0])
+    if isinstance(hint, type) and dataclasses.is_dataclass(hint):
+        return _omega_view(hint)
+    return hint
+
+
+@functools.cache
+def _omega_view(cls: type) -> type:
+    """`cls` with the annotations OmegaConf takes (`_omega_type`), same fields and defaults."""
+    hints = typing.get_type_hints(cls)
+    fields = []
+    for f in dataclasses.fields(cls):
+        hint = _omega_type(hints[f.name])
+        if f.default_factory is dataclasses.MISSING:
+            fields.append((f.name, hint, dataclasses.field(default=f.default)))
+        elif dataclasses.is_dataclass(hint):  # a nested schema's default, as its view
+            fields.append((f.name, hint, dataclasses.field(default_factory=lambda make=f.default_factory: _as_view(make()))))
+        else:
+            fields.append((f.name, hint, dataclasses.field(default_factory=f.default_factory)))
+    return dataclasses.make_dataclass(cls.__name__, fields)
+
+
+def _as_view(value: object) -> object:
+    """A schema instance as its `_omega_view`'s instance (nested schemas too)."""
+    fields = {f.name: getattr(value, f.name) for f in dataclasses.fields(value)}
+    return _omega_view(type(value))(**{k: _as_view(v) if dataclasses.is_dataclass(v) else v for k, v in fields.items()})
+
+
 def _editable(cls: type, name: str | None = None) -> DictConfig:
     """The schema as a DictConfig Hydra can merge into (the library's dataclasses are frozen),
     carrying its registered `name` under `_schema_`: a preset YAML of any file name that
     starts from `/schema/<group>/<name>` builds that class."""
-    node = OmegaConf.structured(cls)
+    node = OmegaConf.structured(_omega_view(cls))
 
     def thaw(n: DictConfig) -> None:
         OmegaConf.set_readonly(n, False)
@@ -57,7 +90,7 @@ def store_schemas() -> None:
         for name, cls in names.items():
             cs.store(group=f"schema/{group}", name=name, node=_editable(cls, name))
     hints = typing.get_type_hints(Run)
-    root_fields = [(f.name, hints[f.name], dataclasses.field(default=f.default)) for f in dataclasses.fields(Run)]
+    root_fields = [(f.name, _omega_type(hints[f.name]), dataclasses.field(default=f.default)) for f in dataclasses.fields(Run)]
     root_fields += [(group, Any, dataclasses.field(default=None)) for group in groups]
     cs.store(name="root_schema", node=_editable(dataclasses.make_dataclass("Root", root_fields)))
 
@@ -119,4 +152,4 @@ def task_env(task: str = "reaching", overrides: list[str] | tuple[str, ...] = ()
     """The task as a gymnasium environment, composed as on the command line (`task=<task>` and
     `overrides`): the entry point `gymnasium.make("spore_kit/Reaching-v0")` calls."""
     run, groups = compose([f"task={task}", *overrides])
-    return TaskEnv(groups["task"], groups["sensor"], groups["decoder"], run.control_dt * 1e-3, episode_s, render_mode)
+    return TaskEnv(groups["task"], groups["sensor"], groups["decoder"], run.control_s, episode_s, render_mode)

@@ -114,7 +114,7 @@ def run_experiment(
         stack.callback(env.close)
         coder = encoder.build(env.frame_shape)
         slots = int(round(run.control_dt / run.dt))
-        motor_decoder = decoder.build(network.n_motor, run.dt * 1e-3, slots)
+        motor_decoder = decoder.build(network.n_motor, run.dt_s, slots)
         theta = policy.theta(PolicyContext(env, coder, motor_decoder, network))
         net = PlasticNetwork(coder.n_neurons, network, synapse, run.dt, slots, shared, export_every_ms(run),
                            visual_inputs=coder.pixel_neurons, theta=theta)  # fmt: skip
@@ -130,11 +130,11 @@ def run_experiment(
 
         recorders = []
         if run.video:
-            recorders.append(VideoRecorder(out / "run.mp4", video_windows(run), run.control_dt * 1e-3, network.n_motor,
+            recorders.append(VideoRecorder(out / "run.mp4", video_windows(run), run.control_s, network.n_motor,
                                            env.frame_shape, run.video_fps))  # fmt: skip
         if sensor.record:
-            recorders.append(EventWriter(out / "events", env.frame_shape, run.dt * 1e-3, run.control_dt * 1e-3,
-                                         int(round(run.metrics_bin / run.control_dt * 1e3))))  # fmt: skip
+            recorders.append(EventWriter(out / "events", env.frame_shape, run.dt_s, run.control_s,
+                                         int(round(run.metrics_bin / run.control_s))))  # fmt: skip
         for recorder in recorders:
             stack.callback(recorder.close)  # also when the run fails: what was recorded is kept
         loop = ClosedLoop(

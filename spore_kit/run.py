@@ -16,9 +16,9 @@ from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 
-from spore_kit.errors import Violation, choice_error
+from spore_kit.errors import Violation
 from spore_kit.registry import name_of
-from spore_kit.runtime.devices import DEVICES
+from spore_kit.runtime.devices import Device
 from spore_kit.schema import Schema, is_multiple, nonnegative, positive
 
 if TYPE_CHECKING:
@@ -64,8 +64,8 @@ class Run(Schema):
     metrics_bin: float = 250.0  # s per metrics bin (the paper's 250 s)
     snapshot_every: float = _key(250.0, "record")  # s between synapse snapshots (t = 0 and the end included)
     progress: bool = _key(True, "nothing")  # progress bar: simulated time, real-time factor, recent reward
-    device: str = "standalone"  # standalone (the whole loop in compiled C++, fast) or runtime (Cython, to debug)
-    target: str = "cython"  # runtime code generation target: cython, or numpy to debug
+    device: Device = "standalone"  # standalone (the whole loop in compiled C++, fast) or runtime (Cython, to debug)
+    target: Literal["cython", "numpy"] = "cython"  # runtime code generation target: cython, or numpy to debug
     cache_dir: str | None = _key(None, "how")  # compiled code, one locked slot per running job (None: ~/.cache/spore_kit)
     video: bool = _key(False, "how")  # write run.mp4: scene, camera, DVS events, motor activity
     video_window: float = _key(30.0, "how")  # s filmed at the start and at the end of the run
@@ -84,10 +84,6 @@ class Run(Schema):
             if not (isinstance(start, (int, float)) and 0 <= start < self.duration):
                 yield Violation("video_starts", self.video_starts, f"must be times in [0, duration={self.duration}) s")
                 break
-        if self.target not in ("cython", "numpy"):
-            yield choice_error("target", self.target, ("cython", "numpy"))
-        if self.device not in DEVICES:
-            yield choice_error("device", self.device, DEVICES)
         if self.dt > 0 and self.control_dt > 0 and not is_multiple(self.control_dt, self.dt):
             yield Violation("control_dt", self.control_dt, f"must be a multiple of dt={self.dt} ms")
         elif self.device == "standalone" and self.dt > 0 and self.control_dt > 0 and self.duration > 0:
@@ -110,6 +106,17 @@ class Run(Schema):
                 if not is_multiple(value, export):  # the library saves where every clock is due
                     yield Violation(key, value, f"must be a multiple of {export:g} s on the standalone device (the "
                                     "synapse export interval, the common divisor of metrics_bin and snapshot_every)")  # fmt: skip
+
+    @property
+    def dt_s(self) -> float:
+        """The network step h in s. dt and control_dt are set in ms (Brian2's and the paper's unit
+        for them), every other time in s; the parts get them in s from here."""
+        return self.dt * 1e-3
+
+    @property
+    def control_s(self) -> float:
+        """The control interval T_c in s (`dt_s`)."""
+        return self.control_dt * 1e-3
 
     def _exports(self) -> bool:
         """The synapse export interval is defined: bins and snapshots are whole control intervals."""
@@ -173,7 +180,7 @@ def check_compatible(run: Run, task: TaskConfig, sensor: SensorConfig, encoder: 
                                                     "run without checkpoints"))  # fmt: skip
     if run.video and sensor.gives != "events":
         bad.append(Violation("video", run.video, f"films address events; sensor={name_of('sensor', sensor)} gives {sensor.gives}"))
-    if task.physics_dt and not is_multiple(run.control_dt * 1e-3, task.physics_dt):
+    if task.physics_dt and not is_multiple(run.control_s, task.physics_dt):
         bad.append(Violation("task.physics_dt", task.physics_dt, f"must divide control_dt={run.control_dt} ms"))
     bad += synapse.check_timing(run.dt, run.checkpoint_every, run.device == "standalone")
     return bad

@@ -13,7 +13,7 @@ import types
 import typing
 from collections.abc import Iterator
 
-from spore_kit.errors import ConfigError, Violation
+from spore_kit.errors import ConfigError, Violation, choice_error
 
 __all__ = ["Schema", "build", "positive", "nonnegative", "finite", "ordered", "within", "is_multiple"]
 
@@ -45,13 +45,11 @@ class Schema:
 
     def __post_init__(self) -> None:
         hints = typing.get_type_hints(type(self))
-        bad = [
-            Violation(f.name, getattr(self, f.name), f"must be of type {_type_name(hints[f.name])}")
-            for f in dataclasses.fields(self)
-            if not _type_ok(getattr(self, f.name), hints[f.name])
-        ]
-        if not bad:
-            bad = list(self.check())
+        wrong = [f.name for f in dataclasses.fields(self) if not _type_ok(getattr(self, f.name), hints[f.name])]
+        choices = [n for n in wrong if typing.get_origin(hints[n]) is typing.Literal]  # a name outside a Literal's
+        bad = [Violation(n, getattr(self, n), f"must be of type {_type_name(hints[n])}") for n in wrong if n not in choices]
+        if not bad:  # the range rules too, with the choices (a check reads a choice only to compare it)
+            bad = [choice_error(n, getattr(self, n), typing.get_args(hints[n])) for n in choices] + list(self.check())
         if bad:
             raise ConfigError(bad)
 

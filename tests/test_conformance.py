@@ -55,9 +55,9 @@ def test_every_task_builds_resets_and_steps_with_its_decoders_action(task):
         assert isinstance(env, Task)
         frame = env.reset(np.random.default_rng(0))
         assert frame.shape == env.frame_shape and np.issubdtype(frame.dtype, np.floating)
-        decoder = groups["decoder"].build(groups["network"].n_motor, run.dt * 1e-3, int(run.control_dt / run.dt))
+        decoder = groups["decoder"].build(groups["network"].n_motor, run.dt_s, int(run.control_dt / run.dt))
         action = decoder.decode(np.zeros((int(run.control_dt / run.dt), groups["network"].n_motor), np.int32))
-        result = env.step(action, run.control_dt * 1e-3)
+        result = env.step(action, run.control_s)
         assert isinstance(result, StepResult) and result.frame.shape == env.frame_shape
         assert np.isfinite(result.reward) and set(result.counts) == set(env.count_names)
         # the learning curves' metric is one the tables will hold
@@ -67,9 +67,9 @@ def test_every_task_builds_resets_and_steps_with_its_decoders_action(task):
                 env.state()
             return
         state = env.state()
-        after = env.step(action, run.control_dt * 1e-3)
+        after = env.step(action, run.control_s)
         env.restore(state)
-        again = env.step(action, run.control_dt * 1e-3)
+        again = env.step(action, run.control_s)
         np.testing.assert_array_equal(after.frame, again.frame)  # state/restore continue exactly
     finally:
         env.close()
@@ -95,10 +95,10 @@ def test_the_observation_sensor_hands_the_observation_to_a_spike_drawing_encoder
         camera.reset(env.reset(rng), rng)
         coder.reset(rng)
         counts = np.zeros((int(run.control_dt / run.dt), coder.n_neurons), np.int32)
-        frame = env.step(np.array([1]), run.control_dt * 1e-3).frame
-        sample = camera.events(frame, 0.0, run.control_dt * 1e-3)
+        frame = env.step(np.array([1]), run.control_s).frame
+        sample = camera.events(frame, 0.0, run.control_s)
         assert len(sample) == 0 and np.array_equal(sample.values, frame.reshape(-1))
-        coder.encode(sample, 0.0, run.dt * 1e-3, counts)
+        coder.encode(sample, 0.0, run.dt_s, counts)
         assert counts.sum() > 0  # 4 values x ~2.5 fields near 100 Hz for 20 ms: ~20 spikes expected
     finally:
         env.close()
@@ -117,16 +117,16 @@ def test_every_sensor_turns_frames_into_events(sensor):
         coder = groups["encoder"].build(env.frame_shape)
         steps = int(run.control_dt / run.dt)
         counts = np.zeros((steps, coder.n_neurons), np.int32)
-        decoder = groups["decoder"].build(groups["network"].n_motor, run.dt * 1e-3, steps)
+        decoder = groups["decoder"].build(groups["network"].n_motor, run.dt_s, steps)
         total = 0
         for k in range(50):
             action = decoder.decode((rng.random((steps, groups["network"].n_motor)) < 0.3).astype(np.int32))
-            t0 = k * run.control_dt * 1e-3
-            events = camera.events(env.step(action, run.control_dt * 1e-3).frame, t0, t0 + run.control_dt * 1e-3)
+            t0 = k * run.control_s
+            events = camera.events(env.step(action, run.control_s).frame, t0, t0 + run.control_s)
             assert isinstance(events, Events)
             if len(events):
-                assert (events.t_s >= t0 - 1e-12).all() and (events.t_s <= t0 + run.control_dt * 1e-3 + 1e-12).all()
-            coder.encode(events, t0, run.dt * 1e-3, counts)  # every encoder of the task takes them
+                assert (events.t_s >= t0 - 1e-12).all() and (events.t_s <= t0 + run.control_s + 1e-12).all()
+            coder.encode(events, t0, run.dt_s, counts)  # every encoder of the task takes them
             assert (counts >= 0).all() and (counts.sum() > 0) == (len(events) > 0)  # spikes iff events
             total += len(events)
         assert total > 0

@@ -1,8 +1,8 @@
 """`spore-kit --help`: what it does, the groups and their options, and every key of the selected
 options with its value, unit and meaning, read from the schema fields' comments.
 
-`spore-kit task=lane_following --help` lists the keys of what that command would run. A str
-key whose schema accepts only some names lists them (from the schema's own check).
+`spore-kit task=lane_following --help` lists the keys of what that command would run. A key
+typed as a `Literal` of names lists them.
 """
 
 from __future__ import annotations
@@ -10,17 +10,16 @@ from __future__ import annotations
 import dataclasses
 import inspect
 import re
+import typing
 from pathlib import Path
 
 from spore_kit import registry
 from spore_kit.compose import SCHEMA_KEY, schema_name
-from spore_kit.errors import ConfigError
 from spore_kit.run import Run
 
 __all__ = ["help_text", "field_comments", "field_choices", "key_rows", "reference_markdown", "experiments"]
 
 _FIELD = re.compile(r"^    (\w+)\s*:[^#]*#\s*(.+)$")
-_CHOICES = re.compile(r"must be one of ((?:'[^']*'(?:, )?)+)")
 
 
 def field_comments(cls: type) -> dict[str, str]:
@@ -37,17 +36,9 @@ def field_comments(cls: type) -> dict[str, str]:
 
 
 def field_choices(cls: type, name: str) -> list[str] | None:
-    """The names a str field accepts, if the schema's check restricts them ("must be one of")."""
-    try:
-        cls(**{name: "\0"})
-    except ConfigError as err:
-        for key, _, rule in err.violations:
-            found = _CHOICES.search(rule) if key.split(".")[-1] == name else None
-            if found:
-                return re.findall(r"'([^']*)'", found.group(1))
-    except Exception:
-        return None
-    return None
+    """The names a field accepts, sorted, if it is typed as a `Literal` of them; None otherwise."""
+    hint = typing.get_type_hints(cls)[name]
+    return sorted(typing.get_args(hint)) if typing.get_origin(hint) is typing.Literal else None
 
 
 def key_rows(cls: type, values: dict, prefix: str) -> list[tuple[str, object, str]]:
@@ -62,7 +53,7 @@ def key_rows(cls: type, values: dict, prefix: str) -> list[tuple[str, object, st
             rows += key_rows(nested, value if isinstance(value, dict) else {}, f"{prefix}{field.name}.")
             continue
         text = comments.get(field.name, "")
-        choices = field_choices(cls, field.name) if isinstance(value, str) else None
+        choices = field_choices(cls, field.name)
         if choices:
             text = f"{text} [{' | '.join(choices)}]".strip()
         rows.append((prefix + field.name, value, text))

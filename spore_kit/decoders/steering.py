@@ -14,19 +14,18 @@ from __future__ import annotations
 import bisect
 import dataclasses
 from collections.abc import Iterator
-from typing import ClassVar
+from typing import ClassVar, Literal
 
 import numpy as np
 
 from spore_kit.decoders.activity import Activity
 from spore_kit.decoders.base import Decoder, DecoderConfig
-from spore_kit.errors import Violation, choice_error
+from spore_kit.errors import Violation
 from spore_kit.registry import register
 from spore_kit.schema import Schema, positive
 
 __all__ = ["Steering", "SteeringDecoder"]
 
-MODES = ("difference", "ratio")
 
 
 @register("decoder", "steering")
@@ -37,15 +36,13 @@ class Steering(Schema, DecoderConfig):
     action: ClassVar[str] = "steering_deg"
 
     tau_ms: float = 100.0  # ms, low-pass time constant of the motor activities a_L, a_R
-    mode: str = "difference"  # r = a_L - a_R (Hz), or the ratio (a_L - a_R)/(a_L + a_R)
+    mode: Literal["difference", "ratio"] = "difference"  # r = a_L - a_R (Hz), or the ratio (a_L - a_R)/(a_L + a_R)
     boundaries: list[float] = dataclasses.field(default_factory=lambda: [-10.0, -2.5, 2.5, 10.0])  # Hz, decision boundaries of r (difference mode; the paper's)
     ratio_boundaries: list[float] = dataclasses.field(default_factory=lambda: [-0.5, -0.1, 0.1, 0.5])  # decision boundaries of r in ratio mode
     commands_deg: list[float] = dataclasses.field(default_factory=lambda: [-30.0, -15.0, 0.0, 15.0, 30.0])  # degrees, steering per interval of r (positive: left)
 
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "tau_ms")
-        if self.mode not in MODES:
-            yield choice_error("mode", self.mode, MODES)
         for key in ("boundaries", "ratio_boundaries"):
             b = list(getattr(self, key))
             if len(b) != len(self.commands_deg) - 1 or b != sorted(b):

@@ -27,10 +27,11 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections.abc import Iterator
+from typing import Literal
 
 import numpy as np
 
-from spore_kit.errors import Violation, choice_error
+from spore_kit.errors import Violation
 from spore_kit.registry import register
 from spore_kit.schema import Schema, nonnegative, positive
 from spore_kit.sensors.base import NO_EVENTS, Events, Sensor, SensorConfig
@@ -38,7 +39,6 @@ from spore_kit.sensors.log_crossings import level_events, log_events, refractory
 
 __all__ = ["DVS", "DVSNoise", "EventCamera"]
 
-MODELS = ("log", "gazebo_plugin")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -64,7 +64,7 @@ class DVSNoise(Schema):
 class DVS(Schema, SensorConfig):
     """Configuration of the emulated event camera."""
 
-    model: str = "log"  # log: events at log-intensity crossings of C; gazebo_plugin: the paper-era plugin's gray-level differences
+    model: Literal["log", "gazebo_plugin"] = "log"  # log: events at log-intensity crossings of C; gazebo_plugin: the paper-era plugin's gray-level differences
     contrast_threshold: float = 0.2  # log model: C, in units of ln intensity
     log_eps: float = 1.0  # log model: L = ln(I + log_eps)
     intensity_threshold: int = 10  # gazebo_plugin model: gray levels (the plugin README's 10)
@@ -72,9 +72,7 @@ class DVS(Schema, SensorConfig):
     record: bool = False  # write the run's events to events/ in tonic's format (sensors/event_files.py)
 
     def check(self) -> Iterator[Violation]:
-        if self.model not in MODELS:
-            yield choice_error("model", self.model, MODELS)
-        elif self.noise.on and self.model != "log":
+        if self.noise.on and self.model != "log":
             yield Violation("noise", "on", f"is a log model's; model={self.model!r} has none")
         yield from positive(self, "contrast_threshold", "log_eps")
         if not 0 <= self.intensity_threshold < 255:

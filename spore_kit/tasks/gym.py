@@ -28,18 +28,17 @@ import dataclasses
 import functools
 import json
 from collections.abc import Iterator
-from typing import Any, ClassVar
+from typing import Any, ClassVar, Literal
 
 import numpy as np
 
-from spore_kit.errors import Violation, choice_error
+from spore_kit.errors import Violation
 from spore_kit.registry import register
 from spore_kit.schema import Schema, finite, positive
 from spore_kit.tasks.base import StepResult, Task, TaskConfig
 
 __all__ = ["Gym", "GymTask", "gray"]
 
-ROUTES = ("vector", "render")
 # Gym.resumable is False, so checkpoint_every is refused before a run: state() is never reached
 NO_STATE = "gymnasium environments have no API for their full state (task=gym is not resumable)"
 
@@ -78,7 +77,7 @@ class Gym(Schema, TaskConfig):
 
     env_id: str = "CartPole-v1"  # a registered gymnasium id (module:Id imports the module first)
     kwargs: dict[str, Any] = dataclasses.field(default_factory=dict)  # keyword arguments of gymnasium.make
-    observe: str = "vector"  # vector: the observation (encoder=population); render: the rgb_array render (sensor=dvs)
+    observe: Literal["vector", "render"] = "vector"  # vector: the observation (encoder=population); render: the rgb_array render (sensor=dvs)
     env_steps: int = 1  # environment steps per control interval
     terminal_reward: float = 0.0  # added to the reward of a step that terminates an episode (not a truncation)
     height: int = 32  # render route: rows of the gray frame
@@ -87,8 +86,6 @@ class Gym(Schema, TaskConfig):
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "env_steps", "height", "width")
         yield from finite(self, "terminal_reward")
-        if self.observe not in ROUTES:
-            yield choice_error("observe", self.observe, ROUTES)
         if not isinstance(self.kwargs, dict):
             yield Violation("kwargs", self.kwargs, "must be a mapping of gymnasium.make's keyword arguments")
             return

@@ -49,14 +49,14 @@ import math
 import shutil
 import tempfile
 from collections.abc import Iterator
-from typing import ClassVar
+from typing import ClassVar, Literal
 from pathlib import Path
 
 import cv2
 import numpy as np
 import pybullet
 
-from spore_kit.errors import Violation, choice_error
+from spore_kit.errors import Violation
 from spore_kit.registry import register
 from spore_kit.schema import Schema, nonnegative, positive, within
 from spore_kit.tasks.base import StepResult, Task, TaskConfig, bullet_state, restore_bullet
@@ -65,9 +65,6 @@ from spore_kit.tasks.vehicles import Bicycle, Racecar
 
 __all__ = ["LaneFollowing", "LaneFollowingTask", "lane_reward"]
 
-VEHICLES = ("bicycle", "racecar")
-RENDERERS = ("tiny", "homography")
-RESETS = ("road", "right_lane")
 
 
 @register("task", "lane_following")
@@ -84,7 +81,7 @@ class LaneFollowing(Schema, TaskConfig):
     per_episode: ClassVar[dict[str, str]] = {"time_on_lane_s": "resets", "distance_on_lane_m": "resets"}
 
     track: Track = dataclasses.field(default_factory=Track)  # the track's geometry and markings (task.track.*)
-    vehicle: str = "bicycle"  # bicycle: exact kinematic bicycle; racecar: pybullet's racecar with physics
+    vehicle: Literal["bicycle", "racecar"] = "bicycle"  # bicycle: exact kinematic bicycle; racecar: pybullet's racecar with physics
     speed_mps: float = 0.5  # the paper gives none; calibrated against its random policy (~10 s)
     wheelbase_m: float = 0.325  # pybullet's racecar
     physics_dt: float = 0.002  # s per racecar physics step (the bicycle integrates exactly)
@@ -94,17 +91,11 @@ class LaneFollowing(Schema, TaskConfig):
     camera_forward_m: float = 0.1  # ahead of the pose reference point
     camera_pitch_deg: float = 20.0  # down from the horizon
     camera_fov_deg: float = 22.0  # vertical field of view
-    renderer: str = "homography"  # homography: the ground texture warped (fast); tiny: pybullet's TinyRenderer
-    reset_on: str = "right_lane"  # leaving the right lane (or the road) restarts (module docstring, Reset)
+    renderer: Literal["homography", "tiny"] = "homography"  # homography: the ground texture warped (fast); tiny: pybullet's TinyRenderer
+    reset_on: Literal["right_lane", "road"] = "right_lane"  # leaving the right lane (or the road) restarts (module docstring, Reset)
     start_s: float = 6.0  # arc length of the start along the centre line (m): the first U-turn's beginning
 
     def check(self) -> Iterator[Violation]:
-        if self.vehicle not in VEHICLES:
-            yield choice_error("vehicle", self.vehicle, VEHICLES)
-        if self.renderer not in RENDERERS:
-            yield choice_error("renderer", self.renderer, RENDERERS)
-        if self.reset_on not in RESETS:
-            yield choice_error("reset_on", self.reset_on, RESETS)
         yield from positive(self, "speed_mps", "wheelbase_m", "physics_dt", "width", "height", "camera_height_m")
         yield from within(self, "camera_fov_deg", 1.0, 170.0)
         yield from nonnegative(self, "start_s")

@@ -43,12 +43,12 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections.abc import Iterator
-from typing import ClassVar
+from typing import ClassVar, Literal
 
 import numpy as np
 import pybullet
 
-from spore_kit.errors import Violation, choice_error
+from spore_kit.errors import Violation
 from spore_kit.registry import register
 from spore_kit.schema import Schema, nonnegative, positive
 from spore_kit.tasks.ball_render import render_ball
@@ -56,8 +56,6 @@ from spore_kit.tasks.base import StepResult, Task, TaskConfig, bullet_state, res
 
 __all__ = ["Reaching", "ReachingTask", "reaching_reward"]
 
-RENDERERS = ("tiny", "analytic")
-REACH = ("overlap", "centre")
 # Lambert shading fitted (least squares, 300 random ball positions) to TinyRenderer's images
 # of this scene, the ball white (albedo 1): gray = AMBIENT + DIFFUSE * max(0, n . LIGHT); rms
 # error 20 gray levels inside the ball (TinyRenderer shades the sphere's facets, not a smooth normal)
@@ -80,27 +78,23 @@ class Reaching(Schema, TaskConfig):
     wall_height_m: float = 4.0  # m, height of the walls that stop the ball
     ball_radius_m: float = 2.0  # m, the paper's 2 m ball
     goal_radius_m: float = 2.0  # m, the goal disc at the centre (the paper's 2 m)
-    reach: str = "overlap"  # overlap: the ball touches the goal disc; centre: its centre is inside
+    reach: Literal["overlap", "centre"] = "overlap"  # overlap: the ball touches the goal disc; centre: its centre is inside
     reset_min_distance_m: float = 6.0  # a reset puts the ball's centre this far from the centre at least
     max_speed_mps: float = 6.0  # the ball's velocity command is clipped to this speed (0: no limit)
     resolution: int = 16  # camera pixels per side (the paper's 16 x 16 DVS)
     physics_dt: float = 0.01  # s per pybullet step; a control interval must be a multiple
     beta_lim_deg: float = 45.0  # degrees, direction error beyond which the reward is 0
     v_lim_mps: float = 0.1  # m/s, speed below which the reward is 0
-    renderer: str = "analytic"  # analytic (ray-sphere, ~7x cheaper) or tiny (pybullet's TinyRenderer)
+    renderer: Literal["analytic", "tiny"] = "analytic"  # analytic (ray-sphere, ~7x cheaper) or tiny (pybullet's TinyRenderer)
 
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "arena_m", "wall_height_m", "ball_radius_m", "goal_radius_m", "resolution")
         yield from positive(self, "physics_dt", "beta_lim_deg")
         yield from nonnegative(self, "v_lim_mps", "max_speed_mps")
-        if self.renderer not in RENDERERS:
-            yield choice_error("renderer", self.renderer, RENDERERS)
-        if self.reach not in REACH:
-            yield choice_error("reach", self.reach, REACH)
         if self.wall_height_m <= self.ball_radius_m:
             yield Violation("wall_height_m", self.wall_height_m, "must exceed ball_radius_m (a pushed ball climbs low walls)")
         free = self.arena_m / 2 - self.ball_radius_m
-        if self.reach in REACH and not self.reach_distance_m < self.reset_min_distance_m <= free:
+        if not self.reach_distance_m < self.reset_min_distance_m <= free:
             yield Violation(
                 "reset_min_distance_m", self.reset_min_distance_m,
                 f"must be in (reach distance, arena_m/2 - ball_radius_m] = ({self.reach_distance_m}, {free}]",
