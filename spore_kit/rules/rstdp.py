@@ -22,8 +22,7 @@ spike event of multiplicity n once for plasticity.
 In closed loop the delivered reward r is the dopamine neurons' rate in spikes per ms: each
 step adds r*h/tau_n to n, so n is r low-passed with tau_n, and b is the baseline dopamine.
 A pair's parallel synapses see the same spikes, so they share c; their w differ by where
-they started. The initial w is SPORE's map of the network's initial theta (Eq. 8), so both
-rules start from the same weights; the rule has no theta of its own (the tables' theta: NaN).
+they started. The initial w is SPORE's map of the network's initial theta (`direct_weights`).
 """
 
 from __future__ import annotations
@@ -32,23 +31,23 @@ import dataclasses
 import math
 from collections.abc import Iterator, Sequence
 
-import numpy as np
 import pandas as pd
-from brian2 import Network, NeuronGroup, StateMonitor, Synapses, ms
-
+from brian2 import NeuronGroup, Synapses, ms
 
 from spore_kit.errors import Violation
 from spore_kit.registry import register
-from spore_kit.rules.base import Rule, plastic_synapses, summed_weight
-from spore_kit.rules.spore import WEIGHT_NAMESPACE, weight_constants, weight_of
-from spore_kit.schema import Schema, finite, nonnegative, ordered, positive
+from spore_kit.rules import direct_weights
+from spore_kit.rules.base import plastic_synapses
+from spore_kit.rules.direct_weights import DirectWeights
+from spore_kit.rules.spore import WEIGHT_NAMESPACE
+from spore_kit.schema import Schema, finite, nonnegative, positive
 
 __all__ = ["RStdpRule", "probe"]
 
 
 @register("synapse", "rstdp")
 @dataclasses.dataclass(frozen=True)
-class RStdpRule(Schema, Rule):
+class RStdpRule(Schema, DirectWeights):
     """Parameters of NEST's stdp_dopamine_synapse (its defaults; times in ms)."""
 
     A_plus: float = 1.0  # multiplier of pre-before-post pairings (NEST: A_plus)
@@ -58,21 +57,17 @@ class RStdpRule(Schema, Rule):
     tau_c: float = 1000.0  # ms, eligibility trace (NEST: tau_c)
     tau_n: float = 200.0  # ms, dopamine trace (NEST: tau_n)
     b: float = 0.0  # baseline dopamine concentration (NEST: b)
-    Wmin: float = 0.0  # lower weight bound (NEST: Wmin)
-    Wmax: float = 200.0  # upper weight bound (NEST: Wmax)
+    Wmax: float = 200.0  # upper weight bound (NEST: Wmax; Wmin = 0 as NEST's)
     lr: float = 1.0  # scale of every weight change (NEST: 1); 0 freezes the weights
-    theta0: float = 3.0  # initial w = w0*exp(theta - theta0) for theta >= 0, else 0 (SPORE's map)
-    w0: float = 1.0  # weight scale of the initial map w0*exp(theta - theta0)
 
     pre_equations = "K_plus : 1"
-    exports = ("w",)
     period_key = "dt"
 
     def check(self) -> Iterator[Violation]:
-        yield from positive(self, "tau_plus", "tau_minus", "tau_c", "tau_n", "w0")
+        yield from positive(self, "tau_plus", "tau_minus", "tau_c", "tau_n")
         yield from nonnegative(self, "lr")
-        yield from finite(self, "A_plus", "A_minus", "b", "theta0", "Wmin", "Wmax")
-        yield from ordered(self, "Wmin", "Wmax")
+        yield from finite(self, "A_plus", "A_minus", "b")
+        yield from self.check_weights()
 
     @property
     def update_period_ms(self) -> None:
@@ -97,12 +92,6 @@ class RStdpRule(Schema, Rule):
     def reward_code(self, source: str, interval_ms: float) -> str:
         return f"r = {source}"  # dopamine rate (spikes per ms) until the next control step
 
-    def initialise(self, synapses: Synapses, values: Sequence[str | np.ndarray]) -> None:
-        super().initialise(synapses, values)
-        for s in range(len(values)):
-            setattr(synapses, f"w_{s}", weight_of(f"theta_{s}"))
-        synapses.W = summed_weight(len(values))
-
     def step_code(self, n: int) -> str:
         """One step: this step's events into c, dopamine into n, then w over the step."""
         lines = [
@@ -112,9 +101,7 @@ class RStdpRule(Schema, Rule):
             "K_minus = k_minus + z_post",
             "dw = sk_lr*c*(n_da*sk_w_n - sk_w_b)",
         ]
-        lines += [f"w_{s} = clip(w_{s} + dw, sk_Wmin, sk_Wmax)" for s in range(n)]
-        lines += [f"W = {summed_weight(n)}", "c = c*sk_c_decay"]
-        return "\n".join(lines)
+        return "\n".join([*lines, *self.apply(n), "c = c*sk_c_decay"])
 
     def constants(self, dt_ms: float) -> dict[str, float]:
         """The numbers the synapse code reads: run values (`run_values`), one binary for every value."""
@@ -123,8 +110,7 @@ class RStdpRule(Schema, Rule):
             "sk_n_decay": math.exp(-dt_ms / self.tau_n), "sk_dopamine_in": dt_ms / self.tau_n,
             "sk_kminus_decay": math.exp(-dt_ms / self.tau_minus), "sk_c_decay": math.exp(-dt_ms / self.tau_c),
             "sk_w_n": -math.expm1(-tau_s * dt_ms) / tau_s, "sk_w_b": self.b * -self.tau_c * math.expm1(-dt_ms / self.tau_c),
-            "sk_A_plus": self.A_plus, "sk_A_minus": self.A_minus, "sk_lr": self.lr,
-            "sk_Wmin": self.Wmin, "sk_Wmax": self.Wmax, **weight_constants(self.w0, self.theta0),
+            "sk_A_plus": self.A_plus, "sk_A_minus": self.A_minus, "sk_lr": self.lr, **self.weight_run_values(),
         }  # fmt: skip
 
     def build_synapses(self, source: NeuronGroup, target: NeuronGroup, *, on_pre: str | None, dt_ms: float,
@@ -140,23 +126,21 @@ class RStdpRule(Schema, Rule):
 
 def probe(pre_ms: Sequence[float], post_ms: Sequence[float], dopamine_ms: Sequence[float], duration_ms: float, *,
           w_init: float = 1.0, dt_ms: float = 1.0, **params: object) -> pd.DataFrame:  # fmt: skip
-    """Run ONE Brian2 R-STDP synapse open loop on given spike trains; its state at every step.
+    """Run ONE Brian2 R-STDP synapse open loop on given spike trains; its state at every step
+    (`direct_weights.probe`).
 
-    The same input group and synapse code as the networks. Times are those at which the
-    synapse sees the events (NEST: a pre spike's stamp, a post spike plus the dendritic delay,
-    a dopamine spike's arrival at the volume transmitter); repeated times are multiple spikes.
+    Times are those at which the synapse sees the events (NEST: a pre spike's stamp, a post
+    spike plus the dendritic delay, a dopamine spike's arrival at the volume transmitter);
+    repeated times are multiple spikes.
 
     Returns:
         DataFrame: t_ms (= (k+1)*dt after step k), w and c then, n after the step's dopamine.
     """
-    from spore_kit.neurons.spike_source import single_synapse, spike_counts
+    from spore_kit.neurons.spike_source import spike_counts
 
-    rule = RStdpRule(**params)
     n_steps = int(round(duration_ms / dt_ms))
     dopamine_rate = spike_counts(dopamine_ms, n_steps, dt_ms, "dopamine") / dt_ms  # the reward input: spikes per ms
-    pre, target, syn = single_synapse(rule, spike_counts(pre_ms, n_steps, dt_ms, "pre"), "z : integer",
-                                      spike_counts(post_ms, n_steps, dt_ms, "post"), dopamine_rate, dt_ms)  # fmt: skip
-    syn.w_0 = w_init
-    mon = StateMonitor(syn, ["w_0", "c", "n_da"], record=0, when="end")
-    Network(pre, target, syn, mon).run(n_steps * dt_ms * ms, namespace={})
-    return pd.DataFrame({"t_ms": (np.arange(n_steps) + 1) * dt_ms, "w": mon.w_0[0], "c": mon.c[0], "n": mon.n_da[0]})
+    table = direct_weights.probe(RStdpRule(**params), spike_counts(pre_ms, n_steps, dt_ms, "pre"),
+                                 spike_counts(post_ms, n_steps, dt_ms, "post"), dopamine_rate, w_init=w_init,
+                                 dt_ms=dt_ms, record=["c", "n_da"])  # fmt: skip
+    return table.rename(columns={"n_da": "n"})

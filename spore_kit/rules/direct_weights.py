@@ -1,0 +1,71 @@
+"""What the rules that learn w itself share (R-STDP, MSTDP, MSTDPET): the weight bounds, and
+the initial w as SPORE's map of the network's initial theta (Eq. 8), so that every rule starts
+from the same weights. Such a rule has no theta of its own (the tables' theta: NaN)."""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Iterator, Sequence
+
+import numpy as np
+import pandas as pd
+from brian2 import Network, StateMonitor, Synapses, ms
+
+from spore_kit.errors import Violation
+from spore_kit.rules.base import Rule, summed_weight
+from spore_kit.rules.spore import weight_constants, weight_of
+from spore_kit.schema import finite, ordered, positive
+
+__all__ = ["DirectWeights", "probe"]
+
+
+@dataclasses.dataclass(frozen=True)
+class DirectWeights(Rule):
+    """The bounds and the initial map of a rule that learns w (mixed into its schema)."""
+
+    Wmin: float = 0.0  # lower weight bound
+    Wmax: float = 7.39  # upper weight bound: SPORE's largest weight, w0*exp(theta_max - theta0)
+    theta0: float = 3.0  # initial w = w0*exp(theta - theta0) for theta >= 0, else 0 (SPORE's map)
+    w0: float = 1.0  # weight scale of the initial map w0*exp(theta - theta0)
+
+    exports = ("w",)
+
+    def check_weights(self) -> Iterator[Violation]:
+        """The bounds' and the map's rules (a rule's `check` yields them with its own)."""
+        yield from positive(self, "w0")
+        yield from finite(self, "theta0", "Wmin", "Wmax")
+        yield from ordered(self, "Wmin", "Wmax")
+
+    def initialise(self, synapses: Synapses, values: Sequence[str | np.ndarray]) -> None:
+        super().initialise(synapses, values)
+        for s in range(len(values)):
+            setattr(synapses, f"w_{s}", weight_of(f"theta_{s}"))
+        synapses.W = summed_weight(len(values))
+
+    def weight_run_values(self) -> dict[str, float]:
+        """The run values the clipped update and the initial map read."""
+        return {"sk_Wmin": self.Wmin, "sk_Wmax": self.Wmax, **weight_constants(self.w0, self.theta0)}
+
+    @staticmethod
+    def apply(n: int) -> list[str]:
+        """Brian2 code: every w of the pair moved by `dw`, clipped to the bounds, and their sum W."""
+        return [*(f"w_{s} = clip(w_{s} + dw, sk_Wmin, sk_Wmax)" for s in range(n)), f"W = {summed_weight(n)}"]
+
+
+def probe(rule: DirectWeights, pre_counts: np.ndarray, post_counts: np.ndarray, reward: np.ndarray, *, w_init: float,
+          dt_ms: float = 1.0, record: Sequence[str] = ()) -> pd.DataFrame:  # fmt: skip
+    """Run ONE Brian2 synapse of `rule` open loop: pre and post spike counts (n_steps, 1) per
+    step, the reward handed over every step (n_steps, 1); the same input group and synapse code
+    as the networks.
+
+    Returns:
+        DataFrame: t_ms (= (k+1)*dt after step k), w and the `record`ed synapse variables then.
+    """
+    from spore_kit.neurons.spike_source import single_synapse
+
+    pre, target, syn = single_synapse(rule, pre_counts, "z : integer", post_counts, reward, dt_ms)
+    syn.w_0 = w_init
+    mon = StateMonitor(syn, ["w_0", *record], record=0, when="end")
+    Network(pre, target, syn, mon).run(len(pre_counts) * dt_ms * ms, namespace={})
+    return pd.DataFrame({"t_ms": (np.arange(len(pre_counts)) + 1) * dt_ms, "w": mon.w_0[0],
+                         **{v: getattr(mon, v)[0] for v in record}})  # fmt: skip
