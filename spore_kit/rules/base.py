@@ -36,6 +36,7 @@ policy's) and the rule maps it to w at t = 0.
 from __future__ import annotations
 
 import abc
+import math
 from collections.abc import Iterator, Sequence
 
 import numpy as np
@@ -47,7 +48,7 @@ from spore_kit.registry import contract
 from spore_kit.runtime import run_values
 from spore_kit.schema import is_multiple
 
-__all__ = ["Rule", "plastic_synapses", "summed_weight"]
+__all__ = ["Rule", "plastic_synapses", "summed_weight", "baseline_reward_code"]
 
 
 def plastic_synapses(source: NeuronGroup, target: NeuronGroup, model: Sequence[str], constants: dict[str, float],
@@ -64,6 +65,20 @@ def plastic_synapses(source: NeuronGroup, target: NeuronGroup, model: Sequence[s
 def summed_weight(n: int) -> str:
     """W, the weight a pair transmits, as Brian2 code: w_0 + ... + w_<n-1>."""
     return " + ".join(f"w_{s}" for s in range(n))
+
+
+def baseline_reward_code(source: str, interval_ms: float, baseline_tau_s: float) -> str:
+    """Brian2 code setting the synapses' r from the delivered reward `source` every `interval_ms`.
+
+    With `baseline_tau_s` > 0, r = r_in - r_bar and r_bar <- r_bar + (1 - exp(-T_c/tau))*(r_in -
+    r_bar), r_bar (a shared synapse variable) starting at 0: a running-mean critic (Williams
+    1992). It leaves the expected gradient of a policy-gradient rule unchanged and removes the
+    part of its gradient estimate that only tracks the reward's mean.
+    """
+    if baseline_tau_s <= 0:
+        return f"r = {source}"
+    alpha = 1.0 - math.exp(-interval_ms * 1e-3 / baseline_tau_s)
+    return f"r = {source} - r_bar\nr_bar = r_bar + {alpha!r}*r"  # r_in - r_bar is the new r
 
 
 @contract("synapse")

@@ -52,18 +52,18 @@ class DirectWeights(Rule):
         return [*(f"w_{s} = clip(w_{s} + dw, sk_Wmin, sk_Wmax)" for s in range(n)), f"W = {summed_weight(n)}"]
 
 
-def probe(rule: DirectWeights, pre_counts: np.ndarray, post_counts: np.ndarray, reward: np.ndarray, *, w_init: float,
-          dt_ms: float = 1.0, record: Sequence[str] = ()) -> pd.DataFrame:  # fmt: skip
-    """Run ONE Brian2 synapse of `rule` open loop: pre and post spike counts (n_steps, 1) per
-    step, the reward handed over every step (n_steps, 1); the same input group and synapse code
-    as the networks.
+def probe(rule: DirectWeights, pre_counts: np.ndarray, post_values: np.ndarray, reward: np.ndarray, *, w_init: float,
+          dt_ms: float = 1.0, record: Sequence[str] = (), post: str = "z : integer") -> pd.DataFrame:  # fmt: skip
+    """Run ONE Brian2 synapse of `rule` open loop: pre spike counts (n_steps, 1) per step, the
+    post neuron's `post` variable (its spike z, or bap) per step, the reward handed over every
+    step (n_steps, 1); the same input group and synapse code as the networks.
 
     Returns:
         DataFrame: t_ms (= (k+1)*dt after step k), w and the `record`ed synapse variables then.
     """
     from spore_kit.neurons.spike_source import single_synapse
 
-    pre, target, syn = single_synapse(rule, pre_counts, "z : integer", post_counts, reward, dt_ms)
+    pre, target, syn = single_synapse(rule, pre_counts, post, post_values, reward, dt_ms)
     syn.w_0 = w_init
     mon = StateMonitor(syn, ["w_0", *record], record=0, when="end")
     Network(pre, target, syn, mon).run(len(pre_counts) * dt_ms * ms, namespace={})

@@ -46,7 +46,7 @@ from spore_kit.errors import Violation
 from spore_kit.runtime.normal import sk_randn
 from spore_kit.runtime.vector_loops import element_wise
 from spore_kit.registry import register
-from spore_kit.rules.base import Rule, plastic_synapses, summed_weight
+from spore_kit.rules.base import Rule, baseline_reward_code, plastic_synapses, summed_weight
 from spore_kit.rules.weight_map import sk_kept, sk_weight
 from spore_kit.schema import Schema, nonnegative, ordered, positive, finite
 
@@ -133,17 +133,9 @@ class SporeRule(Schema, Rule):
         return self.beta * np.exp(-self.anneal_lambda * self.anneal_interval * steps)
 
     def reward_code(self, source: str, interval_ms: float) -> str:
-        """Set the synapses' r from the delivered reward `source`, read every `interval_ms`.
-
-        With `baseline_tau` > 0, r = r_in - r_bar and r_bar <- r_bar + (1 - exp(-T_c/tau))*(r_in -
-        r_bar), r_bar starting at 0: a running-mean critic (Williams 1992), the reward baseline
-        Kaiser et al. 2019 name as future work. It leaves the expected gradient unchanged and
-        removes the part of g that only tracks the reward's mean (g sums r*e).
-        """
-        if self.baseline_tau <= 0:
-            return f"r = {source}"
-        alpha = 1.0 - math.exp(-interval_ms * 1e-3 / self.baseline_tau)
-        return f"r = {source} - r_bar\nr_bar = r_bar + {alpha!r}*r"  # r_in - r_bar is the new r
+        """r from the delivered reward, minus its running mean with `baseline_tau` > 0 (the reward
+        baseline Kaiser et al. 2019 name as future work: `base.baseline_reward_code`)."""
+        return baseline_reward_code(source, interval_ms, self.baseline_tau)
 
     # --- per-bin diagnostics: how often the gradient term is clipped -------------------------
 

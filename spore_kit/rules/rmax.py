@@ -1,0 +1,101 @@
+"""R-max: the reward-modulated policy gradient of a stochastic spiking neuron (Pfister et al.
+2006; Fremaux, Sprekeler & Gerstner 2010, J. Neurosci. 30:13326).
+
+The gradient of the expected reward with respect to w_ij of a neuron that spikes with
+probability rho_i h per step is the reward times the eligibility e_ij, the correlation of the
+presynaptic PSP with the postsynaptic spike minus its probability. On the step grid (h):
+
+    y_j     the PSP trace of the presynaptic train (SPORE's, Kaiser et al. 2019 Eq. 5)
+    e_ij <- e_ij * exp(-h/tau_e) + y_j * (z_i - rho_i h)                 (the motor neuron's `bap`)
+    w_ij <- w_ij + eta * (r - r_bar) * e_ij,   clipped to [Wmin, Wmax]
+
+with r_bar the running mean of the delivered reward over `baseline_tau` (0: none; R-max is
+unbiased without it, since e has zero mean). It is the gradient SPORE samples, taken on w
+directly, without SPORE's prior, its noise, its theta -> w map and its 50 s gradient trace:
+beside SPORE it answers what those add. A pair's parallel synapses see the same spikes and
+share e, their w differ by where they started; the initial w is SPORE's map of the network's
+initial theta (`direct_weights`).
+
+`tests/test_rmax.py` checks the Brian2 synapse against a numpy implementation of these
+equations on 20 s of a Poisson train, a post trace and a varying reward.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Iterator
+
+from brian2 import NeuronGroup, Synapses, ms
+
+from spore_kit.errors import Violation
+from spore_kit.registry import register
+from spore_kit.rules.base import baseline_reward_code, plastic_synapses
+from spore_kit.rules.direct_weights import DirectWeights
+from spore_kit.rules.spore import WEIGHT_NAMESPACE, SporeRule
+from spore_kit.schema import Schema, nonnegative, positive
+
+__all__ = ["Rmax"]
+
+
+@register("synapse", "rmax")
+@dataclasses.dataclass(frozen=True)
+class Rmax(Schema, DirectWeights):
+    """Parameters of R-max (times in ms; the PSP's are SPORE's)."""
+
+    eta: float = 1e-6  # learning rate eta, per unit reward and eligibility per step; 0 freezes the weights
+    tau_e: float = 1000.0  # ms, eligibility time constant tau_e (SPORE's for reaching)
+    baseline_tau: float = 0.0  # s; > 0: learn from r - r_bar, r_bar the running mean of r
+    tau_r: float = 2.0  # ms, PSP rise time constant (SPORE's)
+    tau_m: float = 20.0  # ms, PSP fall time constant (SPORE's)
+    psp_cutoff: float = 1e-4  # PSP reset threshold (SPORE's)
+
+    pre_equations = SporeRule.pre_equations  # the PSP trace y, SPORE's
+    period_key = "dt"
+
+    def check(self) -> Iterator[Violation]:
+        yield from positive(self, "tau_e", "tau_r", "tau_m")
+        yield from nonnegative(self, "eta", "baseline_tau", "psp_cutoff")
+        if self.tau_r == self.tau_m:
+            yield Violation("tau_r", self.tau_r, "must differ from tau_m (PSP scale tau_m/(tau_m - tau_r))")
+        yield from self.check_weights()
+
+    @property
+    def _psp(self) -> SporeRule:
+        """SPORE with these PSP constants: the presynaptic trace is its."""
+        return SporeRule(tau_r=self.tau_r, tau_m=self.tau_m, psp_cutoff=self.psp_cutoff)
+
+    @property
+    def update_period_ms(self) -> None:
+        return None  # every step
+
+    def learning_rate(self, t_s: float) -> float:
+        return self.eta
+
+    def frozen(self) -> "Rmax":
+        return dataclasses.replace(self, eta=0.0)
+
+    def pre_code(self, spikes: str) -> str:
+        return self._psp.pre_code(spikes)
+
+    def pre_namespace(self, dt_ms: float) -> dict[str, float]:
+        return self._psp.pre_namespace(dt_ms)
+
+    def reward_code(self, source: str, interval_ms: float) -> str:
+        return baseline_reward_code(source, interval_ms, self.baseline_tau)
+
+    def step_code(self, n: int) -> str:
+        """One step: the eligibility, then every w of the pair."""
+        return "\n".join(["elig = elig*sk_eu + y_pre*bap_post", "dw = sk_eta*r*elig", *self.apply(n)])
+
+    def constants(self, dt_ms: float) -> dict[str, float]:
+        """The numbers the synapse code reads: run values (`run_values`), one binary for every value."""
+        return {"sk_eu": math.exp(-dt_ms / self.tau_e), "sk_eta": self.eta, **self.weight_run_values()}
+
+    def build_synapses(self, source: NeuronGroup, target: NeuronGroup, *, on_pre: str | None, dt_ms: float,
+                       name: str, n: int = 1, model_extra: str = "") -> Synapses:  # fmt: skip
+        model = ["elig : 1", "W : 1", "r : 1 (shared)", "r_bar : 1 (shared)" if self.baseline_tau > 0 else "",
+                 *(f"{v}_{s} : 1" for s in range(n) for v in ("theta", "w")), model_extra]  # fmt: skip
+        syn = plastic_synapses(source, target, model, self.constants(dt_ms), WEIGHT_NAMESPACE, on_pre=on_pre, name=name)
+        syn.run_regularly(self.step_code(n), dt=dt_ms * ms, when="groups", order=10, name=f"{name}_step")
+        return syn
