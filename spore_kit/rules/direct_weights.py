@@ -29,6 +29,18 @@ class DirectWeights(Rule):
     w0: float = 1.0  # weight scale of the initial map w0*exp(theta - theta0)
 
     exports = ("w",)
+    period_key = "dt"
+    rate_key = ""  # the field of the rule's learning rate: 0 freezes the weights (`frozen`)
+
+    @property
+    def update_period_ms(self) -> None:
+        return None  # every step
+
+    def learning_rate(self, t_s: float) -> float:
+        return getattr(self, self.rate_key)
+
+    def frozen(self) -> "DirectWeights":
+        return dataclasses.replace(self, **{self.rate_key: 0.0})
 
     def check_weights(self) -> Iterator[Violation]:
         """The bounds' and the map's rules (a rule's `check` yields them with its own)."""

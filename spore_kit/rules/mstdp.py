@@ -49,7 +49,7 @@ class Mstdp(Schema, DirectWeights):
     tau_minus: float = 20.0  # ms, tau_- of the post trace P-
 
     pre_equations = "P_plus : 1"
-    period_key = "dt"
+    rate_key = "gamma"
     state = ("P_minus",)  # per-pair variables besides theta, w and W
 
     def check(self) -> Iterator[Violation]:
@@ -57,16 +57,6 @@ class Mstdp(Schema, DirectWeights):
         yield from nonnegative(self, "gamma")
         yield from finite(self, "A_plus", "A_minus")
         yield from self.check_weights()
-
-    @property
-    def update_period_ms(self) -> None:
-        return None  # every step
-
-    def learning_rate(self, t_s: float) -> float:
-        return self.gamma
-
-    def frozen(self) -> "Mstdp":
-        return dataclasses.replace(self, gamma=0.0)
 
     def pre_code(self, spikes: str) -> str:
         return f"P_plus = P_plus*sk_pplus_decay + {spikes}"

@@ -51,7 +51,7 @@ class Rmax(Schema, DirectWeights):
     psp_cutoff: float = 1e-4  # PSP reset threshold (SPORE's)
 
     pre_equations = SporeRule.pre_equations  # the PSP trace y, SPORE's
-    period_key = "dt"
+    rate_key = "eta"
 
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "tau_e", "tau_r", "tau_m")
@@ -64,16 +64,6 @@ class Rmax(Schema, DirectWeights):
     def _psp(self) -> SporeRule:
         """SPORE with these PSP constants: the presynaptic trace is its."""
         return SporeRule(tau_r=self.tau_r, tau_m=self.tau_m, psp_cutoff=self.psp_cutoff)
-
-    @property
-    def update_period_ms(self) -> None:
-        return None  # every step
-
-    def learning_rate(self, t_s: float) -> float:
-        return self.eta
-
-    def frozen(self) -> "Rmax":
-        return dataclasses.replace(self, eta=0.0)
 
     def pre_code(self, spikes: str) -> str:
         return self._psp.pre_code(spikes)

@@ -61,7 +61,7 @@ class RStdpRule(Schema, DirectWeights):
     lr: float = 1.0  # scale of every weight change (NEST: 1); 0 freezes the weights
 
     pre_equations = "K_plus : 1"
-    period_key = "dt"
+    rate_key = "lr"
 
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "tau_plus", "tau_minus", "tau_c", "tau_n")
@@ -69,15 +69,6 @@ class RStdpRule(Schema, DirectWeights):
         yield from finite(self, "A_plus", "A_minus", "b")
         yield from self.check_weights()
 
-    @property
-    def update_period_ms(self) -> None:
-        return None  # every step
-
-    def learning_rate(self, t_s: float) -> float:
-        return self.lr
-
-    def frozen(self) -> "RStdpRule":
-        return dataclasses.replace(self, lr=0.0)
 
     # --- presynaptic trace K+, after this step's spikes --------------------------------------
 
