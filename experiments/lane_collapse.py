@@ -9,7 +9,10 @@ the temperature T alone gives (2 T beta dt). This reads
 - collected sweeps (`--arm LABEL=DIR`, snapshots every hour or half hour) and gives per arm
   the heat of the active synapses in the intervals where the policy laps (>= the task's
   criterion, 60 s per episode) and where it does not, the clipped share of the updates in the
-  bins of each kind, and per seed the criterion met, lost, kept.
+  bins of each kind, and per seed the criterion met, lost, kept;
+- a short sweep over the gradient scale c_g (`--scale DIR`): per condition, the clipped share
+  of the updates and the mean |c_g g|, which say whether a smaller c_g brings the gradient
+  term inside the clip.
 
     python experiments/lane_collapse.py --trace TRACE_DIR --arm presets=results/lane_collapse/presets \\
         --out results/lane_collapse
@@ -31,7 +34,7 @@ from matplotlib.figure import Figure
 
 from spore_kit import learning_speed
 from spore_kit.rules.spore import SporeRule
-from spore_kit.results import job_config, job_means, load_sweep, read_snapshots
+from spore_kit.results import conditions, job_config, job_means, load_sweep, read_snapshots
 from spore_kit.runtime.tables import write_table, write_text
 from spore_kit.walk import heat, steps_between
 
@@ -115,6 +118,23 @@ def arm_row(label: str, parts: pd.DataFrame, seeds: pd.DataFrame) -> dict:
             "intervals lapping / not": f"{int(laps.sum())} / {int((~laps).sum())}"}  # fmt: skip
 
 
+def scale_rows(directory: Path) -> list[dict]:
+    """Per condition of a sweep over synapse.c_g (and the baseline): the clipped share of the
+    updates (mean over bins), the mean |c_g g| and |g| (medians over bins), s per episode."""
+    sweep = load_sweep(directory)
+    keys = [k for k in conditions(sweep) if k != "seed"]
+    rows = []
+    for values, part in sweep.groupby(keys):
+        wide = part.pivot_table(index=["job", "t_s"], columns="metric", values="value")
+        c_g = float(dict(zip(keys, values))["synapse.c_g"])
+        rows.append({**dict(zip(keys, values)), "seeds": part.job.nunique(), "s": f"{part.t_s.max():g}",
+                     "clipped": f"{wide.clipped_fraction.mean():.2f}",
+                     "mean abs(c_g g), median bin": f"{wide.gradient_mean.median():.3g}",
+                     "mean abs(g), median bin": f"{wide.gradient_mean.median() / c_g:.3g}",
+                     "s per episode": f"{job_means(part, 'time_on_lane_s', EPISODES).mean():.3g}"})  # fmt: skip
+    return rows
+
+
 def markdown(records: list[dict]) -> str:
     head = list(records[0])
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
@@ -170,6 +190,7 @@ def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--trace", type=Path, required=True)
     parser.add_argument("--arm", action="append", default=[], help="LABEL=DIR of a collected sweep")
+    parser.add_argument("--scale", type=Path, help="a collected sweep over synapse.c_g")
     parser.add_argument("--out", type=Path, required=True)
     args = parser.parse_args(argv)
     trace_parts, trace_metrics, config = trace(args.trace)
@@ -194,9 +215,13 @@ def main(argv: list[str] | None = None) -> None:
             f"{np.nanmedian(trace_parts.active[trace_parts.time_on_lane_s >= LEVEL]):.3g}, retracted "
             f"{np.nanmedian(trace_parts.retracted):.3g}.", "", "## Per arm", "",
             "Heat over each arm's snapshot interval (its median in the table): a persistent drift grows with the "
-            "interval and the bounds cap it, so arms compare at equal intervals; the tuning arms ran on seeds "
-            "100-103, the committed arms on 0-11.", "", markdown(records),
+            "interval and the bounds cap it, so arms compare at equal intervals. Tuning arms run on seeds 100 and up, "
+            "which no reported result uses; the committed arms on 0-11.", "", markdown(records),
             "## Per seed", "", markdown(seeds.round(3).to_dict("records"))]  # fmt: skip
+    if args.scale is not None:
+        text += ["## Gradient scale", "", "The gradient term's clip against c_g (a short sweep, `--scale`): where "
+                 "|c_g g| stays above max_param_change, a smaller c_g does not bring the term inside the clip.", "",
+                 markdown(scale_rows(args.scale))]  # fmt: skip
     write_text(args.out / "summary.md", "\n".join(text))
 
 
