@@ -8,6 +8,7 @@ typed as a `Literal` of names lists them.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import inspect
 import re
 import typing
@@ -35,9 +36,15 @@ def field_comments(cls: type) -> dict[str, str]:
     return comments
 
 
+@functools.cache
+def _hints(cls: type) -> dict[str, object]:
+    """The schema's resolved annotations (its fields' types), once per class."""
+    return typing.get_type_hints(cls)
+
+
 def field_choices(cls: type, name: str) -> list[str] | None:
     """The names a field accepts, sorted, if it is typed as a `Literal` of them; None otherwise."""
-    hint = typing.get_type_hints(cls)[name]
+    hint = _hints(cls)[name]
     return sorted(typing.get_args(hint)) if typing.get_origin(hint) is typing.Literal else None
 
 

@@ -36,8 +36,9 @@ from matplotlib.figure import Figure
 import pandas as pd
 from PIL import Image
 
-from spore_kit import learning_speed, plots, registry
+from spore_kit import learning_speed, plots
 from spore_kit.compose import schema_name
+from spore_kit.reproduction import task_class
 from spore_kit.results import (against_reference, conditions, half_level, job_choices, job_config, load_sweep,
                                load_synapses, performance_table, reference_level, snapshot_times, spread_times,
                                versus_sweep)
@@ -125,9 +126,8 @@ def _task_figures(directory: Path, sweep: pd.DataFrame, task: str, out: Path,
 def _task_class(directory: Path, sweep: pd.DataFrame, task: str) -> type:
     """The task class `task`'s jobs ran (a preset names its schema): its performance metric
     and per-episode metrics."""
-    registry.import_all()
     first = int(sweep[sweep.task == task].job.min())
-    return registry.lookup("task", schema_name(job_config(directory, first), "task", task))
+    return task_class(schema_name(job_config(directory, first), "task", task))
 
 
 def report(directory: str | Path, reference: str | Path | None = None, against: str | None = None,

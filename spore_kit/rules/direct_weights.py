@@ -4,16 +4,18 @@ from the same weights. Such a rule has no theta of its own (the tables' theta: N
 
 from __future__ import annotations
 
+import abc
 import dataclasses
 from collections.abc import Iterator, Sequence
+from typing import ClassVar
 
 import numpy as np
 import pandas as pd
-from brian2 import Network, StateMonitor, Synapses, ms
+from brian2 import Network, NeuronGroup, StateMonitor, Synapses, ms
 
 from spore_kit.errors import Violation
-from spore_kit.rules.base import Rule, summed_weight
-from spore_kit.rules.spore import weight_constants, weight_of
+from spore_kit.rules.base import Rule, plastic_synapses, summed_weight
+from spore_kit.rules.spore import WEIGHT_NAMESPACE, weight_constants, weight_of
 from spore_kit.schema import finite, ordered, positive
 
 __all__ = ["DirectWeights", "probe"]
@@ -31,6 +33,8 @@ class DirectWeights(Rule):
     exports = ("w",)
     period_key = "dt"
     rate_key = ""  # the field of the rule's learning rate: 0 freezes the weights (`frozen`)
+    state: ClassVar[tuple[str, ...]] = ()  # per-pair variables of its synapses besides theta_<s>, w_<s> and W
+    shared_state: ClassVar[tuple[str, ...]] = ()  # variables shared by all its synapses besides the reward r
 
     @property
     def update_period_ms(self) -> None:
@@ -57,6 +61,26 @@ class DirectWeights(Rule):
     def weight_run_values(self) -> dict[str, float]:
         """The run values the clipped update and the initial map read."""
         return {"sk_Wmin": self.Wmin, "sk_Wmax": self.Wmax, **weight_constants(self.w0, self.theta0)}
+
+    @abc.abstractmethod
+    def step_code(self, n: int) -> str:
+        """Brian2 code of one step of a pair of `n` synapses (ending with `apply(n)`)."""
+
+    @abc.abstractmethod
+    def constants(self, dt_ms: float) -> dict[str, float]:
+        """The numbers the synapse code reads: run values (`run_values`), one binary for every value."""
+
+    def build_synapses(self, source: NeuronGroup, target: NeuronGroup, *, on_pre: str | None, dt_ms: float,
+                       name: str, n: int = 1, model_extra: str = "") -> Synapses:  # fmt: skip
+        """Synapses source -> target, `n` per pair, with `state`, `shared_state` and the reward r,
+        `step_code` run every step after the neurons (the source's `pre_code` and `n_in`, the
+        target's `z` and `bap`, are this step's)."""
+        model = [*(f"{v} : 1" for v in self.state), "W : 1", "r : 1 (shared)",
+                 *(f"{v} : 1 (shared)" for v in self.shared_state),
+                 *(f"{v}_{s} : 1" for s in range(n) for v in ("theta", "w")), model_extra]  # fmt: skip
+        syn = plastic_synapses(source, target, model, self.constants(dt_ms), WEIGHT_NAMESPACE, on_pre=on_pre, name=name)
+        syn.run_regularly(self.step_code(n), dt=dt_ms * ms, when="groups", order=10, name=f"{name}_step")
+        return syn
 
     @staticmethod
     def apply(n: int) -> list[str]:

@@ -25,13 +25,9 @@ import dataclasses
 import math
 from collections.abc import Iterator
 
-from brian2 import NeuronGroup, Synapses, ms
-
 from spore_kit.errors import Violation
 from spore_kit.registry import register
-from spore_kit.rules.base import plastic_synapses
 from spore_kit.rules.direct_weights import DirectWeights
-from spore_kit.rules.spore import WEIGHT_NAMESPACE
 from spore_kit.schema import Schema, finite, nonnegative, positive
 
 __all__ = ["Mstdp"]
@@ -50,7 +46,7 @@ class Mstdp(Schema, DirectWeights):
 
     pre_equations = "P_plus : 1"
     rate_key = "gamma"
-    state = ("P_minus",)  # per-pair variables besides theta, w and W
+    state = ("P_minus",)  # per pair: the post trace P-
 
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "tau_plus", "tau_minus")
@@ -81,11 +77,3 @@ class Mstdp(Schema, DirectWeights):
         """The numbers the synapse code reads: run values (`run_values`), one binary for every value."""
         return {"sk_pminus_decay": math.exp(-dt_ms / self.tau_minus), "sk_A_plus": self.A_plus,
                 "sk_A_minus": self.A_minus, "sk_gamma": self.gamma, **self.weight_run_values()}  # fmt: skip
-
-    def build_synapses(self, source: NeuronGroup, target: NeuronGroup, *, on_pre: str | None, dt_ms: float,
-                       name: str, n: int = 1, model_extra: str = "") -> Synapses:  # fmt: skip
-        model = [*(f"{v} : 1" for v in self.state), "W : 1", "r : 1 (shared)",
-                 *(f"{v}_{s} : 1" for s in range(n) for v in ("theta", "w")), model_extra]  # fmt: skip
-        syn = plastic_synapses(source, target, model, self.constants(dt_ms), WEIGHT_NAMESPACE, on_pre=on_pre, name=name)
-        syn.run_regularly(self.step_code(n), dt=dt_ms * ms, when="groups", order=10, name=f"{name}_step")
-        return syn

@@ -32,7 +32,7 @@ class Mstdpet(Mstdp):
 
     tau_z: float = 25.0  # ms, tau_z of the eligibility trace z
 
-    state = ("P_minus", "z_e")
+    state = ("P_minus", "z_e")  # per pair: the post trace P- and the eligibility z
 
     def check(self) -> Iterator[Violation]:
         yield from super().check()

@@ -26,13 +26,11 @@ import dataclasses
 import math
 from collections.abc import Iterator
 
-from brian2 import NeuronGroup, Synapses, ms
-
 from spore_kit.errors import Violation
 from spore_kit.registry import register
-from spore_kit.rules.base import baseline_reward_code, plastic_synapses
+from spore_kit.rules.base import baseline_reward_code
 from spore_kit.rules.direct_weights import DirectWeights
-from spore_kit.rules.spore import WEIGHT_NAMESPACE, SporeRule
+from spore_kit.rules.spore import SporeRule
 from spore_kit.schema import Schema, nonnegative, positive
 
 __all__ = ["Rmax"]
@@ -52,6 +50,11 @@ class Rmax(Schema, DirectWeights):
 
     pre_equations = SporeRule.pre_equations  # the PSP trace y, SPORE's
     rate_key = "eta"
+    state = ("elig",)  # per pair: the eligibility
+
+    @property
+    def shared_state(self) -> tuple[str, ...]:  # type: ignore[override]
+        return ("r_bar",) if self.baseline_tau > 0 else ()  # the reward baseline's running mean
 
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "tau_e", "tau_r", "tau_m")
@@ -81,11 +84,3 @@ class Rmax(Schema, DirectWeights):
     def constants(self, dt_ms: float) -> dict[str, float]:
         """The numbers the synapse code reads: run values (`run_values`), one binary for every value."""
         return {"sk_eu": math.exp(-dt_ms / self.tau_e), "sk_eta": self.eta, **self.weight_run_values()}
-
-    def build_synapses(self, source: NeuronGroup, target: NeuronGroup, *, on_pre: str | None, dt_ms: float,
-                       name: str, n: int = 1, model_extra: str = "") -> Synapses:  # fmt: skip
-        model = ["elig : 1", "W : 1", "r : 1 (shared)", "r_bar : 1 (shared)" if self.baseline_tau > 0 else "",
-                 *(f"{v}_{s} : 1" for s in range(n) for v in ("theta", "w")), model_extra]  # fmt: skip
-        syn = plastic_synapses(source, target, model, self.constants(dt_ms), WEIGHT_NAMESPACE, on_pre=on_pre, name=name)
-        syn.run_regularly(self.step_code(n), dt=dt_ms * ms, when="groups", order=10, name=f"{name}_step")
-        return syn

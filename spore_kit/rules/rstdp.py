@@ -32,14 +32,11 @@ import math
 from collections.abc import Iterator, Sequence
 
 import pandas as pd
-from brian2 import NeuronGroup, Synapses, ms
 
 from spore_kit.errors import Violation
 from spore_kit.registry import register
 from spore_kit.rules import direct_weights
-from spore_kit.rules.base import plastic_synapses
 from spore_kit.rules.direct_weights import DirectWeights
-from spore_kit.rules.spore import WEIGHT_NAMESPACE
 from spore_kit.schema import Schema, finite, nonnegative, positive
 
 __all__ = ["RStdpRule", "probe"]
@@ -62,6 +59,8 @@ class RStdpRule(Schema, DirectWeights):
 
     pre_equations = "K_plus : 1"
     rate_key = "lr"
+    state = ("c", "K_minus")  # per pair: the eligibility c and the post trace K-
+    shared_state = ("n_da",)  # the dopamine trace
 
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "tau_plus", "tau_minus", "tau_c", "tau_n")
@@ -103,16 +102,6 @@ class RStdpRule(Schema, DirectWeights):
             "sk_w_n": -math.expm1(-tau_s * dt_ms) / tau_s, "sk_w_b": self.b * -self.tau_c * math.expm1(-dt_ms / self.tau_c),
             "sk_A_plus": self.A_plus, "sk_A_minus": self.A_minus, "sk_lr": self.lr, **self.weight_run_values(),
         }  # fmt: skip
-
-    def build_synapses(self, source: NeuronGroup, target: NeuronGroup, *, on_pre: str | None, dt_ms: float,
-                       name: str, n: int = 1, model_extra: str = "") -> Synapses:  # fmt: skip
-        """Synapses source -> target, `n` per pair: the source carries K+ (`pre_code`) and its
-        spike count `n_in`, the target its spike `z`, both of this step."""
-        model = ["c : 1", "K_minus : 1", "W : 1", "r : 1 (shared)", "n_da : 1 (shared)",
-                 *(f"{v}_{s} : 1" for s in range(n) for v in ("theta", "w")), model_extra]  # fmt: skip
-        syn = plastic_synapses(source, target, model, self.constants(dt_ms), WEIGHT_NAMESPACE, on_pre=on_pre, name=name)
-        syn.run_regularly(self.step_code(n), dt=dt_ms * ms, when="groups", order=10, name=f"{name}_step")
-        return syn
 
 
 def probe(pre_ms: Sequence[float], post_ms: Sequence[float], dopamine_ms: Sequence[float], duration_ms: float, *,

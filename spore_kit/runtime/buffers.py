@@ -23,6 +23,7 @@ __all__ = ["SharedArrays", "ring_buffer_function"]
 
 _KINDS = {np.dtype(np.int32): ("int", "int32_t", "integer"), np.dtype(np.float64): ("double", "double", "float")}
 
+
 def _function(name: str, buffer: np.ndarray, write: bool, env: str | None) -> Function:
     if buffer.ndim != 2 or not buffer.flags.c_contiguous:
         raise ValueError(f"{name}: buffer must be a C-contiguous 2-D array, got shape {buffer.shape}")

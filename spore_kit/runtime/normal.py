@@ -23,6 +23,7 @@ from spore_kit.runtime.templating import render
 
 __all__ = ["sk_randn"]
 
+
 def _python(vectorisation_idx):
     return np.random.randn(np.size(vectorisation_idx))
 

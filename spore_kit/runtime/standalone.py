@@ -34,7 +34,6 @@ __all__ = ["controller", "run_library", "LINK_ARGS", "COMPILE_ARGS"]
 COMPILE_ARGS = ["-fPIC"]
 LINK_ARGS = ["-shared", "-Wl,-Bsymbolic"]  # bind the library's own symbols to itself
 
-
 _CALLBACK = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_int64)
 _loads = itertools.count()
 

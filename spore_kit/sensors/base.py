@@ -3,10 +3,11 @@
 Config side: a sensor's schema (`@register("sensor", name)`) subclasses `SensorConfig`, which
 declares what it gives (`gives`: address events, or observation samples for
 `encoder=population`), whether the run records its events (`record`), what it asks of the
-task's frame (`check_frame`) and `build()`. Built side: `Sensor`. A sensor is stateful (a DVS keeps a per-pixel reference). `reset(frame, rng)` starts it on
-the task's first frame; `events(frame, t0_s, t1_s)` gives the events of the interval that
-ends with `frame`, stamped inside [t0_s, t1_s]. `rng` is the sensor's own generator (seeded
-from the run's seed) for sensors with noise; deterministic sensors ignore it.
+task's frame (`check_frame`) and `build()`. Built side: `Sensor`. A sensor is stateful (a DVS
+keeps a per-pixel reference). `reset(frame, rng)` starts it on the task's first frame;
+`events(frame, t0_s, t1_s)` gives the events of the interval that ends with `frame`, stamped
+inside [t0_s, t1_s]. `rng` is the sensor's own generator (seeded from the run's seed) for
+sensors with noise; deterministic sensors ignore it.
 """
 
 from __future__ import annotations
