@@ -1,15 +1,20 @@
-"""The bench's tuning protocol: every rule that learns w gets the same budget per task, a grid of
-its learning rate over decades x 2 tuning seeds (100, 101, which no evaluation uses) x 1 h.
+"""The bench's tuning protocol: every rule that learns w gets the same budget per task, one round
+of successive halving over its learning rate on 2 tuning seeds (100, 101, which no evaluation uses):
 
-    python experiments/tune_rules.py run --task reaching            # the sweeps, one per rule
+1. screen: every rate of a grid of decades, 1000 s per job, scored over the last half;
+   where the best rate sits at an edge of the grid, the grid extends 2 decades past it (once);
+2. final: the 2 best rates of the screen, 3600 s per job (the leaderboard's duration), scored over
+   the last quarter. The chosen rate is the best final median (ties: the smaller rate).
+
+    python experiments/tune_rules.py run --task reaching            # the sweeps, one per rule and stage
     python experiments/tune_rules.py summary --task reaching --out results/rules/tuning
 
-`run` launches `spore-kit -m` once per rule into `multirun/tune_rules/<task>/<rule>` (jobs that
-finished are skipped when it is run again). `summary` collects them and writes
-`<out>/<task>.md`: per rule and rate, each seed's level over the last quarter (the task's
-performance metric, per episode where it is one) and their median, the chosen rate (the best
-median; a tie goes to the smaller rate) marked. A rule's learning-rate key is its
-`rate_key` (`DirectWeights`).
+`run` launches `spore-kit -m` per rule and stage into `<root>/<task>/<rule>/{screen,final}` (jobs
+that finished are skipped when it is run again). `summary` collects them and writes
+`<out>/<task>.md`: per rule and rate, each seed's level (the task's performance metric, per
+episode where it is one) and their median in both stages, the chosen rate marked. A rule's
+learning-rate key is its `rate_key` (`DirectWeights`). The budget is the same for every rule:
+8 x 2 x 1000 s + 2 x 2 x 3600 s = 8.9 simulated hours (11.1 where the grid extends).
 """
 
 from __future__ import annotations
@@ -31,11 +36,13 @@ from spore_kit.runtime.tables import write_text
 
 RULES = ("rstdp", "mstdp", "mstdpet", "rmax", "eh")
 SEEDS = (100, 101)
-DURATION_S = 3600.0
-TASKS = {  # task -> (its command-line overrides, the learning-rate grid)
-    "reaching": (["task=reaching"], [10.0**k for k in range(-10, -2)]),
-    "lane_following": (["task=lane_following"], [10.0**k for k in range(-8, 0)]),
-    "gym": (["task=gym", "metrics_bin=100"], [10.0**k for k in range(-8, 0)]),
+STAGES = {"screen": (1000.0, 0.5), "final": (3600.0, 0.25)}  # stage -> (duration s, scored share at the end)
+FINALISTS = 2  # rates of the screen that go on to the final
+EXTEND = 2  # decades added past a grid edge that wins the screen
+TASKS = {  # task -> (its command-line overrides, the learning-rate grid: exponents of 10)
+    "reaching": (["task=reaching"], range(-10, -2)),
+    "lane_following": (["task=lane_following"], range(-8, 0)),
+    "gym": (["task=gym"], range(-8, 0)),
 }
 
 
@@ -45,59 +52,88 @@ def rate_key(rule: str) -> str:
     return registered()["synapse"][rule].rate_key
 
 
-def sweep_dir(root: Path, task: str, rule: str) -> Path:
-    return root / task / rule
+def sweep_dir(root: Path, task: str, rule: str, stage: str) -> Path:
+    return root / task / rule / stage
 
 
-def run(task: str, root: Path, n_jobs: int) -> None:
-    overrides, grid = TASKS[task]
-    for rule in RULES:
-        values = ",".join(repr(v) for v in grid)
-        command = ["spore-kit", "-m", *overrides, f"synapse={rule}", f"synapse.{rate_key(rule)}={values}",
-                   f"seed={','.join(map(str, SEEDS))}", f"duration={DURATION_S}", "progress=false",
-                   "hydra/launcher=joblib", f"hydra.launcher.n_jobs={n_jobs}", f"snapshot_every={DURATION_S}",
-                   f"hydra.sweep.dir={sweep_dir(root, task, rule)}"]  # fmt: skip
-        print(" ".join(command), flush=True)
-        subprocess.run(command, check=True)
+def launch(task: str, rule: str, stage: str, rates: list[float], root: Path, n_jobs: int) -> None:
+    duration = STAGES[stage][0]
+    command = ["spore-kit", "-m", *TASKS[task][0], f"synapse={rule}",
+               f"synapse.{rate_key(rule)}={','.join(repr(r) for r in rates)}", f"seed={','.join(map(str, SEEDS))}",
+               f"duration={duration}", "progress=false", "hydra/launcher=joblib", f"hydra.launcher.n_jobs={n_jobs}",
+               f"snapshot_every={duration}", f"hydra.sweep.dir={sweep_dir(root, task, rule, stage)}"]  # fmt: skip
+    print(" ".join(command), flush=True)
+    subprocess.run(command, check=True)
 
 
-def levels(directory: Path, rule: str) -> pd.DataFrame:
-    """Per job of a rule's tuning sweep: its rate, seed and last-quarter level."""
+def grid(task: str, extra: range = range(0)) -> list[float]:
+    return [10.0**k for k in [*TASKS[task][1], *extra]]
+
+
+def best(table: pd.DataFrame, n: int) -> list[float]:
+    """The `n` rates of a (rate x seed) table with the best medians (ties: the smaller rate)."""
+    median = table.median(axis=1).dropna()
+    return sorted(median.sort_index().sort_values(ascending=False, kind="stable").index[:n])
+
+
+def screened(task: str, rule: str, root: Path, n_jobs: int) -> pd.DataFrame:
+    """The screen's (rate x seed) levels, its grid extended once past an edge that wins it."""
+    exponents = TASKS[task][1]
+    launch(task, rule, "screen", grid(task), root, n_jobs)
+    table = level_table(task, rule, "screen", root)
+    top = round(np.log10(best(table, 1)[0]))
+    if top in (exponents[0], exponents[-1]):
+        side = 1 if top == exponents[-1] else -1
+        launch(task, rule, "screen", grid(task, range(top + side, top + side * (EXTEND + 1), side)), root, n_jobs)
+        table = level_table(task, rule, "screen", root)
+    return table
+
+
+def run(task: str, root: Path, n_jobs: int, rules: list[str]) -> None:
+    for rule in rules:
+        launch(task, rule, "final", best(screened(task, rule, root, n_jobs), FINALISTS), root, n_jobs)
+
+
+def level_table(task: str, rule: str, stage: str, root: Path) -> pd.DataFrame:
+    """(rate x seed) levels of a rule's stage: the performance metric over the stage's scored end."""
     from spore_kit.reproduction import task_class
 
-    if not (directory / SWEEP).exists():
-        collect_into([directory])
+    directory = sweep_dir(root, task, rule, stage)
+    collect_into([directory])
     sweep = load_sweep(directory)
-    key = f"synapse.{rate_key(rule)}"
-    out = []
-    for task, rows in sweep.groupby("task"):
-        cls = task_class(task)
-        end = rows.t_s.max()
-        level = job_means(rows, cls.performance, cls.per_episode.get(cls.performance), (0.75 * end, end))
-        jobs = rows.drop_duplicates("job").set_index("job")
-        out.append(pd.DataFrame({"rate": jobs[key].astype(float), "seed": jobs.seed, "level": level}))
-    return pd.concat(out)
+    cls = task_class(str(sweep.task.iloc[0]))
+    end = STAGES[stage][0]
+    level = job_means(sweep, cls.performance, cls.per_episode.get(cls.performance), ((1 - STAGES[stage][1]) * end, end))
+    jobs = sweep.drop_duplicates("job").set_index("job")
+    frame = pd.DataFrame({"rate": jobs[f"synapse.{rate_key(rule)}"].astype(float), "seed": jobs.seed, "level": level})
+    return frame.pivot_table(index="rate", columns="seed", values="level")
 
 
 def summary(task: str, root: Path, out: Path) -> str:
     lines = [f"# Tuning on {task}", "",
-             f"Each rule's learning rate over a grid of decades, seeds {', '.join(map(str, SEEDS))}, "
-             f"{DURATION_S:g} s each; the level is the task's performance metric over the last quarter "
-             "(per episode where it is one). Chosen: the best median (ties: the smaller rate). Written by "
-             "`python experiments/tune_rules.py summary`.", "",
-             "| rule | rate key | rate | " + " | ".join(f"seed {s}" for s in SEEDS) + " | median | chosen |",
-             "|---|---|---|" + "---|" * len(SEEDS) + "---|---|"]  # fmt: skip
+             f"Each rule's learning rate, on tuning seeds {', '.join(map(str, SEEDS))} (no evaluation uses them), "
+             "in one round of successive halving: the screen runs a grid of decades for "
+             f"{STAGES['screen'][0]:g} s per job, scored over the last half (a grid edge that wins it extends "
+             f"the grid {EXTEND} decades); the final runs the screen's {FINALISTS} best rates for "
+             f"{STAGES['final'][0]:g} s, scored over the last quarter. The level is the task's performance metric "
+             "(per episode where it is one). Chosen: the best final median (ties: the smaller rate). Written by "
+             f"`python experiments/tune_rules.py summary --task {task}`.", "",
+             "| rule | rate key | rate | " + " | ".join(f"screen {s}" for s in SEEDS) + " | screen median | "
+             + " | ".join(f"final {s}" for s in SEEDS) + " | final median | chosen |",
+             "|---|---|---|" + "---|" * (2 * len(SEEDS) + 3)]  # fmt: skip
     for rule in RULES:
-        directory = sweep_dir(root, task, rule)
-        if not directory.is_dir():
+        if not sweep_dir(root, task, rule, "final").is_dir():
             continue
-        table = levels(directory, rule).pivot_table(index="rate", columns="seed", values="level")
-        median = table.median(axis=1)
-        best = median[median == median.max()].index.min() if median.notna().any() else np.nan
-        for rate, row in table.iterrows():
-            cells = " | ".join(f"{row.get(s, np.nan):.3g}" for s in SEEDS)
-            lines.append(f"| {rule} | {rate_key(rule)} | {rate:g} | {cells} | {median[rate]:.3g} | "
-                         f"{'**yes**' if rate == best else ''} |")  # fmt: skip
+        screen, final = (level_table(task, rule, stage, root) for stage in STAGES)
+        chosen = best(final, 1)[0]
+        for rate, row in screen.iterrows():
+            cells = [f"{row.get(s, np.nan):.3g}" for s in SEEDS] + [f"{screen.median(axis=1)[rate]:.3g}"]
+            if rate in final.index:
+                cells += [f"{final.loc[rate].get(s, np.nan):.3g}" for s in SEEDS] + [f"{final.median(axis=1)[rate]:.3g}"]
+            else:
+                cells += [""] * (len(SEEDS) + 1)
+            lines.append(f"| {rule} | {rate_key(rule)} | {rate:g} | {' | '.join(cells)} | "
+                         f"{'**yes**' if rate == chosen else ''} |")  # fmt: skip
     text = "\n".join(lines) + "\n"
     write_text(out / f"{task}.md", text)
     return text
@@ -110,9 +146,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--root", type=Path, default=Path("multirun/tune_rules"), help="where the sweeps go")
     ap.add_argument("--out", type=Path, default=Path("results/rules/tuning"))
     ap.add_argument("--n-jobs", type=int, default=2)
+    ap.add_argument("--rules", default=",".join(RULES), help="comma-separated rules to run (default: all)")
     args = ap.parse_args(argv)
     if args.what == "run":
-        run(args.task, args.root, args.n_jobs)
+        run(args.task, args.root, args.n_jobs, args.rules.split(","))
     else:
         print(summary(args.task, args.root, args.out))
     return 0

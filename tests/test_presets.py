@@ -18,6 +18,7 @@ from spore_kit.reproduction import HEADLINE
 
 ROOT = Path(__file__).resolve().parents[1]
 KAISER = ROOT / "results" / "kaiser2019"
+RULES = "spore,spore_baseline,rstdp,mstdp,mstdpet,rmax,eh,static,random"  # the leaderboard's arms
 HOW_IT_RAN = {"progress", "snapshot_every", "device"}  # keys that do not change what a run computes
 # keys added after the committed jobs ran, whose defaults compute what ran then (sensor.noise:
 # off, the ideal DVS, bit for bit: test_event_kernels, test_dvs_noise; sensor.record: off;
@@ -53,6 +54,8 @@ def test_the_task_presets_compose_to_the_documented_values(compose_config):
     ("kaiser2019/reaching_prior_13h", 4, {"seed": "range(4)"}),
     ("kaiser2019/lane_annealing", 24, {"synapse.anneal": "true,false", "seed": "range(12)"}),
     ("kaiser2019/random_policy", 24, {"task": "reaching,lane_following", "seed": "range(12)"}),
+    ("rules/leaderboard", 216, {"task": "reaching,lane_following,gym", "rule": RULES, "seed": "range(8)"}),
+    ("rules/leaderboard_quick", 27, {"task": "reaching,lane_following,gym", "rule": RULES, "seed": "0"}),
 ])
 def test_each_experiment_preset_carries_its_sweep(preset, jobs, sweep):
     from hydra._internal.core_plugins.basic_sweeper import BasicSweeper

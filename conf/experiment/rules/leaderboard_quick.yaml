@@ -3,7 +3,7 @@
 #   spore-kit -m +experiment=rules/leaderboard_quick hydra/launcher=joblib hydra.launcher.n_jobs=2
 # It checks that every cell runs and reports; its levels are not the leaderboard's.
 defaults:
-  - leaderboard
+  - /experiment/rules/leaderboard
   - _self_
 
 duration: 60.0
