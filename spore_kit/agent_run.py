@@ -12,12 +12,12 @@ import math
 import time
 from pathlib import Path
 
-from tqdm import tqdm
 
 from spore_kit.errors import NumericalError
 from spore_kit.gym_envs import TaskEnv
 from spore_kit.metrics import BinnedMetrics
 from spore_kit.runtime.dir_lock import hold
+from spore_kit.runtime.progress import advance, progress_bar
 from spore_kit.runtime.tables import clear_interrupted_writes, write_table, write_text
 
 __all__ = ["run_agent"]
@@ -37,8 +37,7 @@ def run_agent(run, *, task, sensor, decoder, policy, out_dir: str | Path) -> dic
         env = TaskEnv(task, sensor, decoder, interval_s, policy.episode_s)
         stack.callback(env.close)
         metrics = BinnedMetrics(env.task.count_names, interval_s)
-        bar = stack.enter_context(tqdm(total=round(run.duration, 3), unit="s", desc="simulated", disable=not run.progress,
-                                       leave=False))  # fmt: skip
+        bar = stack.enter_context(progress_bar(run.duration, enabled=run.progress))
         done = 0
 
         def on_step(reward: float, info: dict) -> None:
@@ -50,8 +49,7 @@ def run_agent(run, *, task, sensor, decoder, policy, out_dir: str | Path) -> dic
             if done % bin_every == 0 or done == steps:
                 metrics.close_bin(round(done * interval_s, 9), None, env.task.bin_metrics())
                 write_table(metrics.table(), paths["metrics"])
-                bar.n = round(done * interval_s, 3)
-                bar.set_postfix(rtf=f"{done * interval_s / (time.perf_counter() - t0):.1f}x")
+                advance(bar, done * interval_s, rtf=f"{done * interval_s / (time.perf_counter() - t0):.1f}x")
 
         logger.info("training policy=%s for %g s (%d env steps)", type(policy).__name__.lower(), run.duration, steps)
         t0 = time.perf_counter()

@@ -24,10 +24,10 @@ import numpy as np
 import pandas as pd
 import brian2
 from brian2 import defaultclock, ms, network_operation, second
-from tqdm import tqdm
 
 from spore_kit.runtime import backend, standalone
 from spore_kit.runtime.checkpoint import restore_runtime, runtime_state
+from spore_kit.runtime.progress import advance, progress_bar
 from spore_kit.errors import BackendError, NumericalError
 from spore_kit.metrics import BinnedMetrics
 from spore_kit.network import PlasticNetwork
@@ -168,18 +168,16 @@ class ClosedLoop:
         def start_bar() -> None:  # when the simulation starts: its rate, ETA and rtf agree
             nonlocal bar, t_run
             logger.info("built in %.1f s; simulating %g s", time.perf_counter() - t0, duration_s - start_s)
-            bar = tqdm(total=round(duration_s, 3), initial=round(start_s, 3), unit="s", desc="simulated",
-                       disable=not progress, leave=False)  # fmt: skip
+            bar = progress_bar(duration_s, start_s, progress)
             t_run = time.perf_counter()
 
         def show(simulated_s: float) -> None:
-            bar.n = round(simulated_s, 3)
             wall = time.perf_counter() - t_run
             reward = self.metrics.recent_reward
             postfix = {"rtf": f"{(simulated_s - start_s) / wall:.1f}x" if wall > 0 else "-"}
             if reward == reward:  # none yet in a new bin's first interval
                 postfix["reward"] = f"{reward:.3g}"
-            bar.set_postfix(postfix)
+            advance(bar, simulated_s, **postfix)
 
         net = self.network.network
         t_run = t0

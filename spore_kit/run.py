@@ -63,7 +63,7 @@ class Run(Schema):
     reward_norm_tau: float = 0.0  # s, normalise by the running mean over this time (0: off; examples: 750)
     metrics_bin: float = 250.0  # s per metrics bin (the paper's 250 s)
     snapshot_every: float = _key(250.0, "record")  # s between synapse snapshots (t = 0 and the end included)
-    progress: bool = _key(True, "nothing")  # progress bar: simulated time, real-time factor, recent reward
+    progress: bool = _key(True, "nothing")  # progress bar: simulated time, real-time factor, recent reward (in a file: every 5 s)
     device: Device = "standalone"  # standalone (the whole loop in compiled C++, fast) or runtime (Cython, to debug)
     target: Literal["cython", "numpy"] = "cython"  # runtime code generation target: cython, or numpy to debug
     cache_dir: str | None = _key(None, "how")  # compiled code, one locked slot per running job (None: ~/.cache/spore_kit)

@@ -18,6 +18,7 @@ from omegaconf.errors import OmegaConfBaseException
 import spore_kit
 from spore_kit.errors import ConfigError
 from spore_kit.run import first_late_tick
+from spore_kit.runtime.progress import advance, progress_bar
 from spore_kit.cli.main import main as cli_main
 
 
@@ -173,12 +174,23 @@ def test_run_writes_results_into_hydra_output_dir(tmp_path):
     )  # fmt: skip
     assert out.returncode == 0, out.stderr
     assert f"results in {tmp_path}/run" in out.stdout
+    assert "pybullet build time" not in out.stdout + out.stderr  # pybullet's import banner is silenced
     metrics = pd.read_parquet(tmp_path / "run" / "metrics.parquet")
     assert list(metrics.columns) == ["t_s", "metric", "value"]
     assert sorted(metrics.t_s.unique()) == [0.5, 1.0]
     for name in ("config.yaml", "overrides.yaml"):
         assert (tmp_path / "run" / ".hydra" / name).exists()
     assert (tmp_path / "run" / "summary.png").stat().st_size > 0
+
+
+def test_the_progress_bar_redraws_rarely_in_a_file(capsys):
+    """Not on a terminal (pytest's captured stderr), 1000 advances within a second draw the bar
+    at most twice (its start and one redraw), not once per advance."""
+    bar = progress_bar(1000.0)
+    for k in range(1, 1001):
+        advance(bar, float(k), rtf="1x")
+    bar.close()
+    assert capsys.readouterr().err.count("simulated:") <= 2
 
 
 @pytest.mark.parametrize("override, line", [

@@ -13,7 +13,7 @@ import dataclasses
 from typing import ClassVar
 
 import numpy as np
-import pybullet
+from spore_kit.tasks.bullet import pybullet
 
 from spore_kit.registry import contract
 from spore_kit.runtime.checkpoint import bytes_of, from_bytes

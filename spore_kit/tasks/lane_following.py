@@ -54,7 +54,7 @@ from pathlib import Path
 
 import cv2
 import numpy as np
-import pybullet
+from spore_kit.tasks.bullet import pybullet
 
 from spore_kit.errors import Violation
 from spore_kit.registry import register

@@ -46,7 +46,7 @@ from collections.abc import Iterator
 from typing import ClassVar, Literal
 
 import numpy as np
-import pybullet
+from spore_kit.tasks.bullet import pybullet
 
 from spore_kit.errors import Violation
 from spore_kit.registry import register

@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import pybullet
+from spore_kit.tasks.bullet import pybullet
 import pybullet_data
 
 __all__ = ["Bicycle", "Racecar"]
