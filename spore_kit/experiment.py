@@ -103,11 +103,11 @@ def run_experiment(
             # (`backend.code_key`): seeds, durations, snapshots and rule parameters (run values)
             # never change the compiled code
             backend.configure(run.target, None, run.seed)
-            stack.enter_context(backend.use_device(run.device, cache=cache / "standalone"))
+            stack.enter_context(backend.use_device(run.device, cache=backend.for_this_machine(cache / "standalone")))
         else:
             # one Cython cache for all jobs: Brian2 compiles each module under a file lock
             # (codegen.runtime.cython.multiprocess_safe), so parallel jobs compile it once
-            backend.configure(run.target, str(cache / "cython"), run.seed)
+            backend.configure(run.target, str(backend.for_this_machine(cache / "cython")), run.seed)
             stack.enter_context(backend.use_device(run.device))
         brian2.seed(run.seed)  # again: the standalone device records its own seed
         env = task.build()

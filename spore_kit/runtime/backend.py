@@ -21,7 +21,7 @@ from pathlib import Path
 import brian2
 from brian2.devices.device import RuntimeDevice
 
-from spore_kit.runtime import precompiled, run_values, scheduler, standalone
+from spore_kit.runtime import machine, precompiled, run_values, scheduler, standalone
 from spore_kit.runtime.cache import built, locked_slot
 from spore_kit.errors import BackendError
 from spore_kit.runtime.devices import DEVICES
@@ -36,6 +36,12 @@ def _compiler() -> str | None:
     cxx = os.environ.get("CXX") or sysconfig.get_config_var("CXX") or "c++"
     exe = cxx.split()[0]
     return shutil.which(exe) or shutil.which("g++") or shutil.which("c++")
+
+
+def for_this_machine(folder: Path) -> Path:
+    """`folder/<target>`: where code compiled with Brian2's current flags for this machine's CPU
+    lives (`machine.target`), so that nodes of several CPU types sharing a cache never share a binary."""
+    return Path(folder) / machine.target(_compiler() or "c++", tuple(brian2.prefs.codegen.cpp.extra_compile_args_gcc))
 
 
 def configure(target: str = "cython", cache_dir: str | None = None, seed: int | None = None) -> None:
