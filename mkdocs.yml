@@ -12,6 +12,7 @@ nav:
       - Overview: reproducing.md
       - The comparison, every arm: reproducing/comparison.md
   - Sweeps and clusters: sweeps.md
+  - On a Slurm cluster: clusters.md
   - Gymnasium: gymnasium.md
   - Event cameras: event-cameras.md
   - Extending: extending.md

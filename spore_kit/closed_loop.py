@@ -28,6 +28,7 @@ from brian2 import defaultclock, ms, network_operation, second
 from spore_kit.runtime import backend, standalone
 from spore_kit.runtime.checkpoint import restore_runtime, runtime_state
 from spore_kit.runtime.progress import advance, progress_bar
+from spore_kit.runtime.signals import stop_requests
 from spore_kit.errors import BackendError, NumericalError
 from spore_kit.metrics import BinnedMetrics
 from spore_kit.network import PlasticNetwork
@@ -146,6 +147,82 @@ class ClosedLoop:
         self._snapshot(t_s, live=True)  # the control step at t = duration never runs: new
         self._close_bin(t_s, live=True)
 
+    def _run_runtime(self, net, duration_s, checkpoint, checkpoint_every_s, resume_from, requests, start_bar, show,
+                     t0) -> float:  # fmt: skip
+        """The runtime device: Brian2's run() in chunks of `checkpoint_every_s`, a checkpoint after
+        each; a stop request ends the run after the next checkpoint (or at once without one)."""
+
+        def control() -> None:
+            if requests.signum is not None and checkpoint is None:
+                net.stop()  # ends this run() after the current step
+            self.control()
+
+        net.add(network_operation(dt=self.interval_s * second, when="start", order=2, name="sk_control")(control))
+        logger.info("compiling the network's Cython code (cached in %s; a model's first run takes 1-2 min, "
+                    "later ones seconds)", brian2.prefs.codegen.runtime.cython.cache_dir or "~/.cython")  # fmt: skip
+        net.run(0 * ms, namespace={})  # compile now, so that timing is the run's
+        if resume_from is not None:
+            saved = resume_from.decode(self)
+            restore_runtime(net, saved["network"])
+            self.restore(saved["loop"])
+        build_s = time.perf_counter() - t0
+        start_bar()
+        while self.time_s < duration_s - 1e-9:
+            chunk_start = self.time_s
+            chunk = min(checkpoint_every_s or duration_s, duration_s - chunk_start)
+            report = (lambda e, done, s, d, begin=chunk_start, span=chunk: show(begin + float(done) * span)) if show else None
+            net.run(chunk * second, namespace={}, report=report, report_period=1 * second)
+            if checkpoint is not None:
+                checkpoint.save(runtime_state(net), self)
+            if requests.signum is not None and self.time_s < duration_s - 1e-9:
+                raise requests.stop(self.time_s, checkpoint is not None)
+        return build_s
+
+    def _run_standalone(self, net, duration_s, checkpoint, checkpoint_every_s, resume_from, requests, start_bar, show,
+                        t0) -> float:  # fmt: skip
+        """The standalone library, the control step its callback; checkpoints in the callback
+        every `checkpoint_every_s`; a stop request ends the run at the next checkpoint (or at
+        the next control step without one)."""
+        net.add(standalone.controller(self.interval_s * 1e3, order=2))
+        net.run(duration_s * second, namespace={})
+        project = backend.standalone_dir()
+        first = not os.path.exists(os.path.join(project, "main"))
+        logger.info("compiling the network's C++ code in %s (%s)", project,
+                    "first build of this project: 15-60 s" if first else "cached: recompiles what changed")  # fmt: skip
+        backend.build_standalone(run=False)
+        build_s = time.perf_counter() - t0
+        start_bar()
+        every = max(1, int(round(1.0 / self.interval_s)))
+        saving = int(round(checkpoint_every_s / self.interval_s)) if checkpoint is not None else 0
+        pending, started = resume_from, False
+
+        def handle(step: int, state) -> None:
+            nonlocal pending, started
+            if not started:  # the library's main() put Brian2's SIGINT handler in place of the run's
+                requests.install()
+                started = True
+            if pending is not None:  # the library starts at step 0: put it where the checkpoint was
+                saved = pending.decode(self)
+                state.restore(saved["network"])
+                self.restore(saved["loop"])
+                pending = None
+            elif step != self.n * self.steps:  # the library and Python must stay in lockstep
+                raise BackendError(f"the simulation is at step {step}, the control loop at {self.n * self.steps}")
+            elif saving and self.n % saving == 0 and self.n > 0:
+                checkpoint.save(state.save(), self)
+                if requests.signum is not None:
+                    raise requests.stop(self.time_s, True)
+            if requests.signum is not None and not saving:
+                raise requests.stop(self.time_s, False)
+            self.control()
+            if show and self.n % every == 0:
+                show(self.time_s)
+
+        standalone.run_library(brian2.device.project_dir, handle, self.network.shared.environ())
+        if self.time_s < duration_s - 1e-9:
+            raise KeyboardInterrupt(f"the simulation stopped at t = {self.time_s:g} s")
+        return build_s
+
     def run(self, duration_s: float, progress: bool = True, device: str = "runtime", checkpoint=None,
             checkpoint_every_s: float | None = None, resume_from: dict | None = None) -> dict[str, float]:  # fmt: skip
         """Simulate up to `duration_s` (a multiple of the control interval) in one `run()`.
@@ -181,56 +258,13 @@ class ClosedLoop:
 
         net = self.network.network
         t_run = t0
-        if device == "runtime":
-            net.add(network_operation(dt=self.interval_s * second, when="start", order=2, name="sk_control")(self.control))
-            logger.info("compiling the network's Cython code (cached in %s; a model's first run takes 1-2 min, "
-                        "later ones seconds)", brian2.prefs.codegen.runtime.cython.cache_dir or "~/.cython")  # fmt: skip
-            net.run(0 * ms, namespace={})  # compile now, so that timing is the run's
-            if resume_from is not None:
-                saved = resume_from.decode(self)
-                restore_runtime(net, saved["network"])
-                self.restore(saved["loop"])
-            build_s = time.perf_counter() - t0
-            start_bar()
-            while self.time_s < duration_s - 1e-9:
-                chunk_start = self.time_s
-                chunk = min(checkpoint_every_s or duration_s, duration_s - chunk_start)
-                report = (lambda e, done, s, d, begin=chunk_start, span=chunk: show(begin + float(done) * span)) if progress else None
-                net.run(chunk * second, namespace={}, report=report, report_period=1 * second)
-                if checkpoint is not None:
-                    checkpoint.save(runtime_state(net), self)
-        else:
-            net.add(standalone.controller(self.interval_s * 1e3, order=2))
-            net.run(duration_s * second, namespace={})
-            project = backend.standalone_dir()
-            first = not os.path.exists(os.path.join(project, "main"))
-            logger.info("compiling the network's C++ code in %s (%s)", project,
-                        "first build of this project: 15-60 s" if first else "cached: recompiles what changed")  # fmt: skip
-            backend.build_standalone(run=False)
-            build_s = time.perf_counter() - t0
-            start_bar()
-            every = max(1, int(round(1.0 / self.interval_s)))
-            saving = int(round(checkpoint_every_s / self.interval_s)) if checkpoint is not None else 0
-            pending = resume_from
-
-            def handle(step: int, state) -> None:
-                nonlocal pending
-                if pending is not None:  # the library starts at step 0: put it where the checkpoint was
-                    saved = pending.decode(self)
-                    state.restore(saved["network"])
-                    self.restore(saved["loop"])
-                    pending = None
-                elif step != self.n * self.steps:  # the library and Python must stay in lockstep
-                    raise BackendError(f"the simulation is at step {step}, the control loop at {self.n * self.steps}")
-                elif saving and self.n % saving == 0 and self.n > 0:
-                    checkpoint.save(state.save(), self)
-                self.control()
-                if progress and self.n % every == 0:
-                    show(self.time_s)
-
-            standalone.run_library(brian2.device.project_dir, handle, self.network.shared.environ())
-            if self.time_s < duration_s - 1e-9:
-                raise KeyboardInterrupt(f"the simulation stopped at t = {self.time_s:g} s")
+        with stop_requests() as requests:
+            if device == "runtime":
+                build_s = self._run_runtime(net, duration_s, checkpoint, checkpoint_every_s, resume_from, requests,
+                                            start_bar, show if progress else None, t0)  # fmt: skip
+            else:
+                build_s = self._run_standalone(net, duration_s, checkpoint, checkpoint_every_s, resume_from, requests,
+                                               start_bar, show if progress else None, t0)  # fmt: skip
         run_s = time.perf_counter() - t_run
         if bar is not None:
             bar.close()

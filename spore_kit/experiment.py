@@ -16,6 +16,7 @@ import dataclasses
 import hashlib
 import json
 import logging
+import os
 from pathlib import Path
 
 import brian2
@@ -91,6 +92,9 @@ def run_experiment(
     groups = dict(task=task, sensor=sensor, encoder=encoder, decoder=decoder, network=network, synapse=synapse,
                   policy=policy)  # fmt: skip
     checkpoint = Checkpoint(out / "checkpoint.npz", _config_key(run, groups)) if run.checkpoint_every else None
+    if checkpoint is None and "SLURM_JOB_ID" in os.environ:
+        logger.warning("a Slurm job without checkpoint_every: a time limit or preemption loses its work "
+                       "(docs/clusters.md)")  # fmt: skip
     task_seed = np.random.SeedSequence(run.seed)
     shared = SharedArrays()
     with contextlib.ExitStack() as stack:

@@ -10,6 +10,9 @@ Examples:
 
 In a sweep a job that raises is recorded (`failed.txt`) and the others go on; a job that
 finished (`done.json`) is skipped when the same sweep runs again into the same directory.
+SIGTERM, SIGINT or SIGUSR2 stop a run at its next checkpoint (`checkpoint_every`), exit status
+128 + the signal; a sweep job so stopped (`interrupted.json`) resumes there when it runs again,
+as a Slurm job requeued by submitit does.
 Sweep jobs show no progress bar (parallel jobs' bars would overwrite each other): Hydra logs
 each job's start, spore-kit its end.
 """
@@ -19,6 +22,7 @@ from __future__ import annotations
 import contextlib
 import dataclasses
 import logging
+import signal
 import sys
 
 import hydra
@@ -28,6 +32,7 @@ from omegaconf import DictConfig
 
 from spore_kit.runtime.checkpoint import CheckpointError
 from spore_kit.runtime.dir_lock import DirectoryLocked, hold
+from spore_kit.runtime.signals import Interrupted
 from spore_kit.errors import ConfigError, Violation, WriteError
 from spore_kit.experiment import run_experiment
 from spore_kit.plots import summary_of
@@ -48,7 +53,7 @@ except ConfigError as _err:
 def _run(cfg: DictConfig, out_dir: str, sweep: bool = False) -> None:
     run, groups = build_config(cfg, dict(HydraConfig.get().runtime.choices))
     if sweep:  # parallel jobs' bars would overwrite each other: jobs log their start and end
-        run = dataclasses.replace(run, progress=False)
+        run = dataclasses.replace(run, progress=False, resume=run.resume or markers.resumable(out_dir))
     run_experiment(run, out_dir=out_dir, **groups)
     summary_of(out_dir, groups["task"].performance, run.metrics_bin, run.control_dt)  # the run's figure, from its tables
 
@@ -67,6 +72,9 @@ def _main(cfg: DictConfig) -> None:
         except WriteError as err:  # not the input's fault: exit 1, what was written stays readable
             print(f"spore-kit: {err}", file=sys.stderr)
             sys.exit(1)
+        except Interrupted as err:
+            print(f"spore-kit: {err}", file=sys.stderr)
+            sys.exit(err.exit_status)
         markers.mark_done(out_dir, overrides)
         print(f"spore-kit: results in {out_dir}")
         return
@@ -82,6 +90,11 @@ def _main(cfg: DictConfig) -> None:
     except DirectoryLocked as err:  # another sweep runs this job: its directory is not ours to mark
         log.error("job %s refused: %s", hc.job.num, err)
         return
+    except Interrupted as err:  # a signal: the job resumes when it runs again (submitit's requeue: now)
+        markers.mark_interrupted(out_dir, err.t_s, signal.Signals(err.signum).name, err.resumable)
+        log.error("job %s %s", hc.job.num, err)
+        err.pass_on()
+        sys.exit(err.exit_status)
     except Exception as err:  # one job's failure must not stop the sweep; collection reports it
         markers.mark_failed(out_dir, err)
         log.error("job %s failed: %s", hc.job.num, err)

@@ -1,5 +1,6 @@
 """Job status markers in a job's output directory: `done.json` when it finished, `failed.txt`
-(the traceback) when it raised. A re-run sweep skips done jobs; collection reports the rest."""
+(the traceback) when it raised, `interrupted.json` when a signal stopped it at a checkpoint. A
+re-run sweep skips done jobs and resumes interrupted ones; collection reports the rest."""
 
 from __future__ import annotations
 
@@ -10,9 +11,10 @@ from pathlib import Path
 from spore_kit.run import keys_that
 from spore_kit.runtime.tables import write_text
 
-__all__ = ["DONE", "FAILED", "HOW_NOT_WHAT", "finished", "mark_done", "mark_failed", "status"]
+__all__ = ["DONE", "FAILED", "HOW_NOT_WHAT", "INTERRUPTED", "finished", "mark_done", "mark_failed",
+           "mark_interrupted", "resumable", "status"]
 
-DONE, FAILED = "done.json", "failed.txt"
+DONE, FAILED, INTERRUPTED = "done.json", "failed.txt", "interrupted.json"
 HOW_NOT_WHAT = keys_that("nothing")  # overrides that do not make a job another job (resume, progress)
 
 
@@ -24,6 +26,7 @@ def mark_done(job_dir: str | Path, overrides: list[str]) -> None:
     """Record that the job with these command-line overrides finished (and clear a failure)."""
     job_dir = Path(job_dir)
     (job_dir / FAILED).unlink(missing_ok=True)
+    (job_dir / INTERRUPTED).unlink(missing_ok=True)
     write_text(job_dir / DONE, json.dumps({"overrides": _job(overrides)}, indent=2))
 
 
@@ -34,6 +37,17 @@ def mark_failed(job_dir: str | Path, error: BaseException) -> None:
     (job_dir / DONE).unlink(missing_ok=True)
     text = "".join(traceback.format_exception(error)) + f"{type(error).__name__}: {' '.join(str(error).split())}\n"
     write_text(job_dir / FAILED, text)
+
+
+def mark_interrupted(job_dir: str | Path, t_s: float, signal_name: str, resumable: bool) -> None:
+    """Record that a signal stopped the job at `t_s` (resumable: at a checkpoint written then)."""
+    write_text(Path(job_dir) / INTERRUPTED, json.dumps({"t_s": t_s, "signal": signal_name, "resumable": resumable}))
+
+
+def resumable(job_dir: str | Path) -> bool:
+    """Whether a signal stopped the job at a checkpoint, so that its next run resumes there."""
+    marker = Path(job_dir) / INTERRUPTED
+    return marker.exists() and bool(json.loads(marker.read_text())["resumable"])
 
 
 def finished(job_dir: str | Path, overrides: list[str]) -> bool:
@@ -59,4 +73,7 @@ def status(job_dir: str | Path) -> str | None:
         return None
     if (job_dir / FAILED).exists():
         return "failed: " + (job_dir / FAILED).read_text().strip().splitlines()[-1]
+    if (job_dir / INTERRUPTED).exists():
+        stop = json.loads((job_dir / INTERRUPTED).read_text())
+        return f"interrupted by {stop['signal']} at t = {stop['t_s']:g} s" + (", resumable" if stop["resumable"] else "")
     return "unfinished (no done marker)"

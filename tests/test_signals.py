@@ -1,0 +1,98 @@
+"""A signal stops a run at its next checkpoint and the resumed run's tables equal an
+uninterrupted run's: SIGTERM, SIGINT and SIGUSR2 sent at random moments (fixed seed) to a real
+lane-following run on both devices, and SIGUSR2 to a job of the submitit local launcher, which
+requeues it; the requeued job resumes by itself."""
+
+from __future__ import annotations
+
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+RUN = ["task=lane_following", "duration=1000", "metrics_bin=50", "snapshot_every=50", "checkpoint_every=50",
+       "progress=false"]  # fmt: skip
+MOMENTS = np.random.default_rng(7).uniform(0.0, 1.5, size=4)  # s after the simulation starts
+CLI = [sys.executable, "-c", "from spore_kit.cli.main import main; main()"]
+
+
+def _tables(directory: Path) -> dict[str, pd.DataFrame]:
+    out = {}
+    for name in ("metrics", "synapses"):
+        table = pd.read_parquet(directory / f"{name}.parquet")
+        out[name] = table.sort_values(list(table.columns[:-1])).reset_index(drop=True)
+    return out
+
+
+def _same_tables(a: Path, b: Path) -> None:
+    for name, table in _tables(a).items():
+        pd.testing.assert_frame_equal(table, _tables(b)[name], check_exact=True, obj=name)
+
+
+def _wait_for(path: Path, text: str, process: subprocess.Popen, timeout_s: float = 600.0) -> None:
+    start = time.monotonic()
+    while not (path.exists() and text in path.read_text()):
+        assert process.poll() is None, path.read_text() if path.exists() else "no log"
+        assert time.monotonic() - start < timeout_s, f"{text!r} never appeared in {path}"
+        time.sleep(0.05)
+
+
+@pytest.fixture(scope="module")
+def uninterrupted(tmp_path_factory):
+    root = tmp_path_factory.mktemp("uninterrupted")
+    for device in ("standalone", "runtime"):
+        out = subprocess.run([*CLI, *RUN, f"device={device}", f"hydra.run.dir={root / device}"], cwd=root,
+                             capture_output=True, text=True, timeout=1200)  # fmt: skip
+        assert out.returncode == 0, out.stderr[-3000:]
+    return root
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("device, sig, moment", [("standalone", signal.SIGTERM, MOMENTS[0]),
+                                                 ("standalone", signal.SIGUSR2, MOMENTS[1]),
+                                                 ("runtime", signal.SIGINT, MOMENTS[2])])  # fmt: skip
+def test_a_signal_stops_the_run_at_a_checkpoint_and_it_resumes_exactly(uninterrupted, device, sig, moment, tmp_path):
+    run = tmp_path / "run"
+    args = [*CLI, *RUN, f"device={device}", f"hydra.run.dir={run}"]
+    with open(tmp_path / "log", "w") as log:
+        process = subprocess.Popen(args, cwd=tmp_path, stdout=log, stderr=subprocess.STDOUT, text=True)
+        _wait_for(tmp_path / "log", "simulating", process)
+        time.sleep(moment)
+        process.send_signal(sig)
+        assert process.wait(timeout=600) == 128 + sig, (tmp_path / "log").read_text()[-3000:]
+    stopped = (tmp_path / "log").read_text().strip().splitlines()[-1]
+    assert stopped.startswith(f"spore-kit: stopped by {sig.name} at t = ") and "resume=true" in stopped, stopped
+    t_s = float(stopped.split(" at t = ")[1].split(" s")[0])
+    assert 0 < t_s < 1000 and t_s % 50 == 0  # at a checkpoint
+    out = subprocess.run([*args, "resume=true"], cwd=tmp_path, capture_output=True, text=True, timeout=1200)
+    assert out.returncode == 0, out.stderr[-3000:]
+    _same_tables(run, uninterrupted / device)
+
+
+@pytest.mark.slow
+def test_a_submitit_job_signalled_is_requeued_and_resumes(uninterrupted, tmp_path):
+    """SIGUSR2, Slurm's warning signal, to the job's process of `hydra/launcher=submitit_local`:
+    the job checkpoints, submitit requeues it, the requeued job resumes and the sweep ends with
+    the uninterrupted run's tables."""
+    sweep = tmp_path / "sweep"
+    args = [*CLI, "-m", "hydra/launcher=submitit_local", *RUN, "device=standalone", "seed=0", f"hydra.sweep.dir={sweep}"]
+    with open(tmp_path / "log", "w") as log:
+        parent = subprocess.Popen(args, cwd=tmp_path, stdout=log, stderr=subprocess.STDOUT, text=True)
+        job_log = sweep / "0" / "main.log"  # the job's log lines, both of its runs
+        _wait_for(job_log, "simulating", parent)
+        time.sleep(MOMENTS[3])
+        pids = subprocess.run(["pgrep", "-f", f"submitit.core._submit {sweep / '.submitit'}"], capture_output=True,
+                              text=True).stdout.split()  # fmt: skip
+        assert len(pids) == 1, pids
+        subprocess.run(["kill", "-USR2", pids[0]], check=True)
+        assert parent.wait(timeout=1200) == 0, (tmp_path / "log").read_text()[-3000:]
+    text = job_log.read_text()
+    assert "stopped by SIGUSR2" in text and "resuming from the checkpoint" in text, text[-3000:]
+    assert "Requeued job" in "".join(p.read_text() for p in sweep.glob(".submitit/*/*_0_log.*"))
+    assert (sweep / "0" / "done.json").exists() and not (sweep / "0" / "interrupted.json").exists()
+    _same_tables(sweep / "0", uninterrupted / "standalone")
