@@ -8,11 +8,13 @@ of successive halving over its learning rate on 2 tuning seeds (100, 101, which 
 
     python experiments/tune_rules.py run --task reaching            # the sweeps, one per rule and stage
     python experiments/tune_rules.py summary --task reaching --out results/rules/tuning
+    python experiments/tune_rules.py presets --task reaching   # conf/synapse/bench/reaching/<rule>.yaml
 
 `run` launches `spore-kit -m` per rule and stage into `<root>/<task>/<rule>/{screen,final}` (jobs
 that finished are skipped when it is run again). `summary` collects them and writes
 `<out>/<task>.md`: per rule and rate, each seed's level (the task's performance metric, per
-episode where it is one) and their median in both stages, the chosen rate marked. A rule's
+episode where it is one) and their median in both stages, the chosen rate marked; and
+`<out>/<task>.csv`, the same levels one per row (rule, stage, rate, seed, level, chosen). A rule's
 learning-rate key is its `rate_key` (`DirectWeights`). The budget is the same for every rule:
 8 x 2 x 1000 s + 2 x 2 x 3600 s = 8.9 simulated hours (11.1 where the grid extends).
 """
@@ -64,6 +66,7 @@ def launch(task: str, rule: str, stage: str, rates: list[float], root: Path, n_j
                f"snapshot_every={duration}", f"hydra.sweep.dir={sweep_dir(root, task, rule, stage)}"]  # fmt: skip
     print(" ".join(command), flush=True)
     subprocess.run(command, check=True)
+    collect_into([sweep_dir(root, task, rule, stage)], times=[])  # every job, the extension's included
 
 
 def grid(task: str, extra: range = range(0)) -> list[float]:
@@ -99,7 +102,8 @@ def level_table(task: str, rule: str, stage: str, root: Path) -> pd.DataFrame:
     from spore_kit.reproduction import task_class
 
     directory = sweep_dir(root, task, rule, stage)
-    collect_into([directory])
+    if not (directory / SWEEP).exists():
+        collect_into([directory], times=[])
     sweep = load_sweep(directory)
     cls = task_class(str(sweep.task.iloc[0]))
     end = STAGES[stage][0]
@@ -121,11 +125,15 @@ def summary(task: str, root: Path, out: Path) -> str:
              "| rule | rate key | rate | " + " | ".join(f"screen {s}" for s in SEEDS) + " | screen median | "
              + " | ".join(f"final {s}" for s in SEEDS) + " | final median | chosen |",
              "|---|---|---|" + "---|" * (2 * len(SEEDS) + 3)]  # fmt: skip
+    levels = []
     for rule in RULES:
         if not sweep_dir(root, task, rule, "final").is_dir():
             continue
         screen, final = (level_table(task, rule, stage, root) for stage in STAGES)
         chosen = best(final, 1)[0]
+        for stage, table in zip(STAGES, (screen, final)):
+            long = table.stack().rename("level").reset_index()
+            levels.append(long.assign(rule=rule, stage=stage, chosen=long.rate == chosen))
         for rate, row in screen.iterrows():
             cells = [f"{row.get(s, np.nan):.3g}" for s in SEEDS] + [f"{screen.median(axis=1)[rate]:.3g}"]
             if rate in final.index:
@@ -136,22 +144,41 @@ def summary(task: str, root: Path, out: Path) -> str:
                          f"{'**yes**' if rate == chosen else ''} |")  # fmt: skip
     text = "\n".join(lines) + "\n"
     write_text(out / f"{task}.md", text)
+    columns = ["rule", "stage", "rate", "seed", "level", "chosen"]
+    write_text(out / f"{task}.csv", pd.concat(levels)[columns].to_csv(index=False))
     return text
+
+
+def presets(task: str, out: Path, conf: Path) -> None:
+    """Write each tuned rule's bench preset, conf/synapse/bench/<task>/<rule>.yaml, from `<out>/<task>.csv`."""
+    levels = pd.read_csv(out / f"{task}.csv")
+    final = levels[levels.stage == "final"]
+    for rule, rows in final[final.chosen].groupby("rule"):
+        rate, median = float(rows.rate.iloc[0]), float(rows.level.median())
+        write_text(conf / "synapse" / "bench" / task / f"{rule}.yaml", "\n".join([
+            f"# {rule} on {task}: its defaults but the learning rate {rate_key(rule)} = {rate:g}, which the tuning protocol chose",
+            f"# (best final median, {median:.3g}, on seeds {', '.join(map(str, SEEDS))}: experiments/tune_rules.py, "
+            f"results/rules/tuning/{task}.md).",
+            "# Written by `python experiments/tune_rules.py presets`.",
+            "defaults:", f"  - /synapse/{rule}@_here_", "  - _self_", "", f"{rate_key(rule)}: {rate!r}", ""]))  # fmt: skip
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("what", choices=["run", "summary"])
+    ap.add_argument("what", choices=["run", "summary", "presets"])
     ap.add_argument("--task", choices=sorted(TASKS), required=True)
     ap.add_argument("--root", type=Path, default=Path("multirun/tune_rules"), help="where the sweeps go")
     ap.add_argument("--out", type=Path, default=Path("results/rules/tuning"))
+    ap.add_argument("--conf", type=Path, default=Path("conf"), help="where presets writes the bench presets")
     ap.add_argument("--n-jobs", type=int, default=2)
     ap.add_argument("--rules", default=",".join(RULES), help="comma-separated rules to run (default: all)")
     args = ap.parse_args(argv)
     if args.what == "run":
         run(args.task, args.root, args.n_jobs, args.rules.split(","))
-    else:
+    elif args.what == "summary":
         print(summary(args.task, args.root, args.out))
+    else:
+        presets(args.task, args.out, args.conf)
     return 0
 
 

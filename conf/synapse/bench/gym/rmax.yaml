@@ -1,5 +1,8 @@
-# R-max, Fremaux et al. 2010 (rules/rmax.py) on gym: its defaults; the learning rate (eta) is the one the tuning protocol
-# picks (experiments/tune_rules.py, results/rules/tuning/gym.md) once it has run.
+# rmax on gym: its defaults but the learning rate eta = 1e-06, which the tuning protocol chose
+# (best final median, 17.9, on seeds 100, 101: experiments/tune_rules.py, results/rules/tuning/gym.md).
+# Written by `python experiments/tune_rules.py presets`.
 defaults:
   - /synapse/rmax@_here_
   - _self_
+
+eta: 1e-06

@@ -1,5 +1,8 @@
-# R-STDP, NEST's reward-modulated STDP (rules/rstdp.py) on gym: its defaults; the learning rate (lr) is the one the tuning protocol
-# picks (experiments/tune_rules.py, results/rules/tuning/gym.md) once it has run.
+# rstdp on gym: its defaults but the learning rate lr = 0.0001, which the tuning protocol chose
+# (best final median, 46.8, on seeds 100, 101: experiments/tune_rules.py, results/rules/tuning/gym.md).
+# Written by `python experiments/tune_rules.py presets`.
 defaults:
   - /synapse/rstdp@_here_
   - _self_
+
+lr: 0.0001
