@@ -15,6 +15,7 @@ nav:
   - On a Slurm cluster: clusters.md
   - Gymnasium: gymnasium.md
   - Event cameras: event-cameras.md
+  - The rules: rules.md
   - Extending: extending.md
   - Write a learning rule: tutorial-rule.md
   - Performance: performance.md
