@@ -11,6 +11,12 @@ nav:
   - Reproducing Kaiser et al. 2019:
       - Overview: reproducing.md
       - The comparison, every arm: reproducing/comparison.md
+  - Tasks:
+      - Reaching: tasks/reaching.md
+      - Lane following: tasks/lane_following.md
+      - Pattern matching: tasks/pattern_matching.md
+      - Labelled recordings: tasks/labelled_recording.md
+      - Gymnasium environments: tasks/gym.md
   - Sweeps and clusters: sweeps.md
   - On a Slurm cluster: clusters.md
   - Gymnasium: gymnasium.md
@@ -21,6 +27,7 @@ nav:
   - Performance: performance.md
   - Troubleshooting: troubleshooting.md
   - Research notes: research-notes.md
+  - Glossary: glossary.md
   - Reference:
       - Configuration: reference/configuration.md
       - Python API: reference/api.md

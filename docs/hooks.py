@@ -4,11 +4,15 @@
   the source of `spore-kit --help`);
 - `reproducing/comparison.md`: `results/kaiser2019/comparison.md`, which `spore-kit-reproduce` wrote;
 - `changelog.md`: `CHANGELOG.md`;
+- `tasks/<task>.md`: a page per registered task, from its module's docstring (observation,
+  action, reward, resets, version history), its metrics and its preset `conf/task/<task>.yaml`;
 - the figures under `results/` that the pages show, at their paths in the repository.
 """
 
 from __future__ import annotations
 
+import inspect
+import sys
 from pathlib import Path
 
 from mkdocs.structure.files import File
@@ -16,6 +20,32 @@ from mkdocs.structure.files import File
 ROOT = Path(__file__).resolve().parents[1]
 FIGURES = ["results/kaiser2019/headline.png", "results/kaiser2019/presets/*/report/*.png", "results/kaiser2019/ppo/report/*.png",
            "results/rules/report/*.png", "results/gym/*/report/*.png", "results/event_cameras/*/report/*_against.png"]
+
+
+def task_page(name: str, cls: type) -> str:
+    """A task's page: its module's docstring, what its tables score, and its preset."""
+    doc = inspect.cleandoc(sys.modules[cls.__module__].__doc__ or "")
+    first, _, body = doc.partition("\n\n")  # the first paragraph: "Title: what it is."
+    title, _, lead = " ".join(first.split()).partition(": ")
+    lines = [f"# {title}", "", f"`task={name}`: {lead or title}", "", body.strip(), "", "## Metrics", "",
+             f"- Performance, the metric its curves and comparisons show: `{cls.performance}`"
+             + (" (the mean over the episodes that ended in a bin, each counted once)" if cls.performance in cls.per_episode else ""),
+             f"- Criterion: {_criterion(cls.performance, cls.criterion)}",
+             "- Every task's tables also hold `reward_mean`, `events`, `motor_rate_hz`, `weak_synapses` and "
+             "`active_fraction` per bin ([Getting started](../getting-started.md)).", ""]  # fmt: skip
+    preset = ROOT / "conf" / "task" / f"{name}.yaml"
+    if preset.exists():
+        lines += ["## The preset", "", f"`spore-kit task={name}` composes `conf/task/{name}.yaml`: its defaults "
+                  "and the evidence for each ([configuration reference](../reference/configuration.md) for every key).",
+                  "", "```yaml", preset.read_text().strip(), "```", ""]  # fmt: skip
+    return "\n".join(lines)
+
+
+def _criterion(performance: str, criterion: tuple[float, float] | None) -> str:
+    if criterion is None:
+        return "none declared"
+    level, over = criterion
+    return f"`{performance}` of {level:g} or more per bin, " + (f"averaged over {over:g} s" if over else "in one bin")
 
 
 def on_files(files, config):
@@ -28,6 +58,8 @@ def on_files(files, config):
         "reproducing/comparison.md": (ROOT / "results/kaiser2019/comparison.md").read_text(),
         "changelog.md": (ROOT / "CHANGELOG.md").read_text(),
     }
+    for name, cls in sorted(registry.registered()["task"].items()):
+        pages[f"tasks/{name}.md"] = task_page(name, cls)
     for uri, text in pages.items():
         files.append(File.generated(config, uri, content=text))
     for pattern in FIGURES:
