@@ -16,6 +16,7 @@ the environment alone and NEST's stdp_dopamine_synapse network of the same size
     python benchmarks/experiment_set.py                  # 300 s runs, 2 cores
     python benchmarks/experiment_set.py --seconds 60 --nest-seconds 5
     python benchmarks/experiment_set.py --list           # the set's jobs, nothing measured
+    python benchmarks/experiment_set.py --out results/performance/experiment_set.md   # the performance page's tables
 
 Run it with nothing else on the machine: it loads every core.
 """
@@ -25,13 +26,14 @@ from __future__ import annotations
 import argparse
 import importlib.resources
 import itertools
+import os
 from concurrent.futures import ThreadPoolExecutor
 
 import yaml
 from hydra.core.override_parser.overrides_parser import OverridesParser
 
 from closed_loop import closed_loop, environment_alone, network_alone, nest_baseline
-from from_outside import wall_s
+from from_outside import machine, wall_s
 from spore_kit.cli.reproduce import EXPERIMENTS
 
 PAPER = {"kaiser2019/reaching_priors": 24, "kaiser2019/lane_annealing": 12}  # trials of 5 h in the paper
@@ -80,6 +82,7 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--loop-seconds", type=float, default=120.0, help="simulated s of the per-task measurements")
     ap.add_argument("--nest-seconds", type=float, default=10.0, help="simulated s of NEST's network (reaching's: ~1.4 wall s each)")
     ap.add_argument("--list", action="store_true", help="print the set's presets, jobs and simulated hours; measure nothing")
+    ap.add_argument("--out", help="also write the figures as Markdown tables into this file")
     args = ap.parse_args(argv)
     if args.list:
         for preset, _ in EXPERIMENTS:
@@ -103,18 +106,36 @@ def main(argv: list[str] | None = None) -> None:
     print(f"  {'Kaiser et al. 2019 (24 + 12 trials)':36s} {sum(PAPER.values()):4d} {paper_sim:7.1f} "
           f"{'':8s} {'':8s} {paper_wall:7.2f}   = {paper_sim / paper_wall / args.cores:.1f}x per core")  # fmt: skip
 
+    md = [f"Measured on {machine()}, nothing else running (`python benchmarks/experiment_set.py --seconds "
+          f"{args.seconds:g} --nest-seconds {args.nest_seconds:g}`).", "",
+          f"| preset | jobs | simulated h | real-time factor per job, {args.cores} at once | start-up s per job | "
+          f"wall h on {args.cores} cores |", "|---|---|---|---|---|---|"]  # fmt: skip
+    md += [f"| {r['preset']} | {r['jobs']} | {r['jobs'] * r['duration'] / 3600:.0f} | {r['rtf']:.0f}x | {r['startup']:.1f} | "
+           f"{r['wall'] / 3600:.2f} |" for r in rows]  # fmt: skip
+    md += [f"| the whole reproduction | {sum(r['jobs'] for r in rows)} | {sim_h:.0f} | | | {wall_h:.2f} |",
+           f"| Kaiser et al. 2019's trials (24 reaching, 12 lane following, 5 h each) | {sum(PAPER.values())} | "
+           f"{paper_sim:.0f} | {paper_sim / paper_wall / args.cores:.0f}x per core | | {paper_wall:.2f} |", "",
+           f"| one job, {args.loop_seconds:g} s | closed loop | network alone | environment alone | NEST network alone | "
+           "closed loop / NEST |", "|---|---|---|---|---|---|"]  # fmt: skip
     for task in sorted({r["task"] for r in rows if r["task"]}):
         print(f"== {task}, one job ({args.loop_seconds:g} s; NEST {args.nest_seconds:g} s)", flush=True)
         closed_loop(task, 1.0, "standalone")  # builds or reuses the user cache's project
         loop = closed_loop(task, args.loop_seconds, "standalone")["rtf"]
+        network, environment = network_alone(task, args.loop_seconds), environment_alone(task, args.loop_seconds)
         print(f"  closed loop                  RTF {loop:8.1f}x")
-        print(f"  network alone                RTF {network_alone(task, args.loop_seconds):8.1f}x")
-        print(f"  environment alone            RTF {environment_alone(task, args.loop_seconds):8.1f}x")
+        print(f"  network alone                RTF {network:8.1f}x")
+        print(f"  environment alone            RTF {environment:8.1f}x")
         nest_rtf = nest_baseline(task, args.nest_seconds)
         if nest_rtf is None:
             print("  NEST baseline: nest-simulator not installed (pip install 'spore-kit[nest]')")
         else:
             print(f"  NEST network alone           RTF {nest_rtf:8.2f}x   closed loop / NEST: {loop / nest_rtf:.1f}")
+        nest = (f"{nest_rtf:.2f}x | {loop / nest_rtf:.1f}") if nest_rtf is not None else "- | -"
+        md.append(f"| {task.replace('_', ' ')} | {loop:.0f}x | {network:.0f}x | {environment:.0f}x | {nest} |")
+    if args.out:
+        os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
+        with open(args.out, "w") as f:
+            f.write("\n".join(md) + "\n")
 
 
 if __name__ == "__main__":

@@ -76,3 +76,30 @@ def test_the_user_facing_text_names_no_development_history():
 def test_the_readme_and_the_notes_stay_short():
     assert len((ROOT / "README.md").read_text()) <= 10_000
     assert (ROOT / "docs" / "research-notes.md").stat().st_size <= 25_000
+
+
+def _table_rows(path: Path) -> list[list[str]]:
+    return [[c.strip() for c in line.strip("|").split("|")] for line in path.read_text().splitlines()
+            if line.startswith("| ") and not line.startswith("|---")]  # fmt: skip
+
+
+def test_speed_figures_are_the_performance_tables():
+    """Every speed the README and the pages quote is one of results/performance/'s tables (which
+    the benchmarks wrote and the performance page includes); no other page quotes a speed."""
+    perf = ROOT / "results" / "performance"
+    outside = {row[0]: float(row[1].rstrip("x")) for row in _table_rows(perf / "from_outside.md")[1:]}
+    loops = [v for k, v in outside.items() if "reaching" in k or "lane_following" in k]
+    speed = f"{min(loops):.0f}-{max(loops):.0f}x faster than real time"
+    sets = {row[0]: row[-1] for row in _table_rows(perf / "experiment_set.md") if row[-1].replace(".", "").isdigit()}
+    whole, paper = sets["the whole reproduction"], next(v for k, v in sets.items() if k.startswith("Kaiser"))
+    readme, index = (ROOT / "README.md").read_text(), (ROOT / "docs" / "index.md").read_text()
+    for text in (" ".join(readme.split()), " ".join(index.split())):
+        assert speed in text and f"the paper's 36 trials take {paper} h on 2 cores" in text
+    assert f"({whole} h on 2 cores)" in readme
+    assert f"{whole} h of wall time on 2 cores" in " ".join((ROOT / "docs" / "reproducing.md").read_text().split())
+    quoted = re.compile(r"\b\d+(\.\d+)?x (real time|faster)")
+    allowed = {"README.md": [f"{max(loops):.0f}x faster"], "index.md": [f"{max(loops):.0f}x faster"]}
+    for page in [ROOT / "README.md", *(ROOT / "docs").glob("*.md")]:
+        if page.name != "performance.md":
+            found = [m.group(0) for m in quoted.finditer(" ".join(page.read_text().split()))]
+            assert found == allowed.get(page.name, []), (page.name, found)
