@@ -24,7 +24,7 @@ from pathlib import Path
 import pandas as pd
 
 from spore_kit import learning_speed, registry
-from spore_kit.results import SNAPSHOTS, job_means, load_sweep, mean_sem, read_snapshots, signed_rank_p
+from spore_kit.results import SNAPSHOTS, SWEEP, job_means, load_sweep, mean_sem, read_snapshots, signed_rank_p
 from spore_kit.runtime.tables import at_times
 
 __all__ = ["PaperNumber", "KAISER2019", "Speed", "SPEEDS", "KEEPS", "KEEP_SHARE", "ARMS", "HEADLINE", "sweeps_in",
@@ -201,7 +201,7 @@ ARMS = {
 
 def sweeps_in(folder: str | Path) -> list[Path]:
     """The collected sweeps (folders with a `sweep.parquet`) directly under `folder`, sorted."""
-    return sorted(p.parent for p in Path(folder).glob("*/sweep.parquet"))
+    return sorted(p.parent for p in Path(folder).glob(f"*/{SWEEP}"))
 
 
 def arms(results: str | Path) -> list[Path]:
@@ -215,7 +215,7 @@ def _sweep_path(results: Path, sweep: str, shared: list[Path]) -> Path:
     """`results/sweep`, or the first of `shared` that holds that sweep (the reference, the
     headline arm's sweeps for an ablation that lacks them)."""
     for place in [results, *shared]:
-        if (place / sweep / "sweep.parquet").exists():
+        if (place / sweep / SWEEP).exists():
             return place / sweep
     return results / sweep
 
@@ -242,7 +242,7 @@ def compare(results: str | Path, numbers: list[PaperNumber] = KAISER2019, shared
         if number.sweep not in sweeps:
             path = _sweep_path(results, number.sweep, _shared(results, shared))
             places[number.sweep] = path
-            sweeps[number.sweep] = load_sweep(path) if (path / "sweep.parquet").exists() else None
+            sweeps[number.sweep] = load_sweep(path) if (path / SWEEP).exists() else None
         sweep = sweeps[number.sweep]
         per_job = measure(sweep, number, places[number.sweep]) if sweep is not None else pd.Series(dtype=float)
         if len(per_job):
@@ -280,7 +280,7 @@ def seed_speeds(results: str | Path, conditions: list[Speed] = SPEEDS,
     for speed in conditions:
         path = _sweep_path(results, speed.sweep, _shared(results, shared))
         if path not in sweeps:  # each sweep read once
-            sweeps[path] = load_sweep(path) if (path / "sweep.parquet").exists() else None
+            sweeps[path] = load_sweep(path) if (path / SWEEP).exists() else None
         picked = _condition_rows(sweeps[path], speed.task, speed.condition) if sweeps[path] is not None else []
         out.append(learning_speed.of_task(picked, task_class(speed.task)) if len(picked) else None)
     return out

@@ -7,10 +7,13 @@ typed as a `Literal` of names lists them.
 
 from __future__ import annotations
 
+import ast
 import dataclasses
 import functools
 import inspect
-import re
+import io
+import textwrap
+import tokenize
 import typing
 from pathlib import Path
 
@@ -20,19 +23,24 @@ from spore_kit.run import Run
 
 __all__ = ["help_text", "field_comments", "field_choices", "key_rows", "reference_markdown", "experiments"]
 
-_FIELD = re.compile(r"^    (\w+)\s*:[^#]*#\s*(.+)$")
-
-
 def field_comments(cls: type) -> dict[str, str]:
-    """{field: the comment on its line} of a dataclass and its bases."""
+    """{field: its comment} of a dataclass and its bases: the comment token on the line of each
+    annotated assignment of the class body (its first line, else its last; `# fmt:` markers aside)."""
     comments: dict[str, str] = {}
     for klass in reversed(cls.__mro__):
-        if dataclasses.is_dataclass(klass):
-            try:
-                source = inspect.getsource(klass)
-            except (OSError, TypeError):
-                continue
-            comments.update(m.groups() for m in map(_FIELD.match, source.splitlines()) if m)
+        if not dataclasses.is_dataclass(klass):
+            continue
+        try:
+            source = textwrap.dedent(inspect.getsource(klass))
+        except (OSError, TypeError):
+            continue
+        notes = {token.start[0]: token.string[1:].strip() for token in tokenize.generate_tokens(io.StringIO(source).readline)
+                 if token.type == tokenize.COMMENT and not token.string[1:].strip().startswith("fmt:")}  # fmt: skip
+        for node in ast.parse(source).body[0].body:
+            if isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name):
+                note = notes.get(node.lineno) or notes.get(node.end_lineno)
+                if note:
+                    comments[node.target.id] = note
     return comments
 
 

@@ -44,7 +44,7 @@ from spore_kit.results import (against_reference, conditions, half_level, job_ch
                                load_synapses, performance_table, reference_level, snapshot_times, spread_times,
                                versus_sweep)
 from spore_kit.results.collect import collect_into
-from spore_kit.results.files import JOBS, read_yaml
+from spore_kit.results.files import JOBS, SWEEP, read_yaml
 from spore_kit.cli.refuse import refusing
 
 __all__ = ["report", "main"]
@@ -141,7 +141,7 @@ def report(directory: str | Path, reference: str | Path | None = None, against: 
     against the same one there; return the files written."""
     directory = Path(directory)
     reference_sweep = load_sweep(reference) if reference is not None else None
-    if not (directory / "sweep.parquet").exists():
+    if not (directory / SWEEP).exists():
         collect_into(directory)
     sweep = load_sweep(directory)
     if sweep.empty:
@@ -315,11 +315,11 @@ def main(argv: list[str] | None = None) -> int:
                                                       "machine or device): each condition minus its own there, seed "
                                                       "by seed, with the two-sided signed-rank p, in versus.md")  # fmt: skip
     args = ap.parse_args(argv)
-    if args.versus is not None and not (Path(args.versus) / "sweep.parquet").exists():
+    if args.versus is not None and not (Path(args.versus) / SWEEP).exists():
         ap.error(f"--versus={args.versus}: no sweep.parquet there (run spore-kit-collect on it first)")
     if args.paired is not None and "=" not in args.paired:
         ap.error(f"--paired={args.paired}: must be KEY=VALUE, e.g. sensor=dvs")
-    if args.reference is not None and not (Path(args.reference) / "sweep.parquet").exists():
+    if args.reference is not None and not (Path(args.reference) / SWEEP).exists():
         ap.error(f"--reference={args.reference}: no sweep.parquet there (run spore-kit-collect on it first)")
     def work() -> int:
         for path in report(args.directory, args.reference, args.against, args.paired, args.versus):

@@ -31,6 +31,7 @@ from spore_kit import learning_speed, plots
 from spore_kit.reproduction import (ARMS, HEADLINE, KAISER2019, KEEPS, arms, compare, markdown, overview, seed_speeds,
                                     speeds, sweeps_in, task_class)
 from spore_kit.results import load_sweep, reference_level
+from spore_kit.results.files import SWEEP
 from spore_kit.cli.refuse import refusing
 from spore_kit.cli.report import _save, report
 
@@ -75,10 +76,10 @@ def headline(results: Path) -> Path | None:
     """`headline.png`: the headline arm's learning curves per task (reaching: mean +- s.e.m.;
     lane following, heavy-tailed: every seed and the median) with the paper's levels (stars at
     the end of the window the paper reads them in) and the random policy's band."""
-    tasks = [t for t in ("reaching", "lane_following") if (results / HEADLINE / t / "sweep.parquet").exists()]
+    tasks = [t for t in ("reaching", "lane_following") if (results / HEADLINE / t / SWEEP).exists()]
     if not tasks:
         return None
-    reference = load_sweep(results / REFERENCE) if (results / REFERENCE / "sweep.parquet").exists() else None
+    reference = load_sweep(results / REFERENCE) if (results / REFERENCE / SWEEP).exists() else None
     fig = Figure(figsize=(6.5 * len(tasks), 4.2))
     for ax, task in zip(fig.subplots(1, len(tasks), squeeze=False)[0], tasks):
         cfg = task_class(task)
