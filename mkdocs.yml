@@ -30,6 +30,8 @@ nav:
   - Glossary: glossary.md
   - Reference:
       - Configuration: reference/configuration.md
+      - Commands: reference/commands.md
+      - Files: reference/files.md
       - Python API: reference/api.md
   - Changelog: changelog.md
 hooks:

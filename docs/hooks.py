@@ -4,6 +4,7 @@
   the source of `spore-kit --help`);
 - `reproducing/comparison.md`: `results/kaiser2019/comparison.md`, which `spore-kit-reproduce` wrote;
 - `changelog.md`: `CHANGELOG.md`;
+- `reference/commands.md`: every command's `--help`;
 - `tasks/<task>.md`: a page per registered task, from its module's docstring (observation,
   action, reward, resets, version history), its metrics and its preset `conf/task/<task>.yaml`;
 - the figures under `results/` that the pages show, at their paths in the repository.
@@ -48,6 +49,27 @@ def _criterion(performance: str, criterion: tuple[float, float] | None) -> str:
     return f"`{performance}` of {level:g} or more per bin, " + (f"averaged over {over:g} s" if over else "in one bin")
 
 
+COMMANDS = ["check", "collect", "report", "reproduce"]  # spore-kit-<name>: spore_kit.cli.<name>.main
+
+
+def commands_page() -> str:
+    """Every command's `--help`, as it prints it."""
+    import contextlib
+    import importlib
+    import io
+
+    lines = ["# Commands", "", "`spore-kit` composes and runs a job or a sweep; its `--help` lists the groups and every key",
+             "of the command it follows (the [configuration reference](configuration.md) is the same). The other",
+             "commands read what runs wrote. Each section is the command's own `--help`.", ""]  # fmt: skip
+    for name in COMMANDS:
+        out = io.StringIO()
+        with contextlib.redirect_stdout(out), contextlib.suppress(SystemExit):
+            importlib.import_module(f"spore_kit.cli.{name}").main(["--help"])
+        lines += [f"## spore-kit-{name}", "", "```text", out.getvalue().replace(f"usage: {name}", f"usage: spore-kit-{name}").strip(),
+                  "```", ""]  # fmt: skip
+    return "\n".join(lines)
+
+
 def on_files(files, config):
     from spore_kit import registry
     from spore_kit.cli.help import reference_markdown
@@ -57,6 +79,7 @@ def on_files(files, config):
         "reference/configuration.md": reference_markdown(),
         "reproducing/comparison.md": (ROOT / "results/kaiser2019/comparison.md").read_text(),
         "changelog.md": (ROOT / "CHANGELOG.md").read_text(),
+        "reference/commands.md": commands_page(),
     }
     for name, cls in sorted(registry.registered()["task"].items()):
         pages[f"tasks/{name}.md"] = task_page(name, cls)

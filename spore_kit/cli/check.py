@@ -16,7 +16,7 @@ __all__ = ["main"]
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="spore-kit-check", description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(prog="spore-kit-check", description=" ".join(__doc__.split("\n\n")[0].split()))
     ap.add_argument("overrides", nargs="+", metavar="KEY=VALUE", help="synapse=NAME and any config overrides")
     ap.add_argument("--device", choices=DEVICES, action="append", help="check on this device only (repeatable; "
                                                                        "default: both)")  # fmt: skip
