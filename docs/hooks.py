@@ -8,6 +8,10 @@
 - `tasks/<task>.md`: a page per registered task, from its module's docstring (observation,
   action, reward, resets, version history), its metrics and its preset `conf/task/<task>.yaml`;
 - the figures under `results/` that the pages show, at their paths in the repository.
+
+A page links a figure as `../results/...`, the path that resolves on GitHub from `docs/`; the
+site publishes the figures at `results/...` beside the pages, so `on_page_markdown` drops one
+`../` from those links.
 """
 
 from __future__ import annotations
@@ -89,3 +93,9 @@ def on_files(files, config):
         for path in sorted(ROOT.glob(pattern)):
             files.append(File.generated(config, path.relative_to(ROOT).as_posix(), abs_src_path=str(path)))
     return files
+
+
+def on_page_markdown(markdown, page, config, files):
+    """Links to `results/` as the site has them: one `../` fewer than from the repository's `docs/`."""
+    depth = page.file.src_uri.count("/")
+    return markdown.replace("](" + "../" * (depth + 1) + "results/", "](" + "../" * depth + "results/")

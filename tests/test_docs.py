@@ -103,3 +103,26 @@ def test_speed_figures_are_the_performance_tables():
         if page.name != "performance.md":
             found = [m.group(0) for m in quoted.finditer(" ".join(page.read_text().split()))]
             assert found == allowed.get(page.name, []), (page.name, found)
+
+
+def test_every_relative_link_and_image_resolves_in_the_repository():
+    """As GitHub renders them: every relative link and image of the README and docs/ names a file
+    of the repository, but for the pages the site generates (docs/hooks.py), which GitHub lacks."""
+    generated = {"reference/configuration.md", "reference/commands.md", "reproducing/comparison.md", "changelog.md"}
+    pages = [ROOT / "README.md", *(ROOT / "docs").rglob("*.md")]
+    link = re.compile(r"\]\(([^)\s]+)\)")
+    broken = []
+    for page in pages:
+        if "examples" in page.parts:
+            continue
+        for target in link.findall(page.read_text()):
+            path = target.split("#")[0]
+            if not path or "://" in path or path.startswith("mailto:"):
+                continue
+            resolved = (page.parent / path).resolve()
+            inside_docs = resolved.relative_to(ROOT / "docs").as_posix() if resolved.is_relative_to(ROOT / "docs") else None
+            if inside_docs in generated or (inside_docs or "").startswith("tasks/"):
+                continue
+            if not resolved.exists():
+                broken.append(f"{page.relative_to(ROOT)}: {target}")
+    assert not broken, broken
