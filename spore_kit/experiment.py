@@ -26,7 +26,7 @@ from spore_kit.agent_run import run_agent
 from spore_kit.runtime import backend
 from spore_kit.runtime.buffers import SharedArrays
 from spore_kit.runtime.cache import cache_root
-from spore_kit.runtime.checkpoint import Checkpoint, Resume
+from spore_kit.runtime.checkpoint import Checkpoint, CheckpointError, Resume
 from spore_kit.runtime.dir_lock import hold
 from spore_kit.closed_loop import ClosedLoop
 from spore_kit.errors import ConfigError, NumericalError, Violation
@@ -35,6 +35,7 @@ from spore_kit.policies.base import Policy, PolicyContext
 from spore_kit.policies.learn import Learn
 from spore_kit.rules.base import Rule
 from spore_kit.run import Run, check_compatible, export_every_ms, keys_that
+from spore_kit.schema import is_multiple
 from spore_kit.runtime.tables import PartedTable, clear_interrupted_writes, write_table, write_text
 from spore_kit.sensors.event_files import EventWriter
 from spore_kit.video import VideoRecorder
@@ -65,6 +66,9 @@ def _resume_state(run: Run, checkpoint: Checkpoint | None) -> Resume | None:
     state = checkpoint.load()
     if state.t_s > run.duration + 1e-9:
         raise ConfigError([Violation("duration", run.duration, f"is before the checkpoint's t = {state.t_s:g} s")])
+    if not state.t_s > 0 or not is_multiple(state.t_s, run.checkpoint_every):
+        raise CheckpointError(f"checkpoint {state.path}: its time t = {state.t_s:g} s is not on the run's checkpoint "
+                              f"grid (checkpoint_every={run.checkpoint_every:g}); delete it to start the run over")
     logger.info("resuming from the checkpoint at t = %g s", state.t_s)
     return state
 

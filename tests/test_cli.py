@@ -254,3 +254,22 @@ def test_the_old_name_of_the_command_line_layer_still_imports_with_a_deprecation
     with pytest.warns(DeprecationWarning, match="spore_kit_cli is now spore_kit.cli"):
         old = importlib.import_module("spore_kit_cli.main")
     assert old is spore_kit.cli.main
+# appended to tests/test_cli.py
+def test_an_output_directory_naming_a_file_is_refused_in_one_line(tmp_path, monkeypatch, capsys):
+    (tmp_path / "taken").write_text("a file")
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "argv", ["spore-kit", f"hydra.run.dir={tmp_path / 'taken'}"])
+    with pytest.raises(SystemExit) as exited:
+        cli_main()
+    assert exited.value.code == 2
+    lines = [text for text in capsys.readouterr().err.splitlines() if text.strip()]
+    assert lines == ["spore-kit: invalid configuration:",
+                     f"  hydra.run.dir='{tmp_path / 'taken'}': names a file, not a directory: give an output directory"]
+
+
+@pytest.mark.parametrize("env_id, space", [("FrozenLake-v1", "Discrete(16)"), ("Blackjack-v1", "Tuple(")])
+def test_an_observation_space_the_vector_route_cannot_code_is_named(env_id, space, compose_config):
+    with pytest.raises(ConfigError) as refused:
+        compose_config(["task=gym", f"task.env_id={env_id}"])
+    text = str(refused.value)
+    assert f"has a {space}" in text and "observation space" in text and "task.observe=render" in text, text

@@ -1,10 +1,12 @@
 """A signal stops a run at its next checkpoint and the resumed run's tables equal an
-uninterrupted run's: SIGTERM, SIGINT and SIGUSR2 sent at random moments (fixed seed) to a real
-lane-following run on both devices, and SIGUSR2 to a job of the submitit local launcher, which
-requeues it; the requeued job resumes by itself."""
+uninterrupted run's: SIGTERM, SIGINT and SIGUSR2 sent at 10 random moments (fixed seed) in 20-100%
+of a real lane-following run's simulation, on both devices, and SIGUSR2 to a job of the submitit
+local launcher, which requeues it; the requeued job resumes by itself. A signal after the last
+checkpoint lets the run end as it would have."""
 
 from __future__ import annotations
 
+import json
 import signal
 import subprocess
 import sys
@@ -15,9 +17,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-RUN = ["task=lane_following", "duration=1000", "metrics_bin=50", "snapshot_every=50", "checkpoint_every=50",
+RUN = ["task=lane_following", "duration=600", "metrics_bin=50", "snapshot_every=50", "checkpoint_every=50",
        "progress=false"]  # fmt: skip
-MOMENTS = np.random.default_rng(7).uniform(0.0, 1.5, size=4)  # s after the simulation starts
+MOMENTS = np.random.default_rng(7).uniform(0.2, 1.0, size=10)  # shares of the uninterrupted run's simulation time
+SIGNALS = [signal.SIGTERM, signal.SIGUSR2, signal.SIGINT]
+CASES = [("runtime" if k in (2, 4) else "standalone", SIGNALS[k % 3], MOMENTS[k]) for k in range(9)]  # the 10th: submitit
 CLI = [sys.executable, "-c", "from spore_kit.cli.main import main; main()"]
 
 
@@ -27,6 +31,10 @@ def _tables(directory: Path) -> dict[str, pd.DataFrame]:
         table = pd.read_parquet(directory / f"{name}.parquet")
         out[name] = table.sort_values(list(table.columns[:-1])).reset_index(drop=True)
     return out
+
+
+def _run_s(directory: Path) -> float:
+    return json.loads((directory / "timing.json").read_text())["run_s"]
 
 
 def _same_tables(a: Path, b: Path) -> None:
@@ -53,24 +61,27 @@ def uninterrupted(tmp_path_factory):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("device, sig, moment", [("standalone", signal.SIGTERM, MOMENTS[0]),
-                                                 ("standalone", signal.SIGUSR2, MOMENTS[1]),
-                                                 ("runtime", signal.SIGINT, MOMENTS[2])])  # fmt: skip
-def test_a_signal_stops_the_run_at_a_checkpoint_and_it_resumes_exactly(uninterrupted, device, sig, moment, tmp_path):
+@pytest.mark.parametrize("device, sig, share", CASES, ids=[f"{d}-{s.name}-{m:.2f}" for d, s, m in CASES])
+def test_a_signal_stops_the_run_at_a_checkpoint_and_it_resumes_exactly(uninterrupted, device, sig, share, tmp_path):
     run = tmp_path / "run"
     args = [*CLI, *RUN, f"device={device}", f"hydra.run.dir={run}"]
     with open(tmp_path / "log", "w") as log:
         process = subprocess.Popen(args, cwd=tmp_path, stdout=log, stderr=subprocess.STDOUT, text=True)
         _wait_for(tmp_path / "log", "simulating", process)
-        time.sleep(moment)
+        time.sleep(share * _run_s(uninterrupted / device))
         process.send_signal(sig)
-        assert process.wait(timeout=600) == 128 + sig, (tmp_path / "log").read_text()[-3000:]
-    stopped = (tmp_path / "log").read_text().strip().splitlines()[-1]
-    assert stopped.startswith(f"spore-kit: stopped by {sig.name} at t = ") and "resume=true" in stopped, stopped
-    t_s = float(stopped.split(" at t = ")[1].split(" s")[0])
-    assert 0 < t_s < 1000 and t_s % 50 == 0  # at a checkpoint
-    out = subprocess.run([*args, "resume=true"], cwd=tmp_path, capture_output=True, text=True, timeout=1200)
-    assert out.returncode == 0, out.stderr[-3000:]
+        status = process.wait(timeout=600)
+    log = (tmp_path / "log").read_text()
+    if "spore-kit: results in" in log:  # the signal came after the last checkpoint: the run ended as it would have
+        assert "stopped by" not in log and status in (0, -sig)  # (-sig: it landed as the finished process exited)
+    else:
+        assert status == 128 + sig, log[-3000:]
+        stopped = log.strip().splitlines()[-1]
+        assert stopped.startswith(f"spore-kit: stopped by {sig.name} at t = ") and "resume=true" in stopped, stopped
+        t_s = float(stopped.split(" at t = ")[1].split(" s")[0])
+        assert 0 < t_s < 600 and t_s % 50 == 0  # at a checkpoint
+        out = subprocess.run([*args, "resume=true"], cwd=tmp_path, capture_output=True, text=True, timeout=1200)
+        assert out.returncode == 0, out.stderr[-3000:]
     _same_tables(run, uninterrupted / device)
 
 
@@ -85,7 +96,7 @@ def test_a_submitit_job_signalled_is_requeued_and_resumes(uninterrupted, tmp_pat
         parent = subprocess.Popen(args, cwd=tmp_path, stdout=log, stderr=subprocess.STDOUT, text=True)
         job_log = sweep / "0" / "main.log"  # the job's log lines, both of its runs
         _wait_for(job_log, "simulating", parent)
-        time.sleep(MOMENTS[3])
+        time.sleep(MOMENTS[9] * _run_s(uninterrupted / "standalone"))
         pids = subprocess.run(["pgrep", "-f", f"submitit.core._submit {sweep / '.submitit'}"], capture_output=True,
                               text=True).stdout.split()  # fmt: skip
         assert len(pids) == 1, pids

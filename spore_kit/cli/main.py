@@ -32,7 +32,7 @@ from omegaconf import DictConfig
 
 from spore_kit.runtime.checkpoint import CheckpointError
 from spore_kit.runtime.dir_lock import DirectoryLocked, hold
-from spore_kit.runtime.signals import Interrupted
+from spore_kit.runtime.signals import Interrupted, stop_requests
 from spore_kit.errors import ConfigError, Violation, WriteError
 from spore_kit.experiment import run_experiment
 from spore_kit.plots import summary_of
@@ -54,8 +54,9 @@ def _run(cfg: DictConfig, out_dir: str, sweep: bool = False) -> None:
     run, groups = build_config(cfg, dict(HydraConfig.get().runtime.choices))
     if sweep:  # parallel jobs' bars would overwrite each other: jobs log their start and end
         run = dataclasses.replace(run, progress=False, resume=run.resume or markers.resumable(out_dir))
-    run_experiment(run, out_dir=out_dir, **groups)
-    summary_of(out_dir, groups["task"].performance, run.metrics_bin, run.control_dt)  # the run's figure, from its tables
+    with stop_requests():  # held for the whole job: a signal after the simulation lets it finish
+        run_experiment(run, out_dir=out_dir, **groups)
+        summary_of(out_dir, groups["task"].performance, run.metrics_bin, run.control_dt)  # the run's figure, from its tables
 
 
 @hydra.main(version_base="1.3", config_path="pkg://spore_kit_conf", config_name="config")

@@ -12,6 +12,7 @@ from __future__ import annotations
 import dataclasses
 import difflib
 import re
+from pathlib import Path
 
 from hydra import compose, initialize_config_module
 from hydra.core.override_parser.overrides_parser import OverridesParser
@@ -124,6 +125,10 @@ def check(overrides: list[str]) -> list[Violation]:
     """Compose with `overrides` (every sweep value once); the first failure as a violation."""
     if not overrides:
         return []
+    for override in overrides:
+        key, _, value = override.partition("=")
+        if key.lstrip("+") in ("hydra.run.dir", "hydra.sweep.dir") and Path(value).exists() and not Path(value).is_dir():
+            return [Violation(key.lstrip("+"), value, "names a file, not a directory: give an output directory")]
     try:
         combos = _combinations(overrides)
     except Exception as err:  # Hydra's override grammar

@@ -37,7 +37,7 @@ from spore_kit.runtime.plain_state import StateError, decode, encode
 from spore_kit.runtime.tables import replacing
 
 __all__ = ["Checkpoint", "CheckpointError", "LEGACY", "Resume", "bytes_of", "from_bytes", "runtime_state",
-           "restore_runtime", "versions"]
+           "restore_runtime", "same_layout", "versions"]
 
 FORMAT = 5  # 5: the rules' run values among the arrays; 4: with the encoder's generator; 3: npz of arrays and a JSON manifest; 2: a pickle
 MANIFEST = "manifest"  # the npz member holding the manifest's JSON bytes
@@ -105,8 +105,33 @@ def runtime_state(net: brian2.Network) -> dict:
     return {"network": net._stored_state.pop("checkpoint"), "random_buffers": _random_buffers()}
 
 
+def same_layout(saved: object, own: object, where: str = "state") -> None:
+    """Refuse `saved` unless every array in it has the dtype and shape of `own`'s at the same place
+    (the resumed run's own state: a checkpoint never puts arrays of another layout into a model).
+
+    Raises:
+        CheckpointError: the first array (or entry) that differs, named.
+    """
+    if isinstance(own, np.ndarray):
+        if not isinstance(saved, np.ndarray) or saved.dtype != own.dtype or saved.shape != own.shape:
+            got = f"{saved.dtype} {saved.shape}" if isinstance(saved, np.ndarray) else type(saved).__name__
+            raise CheckpointError(f"the checkpoint's {where} is {got}, the resumed run's is {own.dtype} {own.shape}")
+    elif isinstance(own, dict):
+        if not isinstance(saved, dict) or set(saved) != set(own):
+            raise CheckpointError(f"the checkpoint's {where} holds other entries than the resumed run's")
+        for key in own:
+            same_layout(saved[key], own[key], f"{where}[{key!r}]")
+    elif isinstance(own, (list, tuple)):
+        if not isinstance(saved, (list, tuple)) or len(saved) != len(own):
+            raise CheckpointError(f"the checkpoint's {where} has another length than the resumed run's")
+        for k, (a, b) in enumerate(zip(saved, own)):
+            same_layout(a, b, f"{where}[{k}]")
+
+
 def restore_runtime(net: brian2.Network, state: dict) -> None:
-    """Put `net` (built like the checkpointed run) into `runtime_state`'s state."""
+    """Put `net` (built like the checkpointed run) into `runtime_state`'s state (refused unless it
+    has `net`'s own layout, `same_layout`)."""
+    same_layout(state, runtime_state(net), "network state")
     device = brian2.get_device()
     previous = {kind: int(getattr(device, f"{kind}_buffer")[0]) for kind in _KINDS}
     net._stored_state["checkpoint"] = state["network"]

@@ -26,6 +26,7 @@ from brian2.core.clocks import Clock
 from brian2.core.variables import DynamicArrayVariable
 
 from spore_kit.errors import BackendError
+from spore_kit.runtime.checkpoint import same_layout
 
 __all__ = ["LibraryState"]
 
@@ -120,9 +121,6 @@ class LibraryState:
     def restore(self, saved: dict[str, np.ndarray]) -> None:
         """Overwrite the library's state with `save()`'s of the same model (in its first callback)."""
         views = self._views()
-        if set(views) != set(saved):
-            raise BackendError(f"the checkpoint's arrays differ from the model's: {sorted(set(views) ^ set(saved))}")
+        same_layout(saved, views, "library state")  # every array of the model's own dtype and shape
         for name, values in saved.items():
-            if views[name].nbytes != values.nbytes:
-                raise BackendError(f"the checkpoint's {name} has {values.nbytes} bytes, the model's {views[name].nbytes}")
-            views[name][...] = values.view(views[name].dtype)
+            views[name][...] = values

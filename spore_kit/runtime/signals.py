@@ -51,10 +51,8 @@ class StopRequests:
     def install(self) -> None:
         """(Re)install the handlers, e.g. over one a C library put in place meanwhile."""
         for sig in STOP_SIGNALS:
-            current = signal.getsignal(sig)
-            if current != self._handle:
-                self.previous.setdefault(sig, current)
-                signal.signal(sig, self._handle)
+            self.previous.setdefault(sig, signal.getsignal(sig))
+            signal.signal(sig, self._handle)  # always: Python's getsignal does not see a handler C put in place
 
     def restore(self) -> None:
         for sig, handler in self.previous.items():
@@ -66,13 +64,24 @@ class StopRequests:
         return Interrupted(self.signum, t_s, resumable, self.previous.get(self.signum))
 
 
+_active: list[StopRequests] = []  # the outermost block's, which every inner block shares
+
+
 @contextlib.contextmanager
 def stop_requests() -> Iterator[StopRequests]:
-    """Stop requests recorded for the block (only in the main thread, where Python runs handlers)."""
+    """Stop requests recorded for the block (only in the main thread, where Python runs handlers).
+    Inside another such block it shares that block's: the command line holds one for a whole job,
+    so that a signal after the simulation (while the tables and the figure are written) lets the
+    job finish instead of killing it."""
+    if _active:
+        yield _active[-1]
+        return
     requests = StopRequests()
     if threading.current_thread() is threading.main_thread():
         requests.install()
+    _active.append(requests)
     try:
         yield requests
     finally:
+        _active.pop()
         requests.restore()

@@ -44,14 +44,15 @@ NO_STATE = "gymnasium environments have no API for their full state (task=gym is
 
 
 @functools.lru_cache(maxsize=32)
-def _spaces(env_id: str, kwargs_json: str) -> tuple[str, int, tuple[int, ...], str]:
-    """(action kind, action size, observation shape, "") of an environment, or ("", 0, (), why not)."""
+def _spaces(env_id: str, kwargs_json: str) -> tuple[str, int, tuple[int, ...], str, str]:
+    """(action kind, action size, observation shape, "", and the observation space if it is no Box)
+    of an environment, or ("", 0, (), why not, "")."""
     import gymnasium
 
     try:
         env = gymnasium.make(env_id, **json.loads(kwargs_json))
     except Exception as err:  # gymnasium raises many kinds (unknown id, missing extra, bad kwargs)
-        return "", 0, (), f"cannot be made by gymnasium ({type(err).__name__}: {str(err).splitlines()[0] if str(err) else ''})"
+        return "", 0, (), f"cannot be made by gymnasium ({type(err).__name__}: {str(err).splitlines()[0] if str(err) else ''})", ""
     try:
         space, observation = env.action_space, env.observation_space
     finally:
@@ -61,8 +62,10 @@ def _spaces(env_id: str, kwargs_json: str) -> tuple[str, int, tuple[int, ...], s
     elif isinstance(space, gymnasium.spaces.Box) and len(space.shape) == 1:
         kind, size = "box", int(space.shape[0])
     else:
-        return "", 0, (), f"has a {space} action space (task=gym takes Discrete or a 1-D Box)"
-    return kind, size, tuple(observation.shape or ()), ""
+        return "", 0, (), f"has a {space} action space (task=gym takes Discrete or a 1-D Box)", ""
+    if not isinstance(observation, gymnasium.spaces.Box):
+        return kind, size, (), "", str(observation)
+    return kind, size, tuple(observation.shape or ()), "", ""
 
 
 @register("task", "gym")
@@ -94,12 +97,15 @@ class Gym(Schema, TaskConfig):
         except TypeError:
             yield Violation("kwargs", self.kwargs, "must hold plain values (numbers, strings, lists, mappings)")
             return
-        why = _spaces(self.env_id, json.dumps(self.kwargs, sort_keys=True))[3]
+        _, _, _, why, not_box = _spaces(self.env_id, json.dumps(self.kwargs, sort_keys=True))
         if why:
             yield Violation("env_id", self.env_id, why)
+        elif not_box and self.observe == "vector":
+            yield Violation("env_id", self.env_id, f"has a {not_box} observation space: task.observe=vector codes a "
+                            "Box of numbers; task.observe=render sees its rgb_array render")  # fmt: skip
 
     @property
-    def _info(self) -> tuple[str, int, tuple[int, ...], str]:
+    def _info(self) -> tuple[str, int, tuple[int, ...], str, str]:
         return _spaces(self.env_id, json.dumps(self.kwargs, sort_keys=True))
 
     @property
