@@ -169,9 +169,6 @@ def test_standalone_checkpoints_fall_where_every_clock_is_due(compose_config):
     with pytest.raises(ConfigError, match=r"checkpoint_every=0.05.*multiple of synapse.T_u=100"):
         compose_config(["device=standalone", "metrics_bin=0.05", "snapshot_every=0.05", "checkpoint_every=0.05"])
 # appended to tests/test_checkpoint.py
-import hashlib as _hashlib
-
-
 @pytest.mark.parametrize("change, says", [
     ("dtype", "the resumed run's is float64"),
     ("shorter", "the resumed run's is float64"),
@@ -182,6 +179,8 @@ def test_a_checkpoint_of_another_layout_or_time_is_refused(killed_and_resumed, t
     an array of another dtype or shape, or a time off the checkpoint grid, is refused in one line."""
     import numpy as np
 
+    from spore_kit.runtime.checkpoint import _checksum
+
     _, killed, _, _, run = killed_and_resumed
 
     def alter(arrays, manifest):
@@ -191,8 +190,7 @@ def test_a_checkpoint_of_another_layout_or_time_is_refused(killed_and_resumed, t
             name = next(n for n in sorted(arrays) if n.startswith("state.network.network.") and arrays[n].dtype == np.float64
                         and arrays[n].size > 1)  # fmt: skip
             arrays[name] = arrays[name].astype(np.float32) if change == "dtype" else arrays[name][:-1]
-        manifest["arrays"] = {n: _hashlib.sha256(np.ascontiguousarray(a).view(np.uint8).reshape(-1).data).hexdigest()
-                              for n, a in arrays.items() if n != "manifest"}  # fmt: skip
+        manifest["arrays"] = {n: _checksum(a) for n, a in arrays.items() if n != "manifest"}  # the file's own hash
 
     stderr = _refused(run, tmp_path, _rewritten(killed / "checkpoint.npz", alter))
     assert says in stderr, stderr[-2000:]

@@ -44,10 +44,16 @@ def mark_interrupted(job_dir: str | Path, t_s: float, signal_name: str, resumabl
     write_text(Path(job_dir) / INTERRUPTED, json.dumps({"t_s": t_s, "signal": signal_name, "resumable": resumable}))
 
 
+def _interrupted(job_dir: str | Path) -> dict | None:
+    """`mark_interrupted`'s record, if the job has one."""
+    marker = Path(job_dir) / INTERRUPTED
+    return json.loads(marker.read_text()) if marker.exists() else None
+
+
 def resumable(job_dir: str | Path) -> bool:
     """Whether a signal stopped the job at a checkpoint, so that its next run resumes there."""
-    marker = Path(job_dir) / INTERRUPTED
-    return marker.exists() and bool(json.loads(marker.read_text())["resumable"])
+    stop = _interrupted(job_dir)
+    return stop is not None and bool(stop["resumable"])
 
 
 def finished(job_dir: str | Path, overrides: list[str]) -> bool:
@@ -73,7 +79,7 @@ def status(job_dir: str | Path) -> str | None:
         return None
     if (job_dir / FAILED).exists():
         return "failed: " + (job_dir / FAILED).read_text().strip().splitlines()[-1]
-    if (job_dir / INTERRUPTED).exists():
-        stop = json.loads((job_dir / INTERRUPTED).read_text())
+    stop = _interrupted(job_dir)
+    if stop is not None:
         return f"interrupted by {stop['signal']} at t = {stop['t_s']:g} s" + (", resumable" if stop["resumable"] else "")
     return "unfinished (no done marker)"
