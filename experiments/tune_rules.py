@@ -65,8 +65,12 @@ def launch(task: str, rule: str, stage: str, rates: list[float], root: Path, n_j
                f"duration={duration}", "progress=false", "hydra/launcher=joblib", f"hydra.launcher.n_jobs={n_jobs}",
                f"snapshot_every={duration}", f"hydra.sweep.dir={sweep_dir(root, task, rule, stage)}"]  # fmt: skip
     print(" ".join(command), flush=True)
-    subprocess.run(command, check=True)
-    collect_into([sweep_dir(root, task, rule, stage)], times=[])  # every job, the extension's included
+    status = subprocess.run(command).returncode
+    problems = collect_into([sweep_dir(root, task, rule, stage)], times=[])  # every job, the extension's included
+    # a relaunched screen's base grid leaves the jobs of its extension, numbered after its own, to the extension
+    ours = [p for p in problems if int(p.split(":")[0]) < len(rates) * len(SEEDS)]
+    if ours or (status and not problems):
+        sys.exit(f"tune_rules: {' '.join(command)} exited {status}: {'; '.join(ours)}")
 
 
 def grid(task: str, extra: range = range(0)) -> list[float]:

@@ -17,8 +17,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-RUN = ["task=lane_following", "duration=600", "metrics_bin=50", "snapshot_every=50", "checkpoint_every=50",
-       "progress=false"]  # fmt: skip
+DURATION_S, EVERY_S = 300, 25  # a checkpoint every 25 s: 12 moments a signal can stop the run at
+RUN = [f"duration={DURATION_S}", "task=lane_following", f"metrics_bin={EVERY_S}", f"snapshot_every={EVERY_S}",
+       f"checkpoint_every={EVERY_S}", "progress=false"]  # fmt: skip
 MOMENTS = np.random.default_rng(7).uniform(0.2, 1.0, size=10)  # shares of the uninterrupted run's simulation time
 SIGNALS = [signal.SIGTERM, signal.SIGUSR2, signal.SIGINT]
 CASES = [("runtime" if k in (2, 4) else "standalone", SIGNALS[k % 3], MOMENTS[k]) for k in range(9)]  # the 10th: submitit
@@ -79,7 +80,7 @@ def test_a_signal_stops_the_run_at_a_checkpoint_and_it_resumes_exactly(uninterru
         stopped = log.strip().splitlines()[-1]
         assert stopped.startswith(f"spore-kit: stopped by {sig.name} at t = ") and "resume=true" in stopped, stopped
         t_s = float(stopped.split(" at t = ")[1].split(" s")[0])
-        assert 0 < t_s < 600 and t_s % 50 == 0  # at a checkpoint
+        assert 0 < t_s < DURATION_S and t_s % EVERY_S == 0  # at a checkpoint
         out = subprocess.run([*args, "resume=true"], cwd=tmp_path, capture_output=True, text=True, timeout=1200)
         assert out.returncode == 0, out.stderr[-3000:]
     _same_tables(run, uninterrupted / device)

@@ -1,5 +1,8 @@
-# EH, reward-modulated node perturbation, Legenstein et al. 2010 (rules/eh.py) on reaching: its defaults; the learning rate (eta) is the one the tuning protocol
-# picks (experiments/tune_rules.py, results/rules/tuning/reaching.md) once it has run.
+# eh on reaching: its defaults but the learning rate eta = 1e-05, which the tuning protocol chose
+# (best final median, 14.6, on seeds 100, 101: experiments/tune_rules.py, results/rules/tuning/reaching.md).
+# Written by `python experiments/tune_rules.py presets`.
 defaults:
   - /synapse/eh@_here_
   - _self_
+
+eta: 1e-05

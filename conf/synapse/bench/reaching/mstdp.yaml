@@ -1,5 +1,8 @@
-# MSTDP, Florian 2007 (rules/mstdp.py) on reaching: its defaults; the learning rate (gamma) is the one the tuning protocol
-# picks (experiments/tune_rules.py, results/rules/tuning/reaching.md) once it has run.
+# mstdp on reaching: its defaults but the learning rate gamma = 0.001, which the tuning protocol chose
+# (best final median, 18.2, on seeds 100, 101: experiments/tune_rules.py, results/rules/tuning/reaching.md).
+# Written by `python experiments/tune_rules.py presets`.
 defaults:
   - /synapse/mstdp@_here_
   - _self_
+
+gamma: 0.001

@@ -1,5 +1,8 @@
-# MSTDPET, Florian 2007 with an eligibility trace (rules/mstdpet.py) on reaching: its defaults; the learning rate (gamma) is the one the tuning protocol
-# picks (experiments/tune_rules.py, results/rules/tuning/reaching.md) once it has run.
+# mstdpet on reaching: its defaults but the learning rate gamma = 0.001, which the tuning protocol chose
+# (best final median, 20, on seeds 100, 101: experiments/tune_rules.py, results/rules/tuning/reaching.md).
+# Written by `python experiments/tune_rules.py presets`.
 defaults:
   - /synapse/mstdpet@_here_
   - _self_
+
+gamma: 0.001

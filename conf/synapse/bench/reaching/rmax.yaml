@@ -1,5 +1,8 @@
-# R-max, Fremaux et al. 2010 (rules/rmax.py) on reaching: its defaults; the learning rate (eta) is the one the tuning protocol
-# picks (experiments/tune_rules.py, results/rules/tuning/reaching.md) once it has run.
+# rmax on reaching: its defaults but the learning rate eta = 0.1, which the tuning protocol chose
+# (best final median, 18.2, on seeds 100, 101: experiments/tune_rules.py, results/rules/tuning/reaching.md).
+# Written by `python experiments/tune_rules.py presets`.
 defaults:
   - /synapse/rmax@_here_
   - _self_
+
+eta: 0.1

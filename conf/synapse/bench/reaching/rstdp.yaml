@@ -1,5 +1,8 @@
-# R-STDP, NEST's reward-modulated STDP (rules/rstdp.py) on reaching: its defaults; the learning rate (lr) is the one the tuning protocol
-# picks (experiments/tune_rules.py, results/rules/tuning/reaching.md) once it has run.
+# rstdp on reaching: its defaults but the learning rate lr = 1e-09, which the tuning protocol chose
+# (best final median, 10.4, on seeds 100, 101: experiments/tune_rules.py, results/rules/tuning/reaching.md).
+# Written by `python experiments/tune_rules.py presets`.
 defaults:
   - /synapse/rstdp@_here_
   - _self_
+
+lr: 1e-09
