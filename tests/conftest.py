@@ -36,8 +36,10 @@ def compose_config():
 def on_device(request):
     """Build inside `with on_device(device) as run:`, then `run(network, duration, environ)`.
 
-    The standalone project of a test lives in ~/.cache/spore_kit/tests/<test> so that an
-    unchanged model is not recompiled on the next test run. Read results inside the block.
+    The standalone projects of a test file share ~/.cache/spore_kit/tests/<file>: make
+    recompiles only the files a test changed (Brian2 rewrites a source only when its text
+    changes), and an unchanged model not at all on the next test run. A file's tests run in one
+    worker, one at a time (--dist loadfile). Read results inside the block.
     """
     import contextlib
     from pathlib import Path
@@ -46,7 +48,7 @@ def on_device(request):
 
     @contextlib.contextmanager
     def use(device: str):
-        directory = Path.home() / ".cache" / "spore_kit" / "tests" / request.node.name.replace("/", "_")
+        directory = Path.home() / ".cache" / "spore_kit" / "tests" / request.node.path.stem
         with backend.use_device(device, str(directory)):
             brian2.seed(1234)
 

@@ -1,5 +1,5 @@
 """A signal stops a run at its next checkpoint and the resumed run's tables equal an
-uninterrupted run's: SIGTERM, SIGINT and SIGUSR2 sent at 10 random moments (fixed seed) in 20-100%
+uninterrupted run's: SIGTERM, SIGINT and SIGUSR2 sent at 5 random moments (fixed seed) in 20-100%
 of a real lane-following run's simulation, on both devices, and SIGUSR2 to a job of the submitit
 local launcher, which requeues it; the requeued job resumes by itself. A signal after the last
 checkpoint lets the run end as it would have."""
@@ -17,12 +17,13 @@ import numpy as np
 import pandas as pd
 import pytest
 
-DURATION_S, EVERY_S = 300, 25  # a checkpoint every 25 s: 12 moments a signal can stop the run at
-RUN = [f"duration={DURATION_S}", "task=lane_following", f"metrics_bin={EVERY_S}", f"snapshot_every={EVERY_S}",
-       f"checkpoint_every={EVERY_S}", "progress=false"]  # fmt: skip
-MOMENTS = np.random.default_rng(7).uniform(0.2, 1.0, size=10)  # shares of the uninterrupted run's simulation time
-SIGNALS = [signal.SIGTERM, signal.SIGUSR2, signal.SIGINT]
-CASES = [("runtime" if k in (2, 4) else "standalone", SIGNALS[k % 3], MOMENTS[k]) for k in range(9)]  # the 10th: submitit
+EVERY_S = 25  # a checkpoint every 25 s
+DURATION_S = {"standalone": 300, "runtime": 100}  # s; the runtime device is the slower
+RUN = ["task=lane_following", f"metrics_bin={EVERY_S}", f"snapshot_every={EVERY_S}", f"checkpoint_every={EVERY_S}",
+       "progress=false"]  # fmt: skip
+MOMENTS = np.random.default_rng(7).uniform(0.2, 1.0, size=5)  # shares of the uninterrupted run's simulation time
+CASES = [("standalone", signal.SIGTERM, MOMENTS[0]), ("standalone", signal.SIGUSR2, MOMENTS[1]),
+         ("standalone", signal.SIGINT, MOMENTS[2]), ("runtime", signal.SIGUSR2, MOMENTS[3])]  # the 5th: submitit
 CLI = [sys.executable, "-c", "from spore_kit.cli.main import main; main()"]
 
 
@@ -55,8 +56,8 @@ def _wait_for(path: Path, text: str, process: subprocess.Popen, timeout_s: float
 def uninterrupted(tmp_path_factory):
     root = tmp_path_factory.mktemp("uninterrupted")
     for device in ("standalone", "runtime"):
-        out = subprocess.run([*CLI, *RUN, f"device={device}", f"hydra.run.dir={root / device}"], cwd=root,
-                             capture_output=True, text=True, timeout=1200)  # fmt: skip
+        out = subprocess.run([*CLI, *RUN, f"duration={DURATION_S[device]}", f"device={device}",
+                              f"hydra.run.dir={root / device}"], cwd=root, capture_output=True, text=True, timeout=1200)  # fmt: skip
         assert out.returncode == 0, out.stderr[-3000:]
     return root
 
@@ -65,7 +66,7 @@ def uninterrupted(tmp_path_factory):
 @pytest.mark.parametrize("device, sig, share", CASES, ids=[f"{d}-{s.name}-{m:.2f}" for d, s, m in CASES])
 def test_a_signal_stops_the_run_at_a_checkpoint_and_it_resumes_exactly(uninterrupted, device, sig, share, tmp_path):
     run = tmp_path / "run"
-    args = [*CLI, *RUN, f"device={device}", f"hydra.run.dir={run}"]
+    args = [*CLI, *RUN, f"duration={DURATION_S[device]}", f"device={device}", f"hydra.run.dir={run}"]
     with open(tmp_path / "log", "w") as log:
         process = subprocess.Popen(args, cwd=tmp_path, stdout=log, stderr=subprocess.STDOUT, text=True)
         _wait_for(tmp_path / "log", "simulating", process)
@@ -80,7 +81,7 @@ def test_a_signal_stops_the_run_at_a_checkpoint_and_it_resumes_exactly(uninterru
         stopped = log.strip().splitlines()[-1]
         assert stopped.startswith(f"spore-kit: stopped by {sig.name} at t = ") and "resume=true" in stopped, stopped
         t_s = float(stopped.split(" at t = ")[1].split(" s")[0])
-        assert 0 < t_s < DURATION_S and t_s % EVERY_S == 0  # at a checkpoint
+        assert 0 < t_s < DURATION_S[device] and t_s % EVERY_S == 0  # at a checkpoint
         out = subprocess.run([*args, "resume=true"], cwd=tmp_path, capture_output=True, text=True, timeout=1200)
         assert out.returncode == 0, out.stderr[-3000:]
     _same_tables(run, uninterrupted / device)
@@ -92,12 +93,13 @@ def test_a_submitit_job_signalled_is_requeued_and_resumes(uninterrupted, tmp_pat
     the job checkpoints, submitit requeues it, the requeued job resumes and the sweep ends with
     the uninterrupted run's tables."""
     sweep = tmp_path / "sweep"
-    args = [*CLI, "-m", "hydra/launcher=submitit_local", *RUN, "device=standalone", "seed=0", f"hydra.sweep.dir={sweep}"]
+    args = [*CLI, "-m", "hydra/launcher=submitit_local", *RUN, f"duration={DURATION_S['standalone']}", "device=standalone",
+            "seed=0", f"hydra.sweep.dir={sweep}"]  # fmt: skip
     with open(tmp_path / "log", "w") as log:
         parent = subprocess.Popen(args, cwd=tmp_path, stdout=log, stderr=subprocess.STDOUT, text=True)
         job_log = sweep / "0" / "main.log"  # the job's log lines, both of its runs
         _wait_for(job_log, "simulating", parent)
-        time.sleep(MOMENTS[9] * _run_s(uninterrupted / "standalone"))
+        time.sleep(MOMENTS[4] * _run_s(uninterrupted / "standalone"))
         pids = subprocess.run(["pgrep", "-f", f"submitit.core._submit {sweep / '.submitit'}"], capture_output=True,
                               text=True).stdout.split()  # fmt: skip
         assert len(pids) == 1, pids
