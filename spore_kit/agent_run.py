@@ -31,6 +31,7 @@ def run_agent(run, *, task, sensor, decoder, policy, out_dir: str | Path) -> dic
     paths = {"metrics": out / "metrics.parquet"}
     interval_s = run.control_s
     steps, bin_every = round(run.duration / interval_s), round(run.metrics_bin / interval_s)
+    started = time.perf_counter()
     with contextlib.ExitStack() as stack:
         stack.enter_context(hold(out))
         clear_interrupted_writes(out)
@@ -55,7 +56,7 @@ def run_agent(run, *, task, sensor, decoder, policy, out_dir: str | Path) -> dic
         t0 = time.perf_counter()
         policy.train(env, steps, run.seed, on_step)
         wall = time.perf_counter() - t0
-    timing = {"wall_s": wall, "simulated_s": run.duration, "rtf": run.duration / wall}
+    timing = {"build_s": t0 - started, "run_s": wall, "rtf": run.duration / wall}  # a network run's keys
     write_text(out / "timing.json", json.dumps(timing, indent=2))
     logger.info("simulated %.1f s at %.1fx real time", run.duration, timing["rtf"])
     return paths

@@ -58,11 +58,15 @@ def leaderboard(sweep: pd.DataFrame, tasks: dict[str, type], wall_s: dict[int, f
                 "kept": speed.share_kept() if speed else float("nan"),
                 "vs_random": float(paired.mean()) if len(paired) else float("nan"),
                 "p": signed_rank_p(paired) if len(paired) else float("nan"),
-                "synops_per_s": float(synops[arm.index].mean()) if synops is not None else float("nan"),
-                "weight_update_fraction": float(updates[arm.index].mean()) if updates is not None else float("nan"),
+                "synops_per_s": _mean_of(synops, arm.index),  # NaN for an agent (rule=ppo): no network
+                "weight_update_fraction": _mean_of(updates, arm.index),
                 "wall_s": float(np.mean(walls)) if walls else float("nan"),
             })  # fmt: skip
     return pd.DataFrame(out)
+
+
+def _mean_of(per_job: pd.Series | None, jobs: pd.Index) -> float:
+    return float(per_job.reindex(jobs).mean()) if per_job is not None else float("nan")
 
 
 def _cell(value: float, spec: str = ".3g") -> str:

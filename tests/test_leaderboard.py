@@ -62,3 +62,11 @@ def test_the_leaderboard_runs_and_reports_at_test_size(tmp_path):
     updated = {line.split(" | ")[0]: line.split(" | ")[-2] for line in rows}  # weights updated per control step
     assert updated["| random"] == "0" and float(updated["| eh"]) > 0  # frozen, and learning
     assert (tmp_path / "lb" / "report" / "leaderboard.png").stat().st_size > 0
+
+
+def test_an_agent_arm_without_a_network_has_no_synops_and_is_paired_with_random():
+    sweep = _sweep({"random": [8.0, 9.0, 7.0, 8.0], "ppo": [20.0, 30.0, 25.0, 22.0]})
+    network = sweep[(sweep.rule == "random") & (sweep.t_s == 250.0)].assign(metric="synops_per_s", value=1e4)
+    table = leaderboard(pd.concat([sweep, network], ignore_index=True), {"reaching": Reaching}).set_index("rule")
+    assert table.loc["random", "synops_per_s"] == 1e4 and np.isnan(table.loc["ppo", "synops_per_s"])
+    assert table.loc["ppo", "vs_random"] == pytest.approx(24.25 - 8.0) and table.loc["ppo", "p"] == pytest.approx(1 / 16)
