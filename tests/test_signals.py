@@ -1,5 +1,5 @@
 """A signal stops a run at its next checkpoint and the resumed run's tables equal an
-uninterrupted run's: SIGTERM, SIGINT and SIGUSR2 sent at 5 random moments (fixed seed) in 20-100%
+uninterrupted run's: SIGTERM, SIGINT and SIGUSR2 sent at 10 random moments (fixed seed) in 20-100%
 of a real lane-following run's simulation, on both devices, and SIGUSR2 to a job of the submitit
 local launcher, which requeues it; the requeued job resumes by itself. A signal after the last
 checkpoint lets the run end as it would have."""
@@ -21,9 +21,9 @@ EVERY_S = 25  # a checkpoint every 25 s
 DURATION_S = {"standalone": 300, "runtime": 100}  # s; the runtime device is the slower
 RUN = ["task=lane_following", f"metrics_bin={EVERY_S}", f"snapshot_every={EVERY_S}", f"checkpoint_every={EVERY_S}",
        "progress=false"]  # fmt: skip
-MOMENTS = np.random.default_rng(7).uniform(0.2, 1.0, size=5)  # shares of the uninterrupted run's simulation time
-CASES = [("standalone", signal.SIGTERM, MOMENTS[0]), ("standalone", signal.SIGUSR2, MOMENTS[1]),
-         ("standalone", signal.SIGINT, MOMENTS[2]), ("runtime", signal.SIGUSR2, MOMENTS[3])]  # the 5th: submitit
+MOMENTS = np.random.default_rng(7).uniform(0.2, 1.0, size=10)  # shares of the uninterrupted run's simulation time
+SIGNALS = [signal.SIGTERM, signal.SIGUSR2, signal.SIGINT]
+CASES = [("runtime" if k in (2, 4) else "standalone", SIGNALS[k % 3], MOMENTS[k]) for k in range(9)]  # the 10th: submitit
 CLI = [sys.executable, "-c", "from spore_kit.cli.main import main; main()"]
 
 
@@ -99,7 +99,7 @@ def test_a_submitit_job_signalled_is_requeued_and_resumes(uninterrupted, tmp_pat
         parent = subprocess.Popen(args, cwd=tmp_path, stdout=log, stderr=subprocess.STDOUT, text=True)
         job_log = sweep / "0" / "main.log"  # the job's log lines, both of its runs
         _wait_for(job_log, "simulating", parent)
-        time.sleep(MOMENTS[4] * _run_s(uninterrupted / "standalone"))
+        time.sleep(MOMENTS[9] * _run_s(uninterrupted / "standalone"))
         pids = subprocess.run(["pgrep", "-f", f"submitit.core._submit {sweep / '.submitit'}"], capture_output=True,
                               text=True).stdout.split()  # fmt: skip
         assert len(pids) == 1, pids
