@@ -8,6 +8,7 @@ theme:
 nav:
   - Home: index.md
   - Getting started: getting-started.md
+  - Your first learning curve: first-curve.md
   - Reproducing Kaiser et al. 2019:
       - Overview: reproducing.md
       - The comparison, every arm: reproducing/comparison.md
