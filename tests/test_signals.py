@@ -6,7 +6,6 @@ checkpoint lets the run end as it would have."""
 
 from __future__ import annotations
 
-import json
 import signal
 import subprocess
 import sys
@@ -21,7 +20,7 @@ EVERY_S = 25  # a checkpoint every 25 s
 DURATION_S = {"standalone": 300, "runtime": 100}  # s; the runtime device is the slower
 RUN = ["task=lane_following", f"metrics_bin={EVERY_S}", f"snapshot_every={EVERY_S}", f"checkpoint_every={EVERY_S}",
        "progress=false"]  # fmt: skip
-MOMENTS = np.random.default_rng(7).uniform(0.2, 1.0, size=10)  # shares of the uninterrupted run's simulation time
+MOMENTS = np.random.default_rng(7).uniform(0.2, 1.0, size=10)  # shares of the run's simulated duration
 SIGNALS = [signal.SIGTERM, signal.SIGUSR2, signal.SIGINT]
 CASES = [("runtime" if k in (2, 4) else "standalone", SIGNALS[k % 3], MOMENTS[k]) for k in range(9)]  # the 10th: submitit
 CLI = [sys.executable, "-c", "from spore_kit.cli.main import main; main()"]
@@ -35,21 +34,25 @@ def _tables(directory: Path) -> dict[str, pd.DataFrame]:
     return out
 
 
-def _run_s(directory: Path) -> float:
-    return json.loads((directory / "timing.json").read_text())["run_s"]
+def _wait_until_simulated(directory: Path, t_s: float, process: subprocess.Popen, timeout_s: float = 600.0) -> None:
+    """Until the run in `directory` has written its bin at or after `t_s` of simulated time: a
+    moment of the simulation that does not depend on the machine's load (the signal then stops
+    the run at its next checkpoint)."""
+    start = time.monotonic()
+    while True:
+        try:
+            if pd.read_parquet(directory / "metrics.parquet", columns=["t_s"]).t_s.max() >= t_s - 1e-9:
+                return
+        except (OSError, ValueError):  # not written yet
+            pass
+        assert process.poll() is None, f"the run ended before t = {t_s} s"
+        assert time.monotonic() - start < timeout_s, f"t = {t_s} s never came in {directory}"
+        time.sleep(0.01)
 
 
 def _same_tables(a: Path, b: Path) -> None:
     for name, table in _tables(a).items():
         pd.testing.assert_frame_equal(table, _tables(b)[name], check_exact=True, obj=name)
-
-
-def _wait_for(path: Path, text: str, process: subprocess.Popen, timeout_s: float = 600.0) -> None:
-    start = time.monotonic()
-    while not (path.exists() and text in path.read_text()):
-        assert process.poll() is None, path.read_text() if path.exists() else "no log"
-        assert time.monotonic() - start < timeout_s, f"{text!r} never appeared in {path}"
-        time.sleep(0.05)
 
 
 @pytest.fixture(scope="module")
@@ -69,8 +72,7 @@ def test_a_signal_stops_the_run_at_a_checkpoint_and_it_resumes_exactly(uninterru
     args = [*CLI, *RUN, f"duration={DURATION_S[device]}", f"device={device}", f"hydra.run.dir={run}"]
     with open(tmp_path / "log", "w") as log:
         process = subprocess.Popen(args, cwd=tmp_path, stdout=log, stderr=subprocess.STDOUT, text=True)
-        _wait_for(tmp_path / "log", "simulating", process)
-        time.sleep(share * _run_s(uninterrupted / device))
+        _wait_until_simulated(run, share * DURATION_S[device] - EVERY_S, process)  # the signal lands in the bin before share
         process.send_signal(sig)
         status = process.wait(timeout=600)
     log = (tmp_path / "log").read_text()
@@ -98,8 +100,7 @@ def test_a_submitit_job_signalled_is_requeued_and_resumes(uninterrupted, tmp_pat
     with open(tmp_path / "log", "w") as log:
         parent = subprocess.Popen(args, cwd=tmp_path, stdout=log, stderr=subprocess.STDOUT, text=True)
         job_log = sweep / "0" / "main.log"  # the job's log lines, both of its runs
-        _wait_for(job_log, "simulating", parent)
-        time.sleep(MOMENTS[9] * _run_s(uninterrupted / "standalone"))
+        _wait_until_simulated(sweep / "0", MOMENTS[9] * DURATION_S["standalone"] - EVERY_S, parent)
         pids = subprocess.run(["pgrep", "-f", f"submitit.core._submit {sweep / '.submitit'}"], capture_output=True,
                               text=True).stdout.split()  # fmt: skip
         assert len(pids) == 1, pids
