@@ -10,8 +10,8 @@ from spore_kit.compose import compose
 # The slowest test files, slowest first (seconds of one worker, measured in a clean clone
 # with an empty cache): the workers take a file each in this order (--dist loadfile
 # --no-loadscope-reorder), so the longest start first and both workers finish together.
-SLOWEST_FIRST = ("test_signals.py", "test_faults.py", "test_check.py", "test_doc_examples.py", "test_lane_following.py", "test_sweeps.py",
-                 "test_policies.py", "test_rules.py", "test_doc_reproduction.py", "test_spore_rule.py",
+SLOWEST_FIRST = ("test_signals.py", "test_faults.py", "test_check.py", "test_doc_examples.py", "test_lane_following.py",
+                 "test_sweeps.py", "test_policies.py", "test_rules.py", "test_doc_reproduction.py", "test_spore_rule.py",
                  "test_results.py", "test_doc_extending.py", "test_cli.py", "test_collect.py", "test_checkpoint.py", "test_ppo.py")  # fmt: skip
 
 

@@ -72,7 +72,7 @@ def test_a_signal_stops_the_run_at_a_checkpoint_and_it_resumes_exactly(uninterru
     args = [*CLI, *RUN, f"duration={DURATION_S[device]}", f"device={device}", f"hydra.run.dir={run}"]
     with open(tmp_path / "log", "w") as log:
         process = subprocess.Popen(args, cwd=tmp_path, stdout=log, stderr=subprocess.STDOUT, text=True)
-        _wait_until_simulated(run, share * DURATION_S[device] - EVERY_S, process)  # the signal lands in the bin before share
+        _wait_until_simulated(run, share * DURATION_S[device] - EVERY_S, process)  # the signal lands in the bin that holds share x duration
         process.send_signal(sig)
         status = process.wait(timeout=600)
     log = (tmp_path / "log").read_text()
