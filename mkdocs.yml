@@ -12,6 +12,8 @@ nav:
   - Reproducing Kaiser et al. 2019:
       - Overview: reproducing.md
       - The comparison, every arm: reproducing/comparison.md
+      - "Notebook: the reaching prior": notebooks/reaching_prior.md
+      - "Notebook: lane annealing": notebooks/lane_annealing.md
   - Tasks:
       - Reaching: tasks/reaching.md
       - Lane following: tasks/lane_following.md

@@ -7,6 +7,8 @@
 - `reference/commands.md`: every command's `--help`;
 - `tasks/<task>.md`: a page per registered task, from its module's docstring (observation,
   action, reward, resets, version history), its metrics and its preset `conf/task/<task>.yaml`;
+- `notebooks/<name>.md`: each notebook executed on the committed results (nbclient, from its
+  folder, as the tests run it) and rendered with its outputs (nbconvert's Markdown exporter);
 - the figures under `results/` that the pages show, at their paths in the repository.
 
 A page links a figure as `../results/...`, the path that resolves on GitHub from `docs/`; the
@@ -53,6 +55,24 @@ def _criterion(performance: str, criterion: tuple[float, float] | None) -> str:
     return f"`{performance}` of {level:g} or more per bin, " + (f"averaged over {over:g} s" if over else "in one bin")
 
 
+NOTEBOOKS = ["reaching_prior", "lane_annealing"]  # notebooks/<name>.ipynb
+
+
+def notebook_files(name: str, config) -> list[File]:
+    """A notebook executed on the committed results, as a page with its outputs and their images."""
+    import nbformat
+    from nbclient import NotebookClient
+    from nbconvert import MarkdownExporter
+
+    nb = nbformat.read(ROOT / "notebooks" / f"{name}.ipynb", as_version=4)
+    NotebookClient(nb, timeout=600, resources={"metadata": {"path": str(ROOT / "notebooks")}}).execute()
+    body, resources = MarkdownExporter().from_notebook_node(nb, resources={"output_files_dir": f"{name}_files"})
+    source = f"*Executed on the committed results when the site is built: `notebooks/{name}.ipynb`.*\n\n"
+    files = [File.generated(config, f"notebooks/{name}.md", content=source + body)]
+    files += [File.generated(config, f"notebooks/{path}", content=data) for path, data in resources["outputs"].items()]
+    return files
+
+
 COMMANDS = ["check", "collect", "report", "reproduce"]  # spore-kit-<name>: spore_kit.cli.<name>.main
 
 
@@ -89,6 +109,9 @@ def on_files(files, config):
         pages[f"tasks/{name}.md"] = task_page(name, cls)
     for uri, text in pages.items():
         files.append(File.generated(config, uri, content=text))
+    for name in NOTEBOOKS:
+        for file in notebook_files(name, config):
+            files.append(file)
     for pattern in FIGURES:
         for path in sorted(ROOT.glob(pattern)):
             files.append(File.generated(config, path.relative_to(ROOT).as_posix(), abs_src_path=str(path)))

@@ -121,7 +121,7 @@ def test_every_relative_link_and_image_resolves_in_the_repository():
                 continue
             resolved = (page.parent / path).resolve()
             inside_docs = resolved.relative_to(ROOT / "docs").as_posix() if resolved.is_relative_to(ROOT / "docs") else None
-            if inside_docs in generated or (inside_docs or "").startswith("tasks/"):
+            if inside_docs in generated or (inside_docs or "").startswith(("tasks/", "notebooks/")):
                 continue
             if not resolved.exists():
                 broken.append(f"{page.relative_to(ROOT)}: {target}")

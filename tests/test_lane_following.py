@@ -96,6 +96,28 @@ def test_a_start_in_the_u_turn_is_on_the_right_lane_centre_there():
         LaneFollowing(start_s=-1.0)
 
 
+def test_a_random_start_is_uniform_along_the_track_on_the_right_lane_centre():
+    """start=random: each episode starts at a uniform arc length (Kolmogorov-Smirnov against
+    U(0, length) over 300 starts, fixed seed), on the right lane's centre, along the lane, and the
+    same seed gives the same starts."""
+    from scipy.stats import kstest
+
+    task = LaneFollowing(start="random").build()
+    starts = []
+    for rng in (np.random.default_rng(3), np.random.default_rng(3)):
+        task.reset(rng)
+        drawn = []
+        for _ in range(300):
+            task.vehicle.reset(*task.start_pose())
+            s, d_err, beta, _ = task._on_track()
+            assert abs(d_err) < 1e-9 and abs(beta) < 1e-9
+            drawn.append(s)
+        starts.append(drawn)
+    task.close()
+    assert starts[0] == starts[1]
+    assert kstest(np.array(starts[0]) / task.geometry.length, "uniform").pvalue > 0.01
+
+
 def _hard_left_until_reset(task, max_s: float = 10.0) -> tuple[float, float]:
     """Hard left in 0.01 s steps until the first reset: the episode's length (s, the reset step
     included, as the task counts it) and the last lateral offset before the reset."""

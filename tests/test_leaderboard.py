@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -70,3 +71,22 @@ def test_an_agent_arm_without_a_network_has_no_synops_and_is_paired_with_random(
     table = leaderboard(pd.concat([sweep, network], ignore_index=True), {"reaching": Reaching}).set_index("rule")
     assert table.loc["random", "synops_per_s"] == 1e4 and np.isnan(table.loc["ppo", "synops_per_s"])
     assert table.loc["ppo", "vs_random"] == pytest.approx(24.25 - 8.0) and table.loc["ppo", "p"] == pytest.approx(1 / 16)
+
+
+@pytest.mark.parametrize("task", ["reaching", "gym"])
+def test_the_bench_presets_are_the_tuning_tables_choices(task):
+    """Each tuned rule's preset holds the rate its tuning table chose, and that rate has the best
+    final median score, log10(level / the seed's frozen level), recomputed from the table's levels
+    (ties: the smaller rate)."""
+    import yaml
+
+    root = Path(__file__).resolve().parents[1]
+    levels = pd.read_csv(root / "results" / "rules" / "tuning" / f"{task}.csv")
+    final = levels[levels.stage == "final"]
+    np.testing.assert_allclose(final.score, np.log10(final.level / final.frozen), rtol=0, atol=1e-12)
+    for rule, rows in final.groupby("rule"):
+        median = rows.groupby("rate").score.median()
+        best = median[median == median.max()].index.min()
+        assert set(rows[rows.chosen].rate) == {best}, rule
+        preset = yaml.safe_load((root / "conf" / "synapse" / "bench" / task / f"{rule}.yaml").read_text())
+        assert [float(v) for k, v in preset.items() if k != "defaults"] == [best], rule

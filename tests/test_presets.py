@@ -22,8 +22,9 @@ RULES = "spore,spore_baseline,rstdp,mstdp,mstdpet,rmax,eh,static,random"  # the 
 HOW_IT_RAN = {"progress", "snapshot_every", "device"}  # keys that do not change what a run computes
 # keys added after the committed jobs ran, whose defaults compute what ran then (sensor.noise:
 # off, the ideal DVS, bit for bit: test_event_kernels, test_dvs_noise; sensor.record: off;
-# network.count_weight_changes: off, which adds no code to the network)
-ADDED_SINCE = {"sensor": {"noise", "record"}, "network": {"count_weight_changes"}}
+# network.count_weight_changes: off, which adds no code to the network; task.start: fixed, the
+# one start every committed lane job used)
+ADDED_SINCE = {"sensor": {"noise", "record"}, "network": {"count_weight_changes"}, "task": {"start"}}
 
 
 def _composed(overrides: list[str]) -> tuple[dict, dict]:

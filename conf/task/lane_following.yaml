@@ -25,6 +25,7 @@ task:
   height: 32
   renderer: homography   # the flat ground warped (~10x cheaper); tiny: pybullet's TinyRenderer
   reset_on: right_lane   # or road: leaving the road restarts (task v0-v1)
+  start: fixed           # or random: each episode starts at a uniformly drawn arc length
   start_s: 6.0           # m along the centre line: the first U-turn's beginning (above)
 network:
   synapses_per_pair: 1   # 64 x 8 = 512 synapses

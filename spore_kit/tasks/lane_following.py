@@ -26,8 +26,10 @@ degrees, d_err the distance to the right lane's centre in m: it halves at about 
 ## Reset
 Leaving the right lane (`reset_on=right_lane`, default: the car's reference point crosses the
 centre line or the right edge) or the road (`reset_on=road`: |lateral offset| > lane_width_m)
-puts the car back at the fixed start (`start_s`, right lane centre, along the lane); the agent
-is not told. The paper resets "as soon as the vehicle leaves the track" and measures how long
+puts the car back at the start (right lane centre, along the lane); the agent is not told.
+`start=fixed` starts every episode at `start_s`; `start=random` at an arc length drawn uniformly
+along the whole track for each episode (the task's random stream), so that learning sees every
+section of the track from its first hour. The paper resets "as soon as the vehicle leaves the track" and measures how long
 it "remains on the right lane until triggering a reset"; with the road reset a car can drive
 on in the left lane, where the reward is ~0 (e^-70*0.25), for hours (docs/research-notes.md, note 7).
 The start is the first U-turn's beginning (start_s = 6 m): from the first straight's
@@ -93,7 +95,8 @@ class LaneFollowing(Schema, TaskConfig):
     camera_fov_deg: float = 22.0  # vertical field of view
     renderer: Literal["homography", "tiny"] = "homography"  # homography: the ground texture warped (fast); tiny: pybullet's TinyRenderer
     reset_on: Literal["right_lane", "road"] = "right_lane"  # leaving the right lane (or the road) restarts (module docstring, Reset)
-    start_s: float = 6.0  # arc length of the start along the centre line (m): the first U-turn's beginning
+    start: Literal["fixed", "random"] = "fixed"  # fixed: every episode at start_s; random: a uniform arc length per episode
+    start_s: float = 6.0  # arc length of the fixed start along the centre line (m): the first U-turn's beginning
 
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "speed_mps", "wheelbase_m", "physics_dt", "width", "height", "camera_height_m")
@@ -178,8 +181,9 @@ class LaneFollowingTask(Task):
         pybullet.changeVisualShape(ground, -1, textureUniqueId=texture, rgbaColor=[1, 1, 1, 1], physicsClientId=c)
 
     def start_pose(self) -> tuple[float, float, float]:
-        """Right-lane centre at s = start_s, along the lane."""
-        x, y, h = (a[0] for a in self.geometry.centre(np.array([self.cfg.start_s])))
+        """Right-lane centre at the episode's start (`start`), along the lane."""
+        s = self.cfg.start_s if self.cfg.start == "fixed" else float(self.rng.uniform(0.0, self.geometry.length))
+        x, y, h = (a[0] for a in self.geometry.centre(np.array([s])))
         off = self.cfg.track.lane_width_m / 2
         return x + off * math.sin(h), y - off * math.cos(h), h
 
@@ -272,7 +276,7 @@ class LaneFollowingTask(Task):
         return image
 
     def reset(self, rng: np.random.Generator) -> np.ndarray:
-        self.rng = rng  # the start is fixed: the task draws nothing
+        self.rng = rng  # draws the random starts (start=random)
         self.vehicle.reset(*self.start_pose())
         self.on_lane_s, self.episode_m = 0.0, 0.0
         self.s = self._on_track()[0]

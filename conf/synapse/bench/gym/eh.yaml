@@ -1,6 +1,6 @@
 # eh on gym: its defaults but the learning rate eta = 0.1, which the tuning protocol chose
-# (best final median, 21.9, on seeds 100, 101: experiments/tune_rules.py, results/rules/tuning/gym.md).
-# Written by `python experiments/tune_rules.py presets`.
+# (best final gain over each seed's frozen initial network, x1.28, on seeds 100, 101:
+# experiments/tune_rules.py, results/rules/tuning/gym.md). Written by `python experiments/tune_rules.py presets`.
 defaults:
   - /synapse/eh@_here_
   - _self_

@@ -1,6 +1,6 @@
 # eh on reaching: its defaults but the learning rate eta = 1e-05, which the tuning protocol chose
-# (best final median, 14.6, on seeds 100, 101: experiments/tune_rules.py, results/rules/tuning/reaching.md).
-# Written by `python experiments/tune_rules.py presets`.
+# (best final gain over each seed's frozen initial network, x1.16, on seeds 100, 101:
+# experiments/tune_rules.py, results/rules/tuning/reaching.md). Written by `python experiments/tune_rules.py presets`.
 defaults:
   - /synapse/eh@_here_
   - _self_

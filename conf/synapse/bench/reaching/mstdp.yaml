@@ -1,6 +1,6 @@
 # mstdp on reaching: its defaults but the learning rate gamma = 0.001, which the tuning protocol chose
-# (best final median, 18.2, on seeds 100, 101: experiments/tune_rules.py, results/rules/tuning/reaching.md).
-# Written by `python experiments/tune_rules.py presets`.
+# (best final gain over each seed's frozen initial network, x1.44, on seeds 100, 101:
+# experiments/tune_rules.py, results/rules/tuning/reaching.md). Written by `python experiments/tune_rules.py presets`.
 defaults:
   - /synapse/mstdp@_here_
   - _self_

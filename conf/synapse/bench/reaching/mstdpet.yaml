@@ -1,6 +1,6 @@
 # mstdpet on reaching: its defaults but the learning rate gamma = 0.001, which the tuning protocol chose
-# (best final median, 20, on seeds 100, 101: experiments/tune_rules.py, results/rules/tuning/reaching.md).
-# Written by `python experiments/tune_rules.py presets`.
+# (best final gain over each seed's frozen initial network, x1.58, on seeds 100, 101:
+# experiments/tune_rules.py, results/rules/tuning/reaching.md). Written by `python experiments/tune_rules.py presets`.
 defaults:
   - /synapse/mstdpet@_here_
   - _self_
