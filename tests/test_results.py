@@ -5,6 +5,7 @@ from results/ with their default paths, simulating nothing."""
 from __future__ import annotations
 
 import itertools
+import re
 import shutil
 from pathlib import Path
 
@@ -228,3 +229,40 @@ def test_the_event_camera_page_quotes_the_learning_under_noise_tables():
         assert f"{performance.loc[sensor, 'mean']:.3g} +- {performance.loc[sensor, 'sem']:.2g}" in page
     paired = (report / "paired.md").read_text().splitlines()[2].split(" | ")
     assert f"costs {-float(paired[4]):.3g} reaches per 250 s over the whole run and {-float(paired[6]):.3g}" in page
+
+
+NUMBER = r"-?\d+(?:\.\d+)?(?:e[+-]?\d+)?"
+MEAN_SEM = re.compile(rf"(?<![\w.+-])({NUMBER}) \+- ({NUMBER})")
+
+
+def _ppo_page_pairs() -> set[tuple[float, float]]:
+    """The gymnasium page's PPO table, from results/kaiser2019/ppo/sweep.parquet: per arm, the
+    reaches and reward per step with t > 4 h averaged per seed, then mean and s.e.m. over seeds
+    (the random policy's reward over its 1 h)."""
+    sweep = load_sweep(KAISER / "ppo")
+    late = sweep[(sweep.t_s > 14400) & sweep.metric.isin(["reaches", "reward_mean"])]
+    per_seed = late.groupby(["synapse.cp", "policy", "seed", "metric"], dropna=False).value.mean()
+    stats = per_seed.groupby(level=[0, 1, 3], dropna=False).agg(["mean", "sem"])
+    random = load_sweep(KAISER / "random")
+    reward = random[(random.task == "reaching") & (random.metric == "reward_mean")].groupby("seed").value.mean()
+    return {(m, s) for m, s in stats.itertuples(index=False)} | {(reward.mean(), reward.sem())}
+
+
+def test_every_mean_and_sem_the_docs_quote_is_a_committed_table():
+    """Each "mean +- s.e.m." of the README, the docs' pages and the config comments is one that a
+    committed table holds (results/**/*.md or .csv, which the project's commands wrote), to the
+    quoted precision, or one the gymnasium page computes from a committed sweep (its PPO table)."""
+    def decimals(text: str) -> int:
+        mantissa = text.split("e")[0]
+        return len(mantissa.split(".")[1]) if "." in mantissa and "e" not in text else 0
+
+    tables = {(float(a), float(b)) for p in RESULTS.rglob("*") if p.suffix in (".md", ".csv")
+              for a, b in MEAN_SEM.findall(p.read_text(errors="ignore"))} | _ppo_page_pairs()  # fmt: skip
+    pages = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md")), *sorted((ROOT / "conf").rglob("*.yaml"))]
+    unknown = []
+    for page in pages:
+        for a, b in MEAN_SEM.findall(" ".join(page.read_text().split())):
+            da, db = decimals(a), decimals(b)
+            if not any(round(x, da) == float(a) and round(y, db) == float(b) for x, y in tables):
+                unknown.append(f"{page.relative_to(ROOT)}: {a} +- {b}")
+    assert not unknown, unknown
