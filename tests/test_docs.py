@@ -3,6 +3,7 @@ every key with its meaning, and the user-facing text carries no development hist
 
 from __future__ import annotations
 
+import os
 import re
 import subprocess
 import sys
@@ -17,10 +18,12 @@ HISTORY = re.compile(r"\b(sessions?|issues?) #?\d+", re.I)
 
 def test_the_site_builds_strictly(tmp_path):
     """`mkdocs build --strict`: a broken link, a missing page or snippet, or an API object
-    that does not resolve fails it; the generated reference lists every registered option."""
+    that does not resolve fails it; the generated reference lists every registered option; the
+    notebooks ran on the committed results with their default paths and drew their figures."""
     site = tmp_path / "site"
+    env = {k: v for k, v in os.environ.items() if not k.startswith("SPORE_KIT_")}
     out = subprocess.run([sys.executable, "-P", "-m", "mkdocs", "build", "--strict", "-q", "-d", str(site)],
-                         cwd=ROOT, capture_output=True, text=True, timeout=600)
+                         cwd=ROOT, env=env, capture_output=True, text=True, timeout=600)
     assert out.returncode == 0, out.stderr[-4000:]
     reference = (site / "reference" / "configuration" / "index.html").read_text()
     registry.import_all()
@@ -28,6 +31,10 @@ def test_the_site_builds_strictly(tmp_path):
         for name in options:
             assert f"{group}={name}" in reference, f"{group}={name} missing from the configuration reference"
     assert (site / "results" / "kaiser2019" / "headline.png").stat().st_size > 0
+    for notebook, figures in (("reaching_prior", 3), ("lane_annealing", 2)):  # reaching: and the one trial
+        assert len(list((site / "notebooks" / f"{notebook}_files").glob("*.png"))) >= figures, notebook
+        page = (site / "notebooks" / notebook / "index.html").read_text()
+        assert "runs in ../results/kaiser2019/presets/" in page, notebook
 
 
 def test_the_reference_lists_every_key_that_help_lists():

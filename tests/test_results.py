@@ -1,6 +1,6 @@
 """The evidence in results/: every collected table loads, the Kaiser et al. 2019 comparison is
-what `spore-kit-reproduce` writes from those tables, and the notebooks redraw the figures
-from results/ with their default paths, simulating nothing."""
+what `spore-kit-reproduce` writes from those tables (the site build executes the notebooks on
+them: tests/test_docs.py)."""
 
 from __future__ import annotations
 
@@ -9,12 +9,10 @@ import re
 import shutil
 from pathlib import Path
 
-import nbformat
 import numpy as np
 import pandas as pd
 import pytest
 import yaml
-from nbclient import NotebookClient
 
 from spore_kit import learning_speed
 from spore_kit.reproduction import (ARMS, HEADLINE, KAISER2019, KEEP_SHARE, KEEPS, arms, compare, markdown, measure,
@@ -86,20 +84,6 @@ def test_the_seed_paired_p_pairs_each_seed_with_its_own_reference():
     assert list(by_seed[0].index) == list(by_seed[1].index) == sorted(sweep.seed.unique()) and len(by_seed[0]) >= 12
     assert table.loc[on, "pairs"] == len(by_seed[0]) and table.loc[on, "paired_p"] == signed_rank_p(by_seed[0] - by_seed[1])
     assert table.loc[on, "paired_p"] < 0.05 and table.loc[off, "pairs"] == 0 and np.isnan(table.loc[off, "paired_p"])
-
-
-@pytest.mark.parametrize("notebook", ["reaching_prior", "lane_annealing"])
-def test_notebooks_redraw_the_results(notebook, monkeypatch):
-    monkeypatch.delenv("SPORE_KIT_SWEEP", raising=False)
-    monkeypatch.delenv("SPORE_KIT_REFERENCE", raising=False)
-    monkeypatch.delenv("SPORE_KIT_TRIAL", raising=False)
-    nb = nbformat.read(ROOT / "notebooks" / f"{notebook}.ipynb", as_version=4)
-    NotebookClient(nb, timeout=600, kernel_name="python3",
-                   resources={"metadata": {"path": str(ROOT / "notebooks")}}).execute()  # fmt: skip
-    figures = [o for cell in nb.cells if cell.cell_type == "code" for o in cell.outputs if "image/png" in o.get("data", {})]
-    assert len(figures) >= (3 if notebook == "reaching_prior" else 2)  # reaching: and the one trial
-    text = "".join(o.get("text", "") for cell in nb.cells if cell.cell_type == "code" for o in cell.outputs)
-    assert "runs in" in text and str(KAISER) in text
 
 
 def test_a_missing_sweep_says_what_to_run(tmp_path):
