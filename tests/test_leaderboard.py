@@ -73,7 +73,7 @@ def test_an_agent_arm_without_a_network_has_no_synops_and_is_paired_with_random(
     assert table.loc["ppo", "vs_random"] == pytest.approx(24.25 - 8.0) and table.loc["ppo", "p"] == pytest.approx(1 / 16)
 
 
-@pytest.mark.parametrize("task", ["reaching", "gym"])
+@pytest.mark.parametrize("task", ["reaching", "gym", "lane_following"])
 def test_the_bench_presets_are_the_tuning_tables_choices(task):
     """Each tuned rule's preset holds the rate its tuning table chose, and that rate has the best
     final median score, log10(level / the seed's frozen level), recomputed from the table's levels

@@ -1,5 +1,8 @@
-# MSTDPET, Florian 2007 with an eligibility trace (rules/mstdpet.py) on lane_following: its defaults; the learning rate (gamma) is the one the tuning protocol
-# picks (experiments/tune_rules.py, results/rules/tuning/lane_following.md) once it has run.
+# mstdpet on lane_following: its defaults but the learning rate gamma = 1e-07, which the tuning protocol chose
+# (best final gain over each seed's frozen initial network, x1.17, on seeds 100, 101:
+# experiments/tune_rules.py, results/rules/tuning/lane_following.md). Written by `python experiments/tune_rules.py presets`.
 defaults:
   - /synapse/mstdpet@_here_
   - _self_
+
+gamma: 1e-07

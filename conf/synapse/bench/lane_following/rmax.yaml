@@ -1,5 +1,8 @@
-# R-max, Fremaux et al. 2010 (rules/rmax.py) on lane_following: its defaults; the learning rate (eta) is the one the tuning protocol
-# picks (experiments/tune_rules.py, results/rules/tuning/lane_following.md) once it has run.
+# rmax on lane_following: its defaults but the learning rate eta = 1e-10, which the tuning protocol chose
+# (best final gain over each seed's frozen initial network, x1.2, on seeds 100, 101:
+# experiments/tune_rules.py, results/rules/tuning/lane_following.md). Written by `python experiments/tune_rules.py presets`.
 defaults:
   - /synapse/rmax@_here_
   - _self_
+
+eta: 1e-10
