@@ -1,4 +1,9 @@
 # Left/right populations; r = a_L - a_R (Hz) cut at the paper's boundaries into 5 commands.
+# At the lane network's rates these boundaries make most steps a full turn: with both
+# populations balanced, 71-88% of control steps at 20-150 Hz per neuron
+# (results/lane_decoder/steering_commands). mode=ratio, the paper's (a_L - a_R)/(a_L + a_R),
+# steers in graded steps and calibrates as well (random policy 10.6 s on the lane), but keeps
+# laps on no more seeds (docs/research-notes.md, note 11): the paper's boundaries stay.
 defaults:
   - /schema/decoder/steering@_here_
   - _self_
