@@ -4,7 +4,8 @@
 # (results/lane_decoder/steering_commands). mode=ratio, the paper's (a_L - a_R)/(a_L + a_R),
 # steers in graded steps and calibrates as well (random policy 10.6 s on the lane); alone it
 # keeps laps on no more seeds, with the reward baseline and max_param_change=10 on 6 of 8
-# tuning seeds (docs/research-notes.md, note 11). The paper's boundaries stay the default.
+# tuning seeds and 7 of 12 fresh ones (docs/research-notes.md, note 11). The paper's
+# boundaries stay the default.
 defaults:
   - /schema/decoder/steering@_here_
   - _self_
