@@ -9,7 +9,7 @@ of successive halving over its learning rate on 2 tuning seeds (100, 101, which 
 A job's score is its level against its own seed's initial network, frozen (`policy=random`, the
 same seed, 3600 s, over the same window): log10(level / frozen level), and a rate's score is the
 median over the seeds. Seeds differ in how well their initial network does (on lane following
-one tuning seed's drives ~180 s per episode, the other's 2.3 s), so unpaired levels would rank
+one tuning seed's drives 118-376 s per episode, the other's 2.3 s), so unpaired levels would rank
 rates by how little they change the better seed's network, not by what they learn.
 
     python experiments/tune_rules.py run --task reaching            # the sweeps, one per rule and stage
@@ -152,10 +152,15 @@ def frozen_levels(task: str, stage: str, root: Path) -> pd.Series:
     return frozen
 
 
-def score_table(task: str, rule: str, stage: str, root: Path) -> pd.DataFrame:
-    """(rate x seed) scores: log10(level / the seed's frozen level); a level of 0 scores -inf."""
+def scores(levels: pd.DataFrame | pd.Series, frozen) -> pd.DataFrame | pd.Series:
+    """log10(level / the seed's frozen level); a level of 0 scores -inf."""
     with np.errstate(divide="ignore"):
-        return np.log10(level_table(task, rule, stage, root) / frozen_levels(task, stage, root))
+        return np.log10(levels / frozen)
+
+
+def score_table(task: str, rule: str, stage: str, root: Path) -> pd.DataFrame:
+    """(rate x seed) scores of a rule's stage."""
+    return scores(level_table(task, rule, stage, root), frozen_levels(task, stage, root))
 
 
 def summary(task: str, root: Path, out: Path) -> str:
@@ -180,17 +185,17 @@ def summary(task: str, root: Path, out: Path) -> str:
         if not sweep_dir(root, task, rule, "final").is_dir():
             continue
         levels = {stage: level_table(task, rule, stage, root) for stage in STAGES}
-        scores = {stage: score_table(task, rule, stage, root) for stage in STAGES}
-        chosen = best(scores["final"], 1)[0]
+        score = {stage: scores(levels[stage], frozen[stage]) for stage in STAGES}
+        chosen = best(score["final"], 1)[0]
         for stage in STAGES:
             long = levels[stage].stack().rename("level").reset_index()
             long["frozen"] = long.seed.map(frozen[stage])
-            long["score"] = scores[stage].stack().reindex(pd.MultiIndex.from_frame(long[["rate", "seed"]])).to_numpy()
+            long["score"] = scores(long.level, long.frozen)
             rows.append(long.assign(rule=rule, stage=stage, chosen=long.rate == chosen))
         for rate in levels["screen"].index:
             cells = [f"{levels[stage].loc[rate].get(seed, np.nan):.3g}" if rate in levels[stage].index else ""
                      for stage in STAGES for seed in SEEDS]  # fmt: skip
-            cells += [f"x{10 ** scores[stage].median(axis=1)[rate]:.3g}" if rate in scores[stage].index else ""
+            cells += [f"x{10 ** score[stage].median(axis=1)[rate]:.3g}" if rate in score[stage].index else ""
                       for stage in STAGES]  # fmt: skip
             lines.append(f"| {rule} | {rate_key(rule)} | {rate:g} | {' | '.join(cells)} | "
                          f"{'**yes**' if rate == chosen else ''} |")  # fmt: skip

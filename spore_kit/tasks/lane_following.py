@@ -181,7 +181,8 @@ class LaneFollowingTask(Task):
         pybullet.changeVisualShape(ground, -1, textureUniqueId=texture, rgbaColor=[1, 1, 1, 1], physicsClientId=c)
 
     def start_pose(self) -> tuple[float, float, float]:
-        """Right-lane centre at the episode's start (`start`), along the lane."""
+        """Right-lane centre at the episode's start, along the lane; start=random draws a new
+        arc length from the task's stream on every call."""
         s = self.cfg.start_s if self.cfg.start == "fixed" else float(self.rng.uniform(0.0, self.geometry.length))
         x, y, h = (a[0] for a in self.geometry.centre(np.array([s])))
         off = self.cfg.track.lane_width_m / 2
