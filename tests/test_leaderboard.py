@@ -45,9 +45,9 @@ def test_levels_criterion_and_pairs_against_random():
 
 @pytest.mark.slow
 def test_the_leaderboard_runs_and_reports_at_test_size(tmp_path):
-    """Two rules on two tasks end to end (SPORE's cell runs in the tutorial's blocks, docs/tutorial-rule.md)."""
+    """Two rules on CartPole end to end (reaching's cells run in the tutorial's blocks, docs/tutorial-rule.md)."""
     cli = [sys.executable, "-c", "from spore_kit.cli.main import main; main()"]
-    run = subprocess.run([*cli, "-m", "+experiment=rules/leaderboard", "task=reaching,gym", "rule=eh,random",
+    run = subprocess.run([*cli, "-m", "+experiment=rules/leaderboard", "task=gym", "rule=eh,random",
                           "seed=0,1", "duration=2", "metrics_bin=1", "snapshot_every=1", "progress=false",
                           "hydra.callbacks.collect.snapshots=[0,2]", f"hydra.sweep.dir={tmp_path / 'lb'}"],
                          cwd=tmp_path, capture_output=True, text=True, timeout=1500)  # fmt: skip
@@ -56,10 +56,9 @@ def test_the_leaderboard_runs_and_reports_at_test_size(tmp_path):
                             cwd=tmp_path, capture_output=True, text=True, timeout=900)  # fmt: skip
     assert report.returncode == 0, report.stderr[-3000:]
     text = (tmp_path / "lb" / "report" / "leaderboard.md").read_text()
-    for task in ("reaching", "gym"):
-        assert f"## {task}:" in text
+    assert "## gym:" in text
     rows = [line for line in text.splitlines() if line.startswith(("| eh |", "| random |"))]
-    assert len(rows) == 4 and all(line.split(" | ")[1] == "2" for line in rows)  # 2 rules x 2 tasks, 2 seeds each
+    assert len(rows) == 2 and all(line.split(" | ")[1] == "2" for line in rows)  # 2 rules, 2 seeds each
     updated = {line.split(" | ")[0]: line.split(" | ")[-2] for line in rows}  # weights updated per control step
     assert updated["| random"] == "0" and float(updated["| eh"]) > 0  # frozen, and learning
     assert (tmp_path / "lb" / "report" / "leaderboard.png").stat().st_size > 0

@@ -144,12 +144,12 @@ def test_the_readme_and_comparison_show_the_targets_at_a_glance():
 
 
 def test_the_research_notes_show_the_rule_comparison_as_reported():
-    """The research notes' rule table is results/rules/report/performance.md, which spore-kit-report
-    writes from results/rules/sweep.parquet (every rule on both tasks, 3 seeds each); their
-    calibration table is results/calibration's."""
-    sweep = load_sweep(RESULTS / "rules")
+    """The research notes' first rule table is results/rules/first_comparison/report/performance.md,
+    which spore-kit-report writes from its sweep.parquet (every rule on both tasks, 3 seeds each);
+    their calibration table is results/calibration's."""
+    sweep = load_sweep(RESULTS / "rules" / "first_comparison")
     assert set(sweep.task) == {"reaching", "lane_following"} and sweep.groupby("task").job.nunique().min() == 9
-    table = (RESULTS / "rules" / "report" / "performance.md").read_text()
+    table = (RESULTS / "rules" / "first_comparison" / "report" / "performance.md").read_text()
     notes = (ROOT / "docs" / "research-notes.md").read_text()
     assert table.count("| 3 |") == 6 and table in notes
     assert (RESULTS / "calibration" / "report" / "performance.md").read_text() in notes

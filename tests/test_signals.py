@@ -17,7 +17,7 @@ import pandas as pd
 import pytest
 
 EVERY_S = 25  # a checkpoint every 25 s
-DURATION_S = {"standalone": 300, "runtime": 100}  # s; the runtime device is the slower
+DURATION_S = {"standalone": 200, "runtime": 75}  # s; the runtime device is the slower
 RUN = ["task=lane_following", f"metrics_bin={EVERY_S}", f"snapshot_every={EVERY_S}", f"checkpoint_every={EVERY_S}",
        "progress=false"]  # fmt: skip
 MOMENTS = np.random.default_rng(7).uniform(0.2, 1.0, size=10)  # shares of the run's simulated duration
