@@ -1,12 +1,14 @@
 """The standalone project's precompiled header: built, valid for the code objects' flags, and
-left alone by a rebuild of the same model."""
+left alone by a rebuild of the same model, also from another environment."""
 
 from __future__ import annotations
 
 import os
 import subprocess
+import sys
 from pathlib import Path
 
+import brian2.synapses
 import numpy as np
 from brian2 import Network, NeuronGroup, ms
 
@@ -48,4 +50,24 @@ def test_code_objects_compile_against_the_precompiled_header(on_device):
     stamp = gch.stat().st_mtime_ns
     again, v_again = _build(on_device)
     assert again == directory and gch.stat().st_mtime_ns == stamp
+    np.testing.assert_array_equal(v_again, v)
+
+
+def test_another_environment_rebuilds_no_object_of_a_cached_project(on_device):
+    """A project cached before this environment was installed: its makefile names no
+    environment path, and the headers Brian2 copies in with the installed files' (later) times
+    keep theirs, so the same model builds without compiling a code object again."""
+    directory, v = _build(on_device)
+    assert sys.prefix not in (directory / "makefile").read_text()
+    installed = (Path(brian2.synapses.__file__).parent / "cspikequeue.cpp").stat().st_mtime
+    built = installed - 86400  # the objects: a day before this environment's install
+    for path in directory.rglob("*"):
+        if path.is_file():
+            os.utime(path, (built, built))
+    header = directory / "brianlib" / "spikequeue.h"
+    os.utime(header, (built - 60, built - 60))
+    again, v_again = _build(on_device)
+    assert again == directory and header.stat().st_mtime == built - 60
+    objects = sorted((directory / "code_objects").glob("*.o"))
+    assert objects and [o.name for o in objects if o.stat().st_mtime != built] == []
     np.testing.assert_array_equal(v_again, v)

@@ -15,10 +15,12 @@ import json
 import logging
 import os
 import shutil
+import sys
 import sysconfig
 from pathlib import Path
 
 import brian2
+from brian2.codegen.cpp_prefs import get_compiler_and_args
 from brian2.devices.device import RuntimeDevice
 
 from spore_kit.runtime import machine, precompiled, run_values, scheduler, standalone
@@ -105,9 +107,15 @@ def use_device(name: str, directory: str | None = None, cache: str | Path | None
     run_values.start()
     cpp = brian2.prefs.codegen.cpp
     saved = list(cpp.extra_compile_args_gcc), list(cpp.extra_link_args)
+    dirs = {key: list(getattr(cpp, key)) for key in _PREFIX_DIRS}
     # linked as a shared library that runs in this process (spore_kit.runtime.standalone)
     cpp.extra_compile_args_gcc = saved[0] + standalone.COMPILE_ARGS
     cpp.extra_link_args = saved[1] + standalone.LINK_ARGS
+    # the project needs the C++ standard library only; the environment's include and lib dirs
+    # (Brian2's default, for conda's libraries) would write its path into the makefile, on
+    # which every object depends: each new environment would rebuild every cached project
+    for key, prefix_dir in _PREFIX_DIRS.items():
+        setattr(cpp, key, [d for d in dirs[key] if d != prefix_dir])
     brian2.prefs.devices.cpp_standalone.extra_make_args_unix = [f"-j{os.cpu_count() or 1}"]
     held = contextlib.ExitStack()
     _projects.append(_Project(directory, None if cache is None else Path(cache), held))
@@ -117,6 +125,8 @@ def use_device(name: str, directory: str | None = None, cache: str | Path | None
     finally:
         _projects.pop()
         cpp.extra_compile_args_gcc, cpp.extra_link_args = saved
+        for key, value in dirs.items():
+            setattr(cpp, key, value)
         brian2.device.reinit()
         brian2.set_device("runtime")
         brian2.device.activate()
@@ -130,6 +140,13 @@ class _Project:
 
 
 _projects: list[_Project] = []
+
+# Brian2's defaults of these preferences: the environment's (sys.prefix) include and lib dirs
+_PREFIX_DIRS = {"include_dirs": os.path.join(sys.prefix, "include"), "library_dirs": os.path.join(sys.prefix, "lib"),
+                "runtime_library_dirs": os.path.join(sys.prefix, "lib")}
+# headers Brian2 copies into a project with the installed file's time (shutil.copy2), which
+# is the environment's install time: newer than the cached objects of an older environment
+_COPIED_HEADERS = ("brianlib/spikequeue.h", "brianlib/stdint_compat.h")
 
 
 def code_key(device) -> str:
@@ -181,8 +198,17 @@ def build_standalone(run: bool, environ: dict[str, str] | None = None) -> None:
         # ~2 s) whenever main.cpp changes, as it does with each seed or duration; a project
         # directory holds one model (keyed by its code), whose sources and includes stay
         brian2.prefs.devices.cpp_standalone.extra_make_args_unix += ["-o", "make.deps"]
+    copied = {}
+    for name in _COPIED_HEADERS:
+        path = Path(directory) / name
+        if path.exists():
+            copied[path] = (path.read_bytes(), path.stat().st_mtime_ns)
     try:
-        brian2.device.build(directory=directory, compile=True, run=False, with_output=False)
+        brian2.device.build(directory=directory, compile=False, run=False, with_output=False)
+        for path, (text, mtime) in copied.items():  # an unchanged header keeps its time: no rebuild
+            if path.read_bytes() == text:
+                os.utime(path, ns=(mtime, mtime))
+        brian2.device.compile_source(directory, get_compiler_and_args()[0], debug=False, clean=False)
     finally:
         brian2.prefs.devices.cpp_standalone.extra_make_args_unix = make_args
         built(Path(directory))  # parallel jobs of this code may copy the project now
