@@ -9,9 +9,10 @@ or the metric in the bin ending at a time point.
 
 A results folder holds one folder per arm (the headline `presets/`, what the task presets
 run, and ablations, variants of the rule run through the same sweeps, e.g. `as_stated/`,
-`baseline/`) beside the reference sweeps all arms share (`random/`): `arms` finds them,
-`compare(arm, shared=results)` reads a sweep the arm lacks from the shared folder, then
-from the headline arm. `speeds` gives each arm's learning speed and reliability per seed
+`baseline/`) beside shared sweeps (`random/`, the reference of the arms that do not hold
+their own): `arms` finds them, `compare(arm, shared=results)` reads a sweep the arm lacks
+from the shared folder, then from the headline arm, and `reference_of` names the random
+policy an arm is measured against. `speeds` gives each arm's learning speed and reliability per seed
 (`spore_kit.learning_speed`).
 """
 
@@ -27,8 +28,8 @@ from spore_kit import learning_speed, registry
 from spore_kit.results import SNAPSHOTS, SWEEP, job_means, load_sweep, mean_sem, read_snapshots, signed_rank_p
 from spore_kit.runtime.tables import at_times
 
-__all__ = ["PaperNumber", "KAISER2019", "Speed", "SPEEDS", "KEEPS", "KEEP_SHARE", "ARMS", "HEADLINE", "sweeps_in",
-           "arms", "measure", "compare", "task_class", "seed_speeds", "speeds", "markdown", "overview"]
+__all__ = ["PaperNumber", "KAISER2019", "Speed", "SPEEDS", "KEEPS", "KEEP_SHARE", "ARMS", "HEADLINE", "REFERENCE",
+           "sweeps_in", "arms", "reference_of", "measure", "compare", "task_class", "seed_speeds", "speeds", "markdown", "overview"]
 
 HOUR = 3600.0
 
@@ -187,15 +188,22 @@ def _per_episode(task: str) -> dict[str, str]:
 
 # the headline arm: exactly what the task presets run (spore-kit-reproduce --run)
 HEADLINE = "presets"
+REFERENCE = "random"  # the random policy's sweep: of an arm's own settings, or shared
 # what each arm of results/kaiser2019 ran (its commands: results/kaiser2019/reproduce.md); an
 # ablation that changes one task only holds that task's sweeps, the other's are the presets'
 ARMS = {
     "presets": "spore-kit's presets (task=reaching, task=lane_following): SPORE with the paper's parameters; "
-               "the gradient scale it does not state is c_g = 1e-6 for reaching, the module's 1 for lane following",
-    "as_stated": "ablation: the module's c_g = 1 on reaching too (synapse.c_g=1); lane following: the presets",
+               "the gradient scale it does not state is c_g = 1e-6 for reaching, the module's 1 for lane following; "
+               "lane following steers by the ratio (a_L - a_R)/(a_L + a_R) and learns from r - r_bar (25 s) with "
+               "the clip 10 (docs/research-notes.md, note 11); against its own random/",
+    "as_stated": "ablation: the paper as stated: the module's c_g = 1 on reaching too (synapse.c_g=1); lane "
+                 "following steers by the difference a_L - a_R at the paper's boundaries, learns from r itself, "
+                 "clip 40 (decoder.mode=difference synapse.baseline_tau=0 synapse.max_param_change=40)",
     "baseline": "ablation: a reward baseline, r - r_bar, r_bar the running mean over 25 s (synapse.baseline_tau=25), "
-                "c_g = 1; reaching's reward also normalised by its running mean over 750 s",
-    "small_gradient": "ablation: c_g = 1e-4 on both tasks (synapse.c_g=0.0001), where |c_g g| meets the prior's pull",
+                "c_g = 1; reaching's reward also normalised by its running mean over 750 s; lane following on the "
+                "paper's decoder (the difference) and clip",
+    "small_gradient": "ablation: c_g = 1e-4 on both tasks (synapse.c_g=0.0001), where |c_g g| meets the prior's pull; "
+                      "lane following on the paper's decoder (the difference)",
 }
 
 
@@ -209,6 +217,14 @@ def arms(results: str | Path) -> list[Path]:
     headline arm first, then the ablations, sorted."""
     found = [p for p in Path(results).iterdir() if p.is_dir() and sweeps_in(p)]
     return sorted(found, key=lambda p: (p.name != HEADLINE, p.name))
+
+
+def reference_of(arm: str | Path, results: str | Path) -> Path | None:
+    """The random policy's sweep that `arm` (a folder of `results`) is measured against: its
+    own `random/`, else the one `results` shares, else the headline arm's (None: none)."""
+    arm = Path(arm)
+    path = _sweep_path(arm, REFERENCE, _shared(arm, results))
+    return path if (path / SWEEP).exists() else None
 
 
 def _sweep_path(results: Path, sweep: str, shared: list[Path]) -> Path:

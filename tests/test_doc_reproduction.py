@@ -18,12 +18,12 @@ def test_the_quick_reproduction_runs_end_to_end(tmp_path):
     are drawn from them."""
     run_page(ROOT / "docs" / "reproducing.md", tmp_path)
     out = tmp_path / "my_reproduction"
-    assert sorted(p.name for p in (out / HEADLINE).iterdir()) == ["lane_following", "reaching"]  # quick: no 13 h
-    random, reaching, lane = (load_sweep(out / p) for p in ("random", f"{HEADLINE}/reaching", f"{HEADLINE}/lane_following"))
+    assert sorted(p.name for p in (out / HEADLINE).iterdir()) == ["lane_following", "random", "reaching"]  # quick: no 13 h
+    random, reaching, lane = (load_sweep(out / HEADLINE / p) for p in ("random", "reaching", "lane_following"))
     assert set(random.task) == {"reaching", "lane_following"} and set(random.policy) == {"random"}
     assert sorted(reaching["synapse.cp"].unique()) == [0, 0.25, 1] and set(reaching.seed) == {0}
     assert set(lane["synapse.anneal"]) == {True, False} and reaching.t_s.max() == lane.t_s.max() == 20.0
-    assert expected_jobs(out / "random") == 2 and expected_jobs(out / HEADLINE / "reaching") == 3  # its preset's sweep
+    assert expected_jobs(out / HEADLINE / "random") == 2 and expected_jobs(out / HEADLINE / "reaching") == 3  # its preset's sweep
     for figure in ("headline.png", f"{HEADLINE}/reaching/report/reaching_learning.png",
                    f"{HEADLINE}/reaching/report/reaching_weights.png",
                    f"{HEADLINE}/lane_following/report/lane_following_learning.png",

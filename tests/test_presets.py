@@ -25,6 +25,8 @@ HOW_IT_RAN = {"progress", "snapshot_every", "device"}  # keys that do not change
 # network.count_weight_changes: off, which adds no code to the network; task.start: fixed, the
 # one start every committed lane job used)
 ADDED_SINCE = {"sensor": {"noise", "record"}, "network": {"count_weight_changes"}, "task": {"start"}}
+# the paper's lane-following settings as stated, one override away (conf/task/lane_following.yaml)
+AS_STATED_LANE = ["decoder.mode=difference", "synapse.baseline_tau=0", "synapse.max_param_change=40"]
 
 
 def _composed(overrides: list[str]) -> tuple[dict, dict]:
@@ -46,6 +48,7 @@ def test_the_task_presets_compose_to_the_documented_values(compose_config):
         assert (rule.T, rule.beta, rule.tau_g, rule.theta_min, rule.theta_max) == (0.1, 1e-7, 50000.0, -2.0, 5.0)
     assert (reaching["synapse"].c_g, reaching["synapse"].tau_e, reaching["synapse"].anneal) == (1e-6, 1000.0, False)
     assert (lane["synapse"].c_g, lane["synapse"].tau_e, lane["synapse"].anneal, lane["synapse"].cp) == (1.0, 2000.0, True, 0.25)
+    assert (lane["synapse"].baseline_tau, lane["synapse"].max_param_change, lane["decoder"].mode) == (25.0, 10.0, "ratio")
     # the module's literal default is one override away
     assert compose_config(["task=reaching", "synapse.c_g=1"])[1]["synapse"].c_g == 1.0
 
@@ -70,24 +73,30 @@ def test_each_experiment_preset_carries_its_sweep(preset, jobs, sweep):
     assert hydra["callbacks"]["collect"]["snapshots"][0] == 0  # the initial weights, for the weak counts at 0 h
 
 
-@pytest.mark.parametrize("sweep, preset", [("reaching", "kaiser2019/reaching_priors"),
-                                           ("reaching_13h", "kaiser2019/reaching_prior_13h"),
-                                           ("lane_following", "kaiser2019/lane_annealing")])
-def test_the_headline_arm_is_exactly_what_the_presets_run(sweep, preset):
-    """Every job of presets/<sweep> ran the config that the experiment preset composes today
-    with the job's swept values (the jobs that ran before the reaching preset's c_g = 1e-6 set
-    it on the command line, to the same value), but for keys that only say how it ran."""
-    records = yaml.safe_load((KAISER / HEADLINE / sweep / "jobs.yaml").read_text())
-    base, hydra = _composed([f"+experiment={preset}"])
+@pytest.mark.parametrize("arm, sweep, overrides", [
+    (HEADLINE, "reaching", ["+experiment=kaiser2019/reaching_priors"]),
+    (HEADLINE, "reaching_13h", ["+experiment=kaiser2019/reaching_prior_13h"]),
+    (HEADLINE, "lane_following", ["+experiment=kaiser2019/lane_annealing"]),
+    ("as_stated", "lane_following", ["+experiment=kaiser2019/lane_annealing", *AS_STATED_LANE]),
+])  # fmt: skip
+def test_the_headline_and_as_stated_arms_are_what_their_presets_run(arm, sweep, overrides):
+    """Every job of <arm>/<sweep> ran the config that the experiment preset composes today
+    (as_stated: with the paper's lane settings) with the job's swept values (the jobs that ran
+    before the reaching preset's c_g = 1e-6 set it on the command line, to the same value), but
+    for keys that only say how it ran."""
+    records = yaml.safe_load((KAISER / arm / sweep / "jobs.yaml").read_text())
+    base, hydra = _composed(overrides)
     assert len(records) >= 4
     for record in records.values():
         _same_but_swept(record["config"], base, list(hydra["sweeper"]["params"]))
 
 
-def test_the_random_reference_is_what_its_preset_runs():
-    records = yaml.safe_load((KAISER / "random" / "jobs.yaml").read_text())
-    bases = {task: _composed(["+experiment=kaiser2019/random_policy", f"task={task}"])[0]
-             for task in ("reaching", "lane_following")}
+@pytest.mark.parametrize("folder, lane", [(f"{HEADLINE}/random", []), ("random", AS_STATED_LANE)])
+def test_the_random_references_are_what_their_preset_runs(folder, lane):
+    """presets/random is the headline's reference, random/ the ablations' (the paper's lane settings)."""
+    records = yaml.safe_load((KAISER / folder / "jobs.yaml").read_text())
+    bases = {"reaching": _composed(["+experiment=kaiser2019/random_policy", "task=reaching"])[0],
+             "lane_following": _composed(["+experiment=kaiser2019/random_policy", "task=lane_following", *lane])[0]}
     assert len(records) == 24
     for record in records.values():
         _same_but_swept(record["config"], bases[record["choices"]["task"]], ["seed"])

@@ -31,8 +31,8 @@ def test_every_results_table_loads(sweep):
     assert table.value.notna().all() and (table.t_s > 0).all()
 
 
-# rows measured on >= 4 seeds (as_stated/'s lane rows: the presets', which it does not change; an
-# ablation has no 0 h snapshot: seed n's initial network is the presets')
+# rows measured on >= 4 seeds (an ablation has no 0 h snapshot of reaching: seed n's initial
+# network is the presets')
 ROWS_WITH_4_SEEDS = {"presets": 17, "baseline": 15, "as_stated": 16, "small_gradient": 16}
 
 
@@ -74,11 +74,12 @@ def test_the_signed_rank_p_is_the_share_of_sign_patterns_at_least_as_high():
 
 
 def test_the_seed_paired_p_pairs_each_seed_with_its_own_reference():
-    """presets/' annealing row against annealing off, seed n with seed n, from the tables."""
-    table = compare(KAISER / HEADLINE, shared=KAISER).set_index("quantity")
+    """as_stated/' annealing row against annealing off, seed n with seed n, from the tables (the
+    paper's lane settings, where annealing keeps more: note 11 says why the presets' do not)."""
+    table = compare(KAISER / "as_stated", shared=KAISER).set_index("quantity")
     numbers = {n.label: n for n in KAISER2019}
     on, off = (f"lane, annealing {x}: time on lane (s), last hour of 5 h" for x in ("on", "off"))
-    sweep = load_sweep(KAISER / HEADLINE / "lane_following")
+    sweep = load_sweep(KAISER / "as_stated" / "lane_following")
     seed_of = sweep.groupby("job").seed.first()
     by_seed = [measure(sweep, numbers[label]).rename(index=seed_of).sort_index() for label in (on, off)]
     assert list(by_seed[0].index) == list(by_seed[1].index) == sorted(sweep.seed.unique()) and len(by_seed[0]) >= 12
@@ -133,7 +134,7 @@ def test_the_readme_and_comparison_show_the_targets_at_a_glance():
     for page in ("README.md", "docs/reproducing.md"):
         assert headline in (ROOT / page).read_text(), f"{page}: copy the presets' targets at a glance"
     assert learning_speed.markdown(speeds(KAISER / HEADLINE, shared=KAISER)) in (ROOT / "docs/reproducing.md").read_text()
-    assert headline.splitlines()[-1] == "| targets met | | | 10 of 13 |"
+    assert headline.splitlines()[-1] == "| targets met | | | 8 of 13 |"
     rows = glance.splitlines()
     scored = [n for n in KAISER2019 if n.met is not None]
     assert len(rows) == 2 + len(scored) + len(KEEPS) + 1 and rows[-1].startswith("| targets met |")
@@ -175,6 +176,7 @@ def test_the_numbers_the_docs_quote_are_the_tables():
     """Numbers quoted in the docs' prose, each recomputed from the committed tables."""
     fresh = compare(RESULTS / "fresh_seeds" / HEADLINE, shared=RESULTS / "fresh_seeds").set_index("quantity")
     presets = compare(KAISER / HEADLINE, shared=KAISER).set_index("quantity")
+    as_stated = compare(KAISER / "as_stated", shared=KAISER).set_index("quantity")  # against random/
     reach, random = "reaching, c_p = 0: reaches per 250 s, last hour of 5 h", "reaching, random policy: reaches per 250 s"
     lane_random = "lane, random policy: time on lane (s)"
 
@@ -184,7 +186,8 @@ def test_the_numbers_the_docs_quote_are_the_tables():
     reproducing = (ROOT / "docs" / "reproducing.md").read_text().replace("\n", " ")
     notes = (ROOT / "docs" / "research-notes.md").read_text().replace("\n", " ")
     assert f"{quoted(fresh, reach)} times per 250 s in the last hour against {quoted(fresh, random)}" in reproducing
-    assert f"{quoted(presets, random, 2)} reaches per 250 s and {quoted(presets, lane_random, 2)} s on the lane" in notes
+    for table in (as_stated, presets):  # the paper's decoder, the preset's
+        assert f"{quoted(table, random, 2)} reaches per 250 s and {quoted(table, lane_random, 2)} s on the lane" in notes
     weak = presets.loc["reaching, c_p = 0: weak synapses at 5 h", "mean"]
     assert f"**Weak synapses at 5 h (c_p = 0)**: {weak:.0f} against" in reproducing
 

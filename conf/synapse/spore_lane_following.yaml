@@ -1,5 +1,14 @@
-# SPORE with the paper's lane-following settings (Sec. 3.1.2); the lane-following task selects it.
-# The paper's constant-learning-rate control: task=lane_following synapse.anneal=false
+# SPORE for lane following (Sec. 3.1.2); the lane-following task selects it. The paper's
+# settings, annealing on, plus two it does not state (docs/research-notes.md, notes 10-11):
+# the synapses learn from r - r_bar, r_bar the delivered reward's running mean over 25 s (the
+# paper's rewards are all positive, which reinforces whatever the walk drifts to), and the
+# clip of c_g*g is 10 instead of the module's 40. With the steering decoder's ratio mode
+# (conf/task/lane_following.yaml), the share of seeds that keep >= 60 s per episode through
+# the last hour of 5 h (median last hour, s per episode):
+#   chosen on tuning seeds 100-107: the paper's settings 3 of 8 (38 s); this preset 6 of 8 (8797 s)
+#   fresh seeds: the paper's 3 of 12 (1000-1011); this preset 7 of 12 (2000-2011, 77 s)
+# The paper's settings:  task=lane_following decoder.mode=difference synapse.baseline_tau=0 synapse.max_param_change=40
+# The paper's constant-learning-rate control:  ... synapse.anneal=false
 defaults:
   - spore
   - _self_
@@ -9,3 +18,5 @@ cp: 0.25               # the paper's medium prior
 anneal: true           # d beta/dt = -lambda*beta every 10 min
 anneal_lambda: 8.5e-5
 anneal_interval: 600.0
+baseline_tau: 25.0     # s, running mean r_bar of the reward (0: the paper's r itself)
+max_param_change: 10.0 # clip of c_g*g (the module's 40)

@@ -2,15 +2,16 @@
 
 RESULTS holds one folder per arm (`presets/`, the headline: what the task presets run; the
 ablations, e.g. `as_stated/`, `baseline/`, each with the sweeps `reaching/`,
-`lane_following/`, ...) and the reference `random/` all arms share (`spore-kit-collect`
-output: sweep.parquet, snapshots.parquet, jobs.yaml). Every sweep but the reference gets
-`spore-kit-report`'s figures with the random policy's level drawn in; `RESULTS/comparison.md`
-sets each number of Kaiser et al. 2019 beside each arm's (`spore_kit.reproduction`), and each
-arm's learning speed and reliability per seed. Without --run nothing is simulated: this
-redraws from the tables.
+`lane_following/`, ...; `spore-kit-collect` output: sweep.parquet, snapshots.parquet,
+jobs.yaml). Each arm is measured against the random policy of the settings it ran: its own
+`random/` sweep, else RESULTS' `random/`, else the headline's (`reproduction.reference_of`).
+Every sweep but a reference gets `spore-kit-report`'s figures with its random policy's level
+drawn in; `RESULTS/comparison.md` sets each number of Kaiser et al. 2019 beside each arm's
+(`spore_kit.reproduction`), and each arm's learning speed and reliability per seed. Without
+--run nothing is simulated: this redraws from the tables.
 
-With --run, the paper's experiments (conf/experiment/kaiser2019/) run first into RESULTS
-(`random/` and `presets/`), each a `spore-kit -m +experiment=...` sweep with the OVERRIDES
+With --run, the paper's experiments (conf/experiment/kaiser2019/) run first into RESULTS'
+`presets/` (its `random/` too), each a `spore-kit -m +experiment=...` sweep with the OVERRIDES
 given (the launcher: hydra/launcher=joblib, the default where installed, or slurm); jobs
 already done there are skipped, so an interrupted reproduction resumes. --quick runs 2 seeds
 for 30 min each and leaves out the 13 h run: the whole pipeline in minutes.
@@ -28,8 +29,8 @@ from pathlib import Path
 from matplotlib.figure import Figure
 
 from spore_kit import learning_speed, plots
-from spore_kit.reproduction import (ARMS, HEADLINE, KAISER2019, KEEPS, arms, compare, markdown, overview, seed_speeds,
-                                    speeds, sweeps_in, task_class)
+from spore_kit.reproduction import (ARMS, HEADLINE, KAISER2019, KEEPS, REFERENCE, arms, compare, markdown, overview,
+                                    reference_of, seed_speeds, speeds, sweeps_in, task_class)
 from spore_kit.results import load_sweep, reference_level
 from spore_kit.results.files import SWEEP
 from spore_kit.cli.refuse import refusing
@@ -37,10 +38,9 @@ from spore_kit.cli.report import _save, report
 
 __all__ = ["EXPERIMENTS", "QUICK", "headline", "reproduce", "run", "main"]
 
-REFERENCE = "random"
 # (experiment preset, its sweep's folder in RESULTS), in the order they run
 EXPERIMENTS = [
-    ("kaiser2019/random_policy", REFERENCE),
+    ("kaiser2019/random_policy", f"{HEADLINE}/{REFERENCE}"),
     ("kaiser2019/reaching_priors", f"{HEADLINE}/reaching"),
     ("kaiser2019/lane_annealing", f"{HEADLINE}/lane_following"),
     ("kaiser2019/reaching_prior_13h", f"{HEADLINE}/reaching_13h"),
@@ -79,7 +79,8 @@ def headline(results: Path) -> Path | None:
     tasks = [t for t in ("reaching", "lane_following") if (results / HEADLINE / t / SWEEP).exists()]
     if not tasks:
         return None
-    reference = load_sweep(results / REFERENCE) if (results / REFERENCE / SWEEP).exists() else None
+    place = reference_of(results / HEADLINE, results)
+    reference = load_sweep(place) if place is not None else None
     fig = Figure(figsize=(6.5 * len(tasks), 4.2))
     for ax, task in zip(fig.subplots(1, len(tasks), squeeze=False)[0], tasks):
         cfg = task_class(task)
@@ -104,14 +105,14 @@ def headline(results: Path) -> Path | None:
 def reproduce(results: str | Path) -> list[Path]:
     """Draw every arm's sweeps' figures in `results` and write `comparison.md`; return the files."""
     results = Path(results)
-    reference = results / REFERENCE
     written = []
     for shared in sweeps_in(results):
         written += report(shared)  # the reference's own figures and performance table
     tables, keeps, sections = {}, {}, []
     for arm in arms(results):
+        reference = reference_of(arm, results)
         for sweep in sweeps_in(arm):
-            written += report(sweep, reference if reference.is_dir() else None)
+            written += report(sweep, None if sweep == reference else reference)
         tables[arm.name] = compare(arm, shared=results)
         keeps[arm.name] = seed_speeds(arm, KEEPS, shared=results)
         sections.append(f"## `{arm.name}/`: {ARMS.get(arm.name, arm.name)}\n\n{markdown(tables[arm.name])}\n"
@@ -121,7 +122,8 @@ def reproduce(results: str | Path) -> list[Path]:
     print(glance, end="")
     (results / "comparison.md").write_text(
         "# Kaiser et al. 2019 beside spore-kit\n\nWritten by `spore-kit-reproduce " + results.name + "` from the "
-        "collected sweeps in this folder, one table per arm (the reference `" + REFERENCE + "/` is shared); `"
+        "collected sweeps in this folder, one table per arm, each against the random policy of its settings (its own `"
+        + REFERENCE + "/` or the shared one); `"
         + HEADLINE + "/` is what the task presets run (`spore-kit-reproduce --run`, conf/experiment/kaiser2019/), "
         "the other arms are ablations, whose commands are in `reproduce.md`. A seed-paired p is the exact one-sided "
         "Wilcoxon signed-rank p that a row exceeds the row its target compares it with, seed n against seed n (seed "

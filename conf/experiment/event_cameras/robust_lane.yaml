@@ -1,6 +1,7 @@
 # @package _global_
-# How a learned lane-following policy survives a real event camera: the policy of presets/lane_following
-# (annealing on, seed 5, at 5 h: on the lane for the whole of its last hour) replayed frozen for 1000 s
+# How a learned lane-following policy survives a real event camera: the policy of as_stated/lane_following
+# (the paper's settings, annealing on, seed 5, at 5 h: on the lane for the whole of its last hour; it
+# steers through the paper's difference decoder, decoder.mode=difference) replayed frozen for 1000 s
 # on 4 seeds per level of threshold mismatch (sensor.noise.threshold_sigma, ln units, C = 0.2):
 #   spore-kit -m +experiment=event_cameras/robust_lane hydra/launcher=joblib hydra.launcher.n_jobs=2
 # The shot-noise axis replaces the swept key on the command line (the path names the axis):
@@ -13,8 +14,13 @@ defaults:
 
 duration: 1000.0
 snapshot_every: 1000.0
+decoder:
+  mode: difference   # the paper's settings, as the policy learned with (frozen: the rule's do not act)
+synapse:
+  baseline_tau: 0.0
+  max_param_change: 40.0
 policy:
-  path: results/kaiser2019/presets/lane_following/snapshots.parquet
+  path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
   job: 10         # annealing on, seed 5
   t_s: 18000.0    # after 5 h of learning
 

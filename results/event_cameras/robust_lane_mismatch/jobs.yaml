@@ -8,7 +8,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 1000.0
-    progress: false
+    progress: true
     device: standalone
     target: cython
     cache_dir: null
@@ -18,26 +18,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -65,14 +45,35 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      count_weight_changes: false
       _schema_: feedforward
     policy:
-      path: results/kaiser2019/presets/lane_following/snapshots.parquet
+      path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
       t_s: 18000.0
       job: 10
       learn: false
       keep: 1.0
       _schema_: file
+    decoder:
+      tau_ms: 100.0
+      mode: difference
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
     encoder:
       window: 8
       _schema_: pooled
@@ -87,6 +88,7 @@
         leak_rate_hz: 0.0
         refractory_s: 0.0
         cutoff_hz: 0.0
+      record: false
       _schema_: dvs
     synapse:
       beta: 1.0e-07
@@ -152,6 +154,7 @@
       camera_fov_deg: 22.0
       renderer: homography
       reset_on: right_lane
+      start: fixed
       start_s: 6.0
       _schema_: lane_following
   choices:
@@ -172,6 +175,10 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  timing:
+    build_s: 13.73828455300827
+    run_s: 31.806029066006886
+    rtf: 31.44057995811754
 1:
   config:
     duration: 1000.0
@@ -182,7 +189,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 1000.0
-    progress: false
+    progress: true
     device: standalone
     target: cython
     cache_dir: null
@@ -192,26 +199,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -239,14 +226,35 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      count_weight_changes: false
       _schema_: feedforward
     policy:
-      path: results/kaiser2019/presets/lane_following/snapshots.parquet
+      path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
       t_s: 18000.0
       job: 10
       learn: false
       keep: 1.0
       _schema_: file
+    decoder:
+      tau_ms: 100.0
+      mode: difference
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
     encoder:
       window: 8
       _schema_: pooled
@@ -261,6 +269,7 @@
         leak_rate_hz: 0.0
         refractory_s: 0.0
         cutoff_hz: 0.0
+      record: false
       _schema_: dvs
     synapse:
       beta: 1.0e-07
@@ -326,6 +335,7 @@
       camera_fov_deg: 22.0
       renderer: homography
       reset_on: right_lane
+      start: fixed
       start_s: 6.0
       _schema_: lane_following
   choices:
@@ -346,6 +356,10 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  timing:
+    build_s: 2.065208682004595
+    run_s: 43.448494398006005
+    rtf: 23.01575725132361
 2:
   config:
     duration: 1000.0
@@ -356,7 +370,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 1000.0
-    progress: false
+    progress: true
     device: standalone
     target: cython
     cache_dir: null
@@ -366,26 +380,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -413,14 +407,35 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      count_weight_changes: false
       _schema_: feedforward
     policy:
-      path: results/kaiser2019/presets/lane_following/snapshots.parquet
+      path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
       t_s: 18000.0
       job: 10
       learn: false
       keep: 1.0
       _schema_: file
+    decoder:
+      tau_ms: 100.0
+      mode: difference
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
     encoder:
       window: 8
       _schema_: pooled
@@ -435,6 +450,7 @@
         leak_rate_hz: 0.0
         refractory_s: 0.0
         cutoff_hz: 0.0
+      record: false
       _schema_: dvs
     synapse:
       beta: 1.0e-07
@@ -500,6 +516,7 @@
       camera_fov_deg: 22.0
       renderer: homography
       reset_on: right_lane
+      start: fixed
       start_s: 6.0
       _schema_: lane_following
   choices:
@@ -520,6 +537,10 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  timing:
+    build_s: 1.7707740740006557
+    run_s: 40.5583074719907
+    rtf: 24.655861211432292
 3:
   config:
     duration: 1000.0
@@ -530,7 +551,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 1000.0
-    progress: false
+    progress: true
     device: standalone
     target: cython
     cache_dir: null
@@ -540,26 +561,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -587,14 +588,35 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      count_weight_changes: false
       _schema_: feedforward
     policy:
-      path: results/kaiser2019/presets/lane_following/snapshots.parquet
+      path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
       t_s: 18000.0
       job: 10
       learn: false
       keep: 1.0
       _schema_: file
+    decoder:
+      tau_ms: 100.0
+      mode: difference
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
     encoder:
       window: 8
       _schema_: pooled
@@ -609,6 +631,7 @@
         leak_rate_hz: 0.0
         refractory_s: 0.0
         cutoff_hz: 0.0
+      record: false
       _schema_: dvs
     synapse:
       beta: 1.0e-07
@@ -674,6 +697,7 @@
       camera_fov_deg: 22.0
       renderer: homography
       reset_on: right_lane
+      start: fixed
       start_s: 6.0
       _schema_: lane_following
   choices:
@@ -694,6 +718,10 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  timing:
+    build_s: 1.3906356880033854
+    run_s: 40.322603925000294
+    rtf: 24.799985681976086
 4:
   config:
     duration: 1000.0
@@ -704,7 +732,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 1000.0
-    progress: false
+    progress: true
     device: standalone
     target: cython
     cache_dir: null
@@ -714,26 +742,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -761,14 +769,35 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      count_weight_changes: false
       _schema_: feedforward
     policy:
-      path: results/kaiser2019/presets/lane_following/snapshots.parquet
+      path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
       t_s: 18000.0
       job: 10
       learn: false
       keep: 1.0
       _schema_: file
+    decoder:
+      tau_ms: 100.0
+      mode: difference
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
     encoder:
       window: 8
       _schema_: pooled
@@ -783,6 +812,7 @@
         leak_rate_hz: 0.0
         refractory_s: 0.0
         cutoff_hz: 0.0
+      record: false
       _schema_: dvs
     synapse:
       beta: 1.0e-07
@@ -848,6 +878,7 @@
       camera_fov_deg: 22.0
       renderer: homography
       reset_on: right_lane
+      start: fixed
       start_s: 6.0
       _schema_: lane_following
   choices:
@@ -868,6 +899,10 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  timing:
+    build_s: 1.1721811769966735
+    run_s: 36.75218536199827
+    rtf: 27.20926633750599
 5:
   config:
     duration: 1000.0
@@ -878,7 +913,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 1000.0
-    progress: false
+    progress: true
     device: standalone
     target: cython
     cache_dir: null
@@ -888,26 +923,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -935,14 +950,35 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      count_weight_changes: false
       _schema_: feedforward
     policy:
-      path: results/kaiser2019/presets/lane_following/snapshots.parquet
+      path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
       t_s: 18000.0
       job: 10
       learn: false
       keep: 1.0
       _schema_: file
+    decoder:
+      tau_ms: 100.0
+      mode: difference
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
     encoder:
       window: 8
       _schema_: pooled
@@ -957,6 +993,7 @@
         leak_rate_hz: 0.0
         refractory_s: 0.0
         cutoff_hz: 0.0
+      record: false
       _schema_: dvs
     synapse:
       beta: 1.0e-07
@@ -1022,6 +1059,7 @@
       camera_fov_deg: 22.0
       renderer: homography
       reset_on: right_lane
+      start: fixed
       start_s: 6.0
       _schema_: lane_following
   choices:
@@ -1042,6 +1080,10 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  timing:
+    build_s: 1.5120422990003135
+    run_s: 39.810448122996604
+    rtf: 25.119034001085446
 6:
   config:
     duration: 1000.0
@@ -1052,7 +1094,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 1000.0
-    progress: false
+    progress: true
     device: standalone
     target: cython
     cache_dir: null
@@ -1062,26 +1104,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -1109,14 +1131,35 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      count_weight_changes: false
       _schema_: feedforward
     policy:
-      path: results/kaiser2019/presets/lane_following/snapshots.parquet
+      path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
       t_s: 18000.0
       job: 10
       learn: false
       keep: 1.0
       _schema_: file
+    decoder:
+      tau_ms: 100.0
+      mode: difference
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
     encoder:
       window: 8
       _schema_: pooled
@@ -1131,6 +1174,7 @@
         leak_rate_hz: 0.0
         refractory_s: 0.0
         cutoff_hz: 0.0
+      record: false
       _schema_: dvs
     synapse:
       beta: 1.0e-07
@@ -1196,6 +1240,7 @@
       camera_fov_deg: 22.0
       renderer: homography
       reset_on: right_lane
+      start: fixed
       start_s: 6.0
       _schema_: lane_following
   choices:
@@ -1216,6 +1261,10 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  timing:
+    build_s: 1.64547403799952
+    run_s: 33.15065689900075
+    rtf: 30.165314764249594
 7:
   config:
     duration: 1000.0
@@ -1226,7 +1275,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 1000.0
-    progress: false
+    progress: true
     device: standalone
     target: cython
     cache_dir: null
@@ -1236,26 +1285,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -1283,14 +1312,35 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      count_weight_changes: false
       _schema_: feedforward
     policy:
-      path: results/kaiser2019/presets/lane_following/snapshots.parquet
+      path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
       t_s: 18000.0
       job: 10
       learn: false
       keep: 1.0
       _schema_: file
+    decoder:
+      tau_ms: 100.0
+      mode: difference
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
     encoder:
       window: 8
       _schema_: pooled
@@ -1305,6 +1355,7 @@
         leak_rate_hz: 0.0
         refractory_s: 0.0
         cutoff_hz: 0.0
+      record: false
       _schema_: dvs
     synapse:
       beta: 1.0e-07
@@ -1370,6 +1421,7 @@
       camera_fov_deg: 22.0
       renderer: homography
       reset_on: right_lane
+      start: fixed
       start_s: 6.0
       _schema_: lane_following
   choices:
@@ -1390,6 +1442,10 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  timing:
+    build_s: 1.3641210189962294
+    run_s: 40.313174868002534
+    rtf: 24.80578627891008
 8:
   config:
     duration: 1000.0
@@ -1400,7 +1456,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 1000.0
-    progress: false
+    progress: true
     device: standalone
     target: cython
     cache_dir: null
@@ -1410,26 +1466,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -1457,14 +1493,35 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      count_weight_changes: false
       _schema_: feedforward
     policy:
-      path: results/kaiser2019/presets/lane_following/snapshots.parquet
+      path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
       t_s: 18000.0
       job: 10
       learn: false
       keep: 1.0
       _schema_: file
+    decoder:
+      tau_ms: 100.0
+      mode: difference
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
     encoder:
       window: 8
       _schema_: pooled
@@ -1479,6 +1536,7 @@
         leak_rate_hz: 0.0
         refractory_s: 0.0
         cutoff_hz: 0.0
+      record: false
       _schema_: dvs
     synapse:
       beta: 1.0e-07
@@ -1544,6 +1602,7 @@
       camera_fov_deg: 22.0
       renderer: homography
       reset_on: right_lane
+      start: fixed
       start_s: 6.0
       _schema_: lane_following
   choices:
@@ -1564,6 +1623,10 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  timing:
+    build_s: 1.7620450599933974
+    run_s: 33.655386540995096
+    rtf: 29.712925708992103
 9:
   config:
     duration: 1000.0
@@ -1574,7 +1637,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 1000.0
-    progress: false
+    progress: true
     device: standalone
     target: cython
     cache_dir: null
@@ -1584,26 +1647,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -1631,14 +1674,35 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      count_weight_changes: false
       _schema_: feedforward
     policy:
-      path: results/kaiser2019/presets/lane_following/snapshots.parquet
+      path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
       t_s: 18000.0
       job: 10
       learn: false
       keep: 1.0
       _schema_: file
+    decoder:
+      tau_ms: 100.0
+      mode: difference
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
     encoder:
       window: 8
       _schema_: pooled
@@ -1653,6 +1717,7 @@
         leak_rate_hz: 0.0
         refractory_s: 0.0
         cutoff_hz: 0.0
+      record: false
       _schema_: dvs
     synapse:
       beta: 1.0e-07
@@ -1718,6 +1783,7 @@
       camera_fov_deg: 22.0
       renderer: homography
       reset_on: right_lane
+      start: fixed
       start_s: 6.0
       _schema_: lane_following
   choices:
@@ -1738,6 +1804,10 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  timing:
+    build_s: 1.2699816770036705
+    run_s: 43.98976580699673
+    rtf: 22.732560213833793
 10:
   config:
     duration: 1000.0
@@ -1748,7 +1818,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 1000.0
-    progress: false
+    progress: true
     device: standalone
     target: cython
     cache_dir: null
@@ -1758,26 +1828,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -1805,14 +1855,35 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      count_weight_changes: false
       _schema_: feedforward
     policy:
-      path: results/kaiser2019/presets/lane_following/snapshots.parquet
+      path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
       t_s: 18000.0
       job: 10
       learn: false
       keep: 1.0
       _schema_: file
+    decoder:
+      tau_ms: 100.0
+      mode: difference
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
     encoder:
       window: 8
       _schema_: pooled
@@ -1827,6 +1898,7 @@
         leak_rate_hz: 0.0
         refractory_s: 0.0
         cutoff_hz: 0.0
+      record: false
       _schema_: dvs
     synapse:
       beta: 1.0e-07
@@ -1892,6 +1964,7 @@
       camera_fov_deg: 22.0
       renderer: homography
       reset_on: right_lane
+      start: fixed
       start_s: 6.0
       _schema_: lane_following
   choices:
@@ -1912,6 +1985,10 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  timing:
+    build_s: 1.5094168439973146
+    run_s: 43.819104601003346
+    rtf: 22.821096165828603
 11:
   config:
     duration: 1000.0
@@ -1922,7 +1999,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 1000.0
-    progress: false
+    progress: true
     device: standalone
     target: cython
     cache_dir: null
@@ -1932,26 +2009,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -1979,14 +2036,35 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      count_weight_changes: false
       _schema_: feedforward
     policy:
-      path: results/kaiser2019/presets/lane_following/snapshots.parquet
+      path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
       t_s: 18000.0
       job: 10
       learn: false
       keep: 1.0
       _schema_: file
+    decoder:
+      tau_ms: 100.0
+      mode: difference
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
     encoder:
       window: 8
       _schema_: pooled
@@ -2001,6 +2079,7 @@
         leak_rate_hz: 0.0
         refractory_s: 0.0
         cutoff_hz: 0.0
+      record: false
       _schema_: dvs
     synapse:
       beta: 1.0e-07
@@ -2066,6 +2145,7 @@
       camera_fov_deg: 22.0
       renderer: homography
       reset_on: right_lane
+      start: fixed
       start_s: 6.0
       _schema_: lane_following
   choices:
@@ -2086,6 +2166,10 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  timing:
+    build_s: 1.2281811660068342
+    run_s: 43.386057534007705
+    rtf: 23.048879221537025
 12:
   config:
     duration: 1000.0
@@ -2096,7 +2180,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 1000.0
-    progress: false
+    progress: true
     device: standalone
     target: cython
     cache_dir: null
@@ -2106,26 +2190,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -2153,14 +2217,35 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      count_weight_changes: false
       _schema_: feedforward
     policy:
-      path: results/kaiser2019/presets/lane_following/snapshots.parquet
+      path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
       t_s: 18000.0
       job: 10
       learn: false
       keep: 1.0
       _schema_: file
+    decoder:
+      tau_ms: 100.0
+      mode: difference
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
     encoder:
       window: 8
       _schema_: pooled
@@ -2175,6 +2260,7 @@
         leak_rate_hz: 0.0
         refractory_s: 0.0
         cutoff_hz: 0.0
+      record: false
       _schema_: dvs
     synapse:
       beta: 1.0e-07
@@ -2240,6 +2326,7 @@
       camera_fov_deg: 22.0
       renderer: homography
       reset_on: right_lane
+      start: fixed
       start_s: 6.0
       _schema_: lane_following
   choices:
@@ -2260,6 +2347,10 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  timing:
+    build_s: 2.1319548879982904
+    run_s: 49.22027032999904
+    rtf: 20.31683274584769
 13:
   config:
     duration: 1000.0
@@ -2270,7 +2361,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 1000.0
-    progress: false
+    progress: true
     device: standalone
     target: cython
     cache_dir: null
@@ -2280,26 +2371,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -2327,14 +2398,35 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      count_weight_changes: false
       _schema_: feedforward
     policy:
-      path: results/kaiser2019/presets/lane_following/snapshots.parquet
+      path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
       t_s: 18000.0
       job: 10
       learn: false
       keep: 1.0
       _schema_: file
+    decoder:
+      tau_ms: 100.0
+      mode: difference
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
     encoder:
       window: 8
       _schema_: pooled
@@ -2349,6 +2441,7 @@
         leak_rate_hz: 0.0
         refractory_s: 0.0
         cutoff_hz: 0.0
+      record: false
       _schema_: dvs
     synapse:
       beta: 1.0e-07
@@ -2414,6 +2507,7 @@
       camera_fov_deg: 22.0
       renderer: homography
       reset_on: right_lane
+      start: fixed
       start_s: 6.0
       _schema_: lane_following
   choices:
@@ -2434,6 +2528,10 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  timing:
+    build_s: 1.1710371319932165
+    run_s: 30.65082853200147
+    rtf: 32.62554547117494
 14:
   config:
     duration: 1000.0
@@ -2444,7 +2542,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 1000.0
-    progress: false
+    progress: true
     device: standalone
     target: cython
     cache_dir: null
@@ -2454,26 +2552,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -2501,14 +2579,35 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      count_weight_changes: false
       _schema_: feedforward
     policy:
-      path: results/kaiser2019/presets/lane_following/snapshots.parquet
+      path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
       t_s: 18000.0
       job: 10
       learn: false
       keep: 1.0
       _schema_: file
+    decoder:
+      tau_ms: 100.0
+      mode: difference
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
     encoder:
       window: 8
       _schema_: pooled
@@ -2523,6 +2622,7 @@
         leak_rate_hz: 0.0
         refractory_s: 0.0
         cutoff_hz: 0.0
+      record: false
       _schema_: dvs
     synapse:
       beta: 1.0e-07
@@ -2588,6 +2688,7 @@
       camera_fov_deg: 22.0
       renderer: homography
       reset_on: right_lane
+      start: fixed
       start_s: 6.0
       _schema_: lane_following
   choices:
@@ -2608,6 +2709,10 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  timing:
+    build_s: 1.4932808960002149
+    run_s: 48.78657744199154
+    rtf: 20.497441149443716
 15:
   config:
     duration: 1000.0
@@ -2618,7 +2723,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 1000.0
-    progress: false
+    progress: true
     device: standalone
     target: cython
     cache_dir: null
@@ -2628,26 +2733,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -2675,14 +2760,35 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      count_weight_changes: false
       _schema_: feedforward
     policy:
-      path: results/kaiser2019/presets/lane_following/snapshots.parquet
+      path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
       t_s: 18000.0
       job: 10
       learn: false
       keep: 1.0
       _schema_: file
+    decoder:
+      tau_ms: 100.0
+      mode: difference
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
     encoder:
       window: 8
       _schema_: pooled
@@ -2697,6 +2803,7 @@
         leak_rate_hz: 0.0
         refractory_s: 0.0
         cutoff_hz: 0.0
+      record: false
       _schema_: dvs
     synapse:
       beta: 1.0e-07
@@ -2762,6 +2869,7 @@
       camera_fov_deg: 22.0
       renderer: homography
       reset_on: right_lane
+      start: fixed
       start_s: 6.0
       _schema_: lane_following
   choices:
@@ -2782,6 +2890,10 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  timing:
+    build_s: 1.333485732000554
+    run_s: 38.65656103400397
+    rtf: 25.868829850652183
 16:
   config:
     duration: 1000.0
@@ -2792,7 +2904,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 1000.0
-    progress: false
+    progress: true
     device: standalone
     target: cython
     cache_dir: null
@@ -2802,26 +2914,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -2849,14 +2941,35 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      count_weight_changes: false
       _schema_: feedforward
     policy:
-      path: results/kaiser2019/presets/lane_following/snapshots.parquet
+      path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
       t_s: 18000.0
       job: 10
       learn: false
       keep: 1.0
       _schema_: file
+    decoder:
+      tau_ms: 100.0
+      mode: difference
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
     encoder:
       window: 8
       _schema_: pooled
@@ -2871,6 +2984,7 @@
         leak_rate_hz: 0.0
         refractory_s: 0.0
         cutoff_hz: 0.0
+      record: false
       _schema_: dvs
     synapse:
       beta: 1.0e-07
@@ -2936,6 +3050,7 @@
       camera_fov_deg: 22.0
       renderer: homography
       reset_on: right_lane
+      start: fixed
       start_s: 6.0
       _schema_: lane_following
   choices:
@@ -2956,6 +3071,10 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  timing:
+    build_s: 1.1161132919951342
+    run_s: 42.046524669000064
+    rtf: 23.783178464147287
 17:
   config:
     duration: 1000.0
@@ -2966,7 +3085,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 1000.0
-    progress: false
+    progress: true
     device: standalone
     target: cython
     cache_dir: null
@@ -2976,26 +3095,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -3023,14 +3122,35 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      count_weight_changes: false
       _schema_: feedforward
     policy:
-      path: results/kaiser2019/presets/lane_following/snapshots.parquet
+      path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
       t_s: 18000.0
       job: 10
       learn: false
       keep: 1.0
       _schema_: file
+    decoder:
+      tau_ms: 100.0
+      mode: difference
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
     encoder:
       window: 8
       _schema_: pooled
@@ -3045,6 +3165,7 @@
         leak_rate_hz: 0.0
         refractory_s: 0.0
         cutoff_hz: 0.0
+      record: false
       _schema_: dvs
     synapse:
       beta: 1.0e-07
@@ -3110,6 +3231,7 @@
       camera_fov_deg: 22.0
       renderer: homography
       reset_on: right_lane
+      start: fixed
       start_s: 6.0
       _schema_: lane_following
   choices:
@@ -3130,6 +3252,10 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  timing:
+    build_s: 1.3314000590034993
+    run_s: 44.64683202099695
+    rtf: 22.398005742707795
 18:
   config:
     duration: 1000.0
@@ -3140,7 +3266,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 1000.0
-    progress: false
+    progress: true
     device: standalone
     target: cython
     cache_dir: null
@@ -3150,26 +3276,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -3197,14 +3303,35 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      count_weight_changes: false
       _schema_: feedforward
     policy:
-      path: results/kaiser2019/presets/lane_following/snapshots.parquet
+      path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
       t_s: 18000.0
       job: 10
       learn: false
       keep: 1.0
       _schema_: file
+    decoder:
+      tau_ms: 100.0
+      mode: difference
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
     encoder:
       window: 8
       _schema_: pooled
@@ -3219,6 +3346,7 @@
         leak_rate_hz: 0.0
         refractory_s: 0.0
         cutoff_hz: 0.0
+      record: false
       _schema_: dvs
     synapse:
       beta: 1.0e-07
@@ -3284,6 +3412,7 @@
       camera_fov_deg: 22.0
       renderer: homography
       reset_on: right_lane
+      start: fixed
       start_s: 6.0
       _schema_: lane_following
   choices:
@@ -3304,6 +3433,10 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  timing:
+    build_s: 1.371781068999553
+    run_s: 43.746468084005755
+    rtf: 22.858988252027878
 19:
   config:
     duration: 1000.0
@@ -3314,7 +3447,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 1000.0
-    progress: false
+    progress: true
     device: standalone
     target: cython
     cache_dir: null
@@ -3324,26 +3457,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -3371,14 +3484,35 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      count_weight_changes: false
       _schema_: feedforward
     policy:
-      path: results/kaiser2019/presets/lane_following/snapshots.parquet
+      path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
       t_s: 18000.0
       job: 10
       learn: false
       keep: 1.0
       _schema_: file
+    decoder:
+      tau_ms: 100.0
+      mode: difference
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
     encoder:
       window: 8
       _schema_: pooled
@@ -3393,6 +3527,7 @@
         leak_rate_hz: 0.0
         refractory_s: 0.0
         cutoff_hz: 0.0
+      record: false
       _schema_: dvs
     synapse:
       beta: 1.0e-07
@@ -3458,6 +3593,7 @@
       camera_fov_deg: 22.0
       renderer: homography
       reset_on: right_lane
+      start: fixed
       start_s: 6.0
       _schema_: lane_following
   choices:
@@ -3478,6 +3614,10 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  timing:
+    build_s: 1.873847274997388
+    run_s: 42.184714713992435
+    rtf: 23.705268763339664
 20:
   config:
     duration: 1000.0
@@ -3488,7 +3628,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 1000.0
-    progress: false
+    progress: true
     device: standalone
     target: cython
     cache_dir: null
@@ -3498,26 +3638,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -3545,14 +3665,35 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      count_weight_changes: false
       _schema_: feedforward
     policy:
-      path: results/kaiser2019/presets/lane_following/snapshots.parquet
+      path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
       t_s: 18000.0
       job: 10
       learn: false
       keep: 1.0
       _schema_: file
+    decoder:
+      tau_ms: 100.0
+      mode: difference
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
     encoder:
       window: 8
       _schema_: pooled
@@ -3567,6 +3708,7 @@
         leak_rate_hz: 0.0
         refractory_s: 0.0
         cutoff_hz: 0.0
+      record: false
       _schema_: dvs
     synapse:
       beta: 1.0e-07
@@ -3632,6 +3774,7 @@
       camera_fov_deg: 22.0
       renderer: homography
       reset_on: right_lane
+      start: fixed
       start_s: 6.0
       _schema_: lane_following
   choices:
@@ -3652,6 +3795,10 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  timing:
+    build_s: 1.2196293640008662
+    run_s: 42.503054504995816
+    rtf: 23.52772081080572
 21:
   config:
     duration: 1000.0
@@ -3662,7 +3809,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 1000.0
-    progress: false
+    progress: true
     device: standalone
     target: cython
     cache_dir: null
@@ -3672,26 +3819,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -3719,14 +3846,35 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      count_weight_changes: false
       _schema_: feedforward
     policy:
-      path: results/kaiser2019/presets/lane_following/snapshots.parquet
+      path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
       t_s: 18000.0
       job: 10
       learn: false
       keep: 1.0
       _schema_: file
+    decoder:
+      tau_ms: 100.0
+      mode: difference
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
     encoder:
       window: 8
       _schema_: pooled
@@ -3741,6 +3889,7 @@
         leak_rate_hz: 0.0
         refractory_s: 0.0
         cutoff_hz: 0.0
+      record: false
       _schema_: dvs
     synapse:
       beta: 1.0e-07
@@ -3806,6 +3955,7 @@
       camera_fov_deg: 22.0
       renderer: homography
       reset_on: right_lane
+      start: fixed
       start_s: 6.0
       _schema_: lane_following
   choices:
@@ -3826,6 +3976,10 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  timing:
+    build_s: 1.116833783002221
+    run_s: 39.10613959899638
+    rtf: 25.571432267522106
 22:
   config:
     duration: 1000.0
@@ -3836,7 +3990,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 1000.0
-    progress: false
+    progress: true
     device: standalone
     target: cython
     cache_dir: null
@@ -3846,26 +4000,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -3893,14 +4027,35 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      count_weight_changes: false
       _schema_: feedforward
     policy:
-      path: results/kaiser2019/presets/lane_following/snapshots.parquet
+      path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
       t_s: 18000.0
       job: 10
       learn: false
       keep: 1.0
       _schema_: file
+    decoder:
+      tau_ms: 100.0
+      mode: difference
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
     encoder:
       window: 8
       _schema_: pooled
@@ -3915,6 +4070,7 @@
         leak_rate_hz: 0.0
         refractory_s: 0.0
         cutoff_hz: 0.0
+      record: false
       _schema_: dvs
     synapse:
       beta: 1.0e-07
@@ -3980,6 +4136,7 @@
       camera_fov_deg: 22.0
       renderer: homography
       reset_on: right_lane
+      start: fixed
       start_s: 6.0
       _schema_: lane_following
   choices:
@@ -4000,6 +4157,10 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  timing:
+    build_s: 1.2699647450062912
+    run_s: 43.68103738500213
+    rtf: 22.893229187440262
 23:
   config:
     duration: 1000.0
@@ -4010,7 +4171,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 1000.0
-    progress: false
+    progress: true
     device: standalone
     target: cython
     cache_dir: null
@@ -4020,26 +4181,6 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
     network:
       n_motor: 8
       synapses_per_pair: 1
@@ -4067,14 +4208,35 @@
         w_inhibit_mean: -500.0
         w_inhibit_std: 50.0
         w_motor: 10.0
+      count_weight_changes: false
       _schema_: feedforward
     policy:
-      path: results/kaiser2019/presets/lane_following/snapshots.parquet
+      path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
       t_s: 18000.0
       job: 10
       learn: false
       keep: 1.0
       _schema_: file
+    decoder:
+      tau_ms: 100.0
+      mode: difference
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
     encoder:
       window: 8
       _schema_: pooled
@@ -4089,6 +4251,7 @@
         leak_rate_hz: 0.0
         refractory_s: 0.0
         cutoff_hz: 0.0
+      record: false
       _schema_: dvs
     synapse:
       beta: 1.0e-07
@@ -4154,6 +4317,7 @@
       camera_fov_deg: 22.0
       renderer: homography
       reset_on: right_lane
+      start: fixed
       start_s: 6.0
       _schema_: lane_following
   choices:
@@ -4174,3 +4338,7 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  timing:
+    build_s: 1.4315381349879317
+    run_s: 44.295981524002855
+    rtf: 22.575411258425905

@@ -2,11 +2,11 @@ hydra:
   run:
     dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}
   sweep:
-    dir: multirun/event_cameras/robust_lane_shot
+    dir: /work/runs/robust/robust_lane_shot
     subdir: ${hydra.job.num}
   launcher:
     _target_: hydra_plugins.hydra_joblib_launcher.joblib_launcher.JoblibLauncher
-    n_jobs: 2
+    n_jobs: 1
     backend: null
     prefer: processes
     require: null
@@ -121,25 +121,27 @@ hydra:
   searchpath: []
   callbacks:
     collect:
-      _target_: spore_kit_cli.callbacks.CollectSweep
-      snapshots:
-      - 0
+      _target_: spore_kit.cli.callbacks.CollectSweep
+      snapshots: []
   output_subdir: .hydra
   overrides:
     hydra:
-    - hydra.sweep.dir=multirun/event_cameras/robust_lane_shot
     - hydra/launcher=joblib
-    - hydra.launcher.n_jobs=2
+    - hydra.launcher.n_jobs=1
+    - hydra.sweep.dir=/work/runs/robust/robust_lane_shot
     - hydra.mode=MULTIRUN
     task:
     - +experiment=event_cameras/robust_lane
+    - decoder.mode=difference
+    - synapse.baseline_tau=0
+    - synapse.max_param_change=40
+    - policy.path=results/kaiser2019/as_stated/lane_following/snapshots.parquet
     - sensor.noise.threshold_sigma=0
     - sensor.noise.shot_rate_hz=0,1,3,10,30,100
-    - progress=false
   job:
     name: main
     chdir: false
-    override_dirname: +experiment=event_cameras/robust_lane,progress=false,sensor.noise.shot_rate_hz=0,1,3,10,30,100,sensor.noise.threshold_sigma=0
+    override_dirname: +experiment=event_cameras/robust_lane,decoder.mode=difference,policy.path=results/kaiser2019/as_stated/lane_following/snapshots.parquet,sensor.noise.shot_rate_hz=0,1,3,10,30,100,sensor.noise.threshold_sigma=0,synapse.baseline_tau=0,synapse.max_param_change=40
     id: ???
     num: ???
     config_name: config
@@ -153,7 +155,7 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /work/runs35
+    cwd: /work/main
     config_sources:
     - path: hydra.conf
       schema: pkg
@@ -192,7 +194,7 @@ reward_tau: 1.0
 reward_norm_tau: 0.0
 metrics_bin: 250.0
 snapshot_every: 1000.0
-progress: false
+progress: true
 device: standalone
 target: cython
 cache_dir: null
@@ -202,26 +204,6 @@ video_starts: null
 video_fps: 25
 checkpoint_every: null
 resume: false
-decoder:
-  tau_ms: 100.0
-  mode: difference
-  boundaries:
-  - -10.0
-  - -2.5
-  - 2.5
-  - 10.0
-  ratio_boundaries:
-  - -0.5
-  - -0.1
-  - 0.1
-  - 0.5
-  commands_deg:
-  - -30.0
-  - -15.0
-  - 0.0
-  - 15.0
-  - 30.0
-  _schema_: steering
 network:
   n_motor: 8
   synapses_per_pair: 1
@@ -249,14 +231,35 @@ network:
     w_inhibit_mean: -500.0
     w_inhibit_std: 50.0
     w_motor: 10.0
+  count_weight_changes: false
   _schema_: feedforward
 policy:
-  path: results/kaiser2019/presets/lane_following/snapshots.parquet
+  path: results/kaiser2019/as_stated/lane_following/snapshots.parquet
   t_s: 18000.0
   job: 10
   learn: false
   keep: 1.0
   _schema_: file
+decoder:
+  tau_ms: 100.0
+  mode: difference
+  boundaries:
+  - -10.0
+  - -2.5
+  - 2.5
+  - 10.0
+  ratio_boundaries:
+  - -0.5
+  - -0.1
+  - 0.1
+  - 0.5
+  commands_deg:
+  - -30.0
+  - -15.0
+  - 0.0
+  - 15.0
+  - 30.0
+  _schema_: steering
 encoder:
   window: 8
   _schema_: pooled
@@ -271,6 +274,7 @@ sensor:
     leak_rate_hz: 0.0
     refractory_s: 0.0
     cutoff_hz: 0.0
+  record: false
   _schema_: dvs
 synapse:
   beta: 1.0e-07
@@ -336,5 +340,6 @@ task:
   camera_fov_deg: 22.0
   renderer: homography
   reset_on: right_lane
+  start: fixed
   start_s: 6.0
   _schema_: lane_following
