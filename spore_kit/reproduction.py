@@ -29,7 +29,8 @@ from spore_kit.results import SNAPSHOTS, SWEEP, job_means, load_sweep, mean_sem,
 from spore_kit.runtime.tables import at_times
 
 __all__ = ["PaperNumber", "KAISER2019", "Speed", "SPEEDS", "KEEPS", "KEEP_SHARE", "ARMS", "HEADLINE", "REFERENCE",
-           "sweeps_in", "arms", "reference_of", "measure", "compare", "task_class", "seed_speeds", "speeds", "markdown", "overview"]
+           "sweeps_in", "arms", "reference_of", "measure", "compare", "task_class", "seed_speeds", "speeds",
+           "markdown", "overview"]
 
 HOUR = 3600.0
 

@@ -106,16 +106,15 @@ def use_device(name: str, directory: str | None = None, cache: str | Path | None
     brian2.set_device("cpp_standalone", build_on_run=False)
     run_values.start()
     cpp = brian2.prefs.codegen.cpp
-    saved = list(cpp.extra_compile_args_gcc), list(cpp.extra_link_args)
-    dirs = {key: list(getattr(cpp, key)) for key in _PREFIX_DIRS}
+    saved = {key: list(getattr(cpp, key)) for key in ("extra_compile_args_gcc", "extra_link_args", *_PREFIX_DIRS)}
     # linked as a shared library that runs in this process (spore_kit.runtime.standalone)
-    cpp.extra_compile_args_gcc = saved[0] + standalone.COMPILE_ARGS
-    cpp.extra_link_args = saved[1] + standalone.LINK_ARGS
+    cpp.extra_compile_args_gcc = saved["extra_compile_args_gcc"] + standalone.COMPILE_ARGS
+    cpp.extra_link_args = saved["extra_link_args"] + standalone.LINK_ARGS
     # the project needs the C++ standard library only; the environment's include and lib dirs
     # (Brian2's default, for conda's libraries) would write its path into the makefile, on
     # which every object depends: each new environment would rebuild every cached project
     for key, prefix_dir in _PREFIX_DIRS.items():
-        setattr(cpp, key, [d for d in dirs[key] if d != prefix_dir])
+        setattr(cpp, key, [d for d in saved[key] if d != prefix_dir])
     brian2.prefs.devices.cpp_standalone.extra_make_args_unix = [f"-j{os.cpu_count() or 1}"]
     held = contextlib.ExitStack()
     _projects.append(_Project(directory, None if cache is None else Path(cache), held))
@@ -124,8 +123,7 @@ def use_device(name: str, directory: str | None = None, cache: str | Path | None
             yield device
     finally:
         _projects.pop()
-        cpp.extra_compile_args_gcc, cpp.extra_link_args = saved
-        for key, value in dirs.items():
+        for key, value in saved.items():
             setattr(cpp, key, value)
         brian2.device.reinit()
         brian2.set_device("runtime")
