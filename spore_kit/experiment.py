@@ -3,9 +3,9 @@
 `Run` (`spore_kit.run`) holds the top-level keys (duration, seed, time steps, sampling, back end);
 `run_experiment` takes it with the built config groups and writes, into an output directory,
 `metrics.parquet` (t_s, metric, value), `synapses.parquet` (t_s, pre, post, k, theta, w; a
-directory of part files, one per bin, that `pd.read_parquet` reads as one table),
-`timing.json` and, with `video`, `run.mp4` (`spore_kit.results` names the files). Usable from
-Python without Hydra; the CLI only composes, and draws `summary.png` from the tables
+directory of part files, one per bin, that `pd.read_parquet` reads as one table), `task.json`
+(the task's declaration for readers), `timing.json` and, with `video`, `run.mp4`
+(`spore_kit.results` names the files). Usable from Python without Hydra; the CLI only composes, and draws `summary.png` from the tables
 (`plots.summary_of`).
 """
 
@@ -33,6 +33,7 @@ from spore_kit.errors import ConfigError, NumericalError, Violation
 from spore_kit.network import FeedforwardNetwork, PlasticNetwork
 from spore_kit.policies.base import Policy, PolicyContext
 from spore_kit.policies.learn import Learn
+from spore_kit.results.files import TASK
 from spore_kit.rules.base import Rule
 from spore_kit.run import Run, check_compatible, export_every_ms, keys_that
 from spore_kit.schema import is_multiple
@@ -88,6 +89,8 @@ def run_experiment(
     if run.duration < run.metrics_bin:
         logger.warning("duration=%g s is shorter than metrics_bin=%g s: the tables get one partial bin "
                        "(set metrics_bin=%g or less for a curve)", run.duration, run.metrics_bin, run.duration / 4)  # fmt: skip
+    Path(out_dir).mkdir(parents=True, exist_ok=True)
+    write_text(Path(out_dir) / TASK, json.dumps(type(task).declaration(), indent=2))  # for the results' readers
     if policy.agent:
         return run_agent(run, task=task, sensor=sensor, decoder=decoder, policy=policy, out_dir=out_dir)
     if not policy.learns:

@@ -12,6 +12,7 @@ import numpy as np
 import pandas as pd
 
 from spore_kit import learning_speed
+from spore_kit.results.files import TaskDeclaration
 from spore_kit.results.stats import job_means, signed_rank_p
 
 __all__ = ["REFERENCE", "leaderboard", "markdown"]
@@ -20,12 +21,12 @@ REFERENCE = "random"  # the arm every rule is paired with, seed for seed
 LAST_S = 3600.0  # the level's window: the last hour (the whole run of a 1 h job)
 
 
-def _level(rows: pd.DataFrame, task: type) -> pd.Series:
+def _level(rows: pd.DataFrame, task: TaskDeclaration) -> pd.Series:
     end = float(rows.t_s.max())
     return job_means(rows, task.performance, task.per_episode.get(task.performance), (max(0.0, end - LAST_S), end))
 
 
-def leaderboard(sweep: pd.DataFrame, tasks: dict[str, type], wall_s: dict[int, float] | None = None) -> pd.DataFrame:
+def leaderboard(sweep: pd.DataFrame, tasks: dict[str, TaskDeclaration], wall_s: dict[int, float] | None = None) -> pd.DataFrame:
     """One row per task and rule: n, level mean and s.e.m. over seeds, the median time to the
     task's criterion (s, inf if a seed never met it; NaN for a task without one) and the share
     of seeds that kept it through the last hour, the mean difference to the random policy of
@@ -34,7 +35,7 @@ def leaderboard(sweep: pd.DataFrame, tasks: dict[str, type], wall_s: dict[int, f
 
     Args:
         sweep: a collected sweep with `task`, `rule` and `seed` columns.
-        tasks: task name -> its config class (performance metric, per-episode metric, criterion).
+        tasks: task name -> its declaration (performance metric, per-episode metric, criterion).
         wall_s: job -> its wall time (build and run), where known.
     """
     out = []
@@ -73,7 +74,7 @@ def _cell(value: float, spec: str = ".3g") -> str:
     return "-" if value is None or (isinstance(value, float) and math.isnan(value)) else format(value, spec)
 
 
-def markdown(table: pd.DataFrame, tasks: dict[str, type]) -> str:
+def markdown(table: pd.DataFrame, tasks: dict[str, TaskDeclaration]) -> str:
     """The leaderboard as one Markdown table per task, rules by level (best first)."""
     lines = ["# Leaderboard", "",
              "Per task and rule: the performance metric over each job's last hour (per episode where it is "

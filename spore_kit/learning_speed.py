@@ -18,7 +18,7 @@ from collections.abc import Callable
 import numpy as np
 import pandas as pd
 
-from spore_kit.results import full_bins, job_means
+from spore_kit.results import TaskDeclaration, full_bins, job_means
 
 __all__ = ["KEEP_S", "time_to_criterion", "keeps", "lost_at", "falls", "below_initial", "bootstrap_interval",
            "SeedSpeed", "per_seed", "of_task", "summary", "criterion_text", "markdown"]
@@ -141,8 +141,8 @@ def per_seed(rows: pd.DataFrame, metric: str, level: float, window_s: float,
     return SeedSpeed(first_s, kept_s, end)
 
 
-def of_task(rows: pd.DataFrame, task: type) -> SeedSpeed:
-    """`per_seed` of one condition's `rows` against the task class's criterion and metric."""
+def of_task(rows: pd.DataFrame, task: TaskDeclaration) -> SeedSpeed:
+    """`per_seed` of one condition's `rows` against the task's declared criterion and metric."""
     level, window = task.criterion
     return per_seed(rows, task.performance, level, window, task.per_episode.get(task.performance))
 
@@ -150,8 +150,8 @@ def of_task(rows: pd.DataFrame, task: type) -> SeedSpeed:
 _UNITS = {"reaches": "reaches per 250 s", "time_on_lane_s": "s per episode"}
 
 
-def criterion_text(task: type) -> str:
-    """The task class's criterion in words, e.g. "60 reaches per 250 s over 1 h"."""
+def criterion_text(task: TaskDeclaration) -> str:
+    """The task's declared criterion in words, e.g. "60 reaches per 250 s over 1 h"."""
     level, window = task.criterion
     unit = _UNITS.get(task.performance, task.performance)
     return f"{level:g} {unit}" + (f" over {window / 3600:g} h" if window else " in a bin")

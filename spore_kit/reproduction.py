@@ -25,11 +25,12 @@ from pathlib import Path
 import pandas as pd
 
 from spore_kit import learning_speed, registry
-from spore_kit.results import SNAPSHOTS, SWEEP, job_means, load_sweep, mean_sem, read_snapshots, signed_rank_p
+from spore_kit.results import (SNAPSHOTS, SWEEP, TaskDeclaration, job_means, load_sweep, mean_sem, read_snapshots,
+                               signed_rank_p)
 from spore_kit.runtime.tables import at_times
 
 __all__ = ["PaperNumber", "KAISER2019", "Speed", "SPEEDS", "KEEPS", "KEEP_SHARE", "ARMS", "HEADLINE", "REFERENCE",
-           "sweeps_in", "arms", "reference_of", "measure", "compare", "task_class", "seed_speeds", "speeds",
+           "sweeps_in", "arms", "reference_of", "measure", "compare", "task_declaration", "seed_speeds", "speeds",
            "markdown", "overview"]
 
 HOUR = 3600.0
@@ -176,15 +177,16 @@ def _condition_rows(sweep: pd.DataFrame, task: str, condition: dict) -> pd.DataF
     return rows
 
 
-def task_class(task: str) -> type:
-    """The registered config class of task `task` (its performance metric, per-episode metrics, criterion)."""
+def task_declaration(task: str) -> TaskDeclaration:
+    """The registered task `task`'s declaration (its performance metric, per-episode metrics,
+    criterion), for the sweeps collected before runs recorded theirs (`results.recorded_task`)."""
     registry.import_all()
-    return registry.lookup("task", task)
+    return TaskDeclaration.of(registry.lookup("task", task).declaration())
 
 
 def _per_episode(task: str) -> dict[str, str]:
-    """The task class's per-episode metrics (`TaskConfig.per_episode`)."""
-    return task_class(task).per_episode
+    """The task's per-episode metrics (`TaskConfig.per_episode`)."""
+    return task_declaration(task).per_episode
 
 
 # the headline arm: exactly what the task presets run (spore-kit-reproduce --run)
@@ -299,7 +301,7 @@ def seed_speeds(results: str | Path, conditions: list[Speed] = SPEEDS,
         if path not in sweeps:  # each sweep read once
             sweeps[path] = load_sweep(path) if (path / SWEEP).exists() else None
         picked = _condition_rows(sweeps[path], speed.task, speed.condition) if sweeps[path] is not None else []
-        out.append(learning_speed.of_task(picked, task_class(speed.task)) if len(picked) else None)
+        out.append(learning_speed.of_task(picked, task_declaration(speed.task)) if len(picked) else None)
     return out
 
 
@@ -308,7 +310,7 @@ def speeds(results: str | Path, conditions: list[Speed] = SPEEDS, shared: str | 
     seed the first time it was met and whether the last hour keeps it
     (`learning_speed.summary` cells; "no data" where the arm has no such runs)."""
     empty = {"met": "no data", "median_h": "", "kept": "", "per_seed_h": ""}
-    return [{"condition": speed.label, "criterion": learning_speed.criterion_text(task_class(speed.task)),
+    return [{"condition": speed.label, "criterion": learning_speed.criterion_text(task_declaration(speed.task)),
              "paper": speed.paper, **(learning_speed.summary(got) if got is not None else empty)}
             for speed, got in zip(conditions, seed_speeds(results, conditions, shared))]  # fmt: skip
 
@@ -357,7 +359,7 @@ def overview(tables: dict[str, pd.DataFrame], keeps: dict[str, list] | None = No
             met[name].append(got.share_kept() >= KEEP_SHARE)
             cells.append(f"{got.share_kept():.0%} [{lo:.0%}, {hi:.0%}] ({int(got.kept.sum())} of {got.n}) "
                          f"{_verdict(met[name][-1])}")
-        criterion = learning_speed.criterion_text(task_class(speed.task))
+        criterion = learning_speed.criterion_text(task_declaration(speed.task))
         lines.append(f"| {speed.label}: seeds that keep {criterion} through the last hour, 95% bootstrap | "
                      f"{speed.paper} | >= {KEEP_SHARE:.0%} of seeds | " + " | ".join(cells) + " |")
     counts = [f"{sum(v is True for v in met[name])} of {sum(v is not None for v in met[name])}" for name in names]

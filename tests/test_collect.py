@@ -14,8 +14,11 @@ import yaml
 from spore_kit.compose import compose
 from spore_kit.errors import ConfigError
 from spore_kit.experiment import run_experiment
+from spore_kit.cli import report
 from spore_kit.cli.collect import main as collect_main
+from spore_kit.results import TaskDeclaration, recorded_task
 from spore_kit.results.collect import joined_conditions, swept
+from spore_kit.tasks.reaching import Reaching
 
 
 def _multirun(tmp_path, *overrides: str):
@@ -30,7 +33,7 @@ def _multirun(tmp_path, *overrides: str):
     return sweep
 
 
-def test_multirun_is_collected_with_swept_columns_and_missing_jobs_listed(tmp_path, capsys):
+def test_multirun_is_collected_with_swept_columns_and_missing_jobs_listed(tmp_path, capsys, monkeypatch):
     sweep = _multirun(tmp_path, "seed=0,1", "synapse.cp=0.25")
     assert collect_main([str(sweep)]) == 0
     table = pd.read_parquet(sweep / "sweep.parquet")
@@ -51,6 +54,13 @@ def test_multirun_is_collected_with_swept_columns_and_missing_jobs_listed(tmp_pa
     assert collect_main([str(sweep), "--snapshots", "none", "--into", str(tmp_path / "bare")]) == 0
     assert pd.read_parquet(tmp_path / "bare" / "sweep.parquet").equals(table)
     assert len(pd.read_parquet(tmp_path / "bare" / "snapshots.parquet")) == 0
+    # each job recorded its task's declaration, and the collected sweep keeps it: the reports read
+    # it without the task's plugin (the registered-task fallback is for older sweeps)
+    declared = TaskDeclaration("reaches", {}, (60.0, 3600.0))
+    assert TaskDeclaration.of(Reaching.declaration()) == declared
+    assert recorded_task(sweep, 1) == recorded_task(tmp_path / "bare", 1) == declared
+    monkeypatch.setattr(report, "task_declaration", lambda task: pytest.fail("read the plugin"))
+    assert report._declared(tmp_path / "bare", table, "reaching") == declared
     assert collect_main([str(tmp_path / "bare"), "--snapshots", "none", "--into", str(tmp_path / "again")]) == 0
     (sweep / "1" / "metrics.parquet").unlink()  # as if job 1 had died before its first bin
     assert collect_main([str(sweep)]) == 1

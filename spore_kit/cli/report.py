@@ -39,10 +39,10 @@ from PIL import Image
 
 from spore_kit import leaderboard, learning_speed, plots
 from spore_kit.compose import schema_name
-from spore_kit.reproduction import task_class
-from spore_kit.results import (against_reference, conditions, half_level, job_choices, job_config, load_sweep,
-                               load_synapses, performance_table, reference_level, snapshot_times, spread_times,
-                               versus_sweep)
+from spore_kit.reproduction import task_declaration
+from spore_kit.results import (TaskDeclaration, against_reference, conditions, half_level, job_choices, job_config,
+                               load_sweep, load_synapses, performance_table, recorded_task, reference_level,
+                               snapshot_times, spread_times, versus_sweep)
 from spore_kit.results.collect import collect_into
 from spore_kit.results.files import JOBS, SWEEP, read_yaml
 from spore_kit.cli.refuse import refusing
@@ -64,7 +64,7 @@ def _save(fig, path: Path, tight: bool = True) -> Path:
 def _task_figures(directory: Path, sweep: pd.DataFrame, task: str, out: Path,
                   reference: pd.DataFrame | None = None, trial: bool = False) -> list[Path]:
     """The figures of `task`'s rows of the sweep; `trial`: the whole sweep is one run (Fig. 6)."""
-    cfg = _task_class(directory, sweep, task)
+    cfg = _declared(directory, sweep, task)
     performance = cfg.performance
     by = conditions(sweep)
     heavy = performance in cfg.per_episode  # per-episode lengths: a few seeds' laps make the mean
@@ -125,11 +125,11 @@ def _task_figures(directory: Path, sweep: pd.DataFrame, task: str, out: Path,
     return written
 
 
-def _task_class(directory: Path, sweep: pd.DataFrame, task: str) -> type:
-    """The task class `task`'s jobs ran (a preset names its schema): its performance metric
-    and per-episode metrics."""
+def _declared(directory: Path, sweep: pd.DataFrame, task: str) -> TaskDeclaration:
+    """What `task`'s jobs declared (performance metric, per-episode metrics, criterion): as they
+    recorded it, or for older sweeps the registered schema's (a preset names its schema)."""
     first = int(sweep[sweep.task == task].job.min())
-    return task_class(schema_name(job_config(directory, first), "task", task))
+    return recorded_task(directory, first) or task_declaration(schema_name(job_config(directory, first), "task", task))
 
 
 def report(directory: str | Path, reference: str | Path | None = None, against: str | None = None,
@@ -151,7 +151,7 @@ def report(directory: str | Path, reference: str | Path | None = None, against: 
     written = []
     for task, rows in sweep.groupby("task"):
         written += _task_figures(directory, rows, str(task), out, reference_sweep, trial=sweep.job.nunique() == 1)
-    tasks = {str(t): _task_class(directory, sweep, str(t)) for t in sweep.task.unique()}
+    tasks = {str(t): _declared(directory, sweep, str(t)) for t in sweep.task.unique()}
     metric_of_task = {t: c.performance for t, c in tasks.items()}
     episodes_of_task = {t: c.per_episode.get(c.performance) for t, c in tasks.items()}
     table = performance_table(sweep, metric_of_task, episodes_of_task)

@@ -30,7 +30,7 @@ from matplotlib.figure import Figure
 
 from spore_kit import learning_speed, plots
 from spore_kit.reproduction import (ARMS, HEADLINE, KAISER2019, KEEPS, REFERENCE, arms, compare, markdown, overview,
-                                    reference_of, seed_speeds, speeds, sweeps_in, task_class)
+                                    reference_of, seed_speeds, speeds, sweeps_in, task_declaration)
 from spore_kit.results import load_sweep, reference_level
 from spore_kit.results.files import SWEEP
 from spore_kit.cli.refuse import refusing
@@ -83,7 +83,7 @@ def headline(results: Path) -> Path | None:
     reference = load_sweep(place) if place is not None else None
     fig = Figure(figsize=(6.5 * len(tasks), 4.2))
     for ax, task in zip(fig.subplots(1, len(tasks), squeeze=False)[0], tasks):
-        cfg = task_class(task)
+        cfg = task_declaration(task)
         metric, episodes = cfg.performance, cfg.per_episode.get(cfg.performance)
         sweep = load_sweep(results / HEADLINE / task)
         (plots.seed_curves if episodes else plots.learning_curves)(ax, sweep, metric)

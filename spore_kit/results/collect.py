@@ -24,7 +24,7 @@ import yaml
 from hydra.core.override_parser.overrides_parser import OverridesParser
 
 from spore_kit.results import markers
-from spore_kit.results.files import JOBS, METRICS, SNAPSHOTS, SWEEP, SYNAPSES, hydra_choices, read_parquet, read_yaml
+from spore_kit.results.files import JOBS, METRICS, SNAPSHOTS, SWEEP, SYNAPSES, TASK, hydra_choices, read_parquet, read_yaml
 from spore_kit.results.tables import load_sweep, read_snapshots, spread_times, weights_of_theta
 from spore_kit.runtime.tables import at_times, write_table, write_text
 
@@ -116,13 +116,17 @@ def _theta_only(shots: pd.DataFrame, records: dict[int, dict]) -> pd.DataFrame:
 
 
 def job_records(directory: Path, jobs: list[int]) -> dict[int, dict]:
-    """{job: {config, choices[, timing]}} from each job's `.hydra/` and `timing.json` (what
-    `jobs.yaml` holds; timing: the run's build and run wall times, s)."""
+    """{job: {config, choices[, task][, timing]}} from each job's `.hydra/`, `task.json` and
+    `timing.json` (what `jobs.yaml` holds; task: its declaration; timing: the run's build and run
+    wall times, s)."""
     records = {}
     for job in jobs:
         hydra = directory / str(job) / ".hydra"
         records[job] = {"config": read_yaml(hydra / "config.yaml"),
                         "choices": hydra_choices(directory / str(job))}  # fmt: skip
+        task = directory / str(job) / TASK
+        if task.exists():
+            records[job]["task"] = json.loads(task.read_text())
         timing = directory / str(job) / "timing.json"
         if timing.exists():
             records[job]["timing"] = {k: float(v) for k, v in json.loads(timing.read_text()).items()}

@@ -1,11 +1,14 @@
 """The names of a sweep's files and their readers: a job directory's `metrics.parquet`,
 `synapses.parquet` and `.hydra/` records, and a collected sweep's `sweep.parquet`,
-`snapshots.parquet` and `jobs.yaml`. A file that is not readable is refused naming it."""
+`snapshots.parquet` and `jobs.yaml`, and the declaration of the task a job ran. A file that is not
+readable is refused naming it."""
 
 from __future__ import annotations
 
 import copy
+import dataclasses
 import functools
+import json
 from pathlib import Path
 
 import pandas as pd
@@ -14,11 +17,27 @@ import yaml
 
 from spore_kit.errors import ResultsError
 
-__all__ = ["SWEEP", "SNAPSHOTS", "JOBS", "METRICS", "SYNAPSES", "read_parquet", "read_yaml", "job_config",
-           "job_choices", "hydra_choices"]
+__all__ = ["SWEEP", "SNAPSHOTS", "JOBS", "METRICS", "SYNAPSES", "TASK", "TaskDeclaration", "read_parquet",
+           "read_yaml", "job_config", "job_choices", "hydra_choices", "recorded_task"]
 
 SWEEP, SNAPSHOTS, JOBS = "sweep.parquet", "snapshots.parquet", "jobs.yaml"  # a collected sweep
-METRICS, SYNAPSES = "metrics.parquet", "synapses.parquet"  # a job directory (what a run writes)
+METRICS, SYNAPSES, TASK = "metrics.parquet", "synapses.parquet", "task.json"  # a job directory (what a run writes)
+
+
+@dataclasses.dataclass(frozen=True)
+class TaskDeclaration:
+    """What a task declares for its results' readers (`TaskConfig.declaration`): the metric its
+    curves show, its per-episode metrics with their count metrics, and its criterion."""
+
+    performance: str
+    per_episode: dict[str, str]
+    criterion: tuple[float, float] | None
+
+    @classmethod
+    def of(cls, data: dict) -> "TaskDeclaration":
+        criterion = data.get("criterion")
+        return cls(str(data["performance"]), dict(data.get("per_episode") or {}),
+                   tuple(float(v) for v in criterion) if criterion is not None else None)
 
 
 def read_parquet(path: str | Path, **kwargs) -> pd.DataFrame:
@@ -78,3 +97,18 @@ def hydra_choices(job_dir: str | Path) -> dict[str, str]:
     """The group options recorded in a job directory's `.hydra/hydra.yaml`."""
     hydra = read_yaml(Path(job_dir) / ".hydra" / "hydra.yaml")
     return hydra["hydra"]["runtime"]["choices"]
+
+
+def recorded_task(directory: str | Path, job: int | str) -> TaskDeclaration | None:
+    """The task declaration job `job` of the sweep in `directory` recorded (`jobs.yaml`, or its
+    `task.json`); None for a job run before runs recorded it."""
+    entry = _collected_job(Path(directory), job)
+    if entry is not None:
+        return TaskDeclaration.of(entry["task"]) if "task" in entry else None
+    path = Path(directory) / str(job) / TASK
+    if not path.exists():
+        return None
+    try:
+        return TaskDeclaration.of(json.loads(path.read_text()))
+    except (ValueError, KeyError, TypeError) as err:
+        raise ResultsError(f"{path.resolve()}: not a task declaration ({type(err).__name__}: {err})") from None

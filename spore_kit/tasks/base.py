@@ -60,6 +60,13 @@ class TaskConfig(abc.ABC):
     resumable: ClassVar[bool] = True  # its task's `state` continues it exactly (checkpoints)
     agent_dims: ClassVar[int] = 0  # dimensions of an agent's action, a gymnasium Box in [-1, 1] (gym_envs); 0: none
 
+    @classmethod
+    def declaration(cls) -> dict:
+        """What a reader of its results needs (`results.files.TaskDeclaration`), as plain data: a run
+        writes it to `task.json`, so that reports need neither the plugin nor Brian2."""
+        return {"performance": cls.performance, "per_episode": dict(cls.per_episode),
+                "criterion": list(cls.criterion) if cls.criterion is not None else None}
+
     def agent_scale(self, decoder) -> float:
         """The task's action (its units) of an agent's action 1 (`agent_dims` > 0): the Box times this."""
         return 1.0
