@@ -9,7 +9,7 @@ of successive halving over its learning rate on 2 tuning seeds (100, 101, which 
 A job's score is its level against its own seed's initial network, frozen (`policy=random`, the
 same seed, 3600 s, over the same window): log10(level / frozen level), and a rate's score is the
 median over the seeds. Seeds differ in how well their initial network does (on lane following
-one tuning seed's drives 118-376 s per episode, the other's 2.3 s), so unpaired levels would rank
+one tuning seed's drives 11 s per episode, the other's 28 s), so unpaired levels would rank
 rates by how little they change the better seed's network, not by what they learn.
 
     python experiments/tune_rules.py run --task reaching            # the sweeps, one per rule and stage

@@ -1,8 +1,8 @@
-# mstdp on lane_following: its defaults but the learning rate gamma = 1e-07, which the tuning protocol chose
-# (best final gain over each seed's frozen initial network, x1.74, on seeds 100, 101:
+# mstdp on lane_following: its defaults but the learning rate gamma = 1e-08, which the tuning protocol chose
+# (best final gain over each seed's frozen initial network, x0.881, on seeds 100, 101:
 # experiments/tune_rules.py, results/rules/tuning/lane_following.md). Written by `python experiments/tune_rules.py presets`.
 defaults:
   - /synapse/mstdp@_here_
   - _self_
 
-gamma: 1e-07
+gamma: 1e-08

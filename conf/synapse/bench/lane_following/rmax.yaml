@@ -1,5 +1,5 @@
 # rmax on lane_following: its defaults but the learning rate eta = 1e-10, which the tuning protocol chose
-# (best final gain over each seed's frozen initial network, x1.2, on seeds 100, 101:
+# (best final gain over each seed's frozen initial network, x0.939, on seeds 100, 101:
 # experiments/tune_rules.py, results/rules/tuning/lane_following.md). Written by `python experiments/tune_rules.py presets`.
 defaults:
   - /synapse/rmax@_here_
