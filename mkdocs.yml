@@ -21,7 +21,7 @@ nav:
       - Labelled recordings: tasks/labelled_recording.md
       - Gymnasium environments: tasks/gym.md
   - Sweeps and clusters: sweeps.md
-  - On a Slurm cluster: clusters.md
+  - On a cluster: clusters.md
   - Gymnasium: gymnasium.md
   - Event cameras: event-cameras.md
   - The rules: rules.md

@@ -359,3 +359,37 @@ def test_leaving_where_the_u_turn_ends_earns_nearly_what_lapping_earns():
     runs = {name: incentive.drive(LaneFollowing(), steer[name], 90.0, 0.01) for name in ("follow", "u_turn_only")}
     assert runs["u_turn_only"]["resets"] >= 3 and 15.0 < runs["u_turn_only"]["time_on_lane_s"] < 30.0
     assert 0.9 < runs["u_turn_only"]["reward_per_step"] / runs["follow"]["reward_per_step"] < 1.0
+
+
+def test_a_reset_hold_keeps_the_car_still_and_unrewarded_then_restarts():
+    """reset_hold_s: after leaving the lane the car stands where it left for that long, with
+    reward 0, no motion (so the DVS sees nothing) and no second reset; then it is at the start
+    and a new episode runs. The lane episode's length is the same as without the hold."""
+    task = LaneFollowing(start_s=0.0, reset_hold_s=0.5).build()
+    task.reset(np.random.default_rng(0))
+    length, _ = _hard_left_until_reset(task)
+    left_at = task.vehicle.pose.copy()
+    frame = task.render()
+    for _ in range(49):  # 0.49 s of the 0.5 s hold
+        res = task.step(np.array([-30.0]), 0.01)
+        assert res.reward == 0.0 and res.counts["resets"] == 0
+        np.testing.assert_array_equal(task.vehicle.pose, left_at)
+        np.testing.assert_array_equal(res.frame, frame)
+    task.step(np.array([0.0]), 0.01)  # the hold's last step
+    np.testing.assert_allclose(task.vehicle.pose, task.start_pose(), atol=1e-12)
+    assert task.on_lane_s == 0.0 and task.bin_metrics()["time_on_lane_s"] == pytest.approx(length)
+    task.close()
+    with pytest.raises(Exception, match="reset_hold_s"):
+        LaneFollowing(reset_hold_s=-1.0)
+
+
+def test_a_reset_hold_makes_leaving_where_the_u_turn_ends_cost_reward():
+    """With a 10 s hold, the driver that leaves where the U-turn ends (~22 s episodes) earns
+    about 22/32 of what it earned per step without it (the hold pays 0): under 75% of the lapping
+    driver's, where without the hold it earns over 90% (test above)."""
+    incentive = _experiment("lane_reward_incentive")
+    steer = incentive.drivers(150.0, 3.0)
+    cfg = LaneFollowing(reset_hold_s=10.0)
+    runs = {name: incentive.drive(cfg, steer[name], 90.0, 0.01) for name in ("follow", "u_turn_only")}
+    assert runs["follow"]["resets"] == 0 and runs["u_turn_only"]["resets"] >= 2
+    assert runs["u_turn_only"]["reward_per_step"] / runs["follow"]["reward_per_step"] < 0.75

@@ -17526,3 +17526,12619 @@
     build_s: 0.6007046670129057
     run_s: 31.28329460999521
     rtf: 115.07739337818266
+144:
+  config:
+    duration: 3600.0
+    seed: 0
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: spore
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/spore
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 5.066350316999888
+    run_s: 19.21514795400003
+    rtf: 187.35218737936313
+145:
+  config:
+    duration: 3600.0
+    seed: 1
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: spore
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/spore
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 3.8861852940001427
+    run_s: 21.361875331999954
+    rtf: 168.5245299885831
+146:
+  config:
+    duration: 3600.0
+    seed: 2
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: spore
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/spore
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.34104811299994253
+    run_s: 19.270425493999937
+    rtf: 186.81476447527848
+147:
+  config:
+    duration: 3600.0
+    seed: 3
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: spore
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/spore
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.3432336139999279
+    run_s: 19.576610920999883
+    rtf: 183.89291254382903
+148:
+  config:
+    duration: 3600.0
+    seed: 4
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: spore
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/spore
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.35265549400014606
+    run_s: 19.070766148999837
+    rtf: 188.7706016566514
+149:
+  config:
+    duration: 3600.0
+    seed: 5
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: spore
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/spore
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.3132488389999253
+    run_s: 20.13558428500005
+    rtf: 178.7879581265397
+150:
+  config:
+    duration: 3600.0
+    seed: 6
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: spore
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/spore
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.33349412999996275
+    run_s: 19.08690043599995
+    rtf: 188.61103258075428
+151:
+  config:
+    duration: 3600.0
+    seed: 7
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: spore
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/spore
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.3587055620000683
+    run_s: 21.218027627999845
+    rtf: 169.66704272028326
+152:
+  config:
+    duration: 3600.0
+    seed: 0
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 25.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: spore_baseline
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/spore_baseline
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 5.220313489000091
+    run_s: 19.761744203999797
+    rtf: 182.17015476150917
+153:
+  config:
+    duration: 3600.0
+    seed: 1
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 25.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: spore_baseline
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/spore_baseline
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 1.4504888030000984
+    run_s: 20.237324308000098
+    rtf: 177.88912927470702
+154:
+  config:
+    duration: 3600.0
+    seed: 2
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 25.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: spore_baseline
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/spore_baseline
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.35643374300002506
+    run_s: 20.376854072000015
+    rtf: 176.67103995934224
+155:
+  config:
+    duration: 3600.0
+    seed: 3
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 25.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: spore_baseline
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/spore_baseline
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.3470914110000649
+    run_s: 20.425238701000126
+    rtf: 176.25253015151912
+156:
+  config:
+    duration: 3600.0
+    seed: 4
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 25.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: spore_baseline
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/spore_baseline
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.3770045190001383
+    run_s: 20.907181114999958
+    rtf: 172.1896404971191
+157:
+  config:
+    duration: 3600.0
+    seed: 5
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 25.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: spore_baseline
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/spore_baseline
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.37346167200007585
+    run_s: 21.38097803200003
+    rtf: 168.3739628099345
+158:
+  config:
+    duration: 3600.0
+    seed: 6
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 25.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: spore_baseline
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/spore_baseline
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.3618826730000819
+    run_s: 19.989895099000023
+    rtf: 180.09099008128797
+159:
+  config:
+    duration: 3600.0
+    seed: 7
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 25.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: spore_baseline
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/spore_baseline
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.360113943999977
+    run_s: 20.219434182000214
+    rtf: 178.04652531794383
+160:
+  config:
+    duration: 3600.0
+    seed: 0
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      A_plus: 1.0
+      A_minus: 1.5
+      tau_plus: 20.0
+      tau_minus: 20.0
+      tau_c: 1000.0
+      tau_n: 200.0
+      b: 0.0
+      lr: 1.0e-08
+      _schema_: rstdp
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: rstdp
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/rstdp
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 4.615043830999866
+    run_s: 20.834608977000016
+    rtf: 172.78941994899708
+161:
+  config:
+    duration: 3600.0
+    seed: 1
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      A_plus: 1.0
+      A_minus: 1.5
+      tau_plus: 20.0
+      tau_minus: 20.0
+      tau_c: 1000.0
+      tau_n: 200.0
+      b: 0.0
+      lr: 1.0e-08
+      _schema_: rstdp
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: rstdp
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/rstdp
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 2.517473778000067
+    run_s: 20.676264842000137
+    rtf: 174.11268560882638
+162:
+  config:
+    duration: 3600.0
+    seed: 2
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      A_plus: 1.0
+      A_minus: 1.5
+      tau_plus: 20.0
+      tau_minus: 20.0
+      tau_c: 1000.0
+      tau_n: 200.0
+      b: 0.0
+      lr: 1.0e-08
+      _schema_: rstdp
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: rstdp
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/rstdp
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.3328463139998803
+    run_s: 21.30838282700006
+    rtf: 168.9475935000757
+163:
+  config:
+    duration: 3600.0
+    seed: 3
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      A_plus: 1.0
+      A_minus: 1.5
+      tau_plus: 20.0
+      tau_minus: 20.0
+      tau_c: 1000.0
+      tau_n: 200.0
+      b: 0.0
+      lr: 1.0e-08
+      _schema_: rstdp
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: rstdp
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/rstdp
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.3136340739999923
+    run_s: 20.61259003300006
+    rtf: 174.6505409672691
+164:
+  config:
+    duration: 3600.0
+    seed: 4
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      A_plus: 1.0
+      A_minus: 1.5
+      tau_plus: 20.0
+      tau_minus: 20.0
+      tau_c: 1000.0
+      tau_n: 200.0
+      b: 0.0
+      lr: 1.0e-08
+      _schema_: rstdp
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: rstdp
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/rstdp
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.3339157590000923
+    run_s: 20.77666532599983
+    rtf: 173.271309111139
+165:
+  config:
+    duration: 3600.0
+    seed: 5
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      A_plus: 1.0
+      A_minus: 1.5
+      tau_plus: 20.0
+      tau_minus: 20.0
+      tau_c: 1000.0
+      tau_n: 200.0
+      b: 0.0
+      lr: 1.0e-08
+      _schema_: rstdp
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: rstdp
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/rstdp
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.3367133639999338
+    run_s: 21.412331214999995
+    rtf: 168.12741984292163
+166:
+  config:
+    duration: 3600.0
+    seed: 6
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      A_plus: 1.0
+      A_minus: 1.5
+      tau_plus: 20.0
+      tau_minus: 20.0
+      tau_c: 1000.0
+      tau_n: 200.0
+      b: 0.0
+      lr: 1.0e-08
+      _schema_: rstdp
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: rstdp
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/rstdp
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.3253671019999729
+    run_s: 21.435132790000125
+    rtf: 167.94857467267312
+167:
+  config:
+    duration: 3600.0
+    seed: 7
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      A_plus: 1.0
+      A_minus: 1.5
+      tau_plus: 20.0
+      tau_minus: 20.0
+      tau_c: 1000.0
+      tau_n: 200.0
+      b: 0.0
+      lr: 1.0e-08
+      _schema_: rstdp
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: rstdp
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/rstdp
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.3087041070000396
+    run_s: 22.105973149999954
+    rtf: 162.85191226697964
+168:
+  config:
+    duration: 3600.0
+    seed: 0
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      gamma: 1.0e-08
+      A_plus: 1.0
+      A_minus: -1.0
+      tau_plus: 20.0
+      tau_minus: 20.0
+      _schema_: mstdp
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: mstdp
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/mstdp
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 4.1630291839999245
+    run_s: 20.782179682999868
+    rtf: 173.22533318989892
+169:
+  config:
+    duration: 3600.0
+    seed: 1
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      gamma: 1.0e-08
+      A_plus: 1.0
+      A_minus: -1.0
+      tau_plus: 20.0
+      tau_minus: 20.0
+      _schema_: mstdp
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: mstdp
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/mstdp
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 3.1677781180001148
+    run_s: 21.03377231799982
+    rtf: 171.1533216949045
+170:
+  config:
+    duration: 3600.0
+    seed: 2
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      gamma: 1.0e-08
+      A_plus: 1.0
+      A_minus: -1.0
+      tau_plus: 20.0
+      tau_minus: 20.0
+      _schema_: mstdp
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: mstdp
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/mstdp
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.34519762500008255
+    run_s: 20.848661957000104
+    rtf: 172.6729517426547
+171:
+  config:
+    duration: 3600.0
+    seed: 3
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      gamma: 1.0e-08
+      A_plus: 1.0
+      A_minus: -1.0
+      tau_plus: 20.0
+      tau_minus: 20.0
+      _schema_: mstdp
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: mstdp
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/mstdp
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.4759911329999795
+    run_s: 20.129599779000046
+    rtf: 178.84111157319956
+172:
+  config:
+    duration: 3600.0
+    seed: 4
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      gamma: 1.0e-08
+      A_plus: 1.0
+      A_minus: -1.0
+      tau_plus: 20.0
+      tau_minus: 20.0
+      _schema_: mstdp
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: mstdp
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/mstdp
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.37702197500016155
+    run_s: 20.82205805300009
+    rtf: 172.89357232779895
+173:
+  config:
+    duration: 3600.0
+    seed: 5
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      gamma: 1.0e-08
+      A_plus: 1.0
+      A_minus: -1.0
+      tau_plus: 20.0
+      tau_minus: 20.0
+      _schema_: mstdp
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: mstdp
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/mstdp
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.35592812799995954
+    run_s: 21.795154041999922
+    rtf: 165.17433155382574
+174:
+  config:
+    duration: 3600.0
+    seed: 6
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      gamma: 1.0e-08
+      A_plus: 1.0
+      A_minus: -1.0
+      tau_plus: 20.0
+      tau_minus: 20.0
+      _schema_: mstdp
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: mstdp
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/mstdp
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.412299578000102
+    run_s: 21.778942574999974
+    rtf: 165.29728142689703
+175:
+  config:
+    duration: 3600.0
+    seed: 7
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      gamma: 1.0e-08
+      A_plus: 1.0
+      A_minus: -1.0
+      tau_plus: 20.0
+      tau_minus: 20.0
+      _schema_: mstdp
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: mstdp
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/mstdp
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.36255998399997225
+    run_s: 21.44642293900006
+    rtf: 167.86016065427134
+176:
+  config:
+    duration: 3600.0
+    seed: 0
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      gamma: 1.0e-08
+      A_plus: 1.0
+      A_minus: -1.0
+      tau_plus: 20.0
+      tau_minus: 20.0
+      tau_z: 25.0
+      _schema_: mstdpet
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: mstdpet
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/mstdpet
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 5.633213093999984
+    run_s: 21.639301799999885
+    rtf: 166.3639628151043
+177:
+  config:
+    duration: 3600.0
+    seed: 1
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      gamma: 1.0e-08
+      A_plus: 1.0
+      A_minus: -1.0
+      tau_plus: 20.0
+      tau_minus: 20.0
+      tau_z: 25.0
+      _schema_: mstdpet
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: mstdpet
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/mstdpet
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 4.474016980999977
+    run_s: 22.465048920000072
+    rtf: 160.24892769296443
+178:
+  config:
+    duration: 3600.0
+    seed: 2
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      gamma: 1.0e-08
+      A_plus: 1.0
+      A_minus: -1.0
+      tau_plus: 20.0
+      tau_minus: 20.0
+      tau_z: 25.0
+      _schema_: mstdpet
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: mstdpet
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/mstdpet
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.3636693999999352
+    run_s: 23.071056000999988
+    rtf: 156.03967151932542
+179:
+  config:
+    duration: 3600.0
+    seed: 3
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      gamma: 1.0e-08
+      A_plus: 1.0
+      A_minus: -1.0
+      tau_plus: 20.0
+      tau_minus: 20.0
+      tau_z: 25.0
+      _schema_: mstdpet
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: mstdpet
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/mstdpet
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.3280279640000572
+    run_s: 22.629149149999876
+    rtf: 159.08684750526822
+180:
+  config:
+    duration: 3600.0
+    seed: 4
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      gamma: 1.0e-08
+      A_plus: 1.0
+      A_minus: -1.0
+      tau_plus: 20.0
+      tau_minus: 20.0
+      tau_z: 25.0
+      _schema_: mstdpet
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: mstdpet
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/mstdpet
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.3896505900002012
+    run_s: 21.591565745000025
+    rtf: 166.7317712164369
+181:
+  config:
+    duration: 3600.0
+    seed: 5
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      gamma: 1.0e-08
+      A_plus: 1.0
+      A_minus: -1.0
+      tau_plus: 20.0
+      tau_minus: 20.0
+      tau_z: 25.0
+      _schema_: mstdpet
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: mstdpet
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/mstdpet
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.35730115599972123
+    run_s: 21.658664964999844
+    rtf: 166.2152309857306
+182:
+  config:
+    duration: 3600.0
+    seed: 6
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      gamma: 1.0e-08
+      A_plus: 1.0
+      A_minus: -1.0
+      tau_plus: 20.0
+      tau_minus: 20.0
+      tau_z: 25.0
+      _schema_: mstdpet
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: mstdpet
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/mstdpet
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.33942390899983366
+    run_s: 24.67156476199989
+    rtf: 145.91697100399813
+183:
+  config:
+    duration: 3600.0
+    seed: 7
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      gamma: 1.0e-08
+      A_plus: 1.0
+      A_minus: -1.0
+      tau_plus: 20.0
+      tau_minus: 20.0
+      tau_z: 25.0
+      _schema_: mstdpet
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: mstdpet
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/mstdpet
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.36405943099998694
+    run_s: 28.71753764799996
+    rtf: 125.35893725034336
+184:
+  config:
+    duration: 3600.0
+    seed: 0
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      baseline_tau: 0.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      eta: 1.0e-10
+      tau_e: 1000.0
+      _schema_: rmax
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: rmax
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/rmax
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 7.305032053999639
+    run_s: 28.016486963999796
+    rtf: 128.4957676751505
+185:
+  config:
+    duration: 3600.0
+    seed: 1
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      baseline_tau: 0.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      eta: 1.0e-10
+      tau_e: 1000.0
+      _schema_: rmax
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: rmax
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/rmax
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 1.6587696899996445
+    run_s: 29.6332543540002
+    rtf: 121.48513818274013
+186:
+  config:
+    duration: 3600.0
+    seed: 2
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      baseline_tau: 0.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      eta: 1.0e-10
+      tau_e: 1000.0
+      _schema_: rmax
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: rmax
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/rmax
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.5399240179999651
+    run_s: 26.51395439299995
+    rtf: 135.77755873904837
+187:
+  config:
+    duration: 3600.0
+    seed: 3
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      baseline_tau: 0.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      eta: 1.0e-10
+      tau_e: 1000.0
+      _schema_: rmax
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: rmax
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/rmax
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.4076771110003392
+    run_s: 26.020433176000097
+    rtf: 138.35280818155073
+188:
+  config:
+    duration: 3600.0
+    seed: 4
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      baseline_tau: 0.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      eta: 1.0e-10
+      tau_e: 1000.0
+      _schema_: rmax
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: rmax
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/rmax
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.5967782990001069
+    run_s: 28.15124869400006
+    rtf: 127.88065066425548
+189:
+  config:
+    duration: 3600.0
+    seed: 5
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      baseline_tau: 0.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      eta: 1.0e-10
+      tau_e: 1000.0
+      _schema_: rmax
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: rmax
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/rmax
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.6437323270001798
+    run_s: 27.428994717000023
+    rtf: 131.2479745299882
+190:
+  config:
+    duration: 3600.0
+    seed: 6
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      baseline_tau: 0.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      eta: 1.0e-10
+      tau_e: 1000.0
+      _schema_: rmax
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: rmax
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/rmax
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.5480209809998087
+    run_s: 31.281420041000274
+    rtf: 115.08428950097255
+191:
+  config:
+    duration: 3600.0
+    seed: 7
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      baseline_tau: 0.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      eta: 1.0e-10
+      tau_e: 1000.0
+      _schema_: rmax
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: rmax
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/rmax
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.450633612999809
+    run_s: 30.515480959999877
+    rtf: 117.97290708669907
+192:
+  config:
+    duration: 3600.0
+    seed: 0
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      baseline_tau: 5.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      eta: 1.0e-06
+      tau_a: 20.0
+      tau_abar: 1000.0
+      tau_e: 0.0
+      _schema_: eh
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: eh
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/eh
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 6.233644184000241
+    run_s: 31.323590830000285
+    rtf: 114.92935211476734
+193:
+  config:
+    duration: 3600.0
+    seed: 1
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      baseline_tau: 5.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      eta: 1.0e-06
+      tau_a: 20.0
+      tau_abar: 1000.0
+      tau_e: 0.0
+      _schema_: eh
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: eh
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/eh
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 7.4335875820002
+    run_s: 31.51992225899994
+    rtf: 114.2134796659305
+194:
+  config:
+    duration: 3600.0
+    seed: 2
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      baseline_tau: 5.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      eta: 1.0e-06
+      tau_a: 20.0
+      tau_abar: 1000.0
+      tau_e: 0.0
+      _schema_: eh
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: eh
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/eh
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.4488063459998557
+    run_s: 35.27668093700004
+    rtf: 102.05041700009058
+195:
+  config:
+    duration: 3600.0
+    seed: 3
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      baseline_tau: 5.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      eta: 1.0e-06
+      tau_a: 20.0
+      tau_abar: 1000.0
+      tau_e: 0.0
+      _schema_: eh
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: eh
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/eh
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.4376124819996221
+    run_s: 32.69286147999992
+    rtf: 110.11578176484565
+196:
+  config:
+    duration: 3600.0
+    seed: 4
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      baseline_tau: 5.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      eta: 1.0e-06
+      tau_a: 20.0
+      tau_abar: 1000.0
+      tau_e: 0.0
+      _schema_: eh
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: eh
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/eh
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.5863824159996511
+    run_s: 32.12735250200012
+    rtf: 112.05405113215843
+197:
+  config:
+    duration: 3600.0
+    seed: 5
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      baseline_tau: 5.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      eta: 1.0e-06
+      tau_a: 20.0
+      tau_abar: 1000.0
+      tau_e: 0.0
+      _schema_: eh
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: eh
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/eh
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.45867592400009016
+    run_s: 32.56765054200014
+    rtf: 110.53913745965006
+198:
+  config:
+    duration: 3600.0
+    seed: 6
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      baseline_tau: 5.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      eta: 1.0e-06
+      tau_a: 20.0
+      tau_abar: 1000.0
+      tau_e: 0.0
+      _schema_: eh
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: eh
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/eh
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.46611253199989733
+    run_s: 34.8025395210002
+    rtf: 103.44072730174544
+199:
+  config:
+    duration: 3600.0
+    seed: 7
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      Wmin: 0.0
+      Wmax: 7.39
+      theta0: 3.0
+      w0: 1.0
+      baseline_tau: 5.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      eta: 1.0e-06
+      tau_a: 20.0
+      tau_abar: 1000.0
+      tau_e: 0.0
+      _schema_: eh
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: eh
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/eh
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.6617076599995926
+    run_s: 30.38297214300019
+    rtf: 118.48742062021702
+200:
+  config:
+    duration: 3600.0
+    seed: 0
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      theta0: 3.0
+      w0: 1.0
+      update_ms: 100.0
+      _schema_: static
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: static
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/static
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 6.286704752999867
+    run_s: 25.95538784099972
+    rtf: 138.69952635858357
+201:
+  config:
+    duration: 3600.0
+    seed: 1
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      theta0: 3.0
+      w0: 1.0
+      update_ms: 100.0
+      _schema_: static
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: static
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/static
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 4.617296276000161
+    run_s: 25.610381315000268
+    rtf: 140.56799684944332
+202:
+  config:
+    duration: 3600.0
+    seed: 2
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      theta0: 3.0
+      w0: 1.0
+      update_ms: 100.0
+      _schema_: static
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: static
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/static
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.6373688210001092
+    run_s: 29.403252476000034
+    rtf: 122.43543475125571
+203:
+  config:
+    duration: 3600.0
+    seed: 3
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      theta0: 3.0
+      w0: 1.0
+      update_ms: 100.0
+      _schema_: static
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: static
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/static
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.5540552609995757
+    run_s: 27.470501414999944
+    rtf: 131.04966471541223
+204:
+  config:
+    duration: 3600.0
+    seed: 4
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      theta0: 3.0
+      w0: 1.0
+      update_ms: 100.0
+      _schema_: static
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: static
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/static
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.45291456699987975
+    run_s: 26.378246717000366
+    rtf: 136.47609102389117
+205:
+  config:
+    duration: 3600.0
+    seed: 5
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      theta0: 3.0
+      w0: 1.0
+      update_ms: 100.0
+      _schema_: static
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: static
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/static
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.46544777000008253
+    run_s: 34.3651187180003
+    rtf: 104.75738581151286
+206:
+  config:
+    duration: 3600.0
+    seed: 6
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      theta0: 3.0
+      w0: 1.0
+      update_ms: 100.0
+      _schema_: static
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: static
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/static
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.6396791080001094
+    run_s: 26.35967831800008
+    rtf: 136.57222810422877
+207:
+  config:
+    duration: 3600.0
+    seed: 7
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      theta0: 3.0
+      w0: 1.0
+      update_ms: 100.0
+      _schema_: static
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: static
+    task: lane_following
+    policy: learn
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/static
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.5271971750003104
+    run_s: 25.31748594999999
+    rtf: 142.19421340293076
+208:
+  config:
+    duration: 3600.0
+    seed: 0
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: random
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 25.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: random
+    task: lane_following
+    policy: random
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/random
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.5073010249998333
+    run_s: 25.128911782999694
+    rtf: 143.26127733217183
+209:
+  config:
+    duration: 3600.0
+    seed: 1
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: random
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 25.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: random
+    task: lane_following
+    policy: random
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/random
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.7426794019997942
+    run_s: 29.814082005000273
+    rtf: 120.74830945310426
+210:
+  config:
+    duration: 3600.0
+    seed: 2
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: random
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 25.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: random
+    task: lane_following
+    policy: random
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/random
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.700877612000113
+    run_s: 31.176926064000327
+    rtf: 115.47001114253155
+211:
+  config:
+    duration: 3600.0
+    seed: 3
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: random
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 25.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: random
+    task: lane_following
+    policy: random
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/random
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.5390869889997703
+    run_s: 27.06083148200014
+    rtf: 133.03360624356966
+212:
+  config:
+    duration: 3600.0
+    seed: 4
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: random
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 25.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: random
+    task: lane_following
+    policy: random
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/random
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.4517140449997896
+    run_s: 29.921318198000336
+    rtf: 120.31555482206632
+213:
+  config:
+    duration: 3600.0
+    seed: 5
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: random
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 25.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: random
+    task: lane_following
+    policy: random
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/random
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.47087529800000993
+    run_s: 29.53055871300012
+    rtf: 121.90761559872507
+214:
+  config:
+    duration: 3600.0
+    seed: 6
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: random
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 25.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: random
+    task: lane_following
+    policy: random
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/random
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 1.0686281719999897
+    run_s: 34.979553313999986
+    rtf: 102.91726620074247
+215:
+  config:
+    duration: 3600.0
+    seed: 7
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      _schema_: random
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 25.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      _schema_: lane_following
+  choices:
+    experiment: rules/leaderboard
+    rule: random
+    task: lane_following
+    policy: random
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    synapse: bench/lane_following/random
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.7041289040002994
+    run_s: 32.22539531499979
+    rtf: 111.71313694713085

@@ -27,6 +27,9 @@ degrees, d_err the distance to the right lane's centre in m: it halves at about 
 Leaving the right lane (`reset_on=right_lane`, default: the car's reference point crosses the
 centre line or the right edge) or the road (`reset_on=road`: |lateral offset| > lane_width_m)
 puts the car back at the start (right lane centre, along the lane); the agent is not told.
+With `reset_hold_s` > 0 the car first stands where it left the lane for that long, unrewarded
+(reward 0, no motion, so no events), so that an episode cut short costs reward; the paper
+resets at once (0, default).
 `start=fixed` starts every episode at `start_s`; `start=random` at an arc length drawn uniformly
 along the whole track for each episode (the task's random stream), so that learning sees every
 section of the track from its first hour. The paper resets "as soon as the vehicle leaves the track" and measures how long
@@ -97,11 +100,12 @@ class LaneFollowing(Schema, TaskConfig):
     reset_on: Literal["right_lane", "road"] = "right_lane"  # leaving the right lane (or the road) restarts (module docstring, Reset)
     start: Literal["fixed", "random"] = "fixed"  # fixed: every episode at start_s; random: a uniform arc length per episode
     start_s: float = 6.0  # arc length of the fixed start along the centre line (m): the first U-turn's beginning
+    reset_hold_s: float = 0.0  # s the car waits where it left the lane, reward 0, before the reset (0: at once, the paper)
 
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "speed_mps", "wheelbase_m", "physics_dt", "width", "height", "camera_height_m")
         yield from within(self, "camera_fov_deg", 1.0, 170.0)
-        yield from nonnegative(self, "start_s")
+        yield from nonnegative(self, "start_s", "reset_hold_s")
         if self.camera_pitch_deg - self.camera_fov_deg / 2 <= 0:
             yield Violation("camera_pitch_deg", self.camera_pitch_deg, "must exceed camera_fov_deg/2 (no sky in view)")
 
@@ -155,6 +159,7 @@ class LaneFollowingTask(Task):
         self.on_lane_s = 0.0  # time since the last reset
         self.episodes: list[tuple[float, float]] = []  # (time, distance) of the lane episodes ended in the bin
         self.s, self.episode_m = 0.0, 0.0  # arc length now; driven along it since the last reset
+        self.hold_s = 0.0  # s left of the wait before the reset (reset_hold_s)
 
     def _ground(self) -> None:
         """A textured ground quad with the road drawn on it (plus a collision plane)."""
@@ -279,12 +284,18 @@ class LaneFollowingTask(Task):
     def reset(self, rng: np.random.Generator) -> np.ndarray:
         self.rng = rng  # draws the random starts (start=random)
         self.vehicle.reset(*self.start_pose())
-        self.on_lane_s, self.episode_m = 0.0, 0.0
+        self.on_lane_s, self.episode_m, self.hold_s = 0.0, 0.0, 0.0
         self.s = self._on_track()[0]
         return self.render()
 
     def step(self, action: np.ndarray, duration_s: float) -> StepResult:
         steer_deg = float(np.asarray(action).reshape(-1)[0])
+        if self.hold_s > 0:  # off the lane, waiting for the reset (reset_hold_s): still, unrewarded
+            _, d_err, beta, _ = self._on_track()
+            self.hold_s -= duration_s
+            if self.hold_s <= 1e-9:
+                self._restart()
+            return StepResult(self.render(), 0.0, {"resets": 0}, {"d_err_m": d_err, "beta_err_deg": beta, "steer_deg": steer_deg})
         self.vehicle.drive(math.radians(steer_deg), duration_s)
         self.on_lane_s += duration_s
         s, d_err, beta, lateral = self._on_track()
@@ -296,11 +307,17 @@ class LaneFollowingTask(Task):
         off = not in_lane if self.cfg.reset_on == "right_lane" else abs(lateral) > self.cfg.track.lane_width_m
         if off:
             self.episodes.append((self.on_lane_s, self.episode_m))
-            self.vehicle.reset(*self.start_pose())
-            self.on_lane_s, self.episode_m = 0.0, 0.0
-            self.s = self._on_track()[0]  # the jump back to the start is no progress
+            self.hold_s = self.cfg.reset_hold_s
+            if self.hold_s <= 0:
+                self._restart()
         info = {"d_err_m": d_err, "beta_err_deg": beta, "steer_deg": steer_deg}
         return StepResult(self.render(), reward, {"resets": int(off)}, info)
+
+    def _restart(self) -> None:
+        """The car back at the start: a new episode."""
+        self.vehicle.reset(*self.start_pose())
+        self.on_lane_s, self.episode_m, self.hold_s = 0.0, 0.0, 0.0
+        self.s = self._on_track()[0]  # the jump back to the start is no progress
 
     def bin_metrics(self) -> dict[str, float]:
         """Means over the lane episodes (start to reset) that ended in the bin; if none ended,
@@ -319,7 +336,7 @@ class LaneFollowingTask(Task):
         # the bicycle's pose lives in Python, the racecar's in pybullet
         return {"bullet": bullet_state(self.client), "pose": np.array(self.vehicle.pose),
                 "on_lane_s": self.on_lane_s, "episodes": list(self.episodes), "rng": self.rng,
-                "track_s": (self.s, self.episode_m)}  # fmt: skip
+                "track_s": (self.s, self.episode_m), "hold_s": self.hold_s}  # fmt: skip
 
     def restore(self, state: dict) -> None:
         restore_bullet(self.client, state["bullet"])
@@ -327,6 +344,7 @@ class LaneFollowingTask(Task):
             self.vehicle.pose = state["pose"]
         self.on_lane_s, self.episodes, self.rng = state["on_lane_s"], state["episodes"], state["rng"]
         self.s, self.episode_m = state["track_s"]
+        self.hold_s = state["hold_s"]
 
     def close(self) -> None:
         if self.client is not None and pybullet.isConnected(self.client):
