@@ -1,5 +1,5 @@
 """A signal stops a run at its next checkpoint and the resumed run's tables equal an
-uninterrupted run's: SIGTERM, SIGINT and SIGUSR2 sent at 7 random moments (fixed seed) in 20-100%
+uninterrupted run's: SIGTERM, SIGINT and SIGUSR2 sent at 10 random moments (fixed seed) in 20-100%
 of a real lane-following run's simulation, on both devices, and SIGUSR2 to a job of the submitit
 local launcher, which requeues it; the requeued job resumes by itself. A signal after the last
 checkpoint lets the run end as it would have."""
@@ -20,10 +20,10 @@ EVERY_S = 25  # a checkpoint every 25 s
 DURATION_S = {"standalone": 200, "runtime": 75}  # s; the runtime device is the slower
 RUN = ["task=lane_following", f"metrics_bin={EVERY_S}", f"snapshot_every={EVERY_S}", f"checkpoint_every={EVERY_S}",
        "progress=false"]  # fmt: skip
-MOMENTS = np.random.default_rng(7).uniform(0.2, 1.0, size=7)  # shares of the run's simulated duration
+MOMENTS = np.random.default_rng(7).uniform(0.2, 1.0, size=10)  # shares of the run's simulated duration
 SIGNALS = [signal.SIGTERM, signal.SIGUSR2, signal.SIGINT]
-# each signal on the standalone device, two on the runtime device; the 7th moment: submitit
-CASES = [("runtime" if k in (2, 4) else "standalone", SIGNALS[k % 3], MOMENTS[k]) for k in range(6)]
+# each signal three times (one SIGINT and one SIGUSR2 on the runtime device); the 10th moment: submitit
+CASES = [("runtime" if k in (2, 4) else "standalone", SIGNALS[k % 3], MOMENTS[k]) for k in range(9)]
 CLI = [sys.executable, "-c", "from spore_kit.cli.main import main; main()"]
 
 
@@ -101,7 +101,7 @@ def test_a_submitit_job_signalled_is_requeued_and_resumes(uninterrupted, tmp_pat
     with open(tmp_path / "log", "w") as log:
         parent = subprocess.Popen(args, cwd=tmp_path, stdout=log, stderr=subprocess.STDOUT, text=True)
         job_log = sweep / "0" / "main.log"  # the job's log lines, both of its runs
-        _wait_until_simulated(sweep / "0", MOMENTS[6] * DURATION_S["standalone"] - EVERY_S, parent)
+        _wait_until_simulated(sweep / "0", MOMENTS[9] * DURATION_S["standalone"] - EVERY_S, parent)
         pids = subprocess.run(["pgrep", "-f", f"submitit.core._submit {sweep / '.submitit'}"], capture_output=True,
                               text=True).stdout.split()  # fmt: skip
         assert len(pids) == 1, pids
