@@ -30142,3 +30142,1219 @@
     build_s: 0.7041289040002994
     run_s: 32.22539531499979
     rtf: 111.71313694713085
+216:
+  config:
+    duration: 3600.0
+    seed: 0
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 10
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: true
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      learning_rate: 0.0003
+      n_steps: 2048
+      batch_size: 64
+      n_epochs: 10
+      gamma: 0.99
+      gae_lambda: 0.95
+      clip_range: 0.2
+      ent_coef: 0.0
+      hidden:
+      - 64
+      - 64
+      episode_s: 250.0
+      threads: 1
+      _schema_: ppo
+    decoder:
+      tau_ms: 100.0
+      gain: 1.6
+      _schema_: circular
+    encoder:
+      _schema_: pixel_axis
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 1000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 40.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0e-06
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: false
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 0.0
+      _schema_: spore
+    task:
+      arena_m: 20.0
+      wall_height_m: 4.0
+      ball_radius_m: 2.0
+      goal_radius_m: 2.0
+      reach: overlap
+      reset_min_distance_m: 6.0
+      max_speed_mps: 6.0
+      resolution: 16
+      physics_dt: 0.01
+      beta_lim_deg: 45.0
+      v_lim_mps: 0.1
+      renderer: analytic
+      _schema_: reaching
+  choices:
+    experiment: rules/leaderboard
+    rule: ppo
+    task: reaching
+    policy: ppo
+    network: feedforward
+    decoder: circular
+    encoder: pixel_axis
+    sensor: dvs
+    synapse: bench/reaching/ppo
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
+  timing:
+    build_s: 0.017367938000461436
+    run_s: 206.30713379600002
+    rtf: 17.449711669009666
+217:
+  config:
+    duration: 3600.0
+    seed: 1
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 10
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: true
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      learning_rate: 0.0003
+      n_steps: 2048
+      batch_size: 64
+      n_epochs: 10
+      gamma: 0.99
+      gae_lambda: 0.95
+      clip_range: 0.2
+      ent_coef: 0.0
+      hidden:
+      - 64
+      - 64
+      episode_s: 250.0
+      threads: 1
+      _schema_: ppo
+    decoder:
+      tau_ms: 100.0
+      gain: 1.6
+      _schema_: circular
+    encoder:
+      _schema_: pixel_axis
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 1000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 40.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0e-06
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: false
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 0.0
+      _schema_: spore
+    task:
+      arena_m: 20.0
+      wall_height_m: 4.0
+      ball_radius_m: 2.0
+      goal_radius_m: 2.0
+      reach: overlap
+      reset_min_distance_m: 6.0
+      max_speed_mps: 6.0
+      resolution: 16
+      physics_dt: 0.01
+      beta_lim_deg: 45.0
+      v_lim_mps: 0.1
+      renderer: analytic
+      _schema_: reaching
+  choices:
+    experiment: rules/leaderboard
+    rule: ppo
+    task: reaching
+    policy: ppo
+    network: feedforward
+    decoder: circular
+    encoder: pixel_axis
+    sensor: dvs
+    synapse: bench/reaching/ppo
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
+  timing:
+    build_s: 0.01706481499968504
+    run_s: 212.73870351000005
+    rtf: 16.92216761972876
+218:
+  config:
+    duration: 3600.0
+    seed: 2
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 10
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: true
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      learning_rate: 0.0003
+      n_steps: 2048
+      batch_size: 64
+      n_epochs: 10
+      gamma: 0.99
+      gae_lambda: 0.95
+      clip_range: 0.2
+      ent_coef: 0.0
+      hidden:
+      - 64
+      - 64
+      episode_s: 250.0
+      threads: 1
+      _schema_: ppo
+    decoder:
+      tau_ms: 100.0
+      gain: 1.6
+      _schema_: circular
+    encoder:
+      _schema_: pixel_axis
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 1000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 40.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0e-06
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: false
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 0.0
+      _schema_: spore
+    task:
+      arena_m: 20.0
+      wall_height_m: 4.0
+      ball_radius_m: 2.0
+      goal_radius_m: 2.0
+      reach: overlap
+      reset_min_distance_m: 6.0
+      max_speed_mps: 6.0
+      resolution: 16
+      physics_dt: 0.01
+      beta_lim_deg: 45.0
+      v_lim_mps: 0.1
+      renderer: analytic
+      _schema_: reaching
+  choices:
+    experiment: rules/leaderboard
+    rule: ppo
+    task: reaching
+    policy: ppo
+    network: feedforward
+    decoder: circular
+    encoder: pixel_axis
+    sensor: dvs
+    synapse: bench/reaching/ppo
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
+  timing:
+    build_s: 0.013045638000221516
+    run_s: 229.94456832000014
+    rtf: 15.655947110653619
+219:
+  config:
+    duration: 3600.0
+    seed: 3
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 10
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: true
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      learning_rate: 0.0003
+      n_steps: 2048
+      batch_size: 64
+      n_epochs: 10
+      gamma: 0.99
+      gae_lambda: 0.95
+      clip_range: 0.2
+      ent_coef: 0.0
+      hidden:
+      - 64
+      - 64
+      episode_s: 250.0
+      threads: 1
+      _schema_: ppo
+    decoder:
+      tau_ms: 100.0
+      gain: 1.6
+      _schema_: circular
+    encoder:
+      _schema_: pixel_axis
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 1000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 40.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0e-06
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: false
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 0.0
+      _schema_: spore
+    task:
+      arena_m: 20.0
+      wall_height_m: 4.0
+      ball_radius_m: 2.0
+      goal_radius_m: 2.0
+      reach: overlap
+      reset_min_distance_m: 6.0
+      max_speed_mps: 6.0
+      resolution: 16
+      physics_dt: 0.01
+      beta_lim_deg: 45.0
+      v_lim_mps: 0.1
+      renderer: analytic
+      _schema_: reaching
+  choices:
+    experiment: rules/leaderboard
+    rule: ppo
+    task: reaching
+    policy: ppo
+    network: feedforward
+    decoder: circular
+    encoder: pixel_axis
+    sensor: dvs
+    synapse: bench/reaching/ppo
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
+  timing:
+    build_s: 0.012199915000564943
+    run_s: 224.97088874400015
+    rtf: 16.00207040163551
+220:
+  config:
+    duration: 3600.0
+    seed: 4
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 10
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: true
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      learning_rate: 0.0003
+      n_steps: 2048
+      batch_size: 64
+      n_epochs: 10
+      gamma: 0.99
+      gae_lambda: 0.95
+      clip_range: 0.2
+      ent_coef: 0.0
+      hidden:
+      - 64
+      - 64
+      episode_s: 250.0
+      threads: 1
+      _schema_: ppo
+    decoder:
+      tau_ms: 100.0
+      gain: 1.6
+      _schema_: circular
+    encoder:
+      _schema_: pixel_axis
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 1000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 40.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0e-06
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: false
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 0.0
+      _schema_: spore
+    task:
+      arena_m: 20.0
+      wall_height_m: 4.0
+      ball_radius_m: 2.0
+      goal_radius_m: 2.0
+      reach: overlap
+      reset_min_distance_m: 6.0
+      max_speed_mps: 6.0
+      resolution: 16
+      physics_dt: 0.01
+      beta_lim_deg: 45.0
+      v_lim_mps: 0.1
+      renderer: analytic
+      _schema_: reaching
+  choices:
+    experiment: rules/leaderboard
+    rule: ppo
+    task: reaching
+    policy: ppo
+    network: feedforward
+    decoder: circular
+    encoder: pixel_axis
+    sensor: dvs
+    synapse: bench/reaching/ppo
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
+  timing:
+    build_s: 0.013755275999756122
+    run_s: 294.8426136279995
+    rtf: 12.209903974539074
+221:
+  config:
+    duration: 3600.0
+    seed: 5
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 10
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: true
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      learning_rate: 0.0003
+      n_steps: 2048
+      batch_size: 64
+      n_epochs: 10
+      gamma: 0.99
+      gae_lambda: 0.95
+      clip_range: 0.2
+      ent_coef: 0.0
+      hidden:
+      - 64
+      - 64
+      episode_s: 250.0
+      threads: 1
+      _schema_: ppo
+    decoder:
+      tau_ms: 100.0
+      gain: 1.6
+      _schema_: circular
+    encoder:
+      _schema_: pixel_axis
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 1000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 40.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0e-06
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: false
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 0.0
+      _schema_: spore
+    task:
+      arena_m: 20.0
+      wall_height_m: 4.0
+      ball_radius_m: 2.0
+      goal_radius_m: 2.0
+      reach: overlap
+      reset_min_distance_m: 6.0
+      max_speed_mps: 6.0
+      resolution: 16
+      physics_dt: 0.01
+      beta_lim_deg: 45.0
+      v_lim_mps: 0.1
+      renderer: analytic
+      _schema_: reaching
+  choices:
+    experiment: rules/leaderboard
+    rule: ppo
+    task: reaching
+    policy: ppo
+    network: feedforward
+    decoder: circular
+    encoder: pixel_axis
+    sensor: dvs
+    synapse: bench/reaching/ppo
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
+  timing:
+    build_s: 0.01227479699991818
+    run_s: 312.722304422
+    rtf: 11.511810795375874
+222:
+  config:
+    duration: 3600.0
+    seed: 6
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 10
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: true
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      learning_rate: 0.0003
+      n_steps: 2048
+      batch_size: 64
+      n_epochs: 10
+      gamma: 0.99
+      gae_lambda: 0.95
+      clip_range: 0.2
+      ent_coef: 0.0
+      hidden:
+      - 64
+      - 64
+      episode_s: 250.0
+      threads: 1
+      _schema_: ppo
+    decoder:
+      tau_ms: 100.0
+      gain: 1.6
+      _schema_: circular
+    encoder:
+      _schema_: pixel_axis
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 1000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 40.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0e-06
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: false
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 0.0
+      _schema_: spore
+    task:
+      arena_m: 20.0
+      wall_height_m: 4.0
+      ball_radius_m: 2.0
+      goal_radius_m: 2.0
+      reach: overlap
+      reset_min_distance_m: 6.0
+      max_speed_mps: 6.0
+      resolution: 16
+      physics_dt: 0.01
+      beta_lim_deg: 45.0
+      v_lim_mps: 0.1
+      renderer: analytic
+      _schema_: reaching
+  choices:
+    experiment: rules/leaderboard
+    rule: ppo
+    task: reaching
+    policy: ppo
+    network: feedforward
+    decoder: circular
+    encoder: pixel_axis
+    sensor: dvs
+    synapse: bench/reaching/ppo
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
+  timing:
+    build_s: 0.006337087000247266
+    run_s: 265.73493719399994
+    rtf: 13.547334189526678
+223:
+  config:
+    duration: 3600.0
+    seed: 7
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 10
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: true
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: true
+      _schema_: feedforward
+    policy:
+      learning_rate: 0.0003
+      n_steps: 2048
+      batch_size: 64
+      n_epochs: 10
+      gamma: 0.99
+      gae_lambda: 0.95
+      clip_range: 0.2
+      ent_coef: 0.0
+      hidden:
+      - 64
+      - 64
+      episode_s: 250.0
+      threads: 1
+      _schema_: ppo
+    decoder:
+      tau_ms: 100.0
+      gain: 1.6
+      _schema_: circular
+    encoder:
+      _schema_: pixel_axis
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 1000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 40.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0e-06
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: false
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 0.0
+      _schema_: spore
+    task:
+      arena_m: 20.0
+      wall_height_m: 4.0
+      ball_radius_m: 2.0
+      goal_radius_m: 2.0
+      reach: overlap
+      reset_min_distance_m: 6.0
+      max_speed_mps: 6.0
+      resolution: 16
+      physics_dt: 0.01
+      beta_lim_deg: 45.0
+      v_lim_mps: 0.1
+      renderer: analytic
+      _schema_: reaching
+  choices:
+    experiment: rules/leaderboard
+    rule: ppo
+    task: reaching
+    policy: ppo
+    network: feedforward
+    decoder: circular
+    encoder: pixel_axis
+    sensor: dvs
+    synapse: bench/reaching/ppo
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
+  timing:
+    build_s: 0.01446955200026423
+    run_s: 275.702422198
+    rtf: 13.057556663084387
