@@ -5,8 +5,8 @@
 `metrics.parquet` (t_s, metric, value), `synapses.parquet` (t_s, pre, post, k, theta, w; a
 directory of part files, one per bin, that `pd.read_parquet` reads as one table), `task.json`
 (the task's declaration for readers), `timing.json` and, with `video`, `run.mp4`
-(`spore_kit.results` names the files). Usable from Python without Hydra; the CLI only composes, and draws `summary.png` from the tables
-(`plots.summary_of`).
+(`spore_kit.results` names the files). Usable from Python without Hydra; the CLI only
+composes, and draws `summary.png` from the tables (`plots.summary_of`).
 """
 
 from __future__ import annotations

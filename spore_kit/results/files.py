@@ -35,6 +35,7 @@ class TaskDeclaration:
 
     @classmethod
     def of(cls, data: dict) -> "TaskDeclaration":
+        """From its plain data (a `task.json`, a `jobs.yaml` entry's `task`)."""
         criterion = data.get("criterion")
         return cls(str(data["performance"]), dict(data.get("per_episode") or {}),
                    tuple(float(v) for v in criterion) if criterion is not None else None)
