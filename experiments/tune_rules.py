@@ -38,7 +38,7 @@ import numpy as np
 import pandas as pd
 
 from spore_kit.registry import import_all, registered
-from spore_kit.results import job_means, load_sweep, recorded_task
+from spore_kit.results import job_means, load_sweep
 from spore_kit.results.collect import collect_into
 from spore_kit.results.files import SWEEP
 from spore_kit.runtime.tables import write_text
@@ -121,12 +121,12 @@ def run(task: str, root: Path, n_jobs: int, rules: list[str]) -> None:
 
 def levels_of(directory: Path, window: tuple[float, float]) -> pd.DataFrame:
     """Per job of a sweep: its overrides' columns and `level`, the task's performance metric over `window`."""
-    from spore_kit.reproduction import task_declaration
+    from spore_kit.reproduction import declared_task
 
     if not (directory / SWEEP).exists():
         collect_into([directory], times=[])
     table = load_sweep(directory)
-    task = recorded_task(directory, int(table.job.min())) or task_declaration(str(table.task.iloc[0]))
+    task = declared_task(directory, int(table.job.min()), str(table.task.iloc[0]))
     level = job_means(table, task.performance, task.per_episode.get(task.performance), window)
     return table.drop_duplicates("job").set_index("job").assign(level=level)
 

@@ -26,11 +26,11 @@ import pandas as pd
 
 from spore_kit import learning_speed, registry
 from spore_kit.results import (SNAPSHOTS, SWEEP, TaskDeclaration, job_means, load_sweep, mean_sem, read_snapshots,
-                               signed_rank_p)
+                               recorded_task, signed_rank_p)
 from spore_kit.runtime.tables import at_times
 
 __all__ = ["PaperNumber", "KAISER2019", "Speed", "SPEEDS", "KEEPS", "KEEP_SHARE", "ARMS", "HEADLINE", "REFERENCE",
-           "sweeps_in", "arms", "reference_of", "measure", "compare", "task_declaration", "seed_speeds", "speeds",
+           "sweeps_in", "arms", "reference_of", "measure", "compare", "task_declaration", "declared_task", "seed_speeds", "speeds",
            "markdown", "overview"]
 
 HOUR = 3600.0
@@ -182,6 +182,12 @@ def task_declaration(task: str) -> TaskDeclaration:
     criterion), for the sweeps collected before runs recorded theirs (`results.recorded_task`)."""
     registry.import_all()
     return TaskDeclaration.of(registry.lookup("task", task).declaration())
+
+
+def declared_task(directory: str | Path, job: int, task: str) -> TaskDeclaration:
+    """What job `job` of the sweep in `directory` declared (`results.recorded_task`), or for a
+    sweep collected before runs recorded it, the registered task `task`'s."""
+    return recorded_task(directory, job) or task_declaration(task)
 
 
 def _per_episode(task: str) -> dict[str, str]:

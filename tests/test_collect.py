@@ -14,6 +14,7 @@ import yaml
 from spore_kit.compose import compose
 from spore_kit.errors import ConfigError
 from spore_kit.experiment import run_experiment
+from spore_kit import reproduction
 from spore_kit.cli import report
 from spore_kit.cli.collect import main as collect_main
 from spore_kit.results import TaskDeclaration, recorded_task
@@ -59,7 +60,7 @@ def test_multirun_is_collected_with_swept_columns_and_missing_jobs_listed(tmp_pa
     declared = TaskDeclaration("reaches", {}, (60.0, 3600.0))
     assert TaskDeclaration.of(Reaching.declaration()) == declared
     assert recorded_task(sweep, 1) == recorded_task(tmp_path / "bare", 1) == declared
-    monkeypatch.setattr(report, "task_declaration", lambda task: pytest.fail("read the plugin"))
+    monkeypatch.setattr(reproduction, "task_declaration", lambda task: pytest.fail("read the plugin"))
     assert report._declared(tmp_path / "bare", table, "reaching") == declared
     assert collect_main([str(tmp_path / "bare"), "--snapshots", "none", "--into", str(tmp_path / "again")]) == 0
     (sweep / "1" / "metrics.parquet").unlink()  # as if job 1 had died before its first bin

@@ -39,10 +39,10 @@ from PIL import Image
 
 from spore_kit import leaderboard, learning_speed, plots
 from spore_kit.compose import schema_name
-from spore_kit.reproduction import task_declaration
+from spore_kit.reproduction import declared_task
 from spore_kit.results import (TaskDeclaration, against_reference, conditions, half_level, job_choices, job_config,
-                               load_sweep, load_synapses, performance_table, recorded_task, reference_level,
-                               snapshot_times, spread_times, versus_sweep)
+                               load_sweep, load_synapses, performance_table, reference_level, snapshot_times,
+                               spread_times, versus_sweep)
 from spore_kit.results.collect import collect_into
 from spore_kit.results.files import JOBS, SWEEP, read_yaml
 from spore_kit.cli.refuse import refusing
@@ -129,7 +129,7 @@ def _declared(directory: Path, sweep: pd.DataFrame, task: str) -> TaskDeclaratio
     """What `task`'s jobs declared (performance metric, per-episode metrics, criterion): as they
     recorded it, or for older sweeps the registered schema's (a preset names its schema)."""
     first = int(sweep[sweep.task == task].job.min())
-    return recorded_task(directory, first) or task_declaration(schema_name(job_config(directory, first), "task", task))
+    return declared_task(directory, first, schema_name(job_config(directory, first), "task", task))
 
 
 def report(directory: str | Path, reference: str | Path | None = None, against: str | None = None,

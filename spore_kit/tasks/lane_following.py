@@ -283,9 +283,7 @@ class LaneFollowingTask(Task):
 
     def reset(self, rng: np.random.Generator) -> np.ndarray:
         self.rng = rng  # draws the random starts (start=random)
-        self.vehicle.reset(*self.start_pose())
-        self.on_lane_s, self.episode_m, self.hold_s = 0.0, 0.0, 0.0
-        self.s = self._on_track()[0]
+        self._restart()
         return self.render()
 
     def step(self, action: np.ndarray, duration_s: float) -> StepResult:
