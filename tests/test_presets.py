@@ -23,8 +23,10 @@ HOW_IT_RAN = {"progress", "snapshot_every", "device"}  # keys that do not change
 # keys added after the committed jobs ran, whose defaults compute what ran then (sensor.noise:
 # off, the ideal DVS, bit for bit: test_event_kernels, test_dvs_noise; sensor.record: off;
 # network.count_weight_changes: off, which adds no code to the network; task.start: fixed, the
-# one start every committed lane job used; task.reset_hold_s: 0, the reset at once they all had)
-ADDED_SINCE = {"sensor": {"noise", "record"}, "network": {"count_weight_changes"}, "task": {"start", "reset_hold_s"}}
+# one start every committed lane job used; task.reset_hold_s: 0, the reset at once they all had;
+# synapse.T_lambda: 0, a constant T, the same tables bit for bit)
+ADDED_SINCE = {"sensor": {"noise", "record"}, "network": {"count_weight_changes"}, "task": {"start", "reset_hold_s"},
+               "synapse": {"T_lambda"}}
 # the paper's lane-following settings as stated, one override away (conf/task/lane_following.yaml)
 AS_STATED_LANE = ["decoder.mode=difference", "synapse.baseline_tau=0", "synapse.max_param_change=40"]
 

@@ -239,6 +239,32 @@ def test_stationary_distribution_is_the_prior(on_device):
     assert abs(inside - 0.682689) < 4 * math.sqrt(0.682689 * 0.317311 / n)
 
 
+def test_temperature_annealing_shrinks_the_walks_step(on_device):
+    """r = 0, c_p = 0: each update moves theta by sqrt(2*T(t)*T_u*beta)*N(0, 1), with
+    T(t) = T*exp(-T_lambda*I*floor(t/I)); here T quarters every I = 1 s (10 updates). 2000
+    synapses x 9-10 updates per interval: the step variance has s.e. var*sqrt(2/n); 4 s.e."""
+    T, beta, interval_s = 0.1, 1e-4, 1.0
+    rule = SporeRule(beta=beta, cp=0.0, T=T, T_lambda=math.log(4.0) / interval_s, anneal_interval=interval_s,
+                     theta_min=-20.0, theta_max=20.0)  # fmt: skip
+    n_syn, n_updates = 2000, 30
+    shared = SharedArrays()
+    shared.array("sk_t_none", (1, 1), np.int32)
+    with on_device("standalone") as run:
+        defaultclock.dt = 1 * ms
+        pre, post, syn = _lone_pair(shared, rule, np.full(n_syn, 3.0), "anneal_T")
+        names = [f"theta_{k}" for k in range(10)]
+        mon = StateMonitor(syn, names, record=np.arange(n_syn // 10), dt=rule.T_u * ms, when="start", order=1)
+        run(Network(pre, post, syn, mon), (n_updates + 0.5) * rule.T_u * ms, shared.environ())
+        t_s = np.asarray(mon.t / ms) / 1e3
+        theta = np.concatenate([getattr(mon, name) for name in names])  # (synapses, records)
+    shared.close()
+    steps, at = np.diff(theta, axis=1), t_s[1:]  # the update at t_s[k] moved theta from record k-1 to k
+    for k in range(3):
+        mine = steps[:, (at > k * interval_s - 1e-9) & (at < (k + 1) * interval_s - 1e-9)].ravel()
+        var = 2 * T * 0.25**k * rule.T_u * beta
+        assert abs(mine.var() - var) < 4 * var * math.sqrt(2 / mine.size), (k, mine.var(), var)
+
+
 @pytest.mark.parametrize(
     "bad, key",
     [

@@ -25,6 +25,8 @@ Choices where the module and the paper differ or the module has artefacts:
   psp_cutoff_amplitude (f < cutoff after decay sets f = d = 0) applies to the shared trace.
 - Learning-rate annealing (paper, Sec. 2.3): beta(t) = beta * exp(-lambda * I * floor(t / I)),
   I = anneal_interval, i.e. d beta/dt = -lambda*beta applied every I. The module has none.
+- Temperature annealing (`T_lambda` > 0, off by default; the paper names it untested, Sec. 2.3):
+  T(t) = T * exp(-T_lambda * I * floor(t / I)) on the learning rate's grid I.
 - Reward baseline (`baseline_tau` > 0, off by default; not in the module): the synapses see
   r - r_bar with r_bar a running mean of the delivered reward (`reward_code`).
 - NEST plumbing (bap/dopa trace ids, reward_transmitter) has no counterpart: the reward is the
@@ -102,11 +104,12 @@ class SporeRule(Schema, Rule):
     anneal_lambda: float = 8.5e-5  # lambda, per second
     anneal_interval: float = 600.0  # I, seconds between annealing steps
     baseline_tau: float = 0.0  # s; > 0: learn from r - r_bar, r_bar the running mean of r (off: the module)
+    T_lambda: float = 0.0  # per second; > 0: T decays as T*exp(-T_lambda*I*floor(t/I)), I = anneal_interval (0: constant T)
 
     def check(self) -> Iterator[Violation]:
         yield from positive(self, "tau_e", "tau_g", "tau_r", "tau_m", "T_u", "w0", "anneal_interval")
         yield from nonnegative(self, "beta", "psp_cutoff", "T", "T_g", "max_param_change", "cp")
-        yield from nonnegative(self, "anneal_lambda", "baseline_tau")
+        yield from nonnegative(self, "anneal_lambda", "baseline_tau", "T_lambda")
         yield from finite(self, "c_e", "theta0", "c_g", "mu", "theta_min", "theta_max")
         yield from ordered(self, "theta_min", "theta_max")
         if self.tau_r == self.tau_m:
@@ -229,7 +232,7 @@ class SporeRule(Schema, Rule):
             drift += f" + beta_t*sk_c_e*({e0}*Ad_u + {w}*Bd)"
         lines += [
             f"th_old = {th}",
-            f"{th} = {upd}*clip(th_old + {drift} + sqrt(2*sk_T*lr)*noise_{s}, sk_theta_min, sk_theta_max)"
+            f"{th} = {upd}*clip(th_old + {drift} + sqrt(2*T_t*lr)*noise_{s}, sk_theta_min, sk_theta_max)"
             f" + (1 - {upd})*th_old",
             f"w_old = {w}",
             f"{w} = {weight_of(th)}",
@@ -263,6 +266,7 @@ class SporeRule(Schema, Rule):
         lines += [
             "beta_t = sk_beta*exp(-sk_anneal*timestep(t, sk_anneal_s*second))",
             "lr = sk_T_u*beta_t",
+            "T_t = sk_T*exp(-sk_T_anneal*timestep(t, sk_anneal_s*second))",
             "upd = int(t > 0*second)",
         ]
         for s in range(n):
@@ -284,6 +288,7 @@ class SporeRule(Schema, Rule):
             "sk_anneal_s": self.anneal_interval,
             "sk_T_u": self.T_u,
             "sk_T": self.T,
+            "sk_T_anneal": self.T_lambda * self.anneal_interval,
             "sk_T_g": self.T_g,
             "sk_cp": self.cp,
             "sk_mu": self.mu,
