@@ -52,6 +52,18 @@ def test_benchmark_runs_on_a_tiny_duration():
         assert line in out.stdout, out.stdout
 
 
+@pytest.mark.slow
+def test_the_network_copies_benchmark_runs_two_copies():
+    """benchmarks/network_copies.py on lane following (the smaller network), two copies,
+    the copies' pairs counted by the benchmark itself (block-diagonal, nothing across copies)."""
+    out = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "network_copies.py"), "--seconds", "0.5",
+                          "--repeats", "1", "--copies", "2", "--tasks", "lane_following"],
+                         capture_output=True, text=True, timeout=900)  # fmt: skip
+    assert out.returncode == 0, out.stderr
+    rows = [line for line in out.stdout.splitlines() if line.startswith("| lane_following")]
+    assert [row.split("|")[2].strip() for row in rows] == ["2"], out.stdout
+
+
 def test_the_experiment_set_benchmark_expands_the_reproductions_presets():
     """benchmarks/experiment_set.py extrapolates from the jobs `spore-kit-reproduce --run` runs:
     the presets' sweeps expand to the paper's sizes (3 priors x 8 seeds, annealing x 12 seeds)."""
