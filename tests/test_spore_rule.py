@@ -242,7 +242,8 @@ def test_stationary_distribution_is_the_prior(on_device):
 def test_temperature_annealing_shrinks_the_walks_step(on_device):
     """r = 0, c_p = 0: each update moves theta by sqrt(2*T(t)*T_u*beta)*N(0, 1), with
     T(t) = T*exp(-T_lambda*I*floor(t/I)); here T quarters every I = 1 s (10 updates). 2000
-    synapses x 9-10 updates per interval: the step variance has s.e. var*sqrt(2/n); 4 s.e."""
+    synapses x 9-10 updates per interval: the step variance has s.e. var*sqrt(2/n); 4 s.e.
+    The model is the stationary test's (T and its decay are run values): no build of its own."""
     T, beta, interval_s = 0.1, 1e-4, 1.0
     rule = SporeRule(beta=beta, cp=0.0, T=T, T_lambda=math.log(4.0) / interval_s, anneal_interval=interval_s,
                      theta_min=-20.0, theta_max=20.0)  # fmt: skip
@@ -251,7 +252,7 @@ def test_temperature_annealing_shrinks_the_walks_step(on_device):
     shared.array("sk_t_none", (1, 1), np.int32)
     with on_device("standalone") as run:
         defaultclock.dt = 1 * ms
-        pre, post, syn = _lone_pair(shared, rule, np.full(n_syn, 3.0), "anneal_T")
+        pre, post, syn = _lone_pair(shared, rule, np.full(n_syn, 3.0), "")  # the stationary test's model: its binary
         names = [f"theta_{k}" for k in range(10)]
         mon = StateMonitor(syn, names, record=np.arange(n_syn // 10), dt=rule.T_u * ms, when="start", order=1)
         run(Network(pre, post, syn, mon), (n_updates + 0.5) * rule.T_u * ms, shared.environ())
