@@ -66,6 +66,29 @@ def test_ground_truth_matches_a_brute_force_polyline(per_point):
     assert np.all(np.abs(dh) < 0.01)
 
 
+def test_the_pruned_projection_is_the_full_scans_bit_for_bit():
+    """project_point skips the segments that cannot be nearest (bounded by the last point's
+    nearest segment): on points anywhere around the track and along a noisy lap, its result
+    equals the scan of every segment in track order (the first of equally near ones wins)."""
+    geo = TrackGeometry(Track())
+
+    def full_scan(x, y):
+        best = (math.inf, 0.0, 0.0, 0.0)
+        for i in range(len(geo.segments)):
+            candidate = geo._candidate(i, x, y)
+            if candidate[0] < best[0]:
+                best = candidate
+        return best[1:]
+
+    rng = np.random.default_rng(3)
+    xmin, xmax, ymin, ymax = geo.bounds()
+    anywhere = np.c_[rng.uniform(xmin - 2, xmax + 2, 20000), rng.uniform(ymin - 2, ymax + 2, 20000)]
+    cx, cy, _ = geo.centre(np.linspace(0.0, 2 * geo.length, 20000))
+    lap = np.c_[cx, cy] + rng.normal(0.0, 0.3, (cx.size, 2))
+    for x, y in [*anywhere.tolist(), *lap.tolist()]:
+        assert geo.project_point(x, y) == full_scan(x, y)
+
+
 def test_unclosed_track_is_refused():
     with pytest.raises(Exception, match="segments"):
         Track(segments=[["straight", 5.0], ["arc", 2.0, 90.0]])

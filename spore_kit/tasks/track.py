@@ -104,6 +104,15 @@ class TrackGeometry:
                          if g["kind"] == "straight" else
                          (False, (g["cx"], g["cy"], g["r"], g["side"], g["phi0"], abs(g["turn"]), g["s0"], g["h0"]))
                          for g in self.segments]  # fmt: skip
+        # per segment a circle that holds it (centre, radius): a segment whose circle lies
+        # farther from a point than a known distance cannot be the point's nearest
+        self._circles = [(g["x0"] + g["length"] / 2 * math.cos(g["h0"]), g["y0"] + g["length"] / 2 * math.sin(g["h0"]),
+                          g["length"] / 2) if g["kind"] == "straight" else
+                         (g["cx"] + g["r"] * math.cos(g["phi0"] + g["side"] * abs(g["turn"]) / 2),
+                          g["cy"] + g["r"] * math.sin(g["phi0"] + g["side"] * abs(g["turn"]) / 2),
+                          2 * g["r"] * math.sin(abs(g["turn"]) / 4))  # the arc's midpoint to its ends
+                         for g in self.segments]  # fmt: skip
+        self._nearest = 0  # the segment nearest to the last projected point
 
     def project(self, px, py) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """For points (px, py): arc length s, signed lateral offset l (left +), heading (rad)."""
@@ -130,25 +139,41 @@ class TrackGeometry:
 
     def project_point(self, x: float, y: float) -> tuple[float, float, float]:
         """`project` of one point with scalar math: the car's pose, every control step, where
-        numpy's per-call overhead on a single point would cost ~20x more."""
-        best = (math.inf, 0.0, 0.0, 0.0)
-        for straight, g in self._scalars:  # in track order: the first of equally near segments wins
-            if straight:
-                x0, y0, ux, uy, length, s0, h0 = g
-                along = min(max((x - x0) * ux + (y - y0) * uy, 0.0), length)
-                dx, dy = x - x0 - along * ux, y - y0 - along * uy
-                candidate = (math.hypot(dx, dy), s0 + along, -dx * uy + dy * ux, h0)
+        numpy's per-call overhead on a single point would cost ~20x more. The segment nearest
+        to the last point bounds the distance first; a segment whose bounding circle lies
+        beyond that bound is skipped, so the result is the full scan's, bit for bit."""
+        hint = self._nearest
+        known = self._candidate(hint, x, y)
+        limit = known[0] * (1 + 1e-9) + 1e-9  # margin for rounding: skips only segments surely farther
+        best, nearest = (math.inf, 0.0, 0.0, 0.0), hint
+        for i, (bx, by, radius) in enumerate(self._circles):  # in track order: the first of equally near segments wins
+            if i == hint:
+                candidate = known
             else:
-                cx, cy, r, side, phi0, span, s0, h0 = g
-                rel = (side * (math.atan2(y - cy, x - cx) - phi0)) % (2 * math.pi)
-                if rel > span:
-                    rel = span if rel - span < 2 * math.pi - rel else 0.0
-                phi = phi0 + side * rel
-                distance = math.hypot(x - cx - r * math.cos(phi), y - cy - r * math.sin(phi))
-                candidate = (distance, s0 + rel * r, side * (r - math.hypot(x - cx, y - cy)), h0 + side * rel)
+                dx, dy, reach = x - bx, y - by, limit + radius
+                if dx * dx + dy * dy > reach * reach:
+                    continue
+                candidate = self._candidate(i, x, y)
             if candidate[0] < best[0]:
-                best = candidate
+                best, nearest = candidate, i
+        self._nearest = nearest
         return best[1:]
+
+    def _candidate(self, i: int, x: float, y: float) -> tuple[float, float, float, float]:
+        """(distance, s, lateral offset, heading) of point (x, y) on segment i."""
+        straight, g = self._scalars[i]
+        if straight:
+            x0, y0, ux, uy, length, s0, h0 = g
+            along = min(max((x - x0) * ux + (y - y0) * uy, 0.0), length)
+            dx, dy = x - x0 - along * ux, y - y0 - along * uy
+            return math.hypot(dx, dy), s0 + along, -dx * uy + dy * ux, h0
+        cx, cy, r, side, phi0, span, s0, h0 = g
+        rel = (side * (math.atan2(y - cy, x - cx) - phi0)) % (2 * math.pi)
+        if rel > span:
+            rel = span if rel - span < 2 * math.pi - rel else 0.0
+        phi = phi0 + side * rel
+        distance = math.hypot(x - cx - r * math.cos(phi), y - cy - r * math.sin(phi))
+        return distance, s0 + rel * r, side * (r - math.hypot(x - cx, y - cy)), h0 + side * rel
 
     def centre(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Centre-line point (x, y) and heading at arc lengths s (wrapped to the lap)."""
