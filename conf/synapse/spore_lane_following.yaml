@@ -7,9 +7,10 @@
 # the last hour of 5 h (median last hour, s per episode):
 #   chosen on tuning seeds 100-107: the paper's settings 3 of 8 (38 s); this preset 6 of 8 (8797 s),
 #   at the constant rate 4 of 8 (52 s), at T = 0.3 6 of 8 (116 s), T 0.3 falling to 0.1 6 of 8 (410 s),
-#   to 0.03 5 of 8 (257 s)
+#   to 0.03 5 of 8 (257 s), c_p = 0.05 7 of 8 (3673 s)
 #   (results/lane_hold, research note 12)
-#   fresh seeds: the paper's 3 of 12 (1000-1011); this preset 7 of 12 (2000-2011, 77 s), 8 of 12 (3000-3011, 113 s)
+#   fresh seeds: the paper's 3 of 12 (1000-1011); this preset 7 of 12 (2000-2011, 77 s), 8 of 12 (3000-3011, 113 s),
+#   7 of 12 (4000-4011, 126 s; with c_p = 0.05, 7 of 8 tuning seeds, 5 of 12 of these)
 # The paper's settings:  task=lane_following decoder.mode=difference synapse.baseline_tau=0 synapse.max_param_change=40
 # The paper's constant-learning-rate control:  ... synapse.anneal=false
 defaults:
