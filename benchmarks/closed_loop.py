@@ -52,8 +52,10 @@ def closed_loop(task: str, seconds: float, device: str, cache: str | None = None
         return json.loads((Path(out) / "timing.json").read_text())
 
 
-def network_alone(task: str, seconds: float) -> float:
-    """The task's network in the standalone binary, inputs pre-drawn for the whole run."""
+def timed_network(task: str, seconds: float, n_input: int, cfg, rule, project: str) -> tuple[float, int, int]:
+    """Wall seconds of the standalone binary running a network of `n_input` inputs, `cfg` and
+    `rule` (the task's dt) for `seconds`, inputs pre-drawn for the whole run; and its number of
+    Brian2 synapses (pairs) and `footprint_bytes`, read after the run."""
     import brian2
     from brian2 import Network, defaultclock, ms, second
 
@@ -61,25 +63,33 @@ def network_alone(task: str, seconds: float) -> float:
     from spore_kit.runtime.buffers import SharedArrays
     from spore_kit.network import PlasticNetwork
 
-    run, groups = compose(task, [])
-    n_in = groups["encoder"].build(groups["task"].frame_shape).n_neurons
+    run, _ = compose(task, [])
     steps = int(round(seconds * 1e3 / run.dt))
     shared = SharedArrays()
     try:
-        with backend.use_device("standalone", str(Path.home() / ".cache" / "spore_kit" / "bench" / f"net-{task}")):
+        with backend.use_device("standalone", str(Path.home() / ".cache" / "spore_kit" / "bench" / project)):
             brian2.seed(0)
             defaultclock.dt = run.dt * ms
             # 20 Hz per input neuron: closed-loop input rates are 1-60 Hz
-            net = PlasticNetwork(n_in, groups["network"], groups["synapse"], run.dt, steps, shared, seconds * 1e3)
+            net = PlasticNetwork(n_input, cfg, rule, run.dt, steps, shared, seconds * 1e3)
             net.counts[:] = np.random.default_rng(0).poisson(20.0 * run.dt_s, net.counts.shape)
             net.set_reward(1.0)
             Network(*net.network.objects).run(seconds * second, namespace={})
             backend.build_standalone(run=False)
             t0 = time.perf_counter()
             standalone.run_library(brian2.device.project_dir, environ=shared.environ())
-            return seconds / (time.perf_counter() - t0)
+            wall = time.perf_counter() - t0
+            return wall, len(net.synapses), net.footprint_bytes
     finally:
         shared.close()
+
+
+def network_alone(task: str, seconds: float) -> float:
+    """The task's network in the standalone binary, inputs pre-drawn for the whole run."""
+    _, groups = compose(task, [])
+    n_in = groups["encoder"].build(groups["task"].frame_shape).n_neurons
+    wall, _, _ = timed_network(task, seconds, n_in, groups["network"], groups["synapse"], f"net-{task}")
+    return seconds / wall
 
 
 PARTS = ("decoder", "task", "sensor", "encoder")

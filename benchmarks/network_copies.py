@@ -19,12 +19,9 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import statistics
-import time
 from pathlib import Path
 
-import numpy as np
-
-from closed_loop import PARTS, compose, environment_parts
+from closed_loop import PARTS, compose, environment_parts, timed_network
 from from_outside import machine
 
 
@@ -56,40 +53,16 @@ class BlockDiagonal:
 def copies_rtf(task: str, copies: int, seconds: float) -> tuple[float, int]:
     """Copy-seconds per wall second of `copies` block-diagonal copies of the task's network (the
     binary's whole run, synapse creation included), and one copy's synapse state in bytes."""
-    import brian2
-    from brian2 import Network, defaultclock, ms, second
-
-    from spore_kit.network import PlasticNetwork
-    from spore_kit.runtime import backend, standalone
-    from spore_kit.runtime.buffers import SharedArrays
-
-    run, groups = compose(task, [])
+    _, groups = compose(task, [])
     n_in = groups["encoder"].build(groups["task"].frame_shape).n_neurons
     one = groups["network"]
     cfg = dataclasses.replace(one, n_motor=one.n_motor * copies, exploration=dataclasses.replace(one.exploration, enabled=False))
     rule = BlockDiagonal(groups["synapse"], n_in, one.n_motor) if copies > 1 else groups["synapse"]
-    steps = int(round(seconds * 1e3 / run.dt))
-    shared = SharedArrays()
-    project = Path.home() / ".cache" / "spore_kit" / "bench" / f"copies-{task}-{copies}"
-    try:
-        with backend.use_device("standalone", str(project)):
-            brian2.seed(0)
-            defaultclock.dt = run.dt * ms
-            net = PlasticNetwork(n_in * copies, cfg, rule, run.dt, steps, shared, seconds * 1e3)
-            net.counts[:] = np.random.default_rng(0).poisson(20.0 * run.dt_s, net.counts.shape)
-            net.set_reward(1.0)
-            Network(*net.network.objects).run(seconds * second, namespace={})
-            backend.build_standalone(run=False)
-            t0 = time.perf_counter()
-            standalone.run_library(brian2.device.project_dir, environ=shared.environ())
-            wall = time.perf_counter() - t0
-            made, block = len(net.synapses), n_in * one.n_motor
-            if made != copies * block:  # each copy all-to-all within its blocks, nothing across them
-                raise RuntimeError(f"{copies} copies made {made} pairs, not {copies} x {block}")
-            per_copy_bytes = net.footprint_bytes // copies**2  # footprint counts all n_input x n_motor pairs
-        return copies * seconds / wall, per_copy_bytes
-    finally:
-        shared.close()
+    wall, made, footprint = timed_network(task, seconds, n_in * copies, cfg, rule, f"copies-{task}-{copies}")
+    block = n_in * one.n_motor
+    if made != copies * block:  # each copy all-to-all within its blocks, nothing across them
+        raise RuntimeError(f"{copies} copies made {made} pairs, not {copies} x {block}")
+    return copies * seconds / wall, footprint // copies**2  # footprint counts all n_input x n_motor pairs
 
 
 def main(argv: list[str] | None = None) -> None:

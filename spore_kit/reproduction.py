@@ -30,8 +30,8 @@ from spore_kit.results import (SNAPSHOTS, SWEEP, TaskDeclaration, job_means, loa
 from spore_kit.runtime.tables import at_times
 
 __all__ = ["PaperNumber", "KAISER2019", "Speed", "SPEEDS", "KEEPS", "KEEP_SHARE", "ARMS", "HEADLINE", "REFERENCE",
-           "sweeps_in", "arms", "reference_of", "measure", "compare", "task_declaration", "declared_task", "seed_speeds", "speeds",
-           "markdown", "overview"]
+           "sweeps_in", "arms", "reference_of", "measure", "compare", "task_declaration", "declared_task", "seed_speeds",
+           "speeds", "markdown", "overview"]
 
 HOUR = 3600.0
 
