@@ -1,0 +1,2976 @@
+0:
+  config:
+    duration: 18000.0
+    seed: 100
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 3.8258190599990485
+    run_s: 169.90681934900203
+    rtf: 105.94042116124001
+1:
+  config:
+    duration: 18000.0
+    seed: 101
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 3.8749722889988334
+    run_s: 166.74912253599905
+    rtf: 107.94659501799792
+2:
+  config:
+    duration: 18000.0
+    seed: 102
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.5901611040026182
+    run_s: 158.73541452200152
+    rtf: 113.39624528151599
+3:
+  config:
+    duration: 18000.0
+    seed: 103
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.5183520169994154
+    run_s: 172.8481116490002
+    rtf: 104.13767225037611
+4:
+  config:
+    duration: 18000.0
+    seed: 104
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.5602610059977451
+    run_s: 121.93796872599705
+    rtf: 147.6160394343392
+5:
+  config:
+    duration: 18000.0
+    seed: 105
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.5243316199994297
+    run_s: 111.91914257900135
+    rtf: 160.8303958127108
+6:
+  config:
+    duration: 18000.0
+    seed: 106
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.40819326100245235
+    run_s: 109.88847313000224
+    rtf: 163.8024397582203
+7:
+  config:
+    duration: 18000.0
+    seed: 107
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.37785023100150283
+    run_s: 109.30098915400231
+    rtf: 164.68286462292176
+8:
+  config:
+    duration: 18000.0
+    seed: 108
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.46773730399945634
+    run_s: 130.93887077800173
+    rtf: 137.4687279113459
+9:
+  config:
+    duration: 18000.0
+    seed: 109
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.39089154199973564
+    run_s: 137.30878847599888
+    rtf: 131.09139043307735
+10:
+  config:
+    duration: 18000.0
+    seed: 110
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.8792281169990019
+    run_s: 172.620759706002
+    rtf: 104.27482784027015
+11:
+  config:
+    duration: 18000.0
+    seed: 111
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.9522487929971248
+    run_s: 168.27495053000166
+    rtf: 106.96779255205182
+12:
+  config:
+    duration: 18000.0
+    seed: 112
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.7867134419975628
+    run_s: 136.69118616999913
+    rtf: 131.68369157038325
+13:
+  config:
+    duration: 18000.0
+    seed: 113
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.4734619989976636
+    run_s: 144.1882855799995
+    rtf: 124.83677108438272
+14:
+  config:
+    duration: 18000.0
+    seed: 114
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.5411908290006977
+    run_s: 127.51584910900056
+    rtf: 141.15892358300965
+15:
+  config:
+    duration: 18000.0
+    seed: 115
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.4559637769998517
+    run_s: 132.95865112699903
+    rtf: 135.38043480004032
