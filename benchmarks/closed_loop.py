@@ -52,10 +52,10 @@ def closed_loop(task: str, seconds: float, device: str, cache: str | None = None
         return json.loads((Path(out) / "timing.json").read_text())
 
 
-def timed_network(task: str, seconds: float, n_input: int, cfg, rule, project: str) -> tuple[float, int, int]:
+def timed_network(run, seconds: float, n_input: int, cfg, rule, project: str) -> tuple[float, int, int]:
     """Wall seconds of the standalone binary running a network of `n_input` inputs, `cfg` and
-    `rule` (the task's dt) for `seconds`, inputs pre-drawn for the whole run; and its number of
-    Brian2 synapses (pairs) and `footprint_bytes`, read after the run."""
+    `rule` (at the composed `run`'s dt) for `seconds`, inputs pre-drawn for the whole run; and
+    its number of Brian2 synapses (pairs) and `footprint_bytes`, read after the run."""
     import brian2
     from brian2 import Network, defaultclock, ms, second
 
@@ -63,7 +63,6 @@ def timed_network(task: str, seconds: float, n_input: int, cfg, rule, project: s
     from spore_kit.runtime.buffers import SharedArrays
     from spore_kit.network import PlasticNetwork
 
-    run, _ = compose(task, [])
     steps = int(round(seconds * 1e3 / run.dt))
     shared = SharedArrays()
     try:
@@ -86,9 +85,9 @@ def timed_network(task: str, seconds: float, n_input: int, cfg, rule, project: s
 
 def network_alone(task: str, seconds: float) -> float:
     """The task's network in the standalone binary, inputs pre-drawn for the whole run."""
-    _, groups = compose(task, [])
+    run, groups = compose(task, [])
     n_in = groups["encoder"].build(groups["task"].frame_shape).n_neurons
-    wall, _, _ = timed_network(task, seconds, n_in, groups["network"], groups["synapse"], f"net-{task}")
+    wall, _, _ = timed_network(run, seconds, n_in, groups["network"], groups["synapse"], f"net-{task}")
     return seconds / wall
 
 

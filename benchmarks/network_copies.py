@@ -53,12 +53,12 @@ class BlockDiagonal:
 def copies_rtf(task: str, copies: int, seconds: float) -> tuple[float, int]:
     """Copy-seconds per wall second of `copies` block-diagonal copies of the task's network (the
     binary's whole run, synapse creation included), and one copy's synapse state in bytes."""
-    _, groups = compose(task, [])
+    run, groups = compose(task, [])
     n_in = groups["encoder"].build(groups["task"].frame_shape).n_neurons
     one = groups["network"]
     cfg = dataclasses.replace(one, n_motor=one.n_motor * copies, exploration=dataclasses.replace(one.exploration, enabled=False))
     rule = BlockDiagonal(groups["synapse"], n_in, one.n_motor) if copies > 1 else groups["synapse"]
-    wall, made, footprint = timed_network(task, seconds, n_in * copies, cfg, rule, f"copies-{task}-{copies}")
+    wall, made, footprint = timed_network(run, seconds, n_in * copies, cfg, rule, f"copies-{task}-{copies}")
     block = n_in * one.n_motor
     if made != copies * block:  # each copy all-to-all within its blocks, nothing across them
         raise RuntimeError(f"{copies} copies made {made} pairs, not {copies} x {block}")
