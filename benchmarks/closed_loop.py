@@ -17,6 +17,9 @@ network of the same size (Poisson inputs, volume transmitter) is timed too, with
 from __future__ import annotations
 
 import argparse
+import contextlib
+import functools
+import importlib
 import json
 import os
 import resource
@@ -93,10 +96,49 @@ def network_alone(task: str, seconds: float) -> float:
 
 PARTS = ("decoder", "task", "sensor", "encoder")
 
+# the compiled calls an environment makes each control step, per task: (module, attribute).
+# A batch of N environments stepped together still makes them once per copy (or as one call
+# over N copies' data); what lies outside them is Python work a batch could share.
+KERNELS = {
+    "lane_following": (("cv2", "warpPerspective"), ("spore_kit.sensors.dvs", "log_events"),
+                       ("spore_kit.encoders.base", "bin_events")),
+    "reaching": (("spore_kit.tasks.bullet", "pybullet.stepSimulation"), ("spore_kit.tasks.reaching", "render_ball"),
+                 ("spore_kit.sensors.dvs", "log_events"), ("spore_kit.encoders.base", "bin_events")),
+}  # fmt: skip
 
-def environment_parts(task: str, seconds: float) -> dict[str, float]:
+
+@contextlib.contextmanager
+def timed_calls(targets):
+    """Wall seconds spent inside each (module, attribute) of `targets` while the block runs:
+    each is replaced by a wrapper that times it (perf_counter) and restored afterwards."""
+    spent, saved = dict.fromkeys((name for _, name in targets), 0.0), []
+    clock = time.perf_counter
+    for module, name in targets:
+        owner, _, attr = name.rpartition(".")
+        holder = functools.reduce(getattr, owner.split(".") if owner else (), importlib.import_module(module))
+        inner = getattr(holder, attr)
+
+        def wrapper(*args, _inner=inner, _name=name, **kwargs):
+            t0 = clock()
+            try:
+                return _inner(*args, **kwargs)
+            finally:
+                spent[_name] += clock() - t0
+
+        saved.append((holder, attr, inner))
+        setattr(holder, attr, wrapper)
+    try:
+        yield spent
+    finally:
+        for holder, attr, inner in saved:
+            setattr(holder, attr, inner)
+
+
+def environment_parts(task: str, seconds: float, kernels: bool = False) -> dict[str, float]:
     """CPU microseconds per control step of the decoder, the task (physics, rendering), the
     sensor and the encoder for `seconds`, motor spikes drawn at 20 Hz; and events per step.
+    With `kernels`, also the wall microseconds per step inside the task's compiled calls
+    (`KERNELS`, "kernels": their sum), which add their timers' cost to the parts.
 
     CPU time of this process (time.process_time), so that another job on the machine changes
     the figures less than it changes wall time."""
@@ -114,20 +156,23 @@ def environment_parts(task: str, seconds: float) -> dict[str, float]:
         n = int(round(seconds / interval))
         spikes = (rng.random((n, slots, groups["network"].n_motor)) < 0.02).astype(np.int32)
         total, events, clock = dict.fromkeys(PARTS, 0.0), 0, time.process_time
-        for step in range(n):
-            t0 = clock()
-            action = decoder.decode(spikes[step])
-            t1 = clock()
-            frame = env.step(action, interval).frame
-            t2 = clock()
-            ev = camera.events(frame, step * interval, (step + 1) * interval)
-            t3 = clock()
-            coder.encode(ev, step * interval, run.dt_s, counts)
-            t4 = clock()
-            for key, spent in zip(PARTS, (t1 - t0, t2 - t1, t3 - t2, t4 - t3)):
-                total[key] += spent
-            events += len(ev)
-        return {**{key: value / n * 1e6 for key, value in total.items()}, "events_per_step": events / n}
+        with timed_calls(KERNELS[task.split(",")[0]] if kernels else ()) as inside_s:
+            for step in range(n):
+                t0 = clock()
+                action = decoder.decode(spikes[step])
+                t1 = clock()
+                frame = env.step(action, interval).frame
+                t2 = clock()
+                ev = camera.events(frame, step * interval, (step + 1) * interval)
+                t3 = clock()
+                coder.encode(ev, step * interval, run.dt_s, counts)
+                t4 = clock()
+                for key, spent in zip(PARTS, (t1 - t0, t2 - t1, t3 - t2, t4 - t3)):
+                    total[key] += spent
+                events += len(ev)
+        inside = {name: value / n * 1e6 for name, value in inside_s.items()}
+        return {**{key: value / n * 1e6 for key, value in total.items()}, "events_per_step": events / n,
+                **({**inside, "kernels": sum(inside.values())} if kernels else {})}  # fmt: skip
     finally:
         env.close()
 

@@ -8,7 +8,10 @@ copy-seconds simulated per wall second for N = 1, 2, 4, 8 (median of `--repeats`
 standalone binary, inputs pre-drawn at 20 Hz), the synapse state of one copy against the
 core's L2 cache, and the closed loop per copy that a batch would reach with its environments
 stepped one after the other (network time per copy at N plus the environment's, from
-`closed_loop.environment_parts`).
+`closed_loop.environment_parts`), and the ceiling of a batch whose environments share all
+their Python work: network time per copy at N plus only the environment's compiled calls
+(rendering, physics, DVS and encoder kernels: `closed_loop.KERNELS`), which every copy still
+makes. Both against one job alone (N = 1, its whole environment).
 
     python benchmarks/network_copies.py                       # 120 simulated s per run
     python benchmarks/network_copies.py --tasks reaching --copies 1,2 --seconds 30
@@ -80,23 +83,26 @@ def main(argv: list[str] | None = None) -> None:
              f"{args.repeats} runs per N (`python benchmarks/network_copies.py --seconds {args.seconds:g} --repeats "
              f"{args.repeats}`).", ""]
     lines.append("| task | N | network, copy-s per wall s: median [min, max] | against N = 1 | us per control step and "
-                 "copy: network + environment | closed loop per copy, environments in turn | against N = 1 |")
-    lines.append("|---|---|---|---|---|---|---|")
+                 "copy: network + environment (its compiled calls) | closed loop per copy, environments in turn | "
+                 "against N = 1 | ceiling: the environment's compiled calls only | against N = 1 |")
+    lines.append("|---|---|---|---|---|---|---|---|---|")
     print("\n".join(lines), flush=True)
     for task in args.tasks:
         interval_us = compose(task, [])[0].control_dt * 1e3
         env_us = sum(environment_parts(task, min(args.seconds, 30.0))[key] for key in PARTS)
+        kernel_us = environment_parts(task, min(args.seconds, 30.0), kernels=True)["kernels"]
         base = None
         for n in ns:
             runs = [copies_rtf(task, n, args.seconds) for _ in range(args.repeats)]
             rtfs = [r[0] for r in runs]
             rtf = statistics.median(rtfs)
             net_us = interval_us / rtf  # network wall time per control step and copy
-            loop = interval_us / (net_us + env_us)
+            loop, ceiling = interval_us / (net_us + env_us), interval_us / (net_us + kernel_us)
             base = base or (rtf, loop)
             lines.append(f"| {task} (one copy's synapse state {runs[0][1] / 2**20:.2f} MiB) | {n} | {rtf:.0f} "
-                         f"[{min(rtfs):.0f}, {max(rtfs):.0f}] | {rtf / base[0]:.2f}x | {net_us:.1f} + {env_us:.1f} | "
-                         f"{loop:.0f}x | {loop / base[1]:.2f}x |")  # fmt: skip
+                         f"[{min(rtfs):.0f}, {max(rtfs):.0f}] | {rtf / base[0]:.2f}x | {net_us:.1f} + {env_us:.1f} "
+                         f"({kernel_us:.1f}) | {loop:.0f}x | {loop / base[1]:.2f}x | {ceiling:.0f}x | "
+                         f"{ceiling / base[1]:.2f}x |")  # fmt: skip
             print(lines[-1], flush=True)
     if args.out:
         Path(args.out).write_text("\n".join([*lines, ""]))

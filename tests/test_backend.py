@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 
 import brian2
+import numpy as np
 import pytest
 
 from spore_kit.runtime import backend
@@ -62,6 +63,28 @@ def test_the_network_copies_benchmark_runs_two_copies():
     assert out.returncode == 0, out.stderr
     rows = [line for line in out.stdout.splitlines() if line.startswith("| lane_following")]
     assert [row.split("|")[2].strip() for row in rows] == ["2"], out.stdout
+    ceiling = rows[0].split("|")[8].strip()  # the batch's ceiling: the environment's compiled calls only
+    assert ceiling.endswith("x") and float(ceiling[:-1]) > 0, rows[0]
+
+
+def test_timed_calls_times_a_compiled_call_and_puts_it_back():
+    """benchmarks/closed_loop.timed_calls: the DVS kernel, called by a real sensor on two
+    frames, is timed (> 0) and is the module's own function again afterwards."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    try:
+        from closed_loop import timed_calls
+    finally:
+        sys.path.remove(str(ROOT / "benchmarks"))
+    from spore_kit.sensors import dvs
+
+    kernel = dvs.log_events
+    camera = dvs.DVS().build()
+    frame = np.full((4, 8), 100.0, np.float32)
+    camera.reset(frame)
+    with timed_calls([("spore_kit.sensors.dvs", "log_events")]) as spent:
+        events = camera.events(frame * 2, 0.0, 0.01)
+    assert len(events) == frame.size * 3  # ln(201/101) = 0.69: three thresholds of 0.2 per pixel
+    assert spent["log_events"] > 0 and dvs.log_events is kernel
 
 
 def test_the_experiment_set_benchmark_expands_the_reproductions_presets():
