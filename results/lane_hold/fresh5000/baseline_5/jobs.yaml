@@ -1,0 +1,2232 @@
+0:
+  config:
+    duration: 18000.0
+    seed: 5000
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.809993356000632
+    run_s: 171.19379567299984
+    rtf: 105.1439973583044
+1:
+  config:
+    duration: 18000.0
+    seed: 5001
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.7699707930005388
+    run_s: 176.64164720400004
+    rtf: 101.90122366336489
+2:
+  config:
+    duration: 18000.0
+    seed: 5002
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.517058656001609
+    run_s: 135.72591271800047
+    rtf: 132.62021702074563
+3:
+  config:
+    duration: 18000.0
+    seed: 5003
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.4862011689983774
+    run_s: 139.71590909800216
+    rtf: 128.83285887918535
+4:
+  config:
+    duration: 18000.0
+    seed: 5004
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.5017298420025327
+    run_s: 176.50181751199852
+    rtf: 101.98195267182655
+5:
+  config:
+    duration: 18000.0
+    seed: 5005
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.9102234050005791
+    run_s: 180.7694547209976
+    rtf: 99.57434472423165
+6:
+  config:
+    duration: 18000.0
+    seed: 5006
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.4767565049987752
+    run_s: 173.5109605720063
+    rtf: 103.73984410356645
+7:
+  config:
+    duration: 18000.0
+    seed: 5007
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.6854069850014639
+    run_s: 167.927396253006
+    rtf: 107.18918057230218
+8:
+  config:
+    duration: 18000.0
+    seed: 5008
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.6275705589941936
+    run_s: 129.10983942299936
+    rtf: 139.41617525390183
+9:
+  config:
+    duration: 18000.0
+    seed: 5009
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.4643600769995828
+    run_s: 140.50440336700558
+    rtf: 128.10986395197142
+10:
+  config:
+    duration: 18000.0
+    seed: 5010
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.48295401300129015
+    run_s: 118.37709900900518
+    rtf: 152.05643786414046
+11:
+  config:
+    duration: 18000.0
+    seed: 5011
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network:
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder:
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor:
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse:
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 5.0
+      T_lambda: 0.0
+      _schema_: spore
+    task:
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices:
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task:
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.5055473179963883
+    run_s: 112.57207262599695
+    rtf: 159.89756233592834
