@@ -37,3 +37,39 @@ def test_a_clipped_walk_is_as_hot_as_its_clip_speed_says_and_bounds_pin():
     h = heat(steps_between(_snapshots(start, end), 100.0, 150.0), dt, beta, T, -2.0, 5.0)
     assert np.isclose(h["active"], move**2 / (2 * T * beta * dt * 1e3))  # 40: forty times the temperature's walk
     assert h["retracted"] == 0.0 and np.isclose(h["pinned"], 2 / 6) and h["active_n"] == 3
+
+
+def _walk_heat(theta: np.ndarray, every_s: float, lag_s: float, T: float, beta: float) -> float:
+    """experiments/lane_gradient_walk.job_heat on snapshots theta[time, synapse] taken every `every_s`."""
+    import importlib.util
+    import sys
+    from pathlib import Path
+
+    experiments = Path(__file__).resolve().parents[1] / "experiments"
+    sys.path.insert(0, str(experiments))
+    try:
+        spec = importlib.util.spec_from_file_location("lane_gradient_walk", experiments / "lane_gradient_walk.py")
+        module = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(module)
+    finally:
+        sys.path.remove(str(experiments))
+    n = theta.shape[1]
+    shots = pd.concat([pd.DataFrame({"t_s": i * every_s, "pre": np.arange(n), "post": 0, "k": 0, "theta": row})
+                       for i, row in enumerate(theta)])  # fmt: skip
+    synapse = {"beta": beta, "T": T, "anneal": False, "theta_min": -2.0, "theta_max": 5.0, "T_u": 100.0}
+    return module.job_heat(shots, synapse, lag_s, every_s)
+
+
+def test_the_heat_against_the_lag_is_flat_for_noise_and_grows_for_a_drift():
+    """A Langevin walk of T alone has heat 1 at every lag (n = 2000 synapses: relative s.d.
+    well under 0.1); a constant drift v has heat (v lag)^2 / (2 T beta lag), eight times as
+    much at 800 s as at 100 s."""
+    rng = np.random.default_rng(1)
+    T, beta, every, n = 0.1, 1e-7, 50.0, 2000
+    start = rng.uniform(1.0, 4.0, n)
+    steps = rng.normal(0.0, np.sqrt(2 * T * beta * every * 1e3), (32, n))
+    noise = start + np.vstack([np.zeros(n), np.cumsum(steps, axis=0)])
+    assert all(abs(_walk_heat(noise, every, lag, T, beta) - 1) < 0.1 for lag in (100.0, 800.0))
+    drift = start + 3e-4 * every * np.arange(33)[:, None]  # 0.5 in 1650 s: inside the bounds
+    slow, fast = (_walk_heat(drift, every, lag, T, beta) for lag in (100.0, 800.0))
+    assert np.isclose(slow, (3e-4 * 100) ** 2 / (2 * T * beta * 100 * 1e3)) and np.isclose(fast / slow, 8.0)
