@@ -54,17 +54,15 @@ def main(argv: list[str] | None = None) -> None:
         for lag in LAGS_S:
             heats.append({"c_g": config["synapse"]["c_g"], "seed": config["seed"], "lag": lag,
                           "heat": job_heat(shots, config["synapse"], lag, args.every)})  # fmt: skip
-    table = pd.DataFrame(heats).groupby(["c_g", "lag"]).heat.agg(["median", "min", "max", "count"]).reset_index()
-    wide = table.pivot(index="lag", columns="c_g", values="median")
+    table = pd.DataFrame(heats).groupby(["c_g", "lag"]).heat.agg(["median", "min", "max", "count"])
     rows = []
-    for lag, values in wide.iterrows():
+    for lag in LAGS_S:
         row = {"lag (s)": f"{lag:g}"}
-        for c_g in wide.columns:
-            got = table[(table.c_g == c_g) & (table.lag == lag)].iloc[0]
+        for c_g in table.index.unique("c_g"):
+            got = table.loc[(c_g, lag)]
             row[f"heat, c_g = {c_g:g}: median [min, max]"] = f"{got['median']:.2f} [{got['min']:.2f}, {got['max']:.2f}]"
-        if 0.0 in wide.columns:
-            for c_g in (c for c in wide.columns if c != 0.0):
-                row[f"the gradient's part, c_g = {c_g:g}"] = f"{values[c_g] - values[0.0]:.2f}"
+            if c_g != 0.0 and 0.0 in table.index.unique("c_g"):
+                row[f"the gradient's part, c_g = {c_g:g}"] = f"{got['median'] - table.loc[(0.0, lag), 'median']:.2f}"
         rows.append(row)
     seeds = int(table["count"].max())
     text = ["# Lane following's gradient term against the lag", "",

@@ -3,13 +3,12 @@
 from __future__ import annotations
 
 import dataclasses
-import importlib.util
 import math
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
+from experiment_scripts import experiment
 
 from spore_kit.decoders.steering import Steering
 from spore_kit.encoders.pooled import Pooled
@@ -351,20 +350,11 @@ def test_homography_renderer_matches_tiny_renderer():
         tiny.close(), warp.close()
 
 
-def _experiment(name: str):
-    """A script of experiments/ as a module (they are not part of the package)."""
-    path = Path(__file__).resolve().parents[1] / "experiments" / f"{name}.py"
-    spec = importlib.util.spec_from_file_location(name, path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 @pytest.mark.parametrize("start_s", [0.0, 6.0])
 def test_the_reward_pays_for_following_the_lane_only_from_a_start_in_the_u_turn(start_s):
     """From the first straight's beginning, driving straight and restarting earns as much
     reward per step as following the lane; from the U-turn's beginning a quarter of it."""
-    incentive = _experiment("lane_reward_incentive")
+    incentive = experiment("lane_reward_incentive")
     cfg = LaneFollowing(start_s=start_s, reset_on="right_lane", speed_mps=0.5)
     runs = {name: incentive.drive(cfg, steer, 60.0, 0.01) for name, steer in incentive.drivers(150.0, 3.0).items()}
     assert runs["follow"]["resets"] == 0 and runs["follow"]["reward_per_step"] > 0.8
@@ -377,7 +367,7 @@ def test_leaving_where_the_u_turn_ends_earns_nearly_what_lapping_earns():
     """From v2's start, a driver that follows the first U-turn and leaves where the road
     straightens (episodes of ~22 s, 9.4 m: the learned policies' plateau) earns > 90% of the
     lapping driver's reward per step: the reward barely asks for the rest of the lap."""
-    incentive = _experiment("lane_reward_incentive")
+    incentive = experiment("lane_reward_incentive")
     steer = incentive.drivers(150.0, 3.0)
     runs = {name: incentive.drive(LaneFollowing(), steer[name], 90.0, 0.01) for name in ("follow", "u_turn_only")}
     assert runs["u_turn_only"]["resets"] >= 3 and 15.0 < runs["u_turn_only"]["time_on_lane_s"] < 30.0
@@ -410,7 +400,7 @@ def test_a_reset_hold_makes_leaving_where_the_u_turn_ends_cost_reward():
     """With a 10 s hold, the driver that leaves where the U-turn ends (~22 s episodes) earns
     about 22/32 of what it earned per step without it (the hold pays 0): under 75% of the lapping
     driver's, where without the hold it earns over 90% (test above)."""
-    incentive = _experiment("lane_reward_incentive")
+    incentive = experiment("lane_reward_incentive")
     steer = incentive.drivers(150.0, 3.0)
     cfg = LaneFollowing(reset_hold_s=10.0)
     runs = {name: incentive.drive(cfg, steer[name], 90.0, 0.01) for name in ("follow", "u_turn_only")}

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
+from experiment_scripts import experiment
 
 from spore_kit.walk import heat, steps_between
 
@@ -41,23 +42,11 @@ def test_a_clipped_walk_is_as_hot_as_its_clip_speed_says_and_bounds_pin():
 
 def _walk_heat(theta: np.ndarray, every_s: float, lag_s: float, T: float, beta: float) -> float:
     """experiments/lane_gradient_walk.job_heat on snapshots theta[time, synapse] taken every `every_s`."""
-    import importlib.util
-    import sys
-    from pathlib import Path
-
-    experiments = Path(__file__).resolve().parents[1] / "experiments"
-    sys.path.insert(0, str(experiments))
-    try:
-        spec = importlib.util.spec_from_file_location("lane_gradient_walk", experiments / "lane_gradient_walk.py")
-        module = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(module)
-    finally:
-        sys.path.remove(str(experiments))
     n = theta.shape[1]
     shots = pd.concat([pd.DataFrame({"t_s": i * every_s, "pre": np.arange(n), "post": 0, "k": 0, "theta": row})
                        for i, row in enumerate(theta)])  # fmt: skip
     synapse = {"beta": beta, "T": T, "anneal": False, "theta_min": -2.0, "theta_max": 5.0, "T_u": 100.0}
-    return module.job_heat(shots, synapse, lag_s, every_s)
+    return experiment("lane_gradient_walk").job_heat(shots, synapse, lag_s, every_s)
 
 
 def test_the_heat_against_the_lag_is_flat_for_noise_and_grows_for_a_drift():
