@@ -259,6 +259,24 @@ def test_a_collected_folder_joins_later_sweeps_without_its_job_directories(reach
     assert collect_main([str(kept), str(lane_sweep), "--into", str(tmp_path / "more"), "--snapshots", "5"]) == 1
 
 
+def test_jobs_yaml_writes_a_part_the_jobs_share_once(tmp_path):
+    """A group's config that recurs across jobs is one YAML anchor, read back equal and per job."""
+    from spore_kit.results.collect import shared_parts
+    from spore_kit.results.files import job_config
+
+    network = {"n_motor": 8, "synapses_per_pair": 10, "motor": {"tau_rise_exc": 2.0, "tau_fall_exc": 20.0}}
+    records = {job: {"config": {"seed": job, "network": dict(network), "policy": {"_schema_": "learn"}},
+                     "choices": {"task": "reaching", "synapse": "spore_reaching", "sensor": "dvs", "encoder": "pixel_axis",
+                                 "decoder": "box"}} for job in range(3)}  # fmt: skip
+    text = yaml.safe_dump(shared_parts(records), sort_keys=False)
+    assert yaml.safe_load(text) == records
+    assert text.count("n_motor") == 1 and text.count("spore_reaching") == 1  # written once, then aliased
+    assert text.count("_schema_") == 3  # a part shorter than ALIASED_CHARS is written out each time
+    (tmp_path / "jobs.yaml").write_text(text)
+    job_config(tmp_path, 0)["network"]["n_motor"] = 99  # each job's config is its own copy
+    assert job_config(tmp_path, 1)["network"]["n_motor"] == 8
+
+
 def test_a_joined_condition_is_named_by_the_keys_its_sweep_set():
     """Joined sweeps of different overrides: a key another sweep set (NaN here) is not in the label."""
     keys = ["synapse", "synapse.baseline_tau"]

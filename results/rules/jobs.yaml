@@ -18,13 +18,13 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
+    network: &id001
       n_motor: 8
       synapses_per_pair: 10
       theta_init_mean: 0.8
       theta_init_std: 0.6
       theta_init_min: 0.0
-      motor:
+      motor: &id020
         tau_rise_exc: 2.0
         tau_fall_exc: 20.0
         tau_rise_inh: 1.0
@@ -55,7 +55,7 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
+    sensor: &id002
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
@@ -68,7 +68,7 @@
         cutoff_hz: 0.0
       record: false
       _schema_: dvs
-    synapse:
+    synapse: &id003
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -94,7 +94,7 @@
       anneal_interval: 600.0
       baseline_tau: 0.0
       _schema_: spore
-    task:
+    task: &id004
       arena_m: 20.0
       wall_height_m: 4.0
       ball_radius_m: 2.0
@@ -108,7 +108,7 @@
       v_lim_mps: 0.1
       renderer: analytic
       _schema_: reaching
-  choices:
+  choices: &id005
     experiment: rules/leaderboard
     rule: spore
     task: reaching
@@ -151,35 +151,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -188,78 +160,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: spore
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/spore
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id005
   timing:
     build_s: 24.362405093001144
     run_s: 73.32041505799862
@@ -284,35 +188,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -321,78 +197,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: spore
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/spore
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id005
   timing:
     build_s: 1.060303649996058
     run_s: 69.51741624600254
@@ -417,35 +225,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -454,78 +234,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: spore
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/spore
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id005
   timing:
     build_s: 0.940030214995204
     run_s: 71.04781088200252
@@ -550,35 +262,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -587,78 +271,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: spore
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/spore
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id005
   timing:
     build_s: 0.971506629997748
     run_s: 74.8406899210022
@@ -683,35 +299,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -720,78 +308,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: spore
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/spore
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id005
   timing:
     build_s: 1.2108710739994422
     run_s: 75.64854892100266
@@ -816,35 +336,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -853,78 +345,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: spore
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/spore
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id005
   timing:
     build_s: 30.75248329200258
     run_s: 67.38912893801171
@@ -949,35 +373,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -986,78 +382,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: spore
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/spore
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id005
   timing:
     build_s: 31.350738135006395
     run_s: 72.06588408400421
@@ -1082,35 +410,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -1119,20 +419,8 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
+    sensor: *id002
+    synapse: &id006
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -1158,21 +446,8 @@
       anneal_interval: 600.0
       baseline_tau: 25.0
       _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
+    task: *id004
+  choices: &id007
     experiment: rules/leaderboard
     rule: spore_baseline
     task: reaching
@@ -1215,35 +490,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -1252,78 +499,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: spore_baseline
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/spore_baseline
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id006
+    task: *id004
+  choices: *id007
   timing:
     build_s: 12.942039239002042
     run_s: 73.78303186201083
@@ -1348,35 +527,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -1385,78 +536,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: spore_baseline
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/spore_baseline
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id006
+    task: *id004
+  choices: *id007
   timing:
     build_s: 1.2639012220024597
     run_s: 67.02156015000946
@@ -1481,35 +564,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -1518,78 +573,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: spore_baseline
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/spore_baseline
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id006
+    task: *id004
+  choices: *id007
   timing:
     build_s: 0.8472753399983048
     run_s: 67.22815361099492
@@ -1614,35 +601,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -1651,78 +610,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: spore_baseline
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/spore_baseline
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id006
+    task: *id004
+  choices: *id007
   timing:
     build_s: 0.7139416249992792
     run_s: 59.44663220900111
@@ -1747,35 +638,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -1784,78 +647,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: spore_baseline
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/spore_baseline
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id006
+    task: *id004
+  choices: *id007
   timing:
     build_s: 0.6693494159990223
     run_s: 61.82177640599548
@@ -1880,35 +675,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -1917,78 +684,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: spore_baseline
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/spore_baseline
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id006
+    task: *id004
+  choices: *id007
   timing:
     build_s: 0.7131817890040111
     run_s: 60.09099781799887
@@ -2013,35 +712,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -2050,78 +721,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: spore_baseline
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/spore_baseline
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id006
+    task: *id004
+  choices: *id007
   timing:
     build_s: 0.66429535500356
     run_s: 62.940202626996324
@@ -2146,35 +749,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -2183,20 +758,8 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
+    sensor: *id002
+    synapse: &id008
       Wmin: 0.0
       Wmax: 7.39
       theta0: 3.0
@@ -2210,21 +773,8 @@
       b: 0.0
       lr: 1.0e-09
       _schema_: rstdp
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
+    task: *id004
+  choices: &id009
     experiment: rules/leaderboard
     rule: rstdp
     task: reaching
@@ -2267,35 +817,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -2304,66 +826,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 0.0
-      lr: 1.0e-09
-      _schema_: rstdp
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: rstdp
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/rstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id008
+    task: *id004
+  choices: *id009
   timing:
     build_s: 8.775033411002369
     run_s: 182.39200465199247
@@ -2388,35 +854,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -2425,66 +863,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 0.0
-      lr: 1.0e-09
-      _schema_: rstdp
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: rstdp
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/rstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id008
+    task: *id004
+  choices: *id009
   timing:
     build_s: 1.1264182729937602
     run_s: 156.47923070500838
@@ -2509,35 +891,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -2546,66 +900,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 0.0
-      lr: 1.0e-09
-      _schema_: rstdp
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: rstdp
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/rstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id008
+    task: *id004
+  choices: *id009
   timing:
     build_s: 1.000047467998229
     run_s: 181.8465057930007
@@ -2630,35 +928,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -2667,66 +937,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 0.0
-      lr: 1.0e-09
-      _schema_: rstdp
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: rstdp
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/rstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id008
+    task: *id004
+  choices: *id009
   timing:
     build_s: 0.6297545309935231
     run_s: 177.8079839830025
@@ -2751,35 +965,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -2788,66 +974,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 0.0
-      lr: 1.0e-09
-      _schema_: rstdp
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: rstdp
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/rstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id008
+    task: *id004
+  choices: *id009
   timing:
     build_s: 0.6243186740030069
     run_s: 155.69400431000395
@@ -2872,35 +1002,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -2909,66 +1011,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 0.0
-      lr: 1.0e-09
-      _schema_: rstdp
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: rstdp
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/rstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id008
+    task: *id004
+  choices: *id009
   timing:
     build_s: 0.6670016810094239
     run_s: 222.32538235399988
@@ -2993,35 +1039,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -3030,66 +1048,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 0.0
-      lr: 1.0e-09
-      _schema_: rstdp
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: rstdp
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/rstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id008
+    task: *id004
+  choices: *id009
   timing:
     build_s: 0.6275217220099876
     run_s: 159.21676838200074
@@ -3114,35 +1076,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -3151,20 +1085,8 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
+    sensor: *id002
+    synapse: &id010
       Wmin: 0.0
       Wmax: 7.39
       theta0: 3.0
@@ -3175,21 +1097,8 @@
       tau_plus: 20.0
       tau_minus: 20.0
       _schema_: mstdp
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
+    task: *id004
+  choices: &id011
     experiment: rules/leaderboard
     rule: mstdp
     task: reaching
@@ -3232,35 +1141,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -3269,63 +1150,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.001
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      _schema_: mstdp
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdp
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/mstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id010
+    task: *id004
+  choices: *id011
   timing:
     build_s: 4.420109384998796
     run_s: 241.6479271959979
@@ -3350,35 +1178,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -3387,63 +1187,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.001
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      _schema_: mstdp
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdp
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/mstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id010
+    task: *id004
+  choices: *id011
   timing:
     build_s: 0.6590267420106102
     run_s: 234.99565177100885
@@ -3468,35 +1215,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -3505,63 +1224,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.001
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      _schema_: mstdp
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdp
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/mstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id010
+    task: *id004
+  choices: *id011
   timing:
     build_s: 0.6295687919919146
     run_s: 241.21281499600445
@@ -3586,35 +1252,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -3623,63 +1261,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.001
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      _schema_: mstdp
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdp
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/mstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id010
+    task: *id004
+  choices: *id011
   timing:
     build_s: 0.750813049991848
     run_s: 242.05571972799953
@@ -3704,35 +1289,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -3741,63 +1298,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.001
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      _schema_: mstdp
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdp
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/mstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id010
+    task: *id004
+  choices: *id011
   timing:
     build_s: 0.6304904910066398
     run_s: 240.34569994000776
@@ -3822,35 +1326,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -3859,63 +1335,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.001
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      _schema_: mstdp
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdp
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/mstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id010
+    task: *id004
+  choices: *id011
   timing:
     build_s: 0.6899354019988095
     run_s: 238.7635779419943
@@ -3940,35 +1363,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -3977,63 +1372,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.001
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      _schema_: mstdp
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdp
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/mstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id010
+    task: *id004
+  choices: *id011
   timing:
     build_s: 0.5850748280063272
     run_s: 242.70539259299403
@@ -4058,35 +1400,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -4095,20 +1409,8 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
+    sensor: *id002
+    synapse: &id012
       Wmin: 0.0
       Wmax: 7.39
       theta0: 3.0
@@ -4120,21 +1422,8 @@
       tau_minus: 20.0
       tau_z: 25.0
       _schema_: mstdpet
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
+    task: *id004
+  choices: &id013
     experiment: rules/leaderboard
     rule: mstdpet
     task: reaching
@@ -4177,35 +1466,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -4214,64 +1475,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.001
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_z: 25.0
-      _schema_: mstdpet
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdpet
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/mstdpet
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id012
+    task: *id004
+  choices: *id013
   timing:
     build_s: 4.065511699009221
     run_s: 265.5650265889999
@@ -4296,35 +1503,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -4333,64 +1512,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.001
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_z: 25.0
-      _schema_: mstdpet
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdpet
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/mstdpet
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id012
+    task: *id004
+  choices: *id013
   timing:
     build_s: 0.6068380829965463
     run_s: 261.20695845299633
@@ -4415,35 +1540,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -4452,64 +1549,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.001
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_z: 25.0
-      _schema_: mstdpet
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdpet
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/mstdpet
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id012
+    task: *id004
+  choices: *id013
   timing:
     build_s: 0.6191171670070617
     run_s: 262.9478744280059
@@ -4534,35 +1577,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -4571,64 +1586,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.001
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_z: 25.0
-      _schema_: mstdpet
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdpet
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/mstdpet
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id012
+    task: *id004
+  choices: *id013
   timing:
     build_s: 0.7569070610043127
     run_s: 266.3278771389887
@@ -4653,35 +1614,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -4690,64 +1623,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.001
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_z: 25.0
-      _schema_: mstdpet
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdpet
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/mstdpet
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id012
+    task: *id004
+  choices: *id013
   timing:
     build_s: 0.6026973660045769
     run_s: 265.53916005599604
@@ -4772,35 +1651,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -4809,64 +1660,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.001
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_z: 25.0
-      _schema_: mstdpet
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdpet
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/mstdpet
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id012
+    task: *id004
+  choices: *id013
   timing:
     build_s: 0.6510873189981794
     run_s: 257.7408277790091
@@ -4891,35 +1688,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -4928,64 +1697,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.001
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_z: 25.0
-      _schema_: mstdpet
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdpet
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/mstdpet
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id012
+    task: *id004
+  choices: *id013
   timing:
     build_s: 0.5873609870031942
     run_s: 270.705274300999
@@ -5010,35 +1725,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -5047,20 +1734,8 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
+    sensor: *id002
+    synapse: &id014
       Wmin: 0.0
       Wmax: 7.39
       theta0: 3.0
@@ -5072,21 +1747,8 @@
       eta: 0.1
       tau_e: 1000.0
       _schema_: rmax
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
+    task: *id004
+  choices: &id015
     experiment: rules/leaderboard
     rule: rmax
     task: reaching
@@ -5129,35 +1791,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -5166,64 +1800,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 0.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 0.1
-      tau_e: 1000.0
-      _schema_: rmax
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: rmax
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/rmax
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id014
+    task: *id004
+  choices: *id015
   timing:
     build_s: 3.9303945289866533
     run_s: 137.29595628498646
@@ -5248,35 +1828,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -5285,64 +1837,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 0.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 0.1
-      tau_e: 1000.0
-      _schema_: rmax
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: rmax
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/rmax
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id014
+    task: *id004
+  choices: *id015
   timing:
     build_s: 0.6013664089987287
     run_s: 136.37709839700256
@@ -5367,35 +1865,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -5404,64 +1874,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 0.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 0.1
-      tau_e: 1000.0
-      _schema_: rmax
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: rmax
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/rmax
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id014
+    task: *id004
+  choices: *id015
   timing:
     build_s: 0.5698928589990828
     run_s: 137.1617907089967
@@ -5486,35 +1902,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -5523,64 +1911,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 0.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 0.1
-      tau_e: 1000.0
-      _schema_: rmax
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: rmax
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/rmax
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id014
+    task: *id004
+  choices: *id015
   timing:
     build_s: 0.6128477660095086
     run_s: 136.9554038060014
@@ -5605,35 +1939,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -5642,64 +1948,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 0.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 0.1
-      tau_e: 1000.0
-      _schema_: rmax
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: rmax
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/rmax
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id014
+    task: *id004
+  choices: *id015
   timing:
     build_s: 0.5928930139925797
     run_s: 137.89070028100105
@@ -5724,35 +1976,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -5761,64 +1985,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 0.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 0.1
-      tau_e: 1000.0
-      _schema_: rmax
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: rmax
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/rmax
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id014
+    task: *id004
+  choices: *id015
   timing:
     build_s: 0.6344174179976108
     run_s: 136.35631470900262
@@ -5843,35 +2013,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -5880,64 +2022,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 0.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 0.1
-      tau_e: 1000.0
-      _schema_: rmax
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: rmax
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/rmax
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id014
+    task: *id004
+  choices: *id015
   timing:
     build_s: 0.5805913280055393
     run_s: 141.71737318199303
@@ -5962,35 +2050,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -5999,20 +2059,8 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
+    sensor: *id002
+    synapse: &id016
       Wmin: 0.0
       Wmax: 7.39
       theta0: 3.0
@@ -6026,21 +2074,8 @@
       tau_abar: 1000.0
       tau_e: 0.0
       _schema_: eh
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
+    task: *id004
+  choices: &id017
     experiment: rules/leaderboard
     rule: eh
     task: reaching
@@ -6083,35 +2118,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -6120,66 +2127,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 5.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-05
-      tau_a: 20.0
-      tau_abar: 1000.0
-      tau_e: 0.0
-      _schema_: eh
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: eh
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/eh
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id016
+    task: *id004
+  choices: *id017
   timing:
     build_s: 3.8015356070100097
     run_s: 177.61971428499965
@@ -6204,35 +2155,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -6241,66 +2164,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 5.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-05
-      tau_a: 20.0
-      tau_abar: 1000.0
-      tau_e: 0.0
-      _schema_: eh
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: eh
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/eh
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id016
+    task: *id004
+  choices: *id017
   timing:
     build_s: 0.6747694320074515
     run_s: 173.19434883099166
@@ -6325,35 +2192,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -6362,66 +2201,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 5.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-05
-      tau_a: 20.0
-      tau_abar: 1000.0
-      tau_e: 0.0
-      _schema_: eh
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: eh
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/eh
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id016
+    task: *id004
+  choices: *id017
   timing:
     build_s: 0.57336177698744
     run_s: 174.33723913200083
@@ -6446,35 +2229,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -6483,66 +2238,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 5.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-05
-      tau_a: 20.0
-      tau_abar: 1000.0
-      tau_e: 0.0
-      _schema_: eh
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: eh
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/eh
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id016
+    task: *id004
+  choices: *id017
   timing:
     build_s: 0.6744022939965362
     run_s: 176.98196171100426
@@ -6567,35 +2266,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -6604,66 +2275,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 5.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-05
-      tau_a: 20.0
-      tau_abar: 1000.0
-      tau_e: 0.0
-      _schema_: eh
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: eh
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/eh
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id016
+    task: *id004
+  choices: *id017
   timing:
     build_s: 0.5963137209910201
     run_s: 176.27778466300515
@@ -6688,35 +2303,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -6725,66 +2312,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 5.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-05
-      tau_a: 20.0
-      tau_abar: 1000.0
-      tau_e: 0.0
-      _schema_: eh
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: eh
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/eh
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id016
+    task: *id004
+  choices: *id017
   timing:
     build_s: 0.626440795007511
     run_s: 176.03404307900928
@@ -6809,35 +2340,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -6846,66 +2349,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 5.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-05
-      tau_a: 20.0
-      tau_abar: 1000.0
-      tau_e: 0.0
-      _schema_: eh
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: eh
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/eh
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id016
+    task: *id004
+  choices: *id017
   timing:
     build_s: 0.583442806993844
     run_s: 181.5916947030055
@@ -6930,35 +2377,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -6967,39 +2386,14 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
+    sensor: *id002
     synapse:
       theta0: 3.0
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
+    task: *id004
+  choices: &id018
     experiment: rules/leaderboard
     rule: static
     task: reaching
@@ -7042,35 +2436,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -7079,57 +2445,14 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
+    sensor: *id002
     synapse:
       theta0: 3.0
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: static
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/static
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    task: *id004
+  choices: *id018
   timing:
     build_s: 3.4664830359979533
     run_s: 45.57264091799152
@@ -7154,35 +2477,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -7191,57 +2486,14 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
+    sensor: *id002
     synapse:
       theta0: 3.0
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: static
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/static
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    task: *id004
+  choices: *id018
   timing:
     build_s: 0.6066312350012595
     run_s: 44.6874857419898
@@ -7266,35 +2518,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -7303,57 +2527,14 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
+    sensor: *id002
     synapse:
       theta0: 3.0
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: static
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/static
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    task: *id004
+  choices: *id018
   timing:
     build_s: 0.5898182870005257
     run_s: 44.80334392499935
@@ -7378,35 +2559,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -7415,57 +2568,14 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
+    sensor: *id002
     synapse:
       theta0: 3.0
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: static
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/static
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    task: *id004
+  choices: *id018
   timing:
     build_s: 0.5778953510016436
     run_s: 45.00383963700733
@@ -7490,35 +2600,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -7527,57 +2609,14 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
+    sensor: *id002
     synapse:
       theta0: 3.0
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: static
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/static
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    task: *id004
+  choices: *id018
   timing:
     build_s: 0.5836816549999639
     run_s: 45.59185475099366
@@ -7602,35 +2641,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -7639,57 +2650,14 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
+    sensor: *id002
     synapse:
       theta0: 3.0
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: static
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/static
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    task: *id004
+  choices: *id018
   timing:
     build_s: 0.6027626979921479
     run_s: 44.60842464400048
@@ -7714,35 +2682,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: learn
     decoder:
@@ -7751,57 +2691,14 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
+    sensor: *id002
     synapse:
       theta0: 3.0
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: static
-    task: reaching
-    policy: learn
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/static
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    task: *id004
+  choices: *id018
   timing:
     build_s: 0.619146571989404
     run_s: 45.143078267996316
@@ -7826,35 +2723,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: random
     decoder:
@@ -7863,60 +2732,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: &id019
     experiment: rules/leaderboard
     rule: random
     task: reaching
@@ -7959,35 +2778,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: random
     decoder:
@@ -7996,78 +2787,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: random
-    task: reaching
-    policy: random
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/random
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id019
   timing:
     build_s: 0.8875136909919092
     run_s: 59.33739742000762
@@ -8092,35 +2815,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: random
     decoder:
@@ -8129,78 +2824,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: random
-    task: reaching
-    policy: random
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/random
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id019
   timing:
     build_s: 0.6933321840042481
     run_s: 60.451365277011064
@@ -8225,35 +2852,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: random
     decoder:
@@ -8262,78 +2861,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: random
-    task: reaching
-    policy: random
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/random
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id019
   timing:
     build_s: 0.7641248610016191
     run_s: 59.42894024099223
@@ -8358,35 +2889,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: random
     decoder:
@@ -8395,78 +2898,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: random
-    task: reaching
-    policy: random
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/random
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id019
   timing:
     build_s: 0.731737025998882
     run_s: 59.928385060004075
@@ -8491,35 +2926,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: random
     decoder:
@@ -8528,78 +2935,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: random
-    task: reaching
-    policy: random
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/random
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id019
   timing:
     build_s: 0.7408705289999489
     run_s: 58.84590800400474
@@ -8624,35 +2963,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: random
     decoder:
@@ -8661,78 +2972,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: random
-    task: reaching
-    policy: random
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/random
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id019
   timing:
     build_s: 0.6770017500093672
     run_s: 57.05695364699932
@@ -8757,35 +3000,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: random
     decoder:
@@ -8794,78 +3009,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: random
-    task: reaching
-    policy: random
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/random
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id019
   timing:
     build_s: 0.6950607360049617
     run_s: 58.74380419199588
@@ -8890,27 +3037,14 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
+    network: &id021
       n_motor: 20
       synapses_per_pair: 1
       theta_init_mean: 0.8
       theta_init_std: 0.6
       theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
+      motor: *id020
+      exploration: &id040
         enabled: false
         noise_rate_hz: 35.0
         w_noise: 750.0
@@ -8925,7 +3059,7 @@
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
+    encoder: &id022
       fields: 10
       low:
       - -2.4
@@ -8942,7 +3076,7 @@
       _schema_: population
     sensor:
       _schema_: observation
-    synapse:
+    synapse: &id023
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -8968,7 +3102,7 @@
       anneal_interval: 600.0
       baseline_tau: 10.0
       _schema_: spore
-    task:
+    task: &id024
       env_id: CartPole-v1
       kwargs: {}
       observe: vector
@@ -8977,7 +3111,7 @@
       height: 32
       width: 48
       _schema_: gym
-  choices:
+  choices: &id025
     experiment: rules/leaderboard
     rule: spore
     task: gym
@@ -9020,112 +3154,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: spore
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/spore
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id023
+    task: *id024
+  choices: *id025
   timing:
     build_s: 6.911615239994717
     run_s: 28.139967869996326
@@ -9150,112 +3191,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: spore
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/spore
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id023
+    task: *id024
+  choices: *id025
   timing:
     build_s: 0.5644351610098965
     run_s: 30.735165357007645
@@ -9280,112 +3228,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: spore
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/spore
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id023
+    task: *id024
+  choices: *id025
   timing:
     build_s: 0.5420611799927428
     run_s: 28.84260303499468
@@ -9410,112 +3265,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: spore
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/spore
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id023
+    task: *id024
+  choices: *id025
   timing:
     build_s: 0.5514104989997577
     run_s: 28.94022245600354
@@ -9540,112 +3302,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: spore
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/spore
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id023
+    task: *id024
+  choices: *id025
   timing:
     build_s: 0.551420778996544
     run_s: 28.217515027994523
@@ -9670,112 +3339,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: spore
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/spore
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id023
+    task: *id024
+  choices: *id025
   timing:
     build_s: 0.6274847939930623
     run_s: 29.548783411009936
@@ -9800,112 +3376,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: spore
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/spore
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id023
+    task: *id024
+  choices: *id025
   timing:
     build_s: 0.6829063259938266
     run_s: 30.989991043999908
@@ -9930,59 +3413,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
+    synapse: &id026
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -10008,16 +3449,8 @@
       anneal_interval: 600.0
       baseline_tau: 25.0
       _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
+    task: *id024
+  choices: &id027
     experiment: rules/leaderboard
     rule: spore_baseline
     task: gym
@@ -10060,112 +3493,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: spore_baseline
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/spore_baseline
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id026
+    task: *id024
+  choices: *id027
   timing:
     build_s: 2.0473484179965453
     run_s: 28.360703650003416
@@ -10190,112 +3530,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: spore_baseline
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/spore_baseline
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id026
+    task: *id024
+  choices: *id027
   timing:
     build_s: 0.527894496000954
     run_s: 28.327038249000907
@@ -10320,112 +3567,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: spore_baseline
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/spore_baseline
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id026
+    task: *id024
+  choices: *id027
   timing:
     build_s: 0.6242462790105492
     run_s: 29.947097632000805
@@ -10450,112 +3604,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: spore_baseline
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/spore_baseline
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id026
+    task: *id024
+  choices: *id027
   timing:
     build_s: 0.5716438840026967
     run_s: 28.24624283799494
@@ -10580,112 +3641,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: spore_baseline
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/spore_baseline
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id026
+    task: *id024
+  choices: *id027
   timing:
     build_s: 0.5488499560015043
     run_s: 27.919932694989257
@@ -10710,112 +3678,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: spore_baseline
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/spore_baseline
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id026
+    task: *id024
+  choices: *id027
   timing:
     build_s: 0.5832969030016102
     run_s: 28.93381170000066
@@ -10840,112 +3715,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: spore_baseline
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/spore_baseline
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id026
+    task: *id024
+  choices: *id027
   timing:
     build_s: 0.5651137739914702
     run_s: 30.662455472003785
@@ -10970,59 +3752,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
+    synapse: &id028
       Wmin: 0.0
       Wmax: 7.39
       theta0: 3.0
@@ -11036,16 +3776,8 @@
       b: 0.0
       lr: 0.0001
       _schema_: rstdp
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
+    task: *id024
+  choices: &id029
     experiment: rules/leaderboard
     rule: rstdp
     task: gym
@@ -11088,100 +3820,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 0.0
-      lr: 0.0001
-      _schema_: rstdp
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: rstdp
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/rstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id028
+    task: *id024
+  choices: *id029
   timing:
     build_s: 3.06192918898887
     run_s: 31.083458957000403
@@ -11206,100 +3857,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 0.0
-      lr: 0.0001
-      _schema_: rstdp
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: rstdp
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/rstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id028
+    task: *id024
+  choices: *id029
   timing:
     build_s: 0.5206609969900455
     run_s: 32.8968910810072
@@ -11324,100 +3894,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 0.0
-      lr: 0.0001
-      _schema_: rstdp
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: rstdp
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/rstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id028
+    task: *id024
+  choices: *id029
   timing:
     build_s: 0.73669965499721
     run_s: 32.29888128800667
@@ -11442,100 +3931,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 0.0
-      lr: 0.0001
-      _schema_: rstdp
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: rstdp
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/rstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id028
+    task: *id024
+  choices: *id029
   timing:
     build_s: 0.6453032080025878
     run_s: 33.40763182799856
@@ -11560,100 +3968,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 0.0
-      lr: 0.0001
-      _schema_: rstdp
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: rstdp
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/rstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id028
+    task: *id024
+  choices: *id029
   timing:
     build_s: 0.5310541530052433
     run_s: 33.16851368700736
@@ -11678,100 +4005,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 0.0
-      lr: 0.0001
-      _schema_: rstdp
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: rstdp
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/rstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id028
+    task: *id024
+  choices: *id029
   timing:
     build_s: 0.5383145029918524
     run_s: 33.47619079600554
@@ -11796,100 +4042,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 0.0
-      lr: 0.0001
-      _schema_: rstdp
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: rstdp
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/rstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id028
+    task: *id024
+  choices: *id029
   timing:
     build_s: 0.4990711380087305
     run_s: 33.862532417988405
@@ -11914,59 +4079,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
+    synapse: &id030
       Wmin: 0.0
       Wmax: 7.39
       theta0: 3.0
@@ -11977,16 +4100,8 @@
       tau_plus: 20.0
       tau_minus: 20.0
       _schema_: mstdp
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
+    task: *id024
+  choices: &id031
     experiment: rules/leaderboard
     rule: mstdp
     task: gym
@@ -12029,97 +4144,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.01
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      _schema_: mstdp
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdp
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/mstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id030
+    task: *id024
+  choices: *id031
   timing:
     build_s: 6.136567580004339
     run_s: 35.055330549992505
@@ -12144,97 +4181,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.01
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      _schema_: mstdp
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdp
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/mstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id030
+    task: *id024
+  choices: *id031
   timing:
     build_s: 0.7434790319966851
     run_s: 31.081253498996375
@@ -12259,97 +4218,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.01
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      _schema_: mstdp
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdp
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/mstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id030
+    task: *id024
+  choices: *id031
   timing:
     build_s: 0.5962557029997697
     run_s: 31.9442029310012
@@ -12374,97 +4255,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.01
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      _schema_: mstdp
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdp
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/mstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id030
+    task: *id024
+  choices: *id031
   timing:
     build_s: 0.6999559700052487
     run_s: 30.350775676008197
@@ -12489,97 +4292,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.01
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      _schema_: mstdp
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdp
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/mstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id030
+    task: *id024
+  choices: *id031
   timing:
     build_s: 0.5705609120050212
     run_s: 32.00631013599923
@@ -12604,97 +4329,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.01
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      _schema_: mstdp
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdp
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/mstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id030
+    task: *id024
+  choices: *id031
   timing:
     build_s: 0.5268012849992374
     run_s: 32.64223852800205
@@ -12719,97 +4366,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.01
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      _schema_: mstdp
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdp
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/mstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id030
+    task: *id024
+  choices: *id031
   timing:
     build_s: 0.5333539870043751
     run_s: 34.00434041999688
@@ -12834,59 +4403,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
+    synapse: &id032
       Wmin: 0.0
       Wmax: 7.39
       theta0: 3.0
@@ -12898,16 +4425,8 @@
       tau_minus: 20.0
       tau_z: 25.0
       _schema_: mstdpet
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
+    task: *id024
+  choices: &id033
     experiment: rules/leaderboard
     rule: mstdpet
     task: gym
@@ -12950,98 +4469,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.01
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_z: 25.0
-      _schema_: mstdpet
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdpet
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/mstdpet
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id032
+    task: *id024
+  choices: *id033
   timing:
     build_s: 1.8711469490081072
     run_s: 34.727676156006055
@@ -13066,98 +4506,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.01
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_z: 25.0
-      _schema_: mstdpet
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdpet
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/mstdpet
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id032
+    task: *id024
+  choices: *id033
   timing:
     build_s: 0.7263351029978367
     run_s: 31.46906609099824
@@ -13182,98 +4543,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.01
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_z: 25.0
-      _schema_: mstdpet
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdpet
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/mstdpet
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id032
+    task: *id024
+  choices: *id033
   timing:
     build_s: 0.5473457040061476
     run_s: 31.78221505500551
@@ -13298,98 +4580,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.01
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_z: 25.0
-      _schema_: mstdpet
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdpet
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/mstdpet
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id032
+    task: *id024
+  choices: *id033
   timing:
     build_s: 0.5360387539985823
     run_s: 31.117322378995595
@@ -13414,98 +4617,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.01
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_z: 25.0
-      _schema_: mstdpet
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdpet
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/mstdpet
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id032
+    task: *id024
+  choices: *id033
   timing:
     build_s: 0.5004640300030587
     run_s: 32.71442493000359
@@ -13530,98 +4654,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.01
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_z: 25.0
-      _schema_: mstdpet
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdpet
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/mstdpet
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id032
+    task: *id024
+  choices: *id033
   timing:
     build_s: 0.5677209549903637
     run_s: 31.819776635005837
@@ -13646,98 +4691,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 0.01
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_z: 25.0
-      _schema_: mstdpet
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdpet
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/mstdpet
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id032
+    task: *id024
+  choices: *id033
   timing:
     build_s: 0.5036059440026293
     run_s: 36.488653873006115
@@ -13762,59 +4728,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
+    synapse: &id034
       Wmin: 0.0
       Wmax: 7.39
       theta0: 3.0
@@ -13826,16 +4750,8 @@
       eta: 1.0e-06
       tau_e: 1000.0
       _schema_: rmax
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
+    task: *id024
+  choices: &id035
     experiment: rules/leaderboard
     rule: rmax
     task: gym
@@ -13878,98 +4794,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 0.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-06
-      tau_e: 1000.0
-      _schema_: rmax
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: rmax
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/rmax
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id034
+    task: *id024
+  choices: *id035
   timing:
     build_s: 2.0203985939879203
     run_s: 31.944555081994622
@@ -13994,98 +4831,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 0.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-06
-      tau_e: 1000.0
-      _schema_: rmax
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: rmax
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/rmax
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id034
+    task: *id024
+  choices: *id035
   timing:
     build_s: 0.5918214140110649
     run_s: 29.307911148003768
@@ -14110,98 +4868,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 0.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-06
-      tau_e: 1000.0
-      _schema_: rmax
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: rmax
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/rmax
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id034
+    task: *id024
+  choices: *id035
   timing:
     build_s: 0.5252223440038506
     run_s: 30.483177421992877
@@ -14226,98 +4905,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 0.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-06
-      tau_e: 1000.0
-      _schema_: rmax
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: rmax
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/rmax
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id034
+    task: *id024
+  choices: *id035
   timing:
     build_s: 0.5714205149997724
     run_s: 31.291435911989538
@@ -14342,98 +4942,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 0.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-06
-      tau_e: 1000.0
-      _schema_: rmax
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: rmax
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/rmax
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id034
+    task: *id024
+  choices: *id035
   timing:
     build_s: 0.4995432330033509
     run_s: 32.3553104409948
@@ -14458,98 +4979,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 0.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-06
-      tau_e: 1000.0
-      _schema_: rmax
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: rmax
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/rmax
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id034
+    task: *id024
+  choices: *id035
   timing:
     build_s: 0.5878269910026575
     run_s: 32.88404142600484
@@ -14574,98 +5016,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 0.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-06
-      tau_e: 1000.0
-      _schema_: rmax
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: rmax
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/rmax
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id034
+    task: *id024
+  choices: *id035
   timing:
     build_s: 0.5433876589959254
     run_s: 33.930979806013056
@@ -14690,59 +5053,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
+    synapse: &id036
       Wmin: 0.0
       Wmax: 7.39
       theta0: 3.0
@@ -14756,16 +5077,8 @@
       tau_abar: 1000.0
       tau_e: 0.0
       _schema_: eh
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
+    task: *id024
+  choices: &id037
     experiment: rules/leaderboard
     rule: eh
     task: gym
@@ -14808,100 +5121,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 5.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 0.1
-      tau_a: 20.0
-      tau_abar: 1000.0
-      tau_e: 0.0
-      _schema_: eh
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: eh
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/eh
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id036
+    task: *id024
+  choices: *id037
   timing:
     build_s: 3.527444891995401
     run_s: 38.81769320400781
@@ -14926,100 +5158,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 5.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 0.1
-      tau_a: 20.0
-      tau_abar: 1000.0
-      tau_e: 0.0
-      _schema_: eh
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: eh
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/eh
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id036
+    task: *id024
+  choices: *id037
   timing:
     build_s: 0.566816448001191
     run_s: 34.30367490000208
@@ -15044,100 +5195,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 5.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 0.1
-      tau_a: 20.0
-      tau_abar: 1000.0
-      tau_e: 0.0
-      _schema_: eh
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: eh
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/eh
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id036
+    task: *id024
+  choices: *id037
   timing:
     build_s: 0.5050062710070051
     run_s: 33.35450661400682
@@ -15162,100 +5232,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 5.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 0.1
-      tau_a: 20.0
-      tau_abar: 1000.0
-      tau_e: 0.0
-      _schema_: eh
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: eh
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/eh
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id036
+    task: *id024
+  choices: *id037
   timing:
     build_s: 0.5517462990101194
     run_s: 35.28836646300624
@@ -15280,100 +5269,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 5.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 0.1
-      tau_a: 20.0
-      tau_abar: 1000.0
-      tau_e: 0.0
-      _schema_: eh
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: eh
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/eh
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id036
+    task: *id024
+  choices: *id037
   timing:
     build_s: 0.7348039299977245
     run_s: 37.419859504996566
@@ -15398,100 +5306,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 5.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 0.1
-      tau_a: 20.0
-      tau_abar: 1000.0
-      tau_e: 0.0
-      _schema_: eh
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: eh
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/eh
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id036
+    task: *id024
+  choices: *id037
   timing:
     build_s: 0.6995172059978358
     run_s: 33.50810557299701
@@ -15516,100 +5343,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 5.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 0.1
-      tau_a: 20.0
-      tau_abar: 1000.0
-      tau_e: 0.0
-      _schema_: eh
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: eh
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/eh
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id036
+    task: *id024
+  choices: *id037
   timing:
     build_s: 0.578673539988813
     run_s: 36.54617731999315
@@ -15634,56 +5380,14 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
     synapse:
@@ -15691,16 +5395,8 @@
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
+    task: *id024
+  choices: &id038
     experiment: rules/leaderboard
     rule: static
     task: gym
@@ -15743,56 +5439,14 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
     synapse:
@@ -15800,34 +5454,8 @@
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: static
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/static
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    task: *id024
+  choices: *id038
   timing:
     build_s: 1.6751300489995629
     run_s: 26.17449313600082
@@ -15852,56 +5480,14 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
     synapse:
@@ -15909,34 +5495,8 @@
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: static
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/static
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    task: *id024
+  choices: *id038
   timing:
     build_s: 0.5251795730000595
     run_s: 28.329471201999695
@@ -15961,56 +5521,14 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
     synapse:
@@ -16018,34 +5536,8 @@
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: static
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/static
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    task: *id024
+  choices: *id038
   timing:
     build_s: 0.4881663709966233
     run_s: 27.579833206997137
@@ -16070,56 +5562,14 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
     synapse:
@@ -16127,34 +5577,8 @@
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: static
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/static
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    task: *id024
+  choices: *id038
   timing:
     build_s: 0.5673722409992479
     run_s: 27.153746326992405
@@ -16179,56 +5603,14 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
     synapse:
@@ -16236,34 +5618,8 @@
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: static
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/static
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    task: *id024
+  choices: *id038
   timing:
     build_s: 0.523780068004271
     run_s: 26.950410908990307
@@ -16288,56 +5644,14 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
     synapse:
@@ -16345,34 +5659,8 @@
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: static
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/static
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    task: *id024
+  choices: *id038
   timing:
     build_s: 0.7794102339976234
     run_s: 30.17715813399991
@@ -16397,56 +5685,14 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: learn
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
     synapse:
@@ -16454,34 +5700,8 @@
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: static
-    task: gym
-    policy: learn
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/static
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    task: *id024
+  choices: *id038
   timing:
     build_s: 0.5601312679937109
     run_s: 29.39375681200181
@@ -16506,94 +5726,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: random
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
+    synapse: *id023
+    task: *id024
+  choices: &id039
     experiment: rules/leaderboard
     rule: random
     task: gym
@@ -16636,112 +5781,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: random
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: random
-    task: gym
-    policy: random
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/random
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id023
+    task: *id024
+  choices: *id039
   timing:
     build_s: 0.6384109089995036
     run_s: 30.626898493006593
@@ -16766,112 +5818,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: random
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: random
-    task: gym
-    policy: random
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/random
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id023
+    task: *id024
+  choices: *id039
   timing:
     build_s: 0.5742527980037266
     run_s: 32.13941388000967
@@ -16896,112 +5855,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: random
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: random
-    task: gym
-    policy: random
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/random
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id023
+    task: *id024
+  choices: *id039
   timing:
     build_s: 0.5544368359987857
     run_s: 33.19881422599428
@@ -17026,112 +5892,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: random
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: random
-    task: gym
-    policy: random
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/random
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id023
+    task: *id024
+  choices: *id039
   timing:
     build_s: 0.7007202430104371
     run_s: 29.853890269005205
@@ -17156,112 +5929,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: random
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: random
-    task: gym
-    policy: random
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/random
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id023
+    task: *id024
+  choices: *id039
   timing:
     build_s: 0.5483496780070709
     run_s: 31.05406357499305
@@ -17286,112 +5966,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: random
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: random
-    task: gym
-    policy: random
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/random
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id023
+    task: *id024
+  choices: *id039
   timing:
     build_s: 0.5489637889986625
     run_s: 32.27338446000067
@@ -17416,112 +6003,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id021
     policy:
       _schema_: random
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id022
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: rules/leaderboard
-    rule: random
-    task: gym
-    policy: random
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    synapse: bench/gym/random
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id023
+    task: *id024
+  choices: *id039
   timing:
     build_s: 0.6007046670129057
     run_s: 31.28329460999521
@@ -17546,38 +6040,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
+    network: &id041
       n_motor: 8
       synapses_per_pair: 1
       theta_init_mean: 0.8
       theta_init_std: 0.6
       theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
+      motor: *id020
+      exploration: *id040
       count_weight_changes: true
       _schema_: feedforward
     policy:
       _schema_: learn
-    decoder:
+    decoder: &id042
       tau_ms: 100.0
       mode: ratio
       boundaries:
@@ -17600,20 +6075,8 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
+    sensor: *id002
+    synapse: &id043
       beta: 1.0e-07
       tau_e: 2000.0
       tau_g: 50000.0
@@ -17639,7 +6102,7 @@
       anneal_interval: 600.0
       baseline_tau: 0.0
       _schema_: spore
-    task:
+    task: &id044
       track:
         segments:
         - - straight
@@ -17680,7 +6143,7 @@
       start: fixed
       start_s: 6.0
       _schema_: lane_following
-  choices:
+  choices: &id045
     experiment: rules/leaderboard
     rule: spore
     task: lane_following
@@ -17699,7 +6162,7 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
-  task:
+  task: &id046
     performance: time_on_lane_s
     per_episode:
       time_on_lane_s: resets
@@ -17731,167 +6194,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: spore
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/spore
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id043
+    task: *id044
+  choices: *id045
+  task: *id046
   timing:
     build_s: 3.8861852940001427
     run_s: 21.361875331999954
@@ -17916,167 +6230,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: spore
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/spore
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id043
+    task: *id044
+  choices: *id045
+  task: *id046
   timing:
     build_s: 0.34104811299994253
     run_s: 19.270425493999937
@@ -18101,167 +6266,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: spore
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/spore
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id043
+    task: *id044
+  choices: *id045
+  task: *id046
   timing:
     build_s: 0.3432336139999279
     run_s: 19.576610920999883
@@ -18286,167 +6302,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: spore
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/spore
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id043
+    task: *id044
+  choices: *id045
+  task: *id046
   timing:
     build_s: 0.35265549400014606
     run_s: 19.070766148999837
@@ -18471,167 +6338,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: spore
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/spore
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id043
+    task: *id044
+  choices: *id045
+  task: *id046
   timing:
     build_s: 0.3132488389999253
     run_s: 20.13558428500005
@@ -18656,167 +6374,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: spore
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/spore
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id043
+    task: *id044
+  choices: *id045
+  task: *id046
   timing:
     build_s: 0.33349412999996275
     run_s: 19.08690043599995
@@ -18841,167 +6410,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: spore
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/spore
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id043
+    task: *id044
+  choices: *id045
+  task: *id046
   timing:
     build_s: 0.3587055620000683
     run_s: 21.218027627999845
@@ -19026,74 +6446,15 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
+    sensor: *id002
+    synapse: &id047
       beta: 1.0e-07
       tau_e: 2000.0
       tau_g: 50000.0
@@ -19119,48 +6480,8 @@
       anneal_interval: 600.0
       baseline_tau: 25.0
       _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
+    task: *id044
+  choices: &id048
     experiment: rules/leaderboard
     rule: spore_baseline
     task: lane_following
@@ -19179,14 +6500,7 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+  task: *id046
   timing:
     build_s: 5.220313489000091
     run_s: 19.761744203999797
@@ -19211,167 +6525,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: spore_baseline
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/spore_baseline
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id047
+    task: *id044
+  choices: *id048
+  task: *id046
   timing:
     build_s: 1.4504888030000984
     run_s: 20.237324308000098
@@ -19396,167 +6561,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: spore_baseline
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/spore_baseline
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id047
+    task: *id044
+  choices: *id048
+  task: *id046
   timing:
     build_s: 0.35643374300002506
     run_s: 20.376854072000015
@@ -19581,167 +6597,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: spore_baseline
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/spore_baseline
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id047
+    task: *id044
+  choices: *id048
+  task: *id046
   timing:
     build_s: 0.3470914110000649
     run_s: 20.425238701000126
@@ -19766,167 +6633,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: spore_baseline
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/spore_baseline
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id047
+    task: *id044
+  choices: *id048
+  task: *id046
   timing:
     build_s: 0.3770045190001383
     run_s: 20.907181114999958
@@ -19951,167 +6669,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: spore_baseline
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/spore_baseline
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id047
+    task: *id044
+  choices: *id048
+  task: *id046
   timing:
     build_s: 0.37346167200007585
     run_s: 21.38097803200003
@@ -20136,167 +6705,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: spore_baseline
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/spore_baseline
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id047
+    task: *id044
+  choices: *id048
+  task: *id046
   timing:
     build_s: 0.3618826730000819
     run_s: 19.989895099000023
@@ -20321,167 +6741,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: spore_baseline
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/spore_baseline
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id047
+    task: *id044
+  choices: *id048
+  task: *id046
   timing:
     build_s: 0.360113943999977
     run_s: 20.219434182000214
@@ -20506,74 +6777,15 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
+    sensor: *id002
+    synapse: &id049
       Wmin: 0.0
       Wmax: 7.39
       theta0: 3.0
@@ -20587,48 +6799,8 @@
       b: 0.0
       lr: 1.0e-08
       _schema_: rstdp
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
+    task: *id044
+  choices: &id050
     experiment: rules/leaderboard
     rule: rstdp
     task: lane_following
@@ -20647,14 +6819,7 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+  task: *id046
   timing:
     build_s: 4.615043830999866
     run_s: 20.834608977000016
@@ -20679,155 +6844,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 0.0
-      lr: 1.0e-08
-      _schema_: rstdp
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: rstdp
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/rstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id049
+    task: *id044
+  choices: *id050
+  task: *id046
   timing:
     build_s: 2.517473778000067
     run_s: 20.676264842000137
@@ -20852,155 +6880,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 0.0
-      lr: 1.0e-08
-      _schema_: rstdp
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: rstdp
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/rstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id049
+    task: *id044
+  choices: *id050
+  task: *id046
   timing:
     build_s: 0.3328463139998803
     run_s: 21.30838282700006
@@ -21025,155 +6916,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 0.0
-      lr: 1.0e-08
-      _schema_: rstdp
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: rstdp
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/rstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id049
+    task: *id044
+  choices: *id050
+  task: *id046
   timing:
     build_s: 0.3136340739999923
     run_s: 20.61259003300006
@@ -21198,155 +6952,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 0.0
-      lr: 1.0e-08
-      _schema_: rstdp
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: rstdp
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/rstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id049
+    task: *id044
+  choices: *id050
+  task: *id046
   timing:
     build_s: 0.3339157590000923
     run_s: 20.77666532599983
@@ -21371,155 +6988,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 0.0
-      lr: 1.0e-08
-      _schema_: rstdp
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: rstdp
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/rstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id049
+    task: *id044
+  choices: *id050
+  task: *id046
   timing:
     build_s: 0.3367133639999338
     run_s: 21.412331214999995
@@ -21544,155 +7024,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 0.0
-      lr: 1.0e-08
-      _schema_: rstdp
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: rstdp
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/rstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id049
+    task: *id044
+  choices: *id050
+  task: *id046
   timing:
     build_s: 0.3253671019999729
     run_s: 21.435132790000125
@@ -21717,155 +7060,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 0.0
-      lr: 1.0e-08
-      _schema_: rstdp
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: rstdp
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/rstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id049
+    task: *id044
+  choices: *id050
+  task: *id046
   timing:
     build_s: 0.3087041070000396
     run_s: 22.105973149999954
@@ -21890,74 +7096,15 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
+    sensor: *id002
+    synapse: &id051
       Wmin: 0.0
       Wmax: 7.39
       theta0: 3.0
@@ -21968,48 +7115,8 @@
       tau_plus: 20.0
       tau_minus: 20.0
       _schema_: mstdp
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
+    task: *id044
+  choices: &id052
     experiment: rules/leaderboard
     rule: mstdp
     task: lane_following
@@ -22028,14 +7135,7 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+  task: *id046
   timing:
     build_s: 4.1630291839999245
     run_s: 20.782179682999868
@@ -22060,152 +7160,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 1.0e-08
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      _schema_: mstdp
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdp
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/mstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id051
+    task: *id044
+  choices: *id052
+  task: *id046
   timing:
     build_s: 3.1677781180001148
     run_s: 21.03377231799982
@@ -22230,152 +7196,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 1.0e-08
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      _schema_: mstdp
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdp
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/mstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id051
+    task: *id044
+  choices: *id052
+  task: *id046
   timing:
     build_s: 0.34519762500008255
     run_s: 20.848661957000104
@@ -22400,152 +7232,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 1.0e-08
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      _schema_: mstdp
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdp
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/mstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id051
+    task: *id044
+  choices: *id052
+  task: *id046
   timing:
     build_s: 0.4759911329999795
     run_s: 20.129599779000046
@@ -22570,152 +7268,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 1.0e-08
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      _schema_: mstdp
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdp
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/mstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id051
+    task: *id044
+  choices: *id052
+  task: *id046
   timing:
     build_s: 0.37702197500016155
     run_s: 20.82205805300009
@@ -22740,152 +7304,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 1.0e-08
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      _schema_: mstdp
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdp
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/mstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id051
+    task: *id044
+  choices: *id052
+  task: *id046
   timing:
     build_s: 0.35592812799995954
     run_s: 21.795154041999922
@@ -22910,152 +7340,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 1.0e-08
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      _schema_: mstdp
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdp
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/mstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id051
+    task: *id044
+  choices: *id052
+  task: *id046
   timing:
     build_s: 0.412299578000102
     run_s: 21.778942574999974
@@ -23080,152 +7376,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 1.0e-08
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      _schema_: mstdp
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdp
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/mstdp
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id051
+    task: *id044
+  choices: *id052
+  task: *id046
   timing:
     build_s: 0.36255998399997225
     run_s: 21.44642293900006
@@ -23250,74 +7412,15 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
+    sensor: *id002
+    synapse: &id053
       Wmin: 0.0
       Wmax: 7.39
       theta0: 3.0
@@ -23329,48 +7432,8 @@
       tau_minus: 20.0
       tau_z: 25.0
       _schema_: mstdpet
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
+    task: *id044
+  choices: &id054
     experiment: rules/leaderboard
     rule: mstdpet
     task: lane_following
@@ -23389,14 +7452,7 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+  task: *id046
   timing:
     build_s: 5.633213093999984
     run_s: 21.639301799999885
@@ -23421,153 +7477,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 1.0e-08
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_z: 25.0
-      _schema_: mstdpet
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdpet
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/mstdpet
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id053
+    task: *id044
+  choices: *id054
+  task: *id046
   timing:
     build_s: 4.474016980999977
     run_s: 22.465048920000072
@@ -23592,153 +7513,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 1.0e-08
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_z: 25.0
-      _schema_: mstdpet
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdpet
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/mstdpet
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id053
+    task: *id044
+  choices: *id054
+  task: *id046
   timing:
     build_s: 0.3636693999999352
     run_s: 23.071056000999988
@@ -23763,153 +7549,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 1.0e-08
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_z: 25.0
-      _schema_: mstdpet
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdpet
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/mstdpet
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id053
+    task: *id044
+  choices: *id054
+  task: *id046
   timing:
     build_s: 0.3280279640000572
     run_s: 22.629149149999876
@@ -23934,153 +7585,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 1.0e-08
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_z: 25.0
-      _schema_: mstdpet
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdpet
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/mstdpet
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id053
+    task: *id044
+  choices: *id054
+  task: *id046
   timing:
     build_s: 0.3896505900002012
     run_s: 21.591565745000025
@@ -24105,153 +7621,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 1.0e-08
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_z: 25.0
-      _schema_: mstdpet
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdpet
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/mstdpet
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id053
+    task: *id044
+  choices: *id054
+  task: *id046
   timing:
     build_s: 0.35730115599972123
     run_s: 21.658664964999844
@@ -24276,153 +7657,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 1.0e-08
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_z: 25.0
-      _schema_: mstdpet
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdpet
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/mstdpet
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id053
+    task: *id044
+  choices: *id054
+  task: *id046
   timing:
     build_s: 0.33942390899983366
     run_s: 24.67156476199989
@@ -24447,153 +7693,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      gamma: 1.0e-08
-      A_plus: 1.0
-      A_minus: -1.0
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_z: 25.0
-      _schema_: mstdpet
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: mstdpet
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/mstdpet
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id053
+    task: *id044
+  choices: *id054
+  task: *id046
   timing:
     build_s: 0.36405943099998694
     run_s: 28.71753764799996
@@ -24618,74 +7729,15 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
+    sensor: *id002
+    synapse: &id055
       Wmin: 0.0
       Wmax: 7.39
       theta0: 3.0
@@ -24697,48 +7749,8 @@
       eta: 1.0e-10
       tau_e: 1000.0
       _schema_: rmax
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
+    task: *id044
+  choices: &id056
     experiment: rules/leaderboard
     rule: rmax
     task: lane_following
@@ -24757,14 +7769,7 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+  task: *id046
   timing:
     build_s: 7.305032053999639
     run_s: 28.016486963999796
@@ -24789,153 +7794,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 0.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-10
-      tau_e: 1000.0
-      _schema_: rmax
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: rmax
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/rmax
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id055
+    task: *id044
+  choices: *id056
+  task: *id046
   timing:
     build_s: 1.6587696899996445
     run_s: 29.6332543540002
@@ -24960,153 +7830,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 0.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-10
-      tau_e: 1000.0
-      _schema_: rmax
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: rmax
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/rmax
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id055
+    task: *id044
+  choices: *id056
+  task: *id046
   timing:
     build_s: 0.5399240179999651
     run_s: 26.51395439299995
@@ -25131,153 +7866,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 0.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-10
-      tau_e: 1000.0
-      _schema_: rmax
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: rmax
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/rmax
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id055
+    task: *id044
+  choices: *id056
+  task: *id046
   timing:
     build_s: 0.4076771110003392
     run_s: 26.020433176000097
@@ -25302,153 +7902,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 0.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-10
-      tau_e: 1000.0
-      _schema_: rmax
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: rmax
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/rmax
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id055
+    task: *id044
+  choices: *id056
+  task: *id046
   timing:
     build_s: 0.5967782990001069
     run_s: 28.15124869400006
@@ -25473,153 +7938,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 0.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-10
-      tau_e: 1000.0
-      _schema_: rmax
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: rmax
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/rmax
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id055
+    task: *id044
+  choices: *id056
+  task: *id046
   timing:
     build_s: 0.6437323270001798
     run_s: 27.428994717000023
@@ -25644,153 +7974,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 0.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-10
-      tau_e: 1000.0
-      _schema_: rmax
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: rmax
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/rmax
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id055
+    task: *id044
+  choices: *id056
+  task: *id046
   timing:
     build_s: 0.5480209809998087
     run_s: 31.281420041000274
@@ -25815,153 +8010,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 0.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-10
-      tau_e: 1000.0
-      _schema_: rmax
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: rmax
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/rmax
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id055
+    task: *id044
+  choices: *id056
+  task: *id046
   timing:
     build_s: 0.450633612999809
     run_s: 30.515480959999877
@@ -25986,74 +8046,15 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
+    sensor: *id002
+    synapse: &id057
       Wmin: 0.0
       Wmax: 7.39
       theta0: 3.0
@@ -26067,48 +8068,8 @@
       tau_abar: 1000.0
       tau_e: 0.0
       _schema_: eh
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
+    task: *id044
+  choices: &id058
     experiment: rules/leaderboard
     rule: eh
     task: lane_following
@@ -26127,14 +8088,7 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+  task: *id046
   timing:
     build_s: 6.233644184000241
     run_s: 31.323590830000285
@@ -26159,155 +8113,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 5.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-06
-      tau_a: 20.0
-      tau_abar: 1000.0
-      tau_e: 0.0
-      _schema_: eh
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: eh
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/eh
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id057
+    task: *id044
+  choices: *id058
+  task: *id046
   timing:
     build_s: 7.4335875820002
     run_s: 31.51992225899994
@@ -26332,155 +8149,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 5.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-06
-      tau_a: 20.0
-      tau_abar: 1000.0
-      tau_e: 0.0
-      _schema_: eh
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: eh
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/eh
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id057
+    task: *id044
+  choices: *id058
+  task: *id046
   timing:
     build_s: 0.4488063459998557
     run_s: 35.27668093700004
@@ -26505,155 +8185,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 5.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-06
-      tau_a: 20.0
-      tau_abar: 1000.0
-      tau_e: 0.0
-      _schema_: eh
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: eh
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/eh
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id057
+    task: *id044
+  choices: *id058
+  task: *id046
   timing:
     build_s: 0.4376124819996221
     run_s: 32.69286147999992
@@ -26678,155 +8221,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 5.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-06
-      tau_a: 20.0
-      tau_abar: 1000.0
-      tau_e: 0.0
-      _schema_: eh
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: eh
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/eh
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id057
+    task: *id044
+  choices: *id058
+  task: *id046
   timing:
     build_s: 0.5863824159996511
     run_s: 32.12735250200012
@@ -26851,155 +8257,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 5.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-06
-      tau_a: 20.0
-      tau_abar: 1000.0
-      tau_e: 0.0
-      _schema_: eh
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: eh
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/eh
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id057
+    task: *id044
+  choices: *id058
+  task: *id046
   timing:
     build_s: 0.45867592400009016
     run_s: 32.56765054200014
@@ -27024,155 +8293,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 5.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-06
-      tau_a: 20.0
-      tau_abar: 1000.0
-      tau_e: 0.0
-      _schema_: eh
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: eh
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/eh
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id057
+    task: *id044
+  choices: *id058
+  task: *id046
   timing:
     build_s: 0.46611253199989733
     run_s: 34.8025395210002
@@ -27197,155 +8329,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      Wmin: 0.0
-      Wmax: 7.39
-      theta0: 3.0
-      w0: 1.0
-      baseline_tau: 5.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      eta: 1.0e-06
-      tau_a: 20.0
-      tau_abar: 1000.0
-      tau_e: 0.0
-      _schema_: eh
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: eh
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/eh
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id057
+    task: *id044
+  choices: *id058
+  task: *id046
   timing:
     build_s: 0.6617076599995926
     run_s: 30.38297214300019
@@ -27370,120 +8365,21 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
+    sensor: *id002
     synapse:
       theta0: 3.0
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
+    task: *id044
+  choices: &id059
     experiment: rules/leaderboard
     rule: static
     task: lane_following
@@ -27502,14 +8398,7 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+  task: *id046
   timing:
     build_s: 6.286704752999867
     run_s: 25.95538784099972
@@ -27534,146 +8423,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
+    sensor: *id002
     synapse:
       theta0: 3.0
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: static
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/static
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    task: *id044
+  choices: *id059
+  task: *id046
   timing:
     build_s: 4.617296276000161
     run_s: 25.610381315000268
@@ -27698,146 +8463,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
+    sensor: *id002
     synapse:
       theta0: 3.0
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: static
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/static
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    task: *id044
+  choices: *id059
+  task: *id046
   timing:
     build_s: 0.6373688210001092
     run_s: 29.403252476000034
@@ -27862,146 +8503,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
+    sensor: *id002
     synapse:
       theta0: 3.0
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: static
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/static
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    task: *id044
+  choices: *id059
+  task: *id046
   timing:
     build_s: 0.5540552609995757
     run_s: 27.470501414999944
@@ -28026,146 +8543,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
+    sensor: *id002
     synapse:
       theta0: 3.0
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: static
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/static
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    task: *id044
+  choices: *id059
+  task: *id046
   timing:
     build_s: 0.45291456699987975
     run_s: 26.378246717000366
@@ -28190,146 +8583,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
+    sensor: *id002
     synapse:
       theta0: 3.0
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: static
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/static
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    task: *id044
+  choices: *id059
+  task: *id046
   timing:
     build_s: 0.46544777000008253
     run_s: 34.3651187180003
@@ -28354,146 +8623,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
+    sensor: *id002
     synapse:
       theta0: 3.0
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: static
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/static
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    task: *id044
+  choices: *id059
+  task: *id046
   timing:
     build_s: 0.6396791080001094
     run_s: 26.35967831800008
@@ -28518,146 +8663,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: learn
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
+    sensor: *id002
     synapse:
       theta0: 3.0
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: static
-    task: lane_following
-    policy: learn
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/static
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    task: *id044
+  choices: *id059
+  task: *id046
   timing:
     build_s: 0.5271971750003104
     run_s: 25.31748594999999
@@ -28682,141 +8703,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: random
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
+    sensor: *id002
+    synapse: *id047
+    task: *id044
+  choices: &id060
     experiment: rules/leaderboard
     rule: random
     task: lane_following
@@ -28835,14 +8732,7 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+  task: *id046
   timing:
     build_s: 0.5073010249998333
     run_s: 25.128911782999694
@@ -28867,167 +8757,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: random
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: random
-    task: lane_following
-    policy: random
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/random
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id047
+    task: *id044
+  choices: *id060
+  task: *id046
   timing:
     build_s: 0.7426794019997942
     run_s: 29.814082005000273
@@ -29052,167 +8793,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: random
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: random
-    task: lane_following
-    policy: random
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/random
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id047
+    task: *id044
+  choices: *id060
+  task: *id046
   timing:
     build_s: 0.700877612000113
     run_s: 31.176926064000327
@@ -29237,167 +8829,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: random
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: random
-    task: lane_following
-    policy: random
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/random
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id047
+    task: *id044
+  choices: *id060
+  task: *id046
   timing:
     build_s: 0.5390869889997703
     run_s: 27.06083148200014
@@ -29422,167 +8865,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: random
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: random
-    task: lane_following
-    policy: random
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/random
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id047
+    task: *id044
+  choices: *id060
+  task: *id046
   timing:
     build_s: 0.4517140449997896
     run_s: 29.921318198000336
@@ -29607,167 +8901,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: random
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: random
-    task: lane_following
-    policy: random
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/random
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id047
+    task: *id044
+  choices: *id060
+  task: *id046
   timing:
     build_s: 0.47087529800000993
     run_s: 29.53055871300012
@@ -29792,167 +8937,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: random
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: random
-    task: lane_following
-    policy: random
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/random
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id047
+    task: *id044
+  choices: *id060
+  task: *id046
   timing:
     build_s: 1.0686281719999897
     run_s: 34.979553313999986
@@ -29977,167 +8973,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
+    network: *id041
     policy:
       _schema_: random
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id042
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: rules/leaderboard
-    rule: random
-    task: lane_following
-    policy: random
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    synapse: bench/lane_following/random
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
-  task:
-    performance: time_on_lane_s
-    per_episode:
-      time_on_lane_s: resets
-      distance_on_lane_m: resets
-    criterion:
-    - 60.0
-    - 0.0
+    sensor: *id002
+    synapse: *id047
+    task: *id044
+  choices: *id060
+  task: *id046
   timing:
     build_s: 0.7041289040002994
     run_s: 32.22539531499979
@@ -30162,36 +9009,8 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
-    policy:
+    network: *id001
+    policy: &id061
       learning_rate: 0.0003
       n_steps: 2048
       batch_size: 64
@@ -30212,60 +9031,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: &id062
     experiment: rules/leaderboard
     rule: ppo
     task: reaching
@@ -30314,128 +9083,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
-    policy:
-      learning_rate: 0.0003
-      n_steps: 2048
-      batch_size: 64
-      n_epochs: 10
-      gamma: 0.99
-      gae_lambda: 0.95
-      clip_range: 0.2
-      ent_coef: 0.0
-      hidden:
-      - 64
-      - 64
-      episode_s: 250.0
-      threads: 1
-      _schema_: ppo
+    network: *id001
+    policy: *id061
     decoder:
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: ppo
-    task: reaching
-    policy: ppo
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/ppo
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id062
   task:
     performance: reaches
     per_episode: {}
@@ -30466,128 +9125,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
-    policy:
-      learning_rate: 0.0003
-      n_steps: 2048
-      batch_size: 64
-      n_epochs: 10
-      gamma: 0.99
-      gae_lambda: 0.95
-      clip_range: 0.2
-      ent_coef: 0.0
-      hidden:
-      - 64
-      - 64
-      episode_s: 250.0
-      threads: 1
-      _schema_: ppo
+    network: *id001
+    policy: *id061
     decoder:
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: ppo
-    task: reaching
-    policy: ppo
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/ppo
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id062
   task:
     performance: reaches
     per_episode: {}
@@ -30618,128 +9167,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
-    policy:
-      learning_rate: 0.0003
-      n_steps: 2048
-      batch_size: 64
-      n_epochs: 10
-      gamma: 0.99
-      gae_lambda: 0.95
-      clip_range: 0.2
-      ent_coef: 0.0
-      hidden:
-      - 64
-      - 64
-      episode_s: 250.0
-      threads: 1
-      _schema_: ppo
+    network: *id001
+    policy: *id061
     decoder:
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: ppo
-    task: reaching
-    policy: ppo
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/ppo
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id062
   task:
     performance: reaches
     per_episode: {}
@@ -30770,128 +9209,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
-    policy:
-      learning_rate: 0.0003
-      n_steps: 2048
-      batch_size: 64
-      n_epochs: 10
-      gamma: 0.99
-      gae_lambda: 0.95
-      clip_range: 0.2
-      ent_coef: 0.0
-      hidden:
-      - 64
-      - 64
-      episode_s: 250.0
-      threads: 1
-      _schema_: ppo
+    network: *id001
+    policy: *id061
     decoder:
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: ppo
-    task: reaching
-    policy: ppo
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/ppo
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id062
   task:
     performance: reaches
     per_episode: {}
@@ -30922,128 +9251,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
-    policy:
-      learning_rate: 0.0003
-      n_steps: 2048
-      batch_size: 64
-      n_epochs: 10
-      gamma: 0.99
-      gae_lambda: 0.95
-      clip_range: 0.2
-      ent_coef: 0.0
-      hidden:
-      - 64
-      - 64
-      episode_s: 250.0
-      threads: 1
-      _schema_: ppo
+    network: *id001
+    policy: *id061
     decoder:
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: ppo
-    task: reaching
-    policy: ppo
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/ppo
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id062
   task:
     performance: reaches
     per_episode: {}
@@ -31074,128 +9293,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
-    policy:
-      learning_rate: 0.0003
-      n_steps: 2048
-      batch_size: 64
-      n_epochs: 10
-      gamma: 0.99
-      gae_lambda: 0.95
-      clip_range: 0.2
-      ent_coef: 0.0
-      hidden:
-      - 64
-      - 64
-      episode_s: 250.0
-      threads: 1
-      _schema_: ppo
+    network: *id001
+    policy: *id061
     decoder:
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: ppo
-    task: reaching
-    policy: ppo
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/ppo
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id062
   task:
     performance: reaches
     per_episode: {}
@@ -31226,128 +9335,18 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: true
-      _schema_: feedforward
-    policy:
-      learning_rate: 0.0003
-      n_steps: 2048
-      batch_size: 64
-      n_epochs: 10
-      gamma: 0.99
-      gae_lambda: 0.95
-      clip_range: 0.2
-      ent_coef: 0.0
-      hidden:
-      - 64
-      - 64
-      episode_s: 250.0
-      threads: 1
-      _schema_: ppo
+    network: *id001
+    policy: *id061
     decoder:
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: rules/leaderboard
-    rule: ppo
-    task: reaching
-    policy: ppo
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    synapse: bench/reaching/ppo
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id062
   task:
     performance: reaches
     per_episode: {}

@@ -28,7 +28,7 @@ from spore_kit.results.files import JOBS, METRICS, SNAPSHOTS, SWEEP, SYNAPSES, T
 from spore_kit.results.tables import load_sweep, read_snapshots, spread_times, weights_of_theta
 from spore_kit.runtime.tables import at_times, write_table, write_text
 
-__all__ = ["collect", "collect_into", "expected_jobs", "swept", "joined_conditions"]
+__all__ = ["collect", "collect_into", "expected_jobs", "swept", "joined_conditions", "shared_parts"]
 
 
 def swept(job: Path) -> dict[str, object]:
@@ -133,6 +133,25 @@ def job_records(directory: Path, jobs: list[int]) -> dict[int, dict]:
     return records
 
 
+ALIASED_CHARS = 80  # a part of a job record repeated in another is written once if at least this long
+
+
+def shared_parts(records: dict[int, dict]) -> dict[int, dict]:
+    """`records` with each mapping that recurs across them (a group's config, the choices) one
+    object, which YAML writes once (an anchor) and refers to after (an alias): a sweep's jobs
+    differ in a few run values, so `jobs.yaml` shrinks ~4x, and reads back equal."""
+    seen: dict[str, dict] = {}
+
+    def share(value):
+        if not isinstance(value, dict):
+            return value
+        value = {k: share(v) for k, v in value.items()}
+        key = json.dumps(value, default=repr)
+        return seen.setdefault(key, value) if len(key) >= ALIASED_CHARS else value
+
+    return {job: {part: share(v) for part, v in record.items()} for job, record in records.items()}
+
+
 def _collected(directory: Path, times: list[float] | None) -> tuple[pd.DataFrame, pd.DataFrame, dict, list[str]]:
     """A folder `collect_into` wrote (no job directories): its table, its snapshots at `times`
     (all if None), its job records and the requested times it lacks, as problem lines."""
@@ -199,7 +218,7 @@ def collect_into(directories, times: list[float] | None = None, into: str | Path
         table = joined_conditions(table, records)
     path = write_table(table, out / SWEEP, compact=True)
     write_table(_theta_only(pd.concat(shots, ignore_index=True), records), out / SNAPSHOTS, compact=True)
-    write_text(out / JOBS, yaml.safe_dump(records, sort_keys=False))
+    write_text(out / JOBS, yaml.safe_dump(shared_parts(records), sort_keys=False))
     if copies:  # each joined sweep's multirun.yaml, numbered when there are several
         if out.resolve() in rewritten:  # a collected folder joined into itself: its copies renumbered
             for old in out.glob("multirun*.yaml"):

@@ -18,7 +18,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
+    network: &id001
       n_motor: 8
       synapses_per_pair: 1
       theta_init_mean: 0.8
@@ -46,7 +46,7 @@
         w_inhibit_std: 50.0
         w_motor: 10.0
       _schema_: feedforward
-    decoder:
+    decoder: &id002
       tau_ms: 100.0
       mode: difference
       boundaries:
@@ -71,7 +71,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
+    synapse: &id003
       beta: 1.0e-07
       tau_e: 2000.0
       tau_g: 50000.0
@@ -97,14 +97,14 @@
       anneal_interval: 600.0
       baseline_tau: 0.0
       _schema_: spore
-    sensor:
+    sensor: &id004
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
       intensity_threshold: 10
       _schema_: dvs
-    task:
-      track:
+    task: &id005
+      track: &id008
         segments:
         - - straight
           - 6.0
@@ -142,7 +142,7 @@
       renderer: homography
       reset_on: right_lane
       _schema_: lane_following
-  choices:
+  choices: &id006
     task: lane_following
     policy: random
     synapse: spore_lane_following
@@ -179,147 +179,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.7
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: basic
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id005
+  choices: *id006
 2:
   config:
     duration: 1000.0
@@ -340,147 +210,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.7
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: basic
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id005
+  choices: *id006
 3:
   config:
     duration: 1000.0
@@ -501,147 +241,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.7
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: basic
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id005
+  choices: *id006
 4:
   config:
     duration: 1000.0
@@ -662,54 +272,8 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       theta_on: 3.0
       theta_off: -2.0
@@ -717,78 +281,10 @@
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.7
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      _schema_: lane_following
-  choices:
+    synapse: *id003
+    sensor: *id004
+    task: *id005
+  choices: &id007
     task: lane_following
     policy: ideal
     synapse: spore_lane_following
@@ -825,54 +321,8 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       theta_on: 3.0
       theta_off: -2.0
@@ -880,94 +330,10 @@
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.7
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: ideal
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: basic
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id005
+  choices: *id007
 6:
   config:
     duration: 1000.0
@@ -988,54 +354,8 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       theta_on: 3.0
       theta_off: -2.0
@@ -1043,94 +363,10 @@
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.7
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: ideal
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: basic
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id005
+  choices: *id007
 7:
   config:
     duration: 1000.0
@@ -1151,54 +387,8 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       theta_on: 3.0
       theta_off: -2.0
@@ -1206,94 +396,10 @@
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.7
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: ideal
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: basic
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id005
+  choices: *id007
 8:
   config:
     duration: 1000.0
@@ -1314,117 +420,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
+    synapse: *id003
+    sensor: *id004
+    task: &id009
+      track: *id008
       vehicle: bicycle
       speed_mps: 0.7
       wheelbase_m: 0.325
@@ -1439,7 +445,7 @@
       reset_on: right_lane
       start_s: 5.0
       _schema_: lane_following
-  choices:
+  choices: &id010
     task: lane_following
     policy: random
     synapse: spore_lane_following
@@ -1476,148 +482,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.7
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 5.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id009
+  choices: *id010
 10:
   config:
     duration: 1000.0
@@ -1638,148 +513,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.7
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 5.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id009
+  choices: *id010
 11:
   config:
     duration: 1000.0
@@ -1800,148 +544,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.7
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 5.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id009
+  choices: *id010
 12:
   config:
     duration: 1000.0
@@ -1962,117 +575,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
+    synapse: *id003
+    sensor: *id004
+    task: &id011
+      track: *id008
       vehicle: bicycle
       speed_mps: 0.5
       wheelbase_m: 0.325
@@ -2087,23 +600,7 @@
       reset_on: right_lane
       start_s: 5.0
       _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+  choices: *id010
 13:
   config:
     duration: 1000.0
@@ -2124,148 +621,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 5.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id011
+  choices: *id010
 14:
   config:
     duration: 1000.0
@@ -2286,148 +652,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 5.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id011
+  choices: *id010
 15:
   config:
     duration: 1000.0
@@ -2448,148 +683,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 5.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id011
+  choices: *id010
 16:
   config:
     duration: 1000.0
@@ -2610,117 +714,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
+    synapse: *id003
+    sensor: *id004
+    task: &id012
+      track: *id008
       vehicle: bicycle
       speed_mps: 0.35
       wheelbase_m: 0.325
@@ -2735,23 +739,7 @@
       reset_on: right_lane
       start_s: 5.0
       _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+  choices: *id010
 17:
   config:
     duration: 1000.0
@@ -2772,148 +760,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.35
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 5.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id012
+  choices: *id010
 18:
   config:
     duration: 1000.0
@@ -2934,148 +791,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.35
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 5.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id012
+  choices: *id010
 19:
   config:
     duration: 1000.0
@@ -3096,148 +822,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.35
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 5.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id012
+  choices: *id010
 20:
   config:
     duration: 1000.0
@@ -3258,117 +853,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
+    synapse: *id003
+    sensor: *id004
+    task: &id013
+      track: *id008
       vehicle: bicycle
       speed_mps: 0.25
       wheelbase_m: 0.325
@@ -3383,23 +878,7 @@
       reset_on: right_lane
       start_s: 5.0
       _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+  choices: *id010
 21:
   config:
     duration: 1000.0
@@ -3420,148 +899,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.25
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 5.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id013
+  choices: *id010
 22:
   config:
     duration: 1000.0
@@ -3582,148 +930,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.25
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 5.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id013
+  choices: *id010
 23:
   config:
     duration: 1000.0
@@ -3744,148 +961,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.25
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 5.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id013
+  choices: *id010
 24:
   config:
     duration: 1000.0
@@ -3906,117 +992,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
+    synapse: *id003
+    sensor: *id004
+    task: &id014
+      track: *id008
       vehicle: bicycle
       speed_mps: 0.7
       wheelbase_m: 0.325
@@ -4031,23 +1017,7 @@
       reset_on: right_lane
       start_s: 6.0
       _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+  choices: *id010
 25:
   config:
     duration: 1000.0
@@ -4068,148 +1038,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.7
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id014
+  choices: *id010
 26:
   config:
     duration: 1000.0
@@ -4230,148 +1069,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.7
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id014
+  choices: *id010
 27:
   config:
     duration: 1000.0
@@ -4392,148 +1100,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.7
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id014
+  choices: *id010
 28:
   config:
     duration: 1000.0
@@ -4554,117 +1131,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
+    synapse: *id003
+    sensor: *id004
+    task: &id015
+      track: *id008
       vehicle: bicycle
       speed_mps: 0.5
       wheelbase_m: 0.325
@@ -4679,23 +1156,7 @@
       reset_on: right_lane
       start_s: 6.0
       _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+  choices: *id010
 29:
   config:
     duration: 1000.0
@@ -4716,148 +1177,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id015
+  choices: *id010
 30:
   config:
     duration: 1000.0
@@ -4878,148 +1208,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id015
+  choices: *id010
 31:
   config:
     duration: 1000.0
@@ -5040,148 +1239,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id015
+  choices: *id010
 32:
   config:
     duration: 1000.0
@@ -5202,117 +1270,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
+    synapse: *id003
+    sensor: *id004
+    task: &id016
+      track: *id008
       vehicle: bicycle
       speed_mps: 0.35
       wheelbase_m: 0.325
@@ -5327,23 +1295,7 @@
       reset_on: right_lane
       start_s: 6.0
       _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+  choices: *id010
 33:
   config:
     duration: 1000.0
@@ -5364,148 +1316,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.35
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id016
+  choices: *id010
 34:
   config:
     duration: 1000.0
@@ -5526,148 +1347,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.35
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id016
+  choices: *id010
 35:
   config:
     duration: 1000.0
@@ -5688,148 +1378,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.35
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id016
+  choices: *id010
 36:
   config:
     duration: 1000.0
@@ -5850,117 +1409,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
+    synapse: *id003
+    sensor: *id004
+    task: &id017
+      track: *id008
       vehicle: bicycle
       speed_mps: 0.25
       wheelbase_m: 0.325
@@ -5975,23 +1434,7 @@
       reset_on: right_lane
       start_s: 6.0
       _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+  choices: *id010
 37:
   config:
     duration: 1000.0
@@ -6012,148 +1455,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.25
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id017
+  choices: *id010
 38:
   config:
     duration: 1000.0
@@ -6174,148 +1486,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.25
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id017
+  choices: *id010
 39:
   config:
     duration: 1000.0
@@ -6336,148 +1517,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       _schema_: random
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.25
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id017
+  choices: *id010
 40:
   config:
     duration: 1000.0
@@ -6498,54 +1548,8 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id001
+    decoder: *id002
     policy:
       theta_on: 3.0
       theta_off: -2.0
@@ -6553,92 +1557,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: ideal
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: basic
-    hydra/output: default
+    synapse: *id003
+    sensor: *id004
+    task: *id015
+  choices: *id007

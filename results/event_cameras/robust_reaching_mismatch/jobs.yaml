@@ -22,7 +22,7 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    network:
+    network: &id001
       n_motor: 8
       synapses_per_pair: 10
       theta_init_mean: 0.8
@@ -50,7 +50,7 @@
         w_inhibit_std: 50.0
         w_motor: 10.0
       _schema_: feedforward
-    policy:
+    policy: &id002
       path: results/kaiser2019/presets/reaching/snapshots.parquet
       t_s: 18000.0
       job: 0
@@ -59,7 +59,7 @@
       _schema_: file
     encoder:
       _schema_: pixel_axis
-    sensor:
+    sensor: &id003
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
@@ -71,7 +71,7 @@
         refractory_s: 0.0
         cutoff_hz: 0.0
       _schema_: dvs
-    synapse:
+    synapse: &id004
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -97,7 +97,7 @@
       anneal_interval: 600.0
       baseline_tau: 0.0
       _schema_: spore
-    task:
+    task: &id005
       arena_m: 20.0
       wall_height_m: 4.0
       ball_radius_m: 2.0
@@ -111,7 +111,7 @@
       v_lim_mps: 0.1
       renderer: analytic
       _schema_: reaching
-  choices:
+  choices: &id006
     experiment: event_cameras/robust_reaching
     task: reaching
     policy: file
@@ -153,113 +153,14 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    policy:
-      path: results/kaiser2019/presets/reaching/snapshots.parquet
-      t_s: 18000.0
-      job: 0
-      learn: false
-      keep: 1.0
-      _schema_: file
+    network: *id001
+    policy: *id002
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: event_cameras/robust_reaching
-    task: reaching
-    policy: file
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
 2:
   config:
     duration: 1000.0
@@ -284,113 +185,14 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    policy:
-      path: results/kaiser2019/presets/reaching/snapshots.parquet
-      t_s: 18000.0
-      job: 0
-      learn: false
-      keep: 1.0
-      _schema_: file
+    network: *id001
+    policy: *id002
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: event_cameras/robust_reaching
-    task: reaching
-    policy: file
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
 3:
   config:
     duration: 1000.0
@@ -415,113 +217,14 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    policy:
-      path: results/kaiser2019/presets/reaching/snapshots.parquet
-      t_s: 18000.0
-      job: 0
-      learn: false
-      keep: 1.0
-      _schema_: file
+    network: *id001
+    policy: *id002
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: event_cameras/robust_reaching
-    task: reaching
-    policy: file
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
 4:
   config:
     duration: 1000.0
@@ -546,44 +249,11 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    policy:
-      path: results/kaiser2019/presets/reaching/snapshots.parquet
-      t_s: 18000.0
-      job: 0
-      learn: false
-      keep: 1.0
-      _schema_: file
+    network: *id001
+    policy: *id002
     encoder:
       _schema_: pixel_axis
-    sensor:
+    sensor: &id007
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
@@ -595,64 +265,9 @@
         refractory_s: 0.0
         cutoff_hz: 0.0
       _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: event_cameras/robust_reaching
-    task: reaching
-    policy: file
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id004
+    task: *id005
+  choices: *id006
 5:
   config:
     duration: 1000.0
@@ -677,113 +292,14 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    policy:
-      path: results/kaiser2019/presets/reaching/snapshots.parquet
-      t_s: 18000.0
-      job: 0
-      learn: false
-      keep: 1.0
-      _schema_: file
+    network: *id001
+    policy: *id002
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.03
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: event_cameras/robust_reaching
-    task: reaching
-    policy: file
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id007
+    synapse: *id004
+    task: *id005
+  choices: *id006
 6:
   config:
     duration: 1000.0
@@ -808,113 +324,14 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    policy:
-      path: results/kaiser2019/presets/reaching/snapshots.parquet
-      t_s: 18000.0
-      job: 0
-      learn: false
-      keep: 1.0
-      _schema_: file
+    network: *id001
+    policy: *id002
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.03
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: event_cameras/robust_reaching
-    task: reaching
-    policy: file
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id007
+    synapse: *id004
+    task: *id005
+  choices: *id006
 7:
   config:
     duration: 1000.0
@@ -939,113 +356,14 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    policy:
-      path: results/kaiser2019/presets/reaching/snapshots.parquet
-      t_s: 18000.0
-      job: 0
-      learn: false
-      keep: 1.0
-      _schema_: file
+    network: *id001
+    policy: *id002
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.03
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: event_cameras/robust_reaching
-    task: reaching
-    policy: file
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id007
+    synapse: *id004
+    task: *id005
+  choices: *id006
 8:
   config:
     duration: 1000.0
@@ -1070,44 +388,11 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    policy:
-      path: results/kaiser2019/presets/reaching/snapshots.parquet
-      t_s: 18000.0
-      job: 0
-      learn: false
-      keep: 1.0
-      _schema_: file
+    network: *id001
+    policy: *id002
     encoder:
       _schema_: pixel_axis
-    sensor:
+    sensor: &id008
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
@@ -1119,64 +404,9 @@
         refractory_s: 0.0
         cutoff_hz: 0.0
       _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: event_cameras/robust_reaching
-    task: reaching
-    policy: file
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id004
+    task: *id005
+  choices: *id006
 9:
   config:
     duration: 1000.0
@@ -1201,113 +431,14 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    policy:
-      path: results/kaiser2019/presets/reaching/snapshots.parquet
-      t_s: 18000.0
-      job: 0
-      learn: false
-      keep: 1.0
-      _schema_: file
+    network: *id001
+    policy: *id002
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.06
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: event_cameras/robust_reaching
-    task: reaching
-    policy: file
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id008
+    synapse: *id004
+    task: *id005
+  choices: *id006
 10:
   config:
     duration: 1000.0
@@ -1332,113 +463,14 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    policy:
-      path: results/kaiser2019/presets/reaching/snapshots.parquet
-      t_s: 18000.0
-      job: 0
-      learn: false
-      keep: 1.0
-      _schema_: file
+    network: *id001
+    policy: *id002
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.06
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: event_cameras/robust_reaching
-    task: reaching
-    policy: file
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id008
+    synapse: *id004
+    task: *id005
+  choices: *id006
 11:
   config:
     duration: 1000.0
@@ -1463,113 +495,14 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    policy:
-      path: results/kaiser2019/presets/reaching/snapshots.parquet
-      t_s: 18000.0
-      job: 0
-      learn: false
-      keep: 1.0
-      _schema_: file
+    network: *id001
+    policy: *id002
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.06
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: event_cameras/robust_reaching
-    task: reaching
-    policy: file
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id008
+    synapse: *id004
+    task: *id005
+  choices: *id006
 12:
   config:
     duration: 1000.0
@@ -1594,44 +527,11 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    policy:
-      path: results/kaiser2019/presets/reaching/snapshots.parquet
-      t_s: 18000.0
-      job: 0
-      learn: false
-      keep: 1.0
-      _schema_: file
+    network: *id001
+    policy: *id002
     encoder:
       _schema_: pixel_axis
-    sensor:
+    sensor: &id009
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
@@ -1643,64 +543,9 @@
         refractory_s: 0.0
         cutoff_hz: 0.0
       _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: event_cameras/robust_reaching
-    task: reaching
-    policy: file
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id004
+    task: *id005
+  choices: *id006
 13:
   config:
     duration: 1000.0
@@ -1725,113 +570,14 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    policy:
-      path: results/kaiser2019/presets/reaching/snapshots.parquet
-      t_s: 18000.0
-      job: 0
-      learn: false
-      keep: 1.0
-      _schema_: file
+    network: *id001
+    policy: *id002
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.1
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: event_cameras/robust_reaching
-    task: reaching
-    policy: file
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id009
+    synapse: *id004
+    task: *id005
+  choices: *id006
 14:
   config:
     duration: 1000.0
@@ -1856,113 +602,14 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    policy:
-      path: results/kaiser2019/presets/reaching/snapshots.parquet
-      t_s: 18000.0
-      job: 0
-      learn: false
-      keep: 1.0
-      _schema_: file
+    network: *id001
+    policy: *id002
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.1
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: event_cameras/robust_reaching
-    task: reaching
-    policy: file
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id009
+    synapse: *id004
+    task: *id005
+  choices: *id006
 15:
   config:
     duration: 1000.0
@@ -1987,113 +634,14 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    policy:
-      path: results/kaiser2019/presets/reaching/snapshots.parquet
-      t_s: 18000.0
-      job: 0
-      learn: false
-      keep: 1.0
-      _schema_: file
+    network: *id001
+    policy: *id002
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.1
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: event_cameras/robust_reaching
-    task: reaching
-    policy: file
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id009
+    synapse: *id004
+    task: *id005
+  choices: *id006
 16:
   config:
     duration: 1000.0
@@ -2118,44 +666,11 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    policy:
-      path: results/kaiser2019/presets/reaching/snapshots.parquet
-      t_s: 18000.0
-      job: 0
-      learn: false
-      keep: 1.0
-      _schema_: file
+    network: *id001
+    policy: *id002
     encoder:
       _schema_: pixel_axis
-    sensor:
+    sensor: &id010
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
@@ -2167,64 +682,9 @@
         refractory_s: 0.0
         cutoff_hz: 0.0
       _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: event_cameras/robust_reaching
-    task: reaching
-    policy: file
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id004
+    task: *id005
+  choices: *id006
 17:
   config:
     duration: 1000.0
@@ -2249,113 +709,14 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    policy:
-      path: results/kaiser2019/presets/reaching/snapshots.parquet
-      t_s: 18000.0
-      job: 0
-      learn: false
-      keep: 1.0
-      _schema_: file
+    network: *id001
+    policy: *id002
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.2
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: event_cameras/robust_reaching
-    task: reaching
-    policy: file
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id010
+    synapse: *id004
+    task: *id005
+  choices: *id006
 18:
   config:
     duration: 1000.0
@@ -2380,113 +741,14 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    policy:
-      path: results/kaiser2019/presets/reaching/snapshots.parquet
-      t_s: 18000.0
-      job: 0
-      learn: false
-      keep: 1.0
-      _schema_: file
+    network: *id001
+    policy: *id002
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.2
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: event_cameras/robust_reaching
-    task: reaching
-    policy: file
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id010
+    synapse: *id004
+    task: *id005
+  choices: *id006
 19:
   config:
     duration: 1000.0
@@ -2511,113 +773,14 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    policy:
-      path: results/kaiser2019/presets/reaching/snapshots.parquet
-      t_s: 18000.0
-      job: 0
-      learn: false
-      keep: 1.0
-      _schema_: file
+    network: *id001
+    policy: *id002
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.2
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: event_cameras/robust_reaching
-    task: reaching
-    policy: file
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id010
+    synapse: *id004
+    task: *id005
+  choices: *id006
 20:
   config:
     duration: 1000.0
@@ -2642,44 +805,11 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    policy:
-      path: results/kaiser2019/presets/reaching/snapshots.parquet
-      t_s: 18000.0
-      job: 0
-      learn: false
-      keep: 1.0
-      _schema_: file
+    network: *id001
+    policy: *id002
     encoder:
       _schema_: pixel_axis
-    sensor:
+    sensor: &id011
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
@@ -2691,64 +821,9 @@
         refractory_s: 0.0
         cutoff_hz: 0.0
       _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: event_cameras/robust_reaching
-    task: reaching
-    policy: file
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id004
+    task: *id005
+  choices: *id006
 21:
   config:
     duration: 1000.0
@@ -2773,113 +848,14 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    policy:
-      path: results/kaiser2019/presets/reaching/snapshots.parquet
-      t_s: 18000.0
-      job: 0
-      learn: false
-      keep: 1.0
-      _schema_: file
+    network: *id001
+    policy: *id002
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.4
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: event_cameras/robust_reaching
-    task: reaching
-    policy: file
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id011
+    synapse: *id004
+    task: *id005
+  choices: *id006
 22:
   config:
     duration: 1000.0
@@ -2904,113 +880,14 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    policy:
-      path: results/kaiser2019/presets/reaching/snapshots.parquet
-      t_s: 18000.0
-      job: 0
-      learn: false
-      keep: 1.0
-      _schema_: file
+    network: *id001
+    policy: *id002
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.4
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: event_cameras/robust_reaching
-    task: reaching
-    policy: file
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id011
+    synapse: *id004
+    task: *id005
+  choices: *id006
 23:
   config:
     duration: 1000.0
@@ -3035,110 +912,11 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    policy:
-      path: results/kaiser2019/presets/reaching/snapshots.parquet
-      t_s: 18000.0
-      job: 0
-      learn: false
-      keep: 1.0
-      _schema_: file
+    network: *id001
+    policy: *id002
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.4
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: event_cameras/robust_reaching
-    task: reaching
-    policy: file
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id011
+    synapse: *id004
+    task: *id005
+  choices: *id006

@@ -18,7 +18,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
+    network: &id001
       n_motor: 20
       synapses_per_pair: 1
       theta_init_mean: 0.8
@@ -52,7 +52,7 @@
       _schema_: argmax
     policy:
       _schema_: learn
-    encoder:
+    encoder: &id002
       fields: 10
       low:
       - -2.4
@@ -69,7 +69,7 @@
       _schema_: population
     sensor:
       _schema_: observation
-    synapse:
+    synapse: &id003
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -95,7 +95,7 @@
       anneal_interval: 600.0
       baseline_tau: 10.0
       _schema_: spore
-    task:
+    task: &id004
       env_id: CartPole-v1
       kwargs: {}
       observe: vector
@@ -104,7 +104,7 @@
       height: 32
       width: 48
       _schema_: gym
-  choices:
+  choices: &id005
     experiment: gym/cartpole
     task: gym
     policy: learn
@@ -142,110 +142,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: learn
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/cartpole
-    task: gym
-    policy: learn
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id005
 2:
   config:
     duration: 3600.0
@@ -266,110 +175,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: learn
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/cartpole
-    task: gym
-    policy: learn
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id005
 3:
   config:
     duration: 3600.0
@@ -390,110 +208,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: learn
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/cartpole
-    task: gym
-    policy: learn
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id005
 4:
   config:
     duration: 3600.0
@@ -514,110 +241,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: learn
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/cartpole
-    task: gym
-    policy: learn
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id005
 5:
   config:
     duration: 3600.0
@@ -638,110 +274,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: learn
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/cartpole
-    task: gym
-    policy: learn
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id005
 6:
   config:
     duration: 3600.0
@@ -762,110 +307,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: learn
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/cartpole
-    task: gym
-    policy: learn
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id005
 7:
   config:
     duration: 3600.0
@@ -886,110 +340,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: learn
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/cartpole
-    task: gym
-    policy: learn
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id005
 8:
   config:
     duration: 3600.0
@@ -1010,93 +373,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: random
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
+    synapse: *id003
+    task: *id004
+  choices: &id006
     experiment: gym/cartpole
     task: gym
     policy: random
@@ -1134,110 +423,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: random
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/cartpole
-    task: gym
-    policy: random
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id006
 10:
   config:
     duration: 3600.0
@@ -1258,110 +456,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: random
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/cartpole
-    task: gym
-    policy: random
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id006
 11:
   config:
     duration: 3600.0
@@ -1382,110 +489,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: random
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/cartpole
-    task: gym
-    policy: random
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id006
 12:
   config:
     duration: 3600.0
@@ -1506,110 +522,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: random
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/cartpole
-    task: gym
-    policy: random
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id006
 13:
   config:
     duration: 3600.0
@@ -1630,110 +555,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: random
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/cartpole
-    task: gym
-    policy: random
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id006
 14:
   config:
     duration: 3600.0
@@ -1754,110 +588,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: random
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/cartpole
-    task: gym
-    policy: random
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id006
 15:
   config:
     duration: 3600.0
@@ -1878,107 +621,16 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 2
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: random
-    encoder:
-      fields: 10
-      low:
-      - -2.4
-      - -2.0
-      - -0.21
-      - -2.0
-      high:
-      - 2.4
-      - 2.0
-      - 0.21
-      - 2.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: CartPole-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: -1.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/cartpole
-    task: gym
-    policy: random
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population_cartpole
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id006

@@ -18,7 +18,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
+    network: &id001
       n_motor: 21
       synapses_per_pair: 1
       theta_init_mean: 0.8
@@ -52,7 +52,7 @@
       _schema_: argmax
     policy:
       _schema_: learn
-    encoder:
+    encoder: &id002
       fields: 10
       low:
       - -1.2
@@ -65,7 +65,7 @@
       _schema_: population
     sensor:
       _schema_: observation
-    synapse:
+    synapse: &id003
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -91,7 +91,7 @@
       anneal_interval: 600.0
       baseline_tau: 10.0
       _schema_: spore
-    task:
+    task: &id004
       env_id: MountainCar-v0
       kwargs: {}
       observe: vector
@@ -100,7 +100,7 @@
       height: 32
       width: 48
       _schema_: gym
-  choices:
+  choices: &id005
     experiment: gym/mountaincar
     task: gym
     policy: learn
@@ -138,106 +138,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 21
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 3
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: learn
-    encoder:
-      fields: 10
-      low:
-      - -1.2
-      - -0.07
-      high:
-      - 0.6
-      - 0.07
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: MountainCar-v0
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/mountaincar
-    task: gym
-    policy: learn
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id005
 2:
   config:
     duration: 3600.0
@@ -258,106 +171,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 21
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 3
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: learn
-    encoder:
-      fields: 10
-      low:
-      - -1.2
-      - -0.07
-      high:
-      - 0.6
-      - 0.07
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: MountainCar-v0
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/mountaincar
-    task: gym
-    policy: learn
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id005
 3:
   config:
     duration: 3600.0
@@ -378,106 +204,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 21
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 3
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: learn
-    encoder:
-      fields: 10
-      low:
-      - -1.2
-      - -0.07
-      high:
-      - 0.6
-      - 0.07
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: MountainCar-v0
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/mountaincar
-    task: gym
-    policy: learn
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id005
 4:
   config:
     duration: 3600.0
@@ -498,106 +237,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 21
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 3
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: learn
-    encoder:
-      fields: 10
-      low:
-      - -1.2
-      - -0.07
-      high:
-      - 0.6
-      - 0.07
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: MountainCar-v0
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/mountaincar
-    task: gym
-    policy: learn
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id005
 5:
   config:
     duration: 3600.0
@@ -618,106 +270,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 21
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 3
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: learn
-    encoder:
-      fields: 10
-      low:
-      - -1.2
-      - -0.07
-      high:
-      - 0.6
-      - 0.07
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: MountainCar-v0
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/mountaincar
-    task: gym
-    policy: learn
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id005
 6:
   config:
     duration: 3600.0
@@ -738,106 +303,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 21
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 3
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: learn
-    encoder:
-      fields: 10
-      low:
-      - -1.2
-      - -0.07
-      high:
-      - 0.6
-      - 0.07
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: MountainCar-v0
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/mountaincar
-    task: gym
-    policy: learn
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id005
 7:
   config:
     duration: 3600.0
@@ -858,106 +336,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 21
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 3
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: learn
-    encoder:
-      fields: 10
-      low:
-      - -1.2
-      - -0.07
-      high:
-      - 0.6
-      - 0.07
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: MountainCar-v0
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/mountaincar
-    task: gym
-    policy: learn
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id005
 8:
   config:
     duration: 3600.0
@@ -978,89 +369,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 21
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 3
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: random
-    encoder:
-      fields: 10
-      low:
-      - -1.2
-      - -0.07
-      high:
-      - 0.6
-      - 0.07
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: MountainCar-v0
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
+    synapse: *id003
+    task: *id004
+  choices: &id006
     experiment: gym/mountaincar
     task: gym
     policy: random
@@ -1098,106 +419,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 21
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 3
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: random
-    encoder:
-      fields: 10
-      low:
-      - -1.2
-      - -0.07
-      high:
-      - 0.6
-      - 0.07
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: MountainCar-v0
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/mountaincar
-    task: gym
-    policy: random
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id006
 10:
   config:
     duration: 3600.0
@@ -1218,106 +452,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 21
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 3
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: random
-    encoder:
-      fields: 10
-      low:
-      - -1.2
-      - -0.07
-      high:
-      - 0.6
-      - 0.07
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: MountainCar-v0
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/mountaincar
-    task: gym
-    policy: random
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id006
 11:
   config:
     duration: 3600.0
@@ -1338,106 +485,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 21
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 3
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: random
-    encoder:
-      fields: 10
-      low:
-      - -1.2
-      - -0.07
-      high:
-      - 0.6
-      - 0.07
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: MountainCar-v0
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/mountaincar
-    task: gym
-    policy: random
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id006
 12:
   config:
     duration: 3600.0
@@ -1458,106 +518,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 21
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 3
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: random
-    encoder:
-      fields: 10
-      low:
-      - -1.2
-      - -0.07
-      high:
-      - 0.6
-      - 0.07
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: MountainCar-v0
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/mountaincar
-    task: gym
-    policy: random
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id006
 13:
   config:
     duration: 3600.0
@@ -1578,106 +551,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 21
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 3
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: random
-    encoder:
-      fields: 10
-      low:
-      - -1.2
-      - -0.07
-      high:
-      - 0.6
-      - 0.07
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: MountainCar-v0
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/mountaincar
-    task: gym
-    policy: random
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id006
 14:
   config:
     duration: 3600.0
@@ -1698,106 +584,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 21
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 3
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: random
-    encoder:
-      fields: 10
-      low:
-      - -1.2
-      - -0.07
-      high:
-      - 0.6
-      - 0.07
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: MountainCar-v0
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/mountaincar
-    task: gym
-    policy: random
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id006
 15:
   config:
     duration: 3600.0
@@ -1818,103 +617,16 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 21
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_actions: 3
       tau_ms: 20.0
       _schema_: argmax
     policy:
       _schema_: random
-    encoder:
-      fields: 10
-      low:
-      - -1.2
-      - -0.07
-      high:
-      - 0.6
-      - 0.07
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: MountainCar-v0
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/mountaincar
-    task: gym
-    policy: random
-    synapse: spore_gym
-    network: feedforward
-    decoder: argmax
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id006

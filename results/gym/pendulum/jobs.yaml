@@ -18,7 +18,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
+    network: &id001
       n_motor: 20
       synapses_per_pair: 1
       theta_init_mean: 0.8
@@ -53,7 +53,7 @@
       _schema_: box
     policy:
       _schema_: learn
-    encoder:
+    encoder: &id002
       fields: 10
       low:
       - -1.0
@@ -68,7 +68,7 @@
       _schema_: population
     sensor:
       _schema_: observation
-    synapse:
+    synapse: &id003
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -94,7 +94,7 @@
       anneal_interval: 600.0
       baseline_tau: 10.0
       _schema_: spore
-    task:
+    task: &id004
       env_id: Pendulum-v1
       kwargs: {}
       observe: vector
@@ -103,7 +103,7 @@
       height: 32
       width: 48
       _schema_: gym
-  choices:
+  choices: &id005
     experiment: gym/pendulum
     task: gym
     policy: learn
@@ -141,34 +141,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_dims: 1
       tau_ms: 50.0
@@ -176,74 +149,12 @@
       _schema_: box
     policy:
       _schema_: learn
-    encoder:
-      fields: 10
-      low:
-      - -1.0
-      - -1.0
-      - -8.0
-      high:
-      - 1.0
-      - 1.0
-      - 8.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: Pendulum-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/pendulum
-    task: gym
-    policy: learn
-    synapse: spore_gym
-    network: feedforward
-    decoder: box
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id005
 2:
   config:
     duration: 3600.0
@@ -264,34 +175,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_dims: 1
       tau_ms: 50.0
@@ -299,74 +183,12 @@
       _schema_: box
     policy:
       _schema_: learn
-    encoder:
-      fields: 10
-      low:
-      - -1.0
-      - -1.0
-      - -8.0
-      high:
-      - 1.0
-      - 1.0
-      - 8.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: Pendulum-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/pendulum
-    task: gym
-    policy: learn
-    synapse: spore_gym
-    network: feedforward
-    decoder: box
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id005
 3:
   config:
     duration: 3600.0
@@ -387,34 +209,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_dims: 1
       tau_ms: 50.0
@@ -422,74 +217,12 @@
       _schema_: box
     policy:
       _schema_: learn
-    encoder:
-      fields: 10
-      low:
-      - -1.0
-      - -1.0
-      - -8.0
-      high:
-      - 1.0
-      - 1.0
-      - 8.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: Pendulum-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/pendulum
-    task: gym
-    policy: learn
-    synapse: spore_gym
-    network: feedforward
-    decoder: box
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id005
 4:
   config:
     duration: 3600.0
@@ -510,34 +243,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_dims: 1
       tau_ms: 50.0
@@ -545,74 +251,12 @@
       _schema_: box
     policy:
       _schema_: learn
-    encoder:
-      fields: 10
-      low:
-      - -1.0
-      - -1.0
-      - -8.0
-      high:
-      - 1.0
-      - 1.0
-      - 8.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: Pendulum-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/pendulum
-    task: gym
-    policy: learn
-    synapse: spore_gym
-    network: feedforward
-    decoder: box
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id005
 5:
   config:
     duration: 3600.0
@@ -633,34 +277,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_dims: 1
       tau_ms: 50.0
@@ -668,74 +285,12 @@
       _schema_: box
     policy:
       _schema_: learn
-    encoder:
-      fields: 10
-      low:
-      - -1.0
-      - -1.0
-      - -8.0
-      high:
-      - 1.0
-      - 1.0
-      - 8.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: Pendulum-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/pendulum
-    task: gym
-    policy: learn
-    synapse: spore_gym
-    network: feedforward
-    decoder: box
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id005
 6:
   config:
     duration: 3600.0
@@ -756,34 +311,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_dims: 1
       tau_ms: 50.0
@@ -791,74 +319,12 @@
       _schema_: box
     policy:
       _schema_: learn
-    encoder:
-      fields: 10
-      low:
-      - -1.0
-      - -1.0
-      - -8.0
-      high:
-      - 1.0
-      - 1.0
-      - 8.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: Pendulum-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/pendulum
-    task: gym
-    policy: learn
-    synapse: spore_gym
-    network: feedforward
-    decoder: box
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id005
 7:
   config:
     duration: 3600.0
@@ -879,34 +345,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_dims: 1
       tau_ms: 50.0
@@ -914,74 +353,12 @@
       _schema_: box
     policy:
       _schema_: learn
-    encoder:
-      fields: 10
-      low:
-      - -1.0
-      - -1.0
-      - -8.0
-      high:
-      - 1.0
-      - 1.0
-      - 8.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: Pendulum-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/pendulum
-    task: gym
-    policy: learn
-    synapse: spore_gym
-    network: feedforward
-    decoder: box
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id005
 8:
   config:
     duration: 3600.0
@@ -1002,34 +379,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_dims: 1
       tau_ms: 50.0
@@ -1037,57 +387,12 @@
       _schema_: box
     policy:
       _schema_: random
-    encoder:
-      fields: 10
-      low:
-      - -1.0
-      - -1.0
-      - -8.0
-      high:
-      - 1.0
-      - 1.0
-      - 8.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: Pendulum-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
+    synapse: *id003
+    task: *id004
+  choices: &id006
     experiment: gym/pendulum
     task: gym
     policy: random
@@ -1125,34 +430,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_dims: 1
       tau_ms: 50.0
@@ -1160,74 +438,12 @@
       _schema_: box
     policy:
       _schema_: random
-    encoder:
-      fields: 10
-      low:
-      - -1.0
-      - -1.0
-      - -8.0
-      high:
-      - 1.0
-      - 1.0
-      - 8.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: Pendulum-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/pendulum
-    task: gym
-    policy: random
-    synapse: spore_gym
-    network: feedforward
-    decoder: box
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id006
 10:
   config:
     duration: 3600.0
@@ -1248,34 +464,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_dims: 1
       tau_ms: 50.0
@@ -1283,74 +472,12 @@
       _schema_: box
     policy:
       _schema_: random
-    encoder:
-      fields: 10
-      low:
-      - -1.0
-      - -1.0
-      - -8.0
-      high:
-      - 1.0
-      - 1.0
-      - 8.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: Pendulum-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/pendulum
-    task: gym
-    policy: random
-    synapse: spore_gym
-    network: feedforward
-    decoder: box
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id006
 11:
   config:
     duration: 3600.0
@@ -1371,34 +498,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_dims: 1
       tau_ms: 50.0
@@ -1406,74 +506,12 @@
       _schema_: box
     policy:
       _schema_: random
-    encoder:
-      fields: 10
-      low:
-      - -1.0
-      - -1.0
-      - -8.0
-      high:
-      - 1.0
-      - 1.0
-      - 8.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: Pendulum-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/pendulum
-    task: gym
-    policy: random
-    synapse: spore_gym
-    network: feedforward
-    decoder: box
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id006
 12:
   config:
     duration: 3600.0
@@ -1494,34 +532,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_dims: 1
       tau_ms: 50.0
@@ -1529,74 +540,12 @@
       _schema_: box
     policy:
       _schema_: random
-    encoder:
-      fields: 10
-      low:
-      - -1.0
-      - -1.0
-      - -8.0
-      high:
-      - 1.0
-      - 1.0
-      - 8.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: Pendulum-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/pendulum
-    task: gym
-    policy: random
-    synapse: spore_gym
-    network: feedforward
-    decoder: box
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id006
 13:
   config:
     duration: 3600.0
@@ -1617,34 +566,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_dims: 1
       tau_ms: 50.0
@@ -1652,74 +574,12 @@
       _schema_: box
     policy:
       _schema_: random
-    encoder:
-      fields: 10
-      low:
-      - -1.0
-      - -1.0
-      - -8.0
-      high:
-      - 1.0
-      - 1.0
-      - 8.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: Pendulum-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/pendulum
-    task: gym
-    policy: random
-    synapse: spore_gym
-    network: feedforward
-    decoder: box
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id006
 14:
   config:
     duration: 3600.0
@@ -1740,34 +600,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_dims: 1
       tau_ms: 50.0
@@ -1775,74 +608,12 @@
       _schema_: box
     policy:
       _schema_: random
-    encoder:
-      fields: 10
-      low:
-      - -1.0
-      - -1.0
-      - -8.0
-      high:
-      - 1.0
-      - 1.0
-      - 8.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: Pendulum-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/pendulum
-    task: gym
-    policy: random
-    synapse: spore_gym
-    network: feedforward
-    decoder: box
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id006
 15:
   config:
     duration: 3600.0
@@ -1863,34 +634,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 20
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       n_dims: 1
       tau_ms: 50.0
@@ -1898,71 +642,9 @@
       _schema_: box
     policy:
       _schema_: random
-    encoder:
-      fields: 10
-      low:
-      - -1.0
-      - -1.0
-      - -8.0
-      high:
-      - 1.0
-      - 1.0
-      - 8.0
-      width: 1.0
-      max_rate_hz: 100.0
-      _schema_: population
+    encoder: *id002
     sensor:
       _schema_: observation
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 10.0
-      _schema_: spore
-    task:
-      env_id: Pendulum-v1
-      kwargs: {}
-      observe: vector
-      env_steps: 1
-      terminal_reward: 0.0
-      height: 32
-      width: 48
-      _schema_: gym
-  choices:
-    experiment: gym/pendulum
-    task: gym
-    policy: random
-    synapse: spore_gym
-    network: feedforward
-    decoder: box
-    encoder: population
-    sensor: observation
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id003
+    task: *id004
+  choices: *id006

@@ -18,7 +18,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
+    decoder: &id001
       tau_ms: 100.0
       mode: difference
       boundaries:
@@ -38,7 +38,7 @@
       - 15.0
       - 30.0
       _schema_: steering
-    network:
+    network: &id002
       n_motor: 8
       synapses_per_pair: 1
       theta_init_mean: 0.8
@@ -71,7 +71,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
+    sensor: &id003
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
@@ -84,7 +84,7 @@
         cutoff_hz: 0.0
       record: false
       _schema_: dvs
-    synapse:
+    synapse: &id004
       beta: 1.0e-07
       tau_e: 2000.0
       tau_g: 50000.0
@@ -110,7 +110,7 @@
       anneal_interval: 600.0
       baseline_tau: 0.0
       _schema_: spore
-    task:
+    task: &id005
       track:
         segments:
         - - straight
@@ -150,7 +150,7 @@
       reset_on: right_lane
       start_s: 6.0
       _schema_: lane_following
-  choices:
+  choices: &id006
     task: lane_following
     policy: learn
     synapse: spore_lane_following
@@ -191,155 +191,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.8405577679986891
     run_s: 773.7393649049991
@@ -364,155 +226,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.5606949050015828
     run_s: 319.2878199780025
@@ -537,155 +261,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.6526177589985309
     run_s: 321.272448513002
@@ -710,155 +296,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.6184753730012744
     run_s: 302.3794932000019
@@ -883,155 +331,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.9860818509987439
     run_s: 367.36183661700125
@@ -1056,155 +366,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.6076294670019706
     run_s: 343.2171657030012
@@ -1229,155 +401,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.6386989800012088
     run_s: 763.6745692609984
@@ -1402,155 +436,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
   timing:
     build_s: 10.925594041000295
     run_s: 340.4337058730016
@@ -1575,155 +471,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.6846950520011887
     run_s: 447.1566628110013
@@ -1748,155 +506,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
   timing:
     build_s: 1.153761214001861
     run_s: 432.89889024100194
@@ -1921,155 +541,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.8985523890005425
     run_s: 475.18943184100135
@@ -2094,73 +576,15 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
+    sensor: *id003
+    synapse: &id007
       beta: 1.0e-07
       tau_e: 2000.0
       tau_g: 50000.0
@@ -2186,63 +610,8 @@
       anneal_interval: 600.0
       baseline_tau: 25.0
       _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    task: *id005
+  choices: *id006
   timing:
     build_s: 7.2778670670013526
     run_s: 778.8933166159986
@@ -2267,155 +636,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id007
+    task: *id005
+  choices: *id006
   timing:
     build_s: 1.1123007099995448
     run_s: 775.3380668760001
@@ -2440,155 +671,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id007
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.632618793999427
     run_s: 316.6289375089982
@@ -2613,155 +706,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id007
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.8595137369993608
     run_s: 316.4290086100009
@@ -2786,155 +741,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id007
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.7796765340026468
     run_s: 304.3595720109988
@@ -2959,155 +776,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id007
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.7698688050004421
     run_s: 361.447201682
@@ -3132,155 +811,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id007
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.9305257060004806
     run_s: 337.51672805199996
@@ -3305,155 +846,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id007
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.8349623129979591
     run_s: 573.8945761790019
@@ -3478,155 +881,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id007
+    task: *id005
+  choices: *id006
   timing:
     build_s: 10.494924215003266
     run_s: 345.691238206
@@ -3651,155 +916,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id007
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.7226441389975662
     run_s: 447.40460668000014
@@ -3824,155 +951,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id007
+    task: *id005
+  choices: *id006
   timing:
     build_s: 1.1151242870000715
     run_s: 423.4427380870002
@@ -3997,155 +986,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id007
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.7663278239997453
     run_s: 478.2326651399999
@@ -4170,73 +1021,15 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
+    sensor: *id003
+    synapse: &id008
       beta: 1.0e-07
       tau_e: 2000.0
       tau_g: 50000.0
@@ -4262,63 +1055,8 @@
       anneal_interval: 600.0
       baseline_tau: 25.0
       _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    task: *id005
+  choices: *id006
   timing:
     build_s: 2.528459084001952
     run_s: 1062.6214500120004
@@ -4343,155 +1081,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id008
+    task: *id005
+  choices: *id006
   timing:
     build_s: 2.466971902002115
     run_s: 1051.0526091399988
@@ -4516,155 +1116,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id008
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.7402773859976151
     run_s: 640.7976699430001
@@ -4689,155 +1151,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id008
+    task: *id005
+  choices: *id006
   timing:
     build_s: 2.4796569390018703
     run_s: 634.6996470279992
@@ -4862,155 +1186,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id008
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.6227344620019721
     run_s: 1091.7492744830015
@@ -5035,155 +1221,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id008
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.5590964460025134
     run_s: 1093.1869000469997
@@ -5208,155 +1256,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id008
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.6762578850029968
     run_s: 320.2378323189987
@@ -5381,155 +1291,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id008
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.6393153659992095
     run_s: 318.81703081399974
@@ -5554,155 +1326,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id008
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.773823043997254
     run_s: 297.9942510809997
@@ -5727,155 +1361,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id008
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.5776603699996485
     run_s: 303.7029566230012
@@ -5900,155 +1396,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id008
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.6160990050011605
     run_s: 305.8422116539987
@@ -6073,155 +1431,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    decoder: *id001
+    network: *id002
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    synapse: *id008
+    task: *id005
+  choices: *id006
   timing:
     build_s: 0.5686727209977107
     run_s: 310.7090686849988

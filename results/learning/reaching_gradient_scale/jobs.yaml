@@ -18,7 +18,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
+    network: &id001
       n_motor: 8
       synapses_per_pair: 10
       theta_init_mean: 0.8
@@ -54,7 +54,7 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
+    synapse: &id002
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -80,13 +80,13 @@
       anneal_interval: 600.0
       baseline_tau: 0.0
       _schema_: spore
-    sensor:
+    sensor: &id003
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
       intensity_threshold: 10
       _schema_: dvs
-    task:
+    task: &id004
       arena_m: 20.0
       wall_height_m: 4.0
       ball_radius_m: 2.0
@@ -100,7 +100,7 @@
       v_lim_mps: 0.1
       renderer: analytic
       _schema_: reaching
-  choices:
+  choices: &id005
     task: reaching
     policy: learn
     synapse: spore_reaching
@@ -137,34 +137,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -173,69 +146,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 0.0
-      mu: 0.0
-      cp: 0.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id002
+    sensor: *id003
+    task: *id004
+  choices: *id005
 2:
   config:
     duration: 18000.0
@@ -256,34 +170,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -292,7 +179,7 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
+    synapse: &id006
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -318,43 +205,9 @@
       anneal_interval: 600.0
       baseline_tau: 0.0
       _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    task: *id004
+  choices: *id005
 3:
   config:
     duration: 18000.0
@@ -375,34 +228,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -411,69 +237,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 0.0
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id006
+    sensor: *id003
+    task: *id004
+  choices: *id005
 4:
   config:
     duration: 18000.0
@@ -494,34 +261,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -530,7 +270,7 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
+    synapse: &id007
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -556,43 +296,9 @@
       anneal_interval: 600.0
       baseline_tau: 0.0
       _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    task: *id004
+  choices: *id005
 5:
   config:
     duration: 18000.0
@@ -613,34 +319,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -649,69 +328,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 3.0e-06
-      mu: 0.0
-      cp: 0.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id007
+    sensor: *id003
+    task: *id004
+  choices: *id005
 6:
   config:
     duration: 18000.0
@@ -732,34 +352,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -768,7 +361,7 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
+    synapse: &id008
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -794,43 +387,9 @@
       anneal_interval: 600.0
       baseline_tau: 0.0
       _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    task: *id004
+  choices: *id005
 7:
   config:
     duration: 18000.0
@@ -851,34 +410,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -887,69 +419,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 3.0e-06
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id008
+    sensor: *id003
+    task: *id004
+  choices: *id005
 8:
   config:
     duration: 18000.0
@@ -970,34 +443,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -1006,7 +452,7 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
+    synapse: &id009
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -1032,43 +478,9 @@
       anneal_interval: 600.0
       baseline_tau: 0.0
       _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    task: *id004
+  choices: *id005
 9:
   config:
     duration: 18000.0
@@ -1089,34 +501,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -1125,69 +510,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id009
+    sensor: *id003
+    task: *id004
+  choices: *id005
 10:
   config:
     duration: 18000.0
@@ -1208,34 +534,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -1244,7 +543,7 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
+    synapse: &id010
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -1270,43 +569,9 @@
       anneal_interval: 600.0
       baseline_tau: 0.0
       _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    task: *id004
+  choices: *id005
 11:
   config:
     duration: 18000.0
@@ -1327,34 +592,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -1363,69 +601,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id010
+    sensor: *id003
+    task: *id004
+  choices: *id005
 12:
   config:
     duration: 18000.0
@@ -1446,34 +625,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -1482,7 +634,7 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
+    synapse: &id011
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -1508,43 +660,9 @@
       anneal_interval: 600.0
       baseline_tau: 0.0
       _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    task: *id004
+  choices: *id005
 13:
   config:
     duration: 18000.0
@@ -1565,34 +683,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -1601,69 +692,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 3.0e-05
-      mu: 0.0
-      cp: 0.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id011
+    sensor: *id003
+    task: *id004
+  choices: *id005
 14:
   config:
     duration: 18000.0
@@ -1684,34 +716,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -1720,7 +725,7 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
+    synapse: &id012
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -1746,43 +751,9 @@
       anneal_interval: 600.0
       baseline_tau: 0.0
       _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    task: *id004
+  choices: *id005
 15:
   config:
     duration: 18000.0
@@ -1803,34 +774,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -1839,69 +783,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 3.0e-05
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id012
+    sensor: *id003
+    task: *id004
+  choices: *id005
 16:
   config:
     duration: 18000.0
@@ -1922,34 +807,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -1958,7 +816,7 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
+    synapse: &id013
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -1984,43 +842,9 @@
       anneal_interval: 600.0
       baseline_tau: 0.0
       _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    task: *id004
+  choices: *id005
 17:
   config:
     duration: 18000.0
@@ -2041,34 +865,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -2077,69 +874,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-05
-      mu: 0.0
-      cp: 0.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id013
+    sensor: *id003
+    task: *id004
+  choices: *id005
 18:
   config:
     duration: 18000.0
@@ -2160,34 +898,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -2196,7 +907,7 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
+    synapse: &id014
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -2222,43 +933,9 @@
       anneal_interval: 600.0
       baseline_tau: 0.0
       _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id003
+    task: *id004
+  choices: *id005
 19:
   config:
     duration: 18000.0
@@ -2279,34 +956,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -2315,66 +965,7 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-05
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id014
+    sensor: *id003
+    task: *id004
+  choices: *id005

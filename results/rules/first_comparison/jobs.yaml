@@ -18,13 +18,13 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
+    network: &id003
       n_motor: 8
       synapses_per_pair: 10
       theta_init_mean: 0.8
       theta_init_std: 0.6
       theta_init_min: 0.0
-      motor:
+      motor: &id001
         tau_rise_exc: 2.0
         tau_fall_exc: 20.0
         tau_rise_inh: 1.0
@@ -54,7 +54,7 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
+    synapse: &id004
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -80,13 +80,13 @@
       anneal_interval: 600.0
       baseline_tau: 0.0
       _schema_: spore
-    sensor:
+    sensor: &id002
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
       intensity_threshold: 10
       _schema_: dvs
-    task:
+    task: &id005
       arena_m: 20.0
       wall_height_m: 4.0
       ball_radius_m: 2.0
@@ -100,7 +100,7 @@
       v_lim_mps: 0.1
       renderer: analytic
       _schema_: reaching
-  choices:
+  choices: &id006
     task: reaching
     policy: learn
     synapse: spore_reaching
@@ -137,26 +137,13 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
+    network: &id007
       n_motor: 8
       synapses_per_pair: 1
       theta_init_mean: 0.8
       theta_init_std: 0.6
       theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
+      motor: *id001
       exploration:
         enabled: false
         noise_rate_hz: 35.0
@@ -165,7 +152,7 @@
         w_inhibit_std: 50.0
         w_motor: 10.0
       _schema_: feedforward
-    decoder:
+    decoder: &id008
       tau_ms: 100.0
       mode: difference
       boundaries:
@@ -190,7 +177,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
+    synapse: &id009
       beta: 1.0e-07
       tau_e: 2000.0
       tau_g: 50000.0
@@ -216,13 +203,8 @@
       anneal_interval: 600.0
       baseline_tau: 0.0
       _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
+    sensor: *id002
+    task: &id010
       track:
         segments:
         - - straight
@@ -262,7 +244,7 @@
       reset_on: right_lane
       start_s: 6.0
       _schema_: lane_following
-  choices:
+  choices: &id011
     task: lane_following
     policy: learn
     synapse: spore_lane_following
@@ -299,34 +281,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id003
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -335,69 +290,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id004
+    sensor: *id002
+    task: *id005
+  choices: *id006
 3:
   config:
     duration: 1800.0
@@ -418,148 +314,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id007
+    decoder: *id008
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id009
+    sensor: *id002
+    task: *id010
+  choices: *id011
 4:
   config:
     duration: 1800.0
@@ -580,34 +345,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id003
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -616,69 +354,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id004
+    sensor: *id002
+    task: *id005
+  choices: *id006
 5:
   config:
     duration: 1800.0
@@ -699,148 +378,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id007
+    decoder: *id008
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id009
+    sensor: *id002
+    task: *id010
+  choices: *id011
 6:
   config:
     duration: 1800.0
@@ -861,34 +409,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id003
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -897,7 +418,7 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
+    synapse: &id012
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -923,43 +444,9 @@
       anneal_interval: 600.0
       baseline_tau: 25.0
       _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    task: *id005
+  choices: *id006
 7:
   config:
     duration: 1800.0
@@ -980,34 +467,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id003
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -1016,69 +476,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id012
+    sensor: *id002
+    task: *id005
+  choices: *id006
 8:
   config:
     duration: 1800.0
@@ -1099,34 +500,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id003
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -1135,69 +509,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id012
+    sensor: *id002
+    task: *id005
+  choices: *id006
 9:
   config:
     duration: 1800.0
@@ -1218,60 +533,14 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id007
+    decoder: *id008
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
+    synapse: &id013
       beta: 1.0e-07
       tau_e: 2000.0
       tau_g: 50000.0
@@ -1297,69 +566,9 @@
       anneal_interval: 600.0
       baseline_tau: 25.0
       _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    task: *id010
+  choices: *id011
 10:
   config:
     duration: 1800.0
@@ -1380,148 +589,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id007
+    decoder: *id008
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id013
+    sensor: *id002
+    task: *id010
+  choices: *id011
 11:
   config:
     duration: 1800.0
@@ -1542,148 +620,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id007
+    decoder: *id008
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id013
+    sensor: *id002
+    task: *id010
+  choices: *id011
 12:
   config:
     duration: 1800.0
@@ -1704,34 +651,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id003
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -1740,7 +660,7 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
+    synapse: &id014
       A_plus: 1.0
       A_minus: 1.5
       tau_plus: 20.0
@@ -1754,27 +674,9 @@
       theta0: 3.0
       w0: 1.0
       _schema_: rstdp
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
+    sensor: *id002
+    task: *id005
+  choices: &id015
     task: reaching
     policy: learn
     synapse: rstdp
@@ -1811,120 +713,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id007
+    decoder: *id008
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 1.0
-      Wmin: 0.0
-      Wmax: 7.39
-      lr: 1.0e-05
-      theta0: 3.0
-      w0: 1.0
-      _schema_: rstdp
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
+    synapse: *id014
+    sensor: *id002
+    task: *id010
+  choices: &id016
     task: lane_following
     policy: learn
     synapse: rstdp
@@ -1961,34 +760,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id003
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -1997,57 +769,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 1.0
-      Wmin: 0.0
-      Wmax: 7.39
-      lr: 1.0e-05
-      theta0: 3.0
-      w0: 1.0
-      _schema_: rstdp
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: rstdp
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id014
+    sensor: *id002
+    task: *id005
+  choices: *id015
 15:
   config:
     duration: 1800.0
@@ -2068,136 +793,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id007
+    decoder: *id008
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 1.0
-      Wmin: 0.0
-      Wmax: 7.39
-      lr: 1.0e-05
-      theta0: 3.0
-      w0: 1.0
-      _schema_: rstdp
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: rstdp
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id014
+    sensor: *id002
+    task: *id010
+  choices: *id016
 16:
   config:
     duration: 1800.0
@@ -2218,34 +824,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id003
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -2254,57 +833,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 1.0
-      Wmin: 0.0
-      Wmax: 7.39
-      lr: 1.0e-05
-      theta0: 3.0
-      w0: 1.0
-      _schema_: rstdp
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: rstdp
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id014
+    sensor: *id002
+    task: *id005
+  choices: *id015
 17:
   config:
     duration: 1800.0
@@ -2325,133 +857,14 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
-    decoder:
-      tau_ms: 100.0
-      mode: difference
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    network: *id007
+    decoder: *id008
     policy:
       _schema_: learn
     encoder:
       window: 8
       _schema_: pooled
-    synapse:
-      A_plus: 1.0
-      A_minus: 1.5
-      tau_plus: 20.0
-      tau_minus: 20.0
-      tau_c: 1000.0
-      tau_n: 200.0
-      b: 1.0
-      Wmin: 0.0
-      Wmax: 7.39
-      lr: 1.0e-05
-      theta0: 3.0
-      w0: 1.0
-      _schema_: rstdp
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    task: lane_following
-    policy: learn
-    synapse: rstdp
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id014
+    sensor: *id002
+    task: *id010
+  choices: *id016

@@ -18,13 +18,13 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
+    network: &id001
       n_motor: 8
       synapses_per_pair: 10
       theta_init_mean: 0.8
       theta_init_std: 0.6
       theta_init_min: 0.0
-      motor:
+      motor: &id006
         tau_rise_exc: 2.0
         tau_fall_exc: 20.0
         tau_rise_inh: 1.0
@@ -55,7 +55,7 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
+    sensor: &id002
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
@@ -68,7 +68,7 @@
         cutoff_hz: 0.0
       record: false
       _schema_: dvs
-    synapse:
+    synapse: &id003
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -94,7 +94,7 @@
       anneal_interval: 600.0
       baseline_tau: 0.0
       _schema_: spore
-    task:
+    task: &id004
       arena_m: 20.0
       wall_height_m: 4.0
       ball_radius_m: 2.0
@@ -108,7 +108,7 @@
       v_lim_mps: 0.1
       renderer: analytic
       _schema_: reaching
-  choices:
+  choices: &id005
     experiment: kaiser2019/random_policy
     task: reaching
     policy: random
@@ -150,35 +150,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: false
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: random
     decoder:
@@ -187,77 +159,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: kaiser2019/random_policy
-    task: reaching
-    policy: random
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id005
   timing:
     build_s: 1.7465455339988694
     run_s: 136.9735052210017
@@ -282,35 +187,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: false
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: random
     decoder:
@@ -319,77 +196,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: kaiser2019/random_policy
-    task: reaching
-    policy: random
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id005
   timing:
     build_s: 1.4788236460008193
     run_s: 132.27423238600022
@@ -414,35 +224,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: false
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: random
     decoder:
@@ -451,77 +233,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: kaiser2019/random_policy
-    task: reaching
-    policy: random
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id005
   timing:
     build_s: 1.629616852995241
     run_s: 130.3133589920035
@@ -546,35 +261,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: false
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: random
     decoder:
@@ -583,77 +270,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: kaiser2019/random_policy
-    task: reaching
-    policy: random
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id005
   timing:
     build_s: 1.2808227039931808
     run_s: 126.77546525999787
@@ -678,35 +298,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: false
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: random
     decoder:
@@ -715,77 +307,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: kaiser2019/random_policy
-    task: reaching
-    policy: random
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id005
   timing:
     build_s: 1.421309306009789
     run_s: 153.0650295529922
@@ -810,35 +335,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: false
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: random
     decoder:
@@ -847,77 +344,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: kaiser2019/random_policy
-    task: reaching
-    policy: random
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id005
   timing:
     build_s: 1.4568285760033177
     run_s: 125.60924735899607
@@ -942,35 +372,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: false
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: random
     decoder:
@@ -979,77 +381,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: kaiser2019/random_policy
-    task: reaching
-    policy: random
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id005
   timing:
     build_s: 1.69764172800933
     run_s: 119.07138761199894
@@ -1074,35 +409,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: false
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: random
     decoder:
@@ -1111,77 +418,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: kaiser2019/random_policy
-    task: reaching
-    policy: random
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id005
   timing:
     build_s: 1.4497544659971027
     run_s: 151.84834327999852
@@ -1206,35 +446,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: false
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: random
     decoder:
@@ -1243,77 +455,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: kaiser2019/random_policy
-    task: reaching
-    policy: random
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id005
   timing:
     build_s: 1.4116858939960366
     run_s: 133.50318683199293
@@ -1338,35 +483,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: false
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: random
     decoder:
@@ -1375,77 +492,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: kaiser2019/random_policy
-    task: reaching
-    policy: random
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id005
   timing:
     build_s: 1.707602833994315
     run_s: 139.851229848995
@@ -1470,35 +520,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: false
-      _schema_: feedforward
+    network: *id001
     policy:
       _schema_: random
     decoder:
@@ -1507,77 +529,10 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0e-06
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    experiment: kaiser2019/random_policy
-    task: reaching
-    policy: random
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id003
+    task: *id004
+  choices: *id005
   timing:
     build_s: 2.459765253996011
     run_s: 148.43736064499535
@@ -1602,26 +557,13 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
+    network: &id007
       n_motor: 8
       synapses_per_pair: 1
       theta_init_mean: 0.8
       theta_init_std: 0.6
       theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
+      motor: *id006
       exploration:
         enabled: false
         noise_rate_hz: 35.0
@@ -1633,7 +575,7 @@
       _schema_: feedforward
     policy:
       _schema_: random
-    decoder:
+    decoder: &id008
       tau_ms: 100.0
       mode: ratio
       boundaries:
@@ -1656,20 +598,8 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
+    sensor: *id002
+    synapse: &id009
       beta: 1.0e-07
       tau_e: 2000.0
       tau_g: 50000.0
@@ -1695,7 +625,7 @@
       anneal_interval: 600.0
       baseline_tau: 25.0
       _schema_: spore
-    task:
+    task: &id010
       track:
         segments:
         - - straight
@@ -1736,7 +666,7 @@
       start: fixed
       start_s: 6.0
       _schema_: lane_following
-  choices:
+  choices: &id011
     experiment: kaiser2019/random_policy
     task: lane_following
     policy: random
@@ -1778,158 +708,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: false
-      _schema_: feedforward
+    network: *id007
     policy:
       _schema_: random
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id008
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: kaiser2019/random_policy
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id009
+    task: *id010
+  choices: *id011
   timing:
     build_s: 1.339915924007073
     run_s: 128.58109653099382
@@ -1954,158 +743,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: false
-      _schema_: feedforward
+    network: *id007
     policy:
       _schema_: random
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id008
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: kaiser2019/random_policy
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id009
+    task: *id010
+  choices: *id011
   timing:
     build_s: 1.342089911995572
     run_s: 130.19183796600555
@@ -2130,158 +778,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: false
-      _schema_: feedforward
+    network: *id007
     policy:
       _schema_: random
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id008
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: kaiser2019/random_policy
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id009
+    task: *id010
+  choices: *id011
   timing:
     build_s: 1.1448415420018137
     run_s: 129.32085280001047
@@ -2306,158 +813,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: false
-      _schema_: feedforward
+    network: *id007
     policy:
       _schema_: random
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id008
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: kaiser2019/random_policy
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id009
+    task: *id010
+  choices: *id011
   timing:
     build_s: 1.6390218950109556
     run_s: 149.1070143419929
@@ -2482,158 +848,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: false
-      _schema_: feedforward
+    network: *id007
     policy:
       _schema_: random
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id008
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: kaiser2019/random_policy
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id009
+    task: *id010
+  choices: *id011
   timing:
     build_s: 1.260503758006962
     run_s: 100.76778819799074
@@ -2658,158 +883,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: false
-      _schema_: feedforward
+    network: *id007
     policy:
       _schema_: random
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id008
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: kaiser2019/random_policy
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id009
+    task: *id010
+  choices: *id011
   timing:
     build_s: 1.0643255750037497
     run_s: 100.68871740200848
@@ -2834,158 +918,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: false
-      _schema_: feedforward
+    network: *id007
     policy:
       _schema_: random
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id008
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: kaiser2019/random_policy
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id009
+    task: *id010
+  choices: *id011
   timing:
     build_s: 0.9442303840041859
     run_s: 88.520743511006
@@ -3010,158 +953,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: false
-      _schema_: feedforward
+    network: *id007
     policy:
       _schema_: random
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id008
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: kaiser2019/random_policy
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id009
+    task: *id010
+  choices: *id011
   timing:
     build_s: 0.9132112060033251
     run_s: 95.83334122798988
@@ -3186,158 +988,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: false
-      _schema_: feedforward
+    network: *id007
     policy:
       _schema_: random
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id008
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: kaiser2019/random_policy
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id009
+    task: *id010
+  choices: *id011
   timing:
     build_s: 1.1978056450025178
     run_s: 104.65464581699052
@@ -3362,158 +1023,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: false
-      _schema_: feedforward
+    network: *id007
     policy:
       _schema_: random
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id008
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: kaiser2019/random_policy
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id009
+    task: *id010
+  choices: *id011
   timing:
     build_s: 1.1769639390113298
     run_s: 87.28839437699935
@@ -3538,158 +1058,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 1
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: false
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      count_weight_changes: false
-      _schema_: feedforward
+    network: *id007
     policy:
       _schema_: random
-    decoder:
-      tau_ms: 100.0
-      mode: ratio
-      boundaries:
-      - -10.0
-      - -2.5
-      - 2.5
-      - 10.0
-      ratio_boundaries:
-      - -0.5
-      - -0.1
-      - 0.1
-      - 0.5
-      commands_deg:
-      - -30.0
-      - -15.0
-      - 0.0
-      - 15.0
-      - 30.0
-      _schema_: steering
+    decoder: *id008
     encoder:
       window: 8
       _schema_: pooled
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse:
-      beta: 1.0e-07
-      tau_e: 2000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 10.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 1.0
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: true
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 25.0
-      _schema_: spore
-    task:
-      track:
-        segments:
-        - - straight
-          - 6.0
-        - - arc
-          - 3.0
-          - 180.0
-        - - straight
-          - 2.0
-        - - arc
-          - 3.0
-          - 30.0
-        - - arc
-          - 3.0
-          - -30.0
-        - - straight
-          - 1.0
-        - - arc
-          - 2.598076211353316
-          - 180.0
-        lane_width_m: 0.5
-        line_width_m: 0.04
-        dash_m: 0.3
-        texel_m: 0.015
-        margin_m: 3.0
-      vehicle: bicycle
-      speed_mps: 0.5
-      wheelbase_m: 0.325
-      physics_dt: 0.002
-      width: 128
-      height: 32
-      camera_height_m: 0.3
-      camera_forward_m: 0.1
-      camera_pitch_deg: 20.0
-      camera_fov_deg: 22.0
-      renderer: homography
-      reset_on: right_lane
-      start: fixed
-      start_s: 6.0
-      _schema_: lane_following
-  choices:
-    experiment: kaiser2019/random_policy
-    task: lane_following
-    policy: random
-    synapse: spore_lane_following
-    network: feedforward
-    decoder: steering
-    encoder: pooled
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    synapse: *id009
+    task: *id010
+  choices: *id011
   timing:
     build_s: 1.1962996900110738
     run_s: 85.80569097300759

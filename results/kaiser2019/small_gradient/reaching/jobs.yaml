@@ -18,7 +18,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
+    network: &id001
       n_motor: 8
       synapses_per_pair: 10
       theta_init_mean: 0.8
@@ -54,7 +54,7 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
+    synapse: &id005
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -80,13 +80,13 @@
       anneal_interval: 600.0
       baseline_tau: 0.0
       _schema_: spore
-    sensor:
+    sensor: &id002
       model: log
       contrast_threshold: 0.2
       log_eps: 1.0
       intensity_threshold: 10
       _schema_: dvs
-    task:
+    task: &id003
       arena_m: 20.0
       wall_height_m: 4.0
       ball_radius_m: 2.0
@@ -100,7 +100,7 @@
       v_lim_mps: 0.1
       renderer: analytic
       _schema_: reaching
-  choices:
+  choices: &id004
     task: reaching
     policy: learn
     synapse: spore_reaching
@@ -137,34 +137,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -173,7 +146,7 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
+    synapse: &id006
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -199,43 +172,9 @@
       anneal_interval: 600.0
       baseline_tau: 0.0
       _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    task: *id003
+  choices: *id004
 2:
   config:
     duration: 18000.0
@@ -256,34 +195,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -292,69 +204,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 0.0001
-      mu: 0.0
-      cp: 0.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id005
+    sensor: *id002
+    task: *id003
+  choices: *id004
 3:
   config:
     duration: 18000.0
@@ -375,34 +228,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -411,69 +237,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 0.0001
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id006
+    sensor: *id002
+    task: *id003
+  choices: *id004
 4:
   config:
     duration: 18000.0
@@ -494,34 +261,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -530,69 +270,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 0.0001
-      mu: 0.0
-      cp: 0.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id005
+    sensor: *id002
+    task: *id003
+  choices: *id004
 5:
   config:
     duration: 18000.0
@@ -613,34 +294,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -649,69 +303,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 0.0001
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id006
+    sensor: *id002
+    task: *id003
+  choices: *id004
 6:
   config:
     duration: 18000.0
@@ -732,34 +327,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -768,69 +336,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 0.0001
-      mu: 0.0
-      cp: 0.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id005
+    sensor: *id002
+    task: *id003
+  choices: *id004
 7:
   config:
     duration: 18000.0
@@ -851,34 +360,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -887,69 +369,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 0.0001
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id006
+    sensor: *id002
+    task: *id003
+  choices: *id004
 8:
   config:
     duration: 18000.0
@@ -970,34 +393,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -1006,7 +402,7 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
+    synapse: &id007
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -1032,43 +428,9 @@
       anneal_interval: 600.0
       baseline_tau: 0.0
       _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    sensor: *id002
+    task: *id003
+  choices: *id004
 9:
   config:
     duration: 18000.0
@@ -1089,34 +451,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -1125,69 +460,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 0.0001
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id007
+    sensor: *id002
+    task: *id003
+  choices: *id004
 10:
   config:
     duration: 18000.0
@@ -1208,34 +484,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -1244,69 +493,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 0.0001
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id007
+    sensor: *id002
+    task: *id003
+  choices: *id004
 11:
   config:
     duration: 18000.0
@@ -1327,34 +517,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -1363,69 +526,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 0.0001
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id007
+    sensor: *id002
+    task: *id003
+  choices: *id004
 12:
   config:
     duration: 18000.0
@@ -1446,34 +550,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -1482,69 +559,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 0.0001
-      mu: 0.0
-      cp: 0.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id005
+    sensor: *id002
+    task: *id003
+  choices: *id004
 13:
   config:
     duration: 18000.0
@@ -1565,34 +583,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -1601,69 +592,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 0.0001
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id007
+    sensor: *id002
+    task: *id003
+  choices: *id004
 14:
   config:
     duration: 18000.0
@@ -1684,34 +616,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -1720,69 +625,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 0.0001
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id006
+    sensor: *id002
+    task: *id003
+  choices: *id004
 15:
   config:
     duration: 18000.0
@@ -1803,34 +649,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -1839,69 +658,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 0.0001
-      mu: 0.0
-      cp: 0.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id005
+    sensor: *id002
+    task: *id003
+  choices: *id004
 16:
   config:
     duration: 18000.0
@@ -1922,34 +682,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -1958,69 +691,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 0.0001
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id007
+    sensor: *id002
+    task: *id003
+  choices: *id004
 17:
   config:
     duration: 18000.0
@@ -2041,34 +715,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -2077,69 +724,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 0.0001
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id006
+    sensor: *id002
+    task: *id003
+  choices: *id004
 18:
   config:
     duration: 18000.0
@@ -2160,34 +748,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -2196,69 +757,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 0.0001
-      mu: 0.0
-      cp: 0.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id005
+    sensor: *id002
+    task: *id003
+  choices: *id004
 19:
   config:
     duration: 18000.0
@@ -2279,34 +781,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -2315,69 +790,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 0.0001
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id007
+    sensor: *id002
+    task: *id003
+  choices: *id004
 20:
   config:
     duration: 18000.0
@@ -2398,34 +814,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -2434,69 +823,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 0.0001
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id006
+    sensor: *id002
+    task: *id003
+  choices: *id004
 21:
   config:
     duration: 18000.0
@@ -2517,34 +847,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -2553,69 +856,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 0.0001
-      mu: 0.0
-      cp: 0.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id005
+    sensor: *id002
+    task: *id003
+  choices: *id004
 22:
   config:
     duration: 18000.0
@@ -2636,34 +880,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -2672,69 +889,10 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 0.0001
-      mu: 0.0
-      cp: 0.25
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id007
+    sensor: *id002
+    task: *id003
+  choices: *id004
 23:
   config:
     duration: 18000.0
@@ -2755,34 +913,7 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network:
-      n_motor: 8
-      synapses_per_pair: 10
-      theta_init_mean: 0.8
-      theta_init_std: 0.6
-      theta_init_min: 0.0
-      motor:
-        tau_rise_exc: 2.0
-        tau_fall_exc: 20.0
-        tau_rise_inh: 1.0
-        tau_fall_inh: 10.0
-        dead_time: 1.0
-        with_reset: true
-        I_e: 0.0
-        input_conductance: 1.0
-        c_1: 0.0
-        c_2: 1.238
-        c_3: 0.25
-        target_rate: 10.0
-        target_adaptation_speed: 0.0
-      exploration:
-        enabled: true
-        noise_rate_hz: 35.0
-        w_noise: 750.0
-        w_inhibit_mean: -500.0
-        w_inhibit_std: 50.0
-        w_motor: 10.0
-      _schema_: feedforward
+    network: *id001
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -2791,66 +922,7 @@
       _schema_: learn
     encoder:
       _schema_: pixel_axis
-    synapse:
-      beta: 1.0e-07
-      tau_e: 1000.0
-      tau_g: 50000.0
-      tau_r: 2.0
-      tau_m: 20.0
-      psp_cutoff: 0.0001
-      T: 0.1
-      T_g: 0.0
-      theta_min: -2.0
-      theta_max: 5.0
-      max_param_change: 40.0
-      c_e: 0.0
-      theta0: 3.0
-      w0: 1.0
-      T_u: 100.0
-      c_g: 0.0001
-      mu: 0.0
-      cp: 1.0
-      simulate_retracted: false
-      delete_retracted: false
-      anneal: false
-      anneal_lambda: 8.5e-05
-      anneal_interval: 600.0
-      baseline_tau: 0.0
-      _schema_: spore
-    sensor:
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      _schema_: dvs
-    task:
-      arena_m: 20.0
-      wall_height_m: 4.0
-      ball_radius_m: 2.0
-      goal_radius_m: 2.0
-      reach: overlap
-      reset_min_distance_m: 6.0
-      max_speed_mps: 6.0
-      resolution: 16
-      physics_dt: 0.01
-      beta_lim_deg: 45.0
-      v_lim_mps: 0.1
-      renderer: analytic
-      _schema_: reaching
-  choices:
-    task: reaching
-    policy: learn
-    synapse: spore_reaching
-    network: feedforward
-    decoder: circular
-    encoder: pixel_axis
-    sensor: dvs
-    hydra/env: default
-    hydra/callbacks: null
-    hydra/job_logging: default
-    hydra/hydra_logging: default
-    hydra/hydra_help: default
-    hydra/help: default
-    hydra/sweeper: basic
-    hydra/launcher: joblib
-    hydra/output: default
+    synapse: *id006
+    sensor: *id002
+    task: *id003
+  choices: *id004
