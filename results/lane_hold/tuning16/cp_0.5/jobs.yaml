@@ -1,0 +1,726 @@
+0:
+  config:
+    duration: 18000.0
+    seed: 100
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network: &id001
+      n_motor: 8
+      synapses_per_pair: 1
+      theta_init_mean: 0.8
+      theta_init_std: 0.6
+      theta_init_min: 0.0
+      motor:
+        tau_rise_exc: 2.0
+        tau_fall_exc: 20.0
+        tau_rise_inh: 1.0
+        tau_fall_inh: 10.0
+        dead_time: 1.0
+        with_reset: true
+        I_e: 0.0
+        input_conductance: 1.0
+        c_1: 0.0
+        c_2: 1.238
+        c_3: 0.25
+        target_rate: 10.0
+        target_adaptation_speed: 0.0
+      exploration:
+        enabled: false
+        noise_rate_hz: 35.0
+        w_noise: 750.0
+        w_inhibit_mean: -500.0
+        w_inhibit_std: 50.0
+        w_motor: 10.0
+      count_weight_changes: false
+      _schema_: feedforward
+    policy:
+      _schema_: learn
+    decoder: &id002
+      tau_ms: 100.0
+      mode: ratio
+      boundaries:
+      - -10.0
+      - -2.5
+      - 2.5
+      - 10.0
+      ratio_boundaries:
+      - -0.5
+      - -0.1
+      - 0.1
+      - 0.5
+      commands_deg:
+      - -30.0
+      - -15.0
+      - 0.0
+      - 15.0
+      - 30.0
+      _schema_: steering
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor: &id003
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
+    synapse: &id004
+      beta: 1.0e-07
+      tau_e: 2000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 10.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0
+      mu: 0.0
+      cp: 0.5
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: true
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 25.0
+      T_lambda: 0.0
+      _schema_: spore
+    task: &id005
+      track:
+        segments:
+        - - straight
+          - 6.0
+        - - arc
+          - 3.0
+          - 180.0
+        - - straight
+          - 2.0
+        - - arc
+          - 3.0
+          - 30.0
+        - - arc
+          - 3.0
+          - -30.0
+        - - straight
+          - 1.0
+        - - arc
+          - 2.598076211353316
+          - 180.0
+        lane_width_m: 0.5
+        line_width_m: 0.04
+        dash_m: 0.3
+        texel_m: 0.015
+        margin_m: 3.0
+      vehicle: bicycle
+      speed_mps: 0.5
+      wheelbase_m: 0.325
+      physics_dt: 0.002
+      width: 128
+      height: 32
+      camera_height_m: 0.3
+      camera_forward_m: 0.1
+      camera_pitch_deg: 20.0
+      camera_fov_deg: 22.0
+      renderer: homography
+      reset_on: right_lane
+      start: fixed
+      start_s: 6.0
+      reset_hold_s: 0.0
+      _schema_: lane_following
+  choices: &id006
+    experiment: kaiser2019/lane_annealing
+    task: lane_following
+    policy: learn
+    synapse: spore_lane_following
+    network: feedforward
+    decoder: steering
+    encoder: pooled
+    sensor: dvs
+    hydra/env: default
+    hydra/callbacks: null
+    hydra/job_logging: default
+    hydra/hydra_logging: default
+    hydra/hydra_help: default
+    hydra/help: default
+    hydra/sweeper: basic
+    hydra/launcher: joblib
+    hydra/output: default
+  task: &id007
+    performance: time_on_lane_s
+    per_episode:
+      time_on_lane_s: resets
+      distance_on_lane_m: resets
+    criterion:
+    - 60.0
+    - 0.0
+  timing:
+    build_s: 0.8087635269985185
+    run_s: 132.96743334400526
+    rtf: 135.37149320940486
+1:
+  config:
+    duration: 18000.0
+    seed: 101
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network: *id001
+    policy:
+      _schema_: learn
+    decoder: *id002
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
+  task: *id007
+  timing:
+    build_s: 0.8991880329995183
+    run_s: 136.41913192600623
+    rtf: 131.9463021489039
+2:
+  config:
+    duration: 18000.0
+    seed: 102
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network: *id001
+    policy:
+      _schema_: learn
+    decoder: *id002
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
+  task: *id007
+  timing:
+    build_s: 0.540495531000488
+    run_s: 125.4035844789978
+    rtf: 143.5365669552658
+3:
+  config:
+    duration: 18000.0
+    seed: 103
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network: *id001
+    policy:
+      _schema_: learn
+    decoder: *id002
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
+  task: *id007
+  timing:
+    build_s: 0.6187714840052649
+    run_s: 134.60720662499807
+    rtf: 133.72240945572966
+4:
+  config:
+    duration: 18000.0
+    seed: 104
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network: *id001
+    policy:
+      _schema_: learn
+    decoder: *id002
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
+  task: *id007
+  timing:
+    build_s: 0.4621065430037561
+    run_s: 119.99701834200096
+    rtf: 150.00372716510824
+5:
+  config:
+    duration: 18000.0
+    seed: 105
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network: *id001
+    policy:
+      _schema_: learn
+    decoder: *id002
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
+  task: *id007
+  timing:
+    build_s: 0.433142540998233
+    run_s: 113.88284322700201
+    rtf: 158.05717077260448
+6:
+  config:
+    duration: 18000.0
+    seed: 106
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network: *id001
+    policy:
+      _schema_: learn
+    decoder: *id002
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
+  task: *id007
+  timing:
+    build_s: 0.5273134390008636
+    run_s: 138.06109821799328
+    rtf: 130.3770593768469
+7:
+  config:
+    duration: 18000.0
+    seed: 107
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network: *id001
+    policy:
+      _schema_: learn
+    decoder: *id002
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
+  task: *id007
+  timing:
+    build_s: 0.43776095299836015
+    run_s: 134.95688512700144
+    rtf: 133.37592952787153
+8:
+  config:
+    duration: 18000.0
+    seed: 108
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network: *id001
+    policy:
+      _schema_: learn
+    decoder: *id002
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
+  task: *id007
+  timing:
+    build_s: 0.45746841200161725
+    run_s: 126.009766176001
+    rtf: 142.84607095341283
+9:
+  config:
+    duration: 18000.0
+    seed: 109
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network: *id001
+    policy:
+      _schema_: learn
+    decoder: *id002
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
+  task: *id007
+  timing:
+    build_s: 0.5678629999965779
+    run_s: 122.33361202500237
+    rtf: 147.1386293762109
+10:
+  config:
+    duration: 18000.0
+    seed: 110
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network: *id001
+    policy:
+      _schema_: learn
+    decoder: *id002
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
+  task: *id007
+  timing:
+    build_s: 0.7204892679947079
+    run_s: 121.87461479600461
+    rtf: 147.69277449720474
+11:
+  config:
+    duration: 18000.0
+    seed: 111
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network: *id001
+    policy:
+      _schema_: learn
+    decoder: *id002
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
+  task: *id007
+  timing:
+    build_s: 0.5030999910013634
+    run_s: 132.288894920006
+    rtf: 136.06584294837788
+12:
+  config:
+    duration: 18000.0
+    seed: 112
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network: *id001
+    policy:
+      _schema_: learn
+    decoder: *id002
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
+  task: *id007
+  timing:
+    build_s: 0.4518388020005659
+    run_s: 128.68133343800582
+    rtf: 139.88042802394313
+13:
+  config:
+    duration: 18000.0
+    seed: 113
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network: *id001
+    policy:
+      _schema_: learn
+    decoder: *id002
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
+  task: *id007
+  timing:
+    build_s: 0.4225228450013674
+    run_s: 121.80032065999694
+    rtf: 147.78286216705968
+14:
+  config:
+    duration: 18000.0
+    seed: 114
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network: *id001
+    policy:
+      _schema_: learn
+    decoder: *id002
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
+  task: *id007
+  timing:
+    build_s: 0.6555633710013353
+    run_s: 127.43463645999873
+    rtf: 141.2488825645933
+15:
+  config:
+    duration: 18000.0
+    seed: 115
+    dt: 1.0
+    control_dt: 10.0
+    reward_tau: 1.0
+    reward_norm_tau: 0.0
+    metrics_bin: 250.0
+    snapshot_every: 3600.0
+    progress: false
+    device: standalone
+    target: cython
+    cache_dir: null
+    video: false
+    video_window: 30.0
+    video_starts: null
+    video_fps: 25
+    checkpoint_every: null
+    resume: false
+    network: *id001
+    policy:
+      _schema_: learn
+    decoder: *id002
+    encoder:
+      window: 8
+      _schema_: pooled
+    sensor: *id003
+    synapse: *id004
+    task: *id005
+  choices: *id006
+  task: *id007
+  timing:
+    build_s: 0.4204670770050143
+    run_s: 123.89252962600585
+    rtf: 145.28721024856435
