@@ -6,15 +6,16 @@
 # (conf/task/lane_following.yaml), the seeds that keep >= 60 s per episode through the last
 # hour of 5 h (median last hour, s per episode; results/lane_hold, research note 13):
 #   tuning seeds 100-107 chose it: the paper's settings 3 of 8 (38 s), this preset 6 of 8 (8797 s)
-#   one change, tuning seeds 100-115, where this preset keeps 13 of 16 (1032 s): beta annealed
-#     twice as fast 8, with T = 0.3 8, tau_g = 200 s 8, tau_g = 12.5 s 6, the clip 5 8, the
-#     baseline over 5 s 11 (5194 s; on 116-123 6 of 8 against 5), beta 2e-7 9, beta 5e-8 4,
-#     c_p = 0.5 14, c_g = 0.01 10, tau_e = 4 s 10, tau_g = 200 s clipped at 5 11; on 100-107,
+#   one change (the last two), tuning seeds 100-115, where this preset keeps 13 of 16 (1032 s):
+#     beta annealed twice as fast 8, with T = 0.3 8, tau_g = 200 s 8, tau_g = 12.5 s 6, the clip
+#     5 8, the baseline over 5 s 11 (5194 s; on 116-123 6 of 8 against 5), beta 2e-7 9, beta
+#     5e-8 4, c_p = 0.5 14, c_g = 0.01 10, tau_e = 4 s 10, tau_g = 200 s clipped at 5 11; on 100-107,
 #     where it keeps 7 of 8: the constant rate 4, T = 0.3 6, T 0.3 falling to 0.1 6, to 0.03 5,
 #     c_p = 0.05 7
 #   fresh seeds: the paper's settings 3 of 12 (1000-1011); this preset 7 of 12 (2000-2011, 77 s),
 #     8 of 12 (3000-3011, 113 s), 7 of 12 (4000-4011, 126 s), 5 of 12 (5000-5011, 34 s), 6 of 12
-#     (6000-6011, 48 s); c_p = 0.05 5 of 12 (4000-4011); c_p = 0.5 6 of 12 (6000-6011, 251 s); the baseline over 5 s 6 of 12 (4000-4011) and 10 of 12
+#     (6000-6011, 48 s); c_p = 0.05 5 of 12 (4000-4011); c_p = 0.5 6 of 12 (6000-6011, 251 s;
+#     a second fresh set decides); the baseline over 5 s 6 of 12 (4000-4011) and 10 of 12
 #     (5000-5011): 16 of 24 where this preset keeps 12 (McNemar p = 0.39), so it stays an override
 # The paper's settings:  task=lane_following decoder.mode=difference synapse.baseline_tau=0 synapse.max_param_change=40
 # The paper's constant-learning-rate control:  ... synapse.anneal=false
