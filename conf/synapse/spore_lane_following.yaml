@@ -14,8 +14,9 @@
 #     c_p = 0.05 7
 #   fresh seeds: the paper's settings 3 of 12 (1000-1011); this preset 7 of 12 (2000-2011, 77 s),
 #     8 of 12 (3000-3011, 113 s), 7 of 12 (4000-4011, 126 s), 5 of 12 (5000-5011, 34 s), 6 of 12
-#     (6000-6011, 48 s); c_p = 0.05 5 of 12 (4000-4011); c_p = 0.5 6 of 12 (6000-6011, 251 s;
-#     a second fresh set decides); the baseline over 5 s 6 of 12 (4000-4011) and 10 of 12
+#     (6000-6011, 48 s), 5 of 12 (7000-7011, 34 s); c_p = 0.05 5 of 12 (4000-4011); c_p = 0.5
+#     6 of 12 (6000-6011) and 4 of 12 (7000-7011): 10 of 24 where this preset keeps 11, so it
+#     stays an override; the baseline over 5 s 6 of 12 (4000-4011) and 10 of 12
 #     (5000-5011): 16 of 24 where this preset keeps 12 (McNemar p = 0.39), so it stays an override
 # The paper's settings:  task=lane_following decoder.mode=difference synapse.baseline_tau=0 synapse.max_param_change=40
 # The paper's constant-learning-rate control:  ... synapse.anneal=false
