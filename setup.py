@@ -16,7 +16,7 @@ kernels = [Extension(str(p.with_suffix("")).replace("/", "."), [str(p)], extra_c
 setup(
     packages=find_packages(include=["spore_kit", "spore_kit.*"]) + ["spore_kit_conf", "spore_kit_cli"],
     package_dir={"spore_kit_conf": "conf", "spore_kit_cli": "compat/spore_kit_cli"},
-    package_data={"spore_kit_conf": ["**/*.yaml"], "spore_kit.runtime": ["templates/*.cpp", "support_code/*"]},
+    package_data={"spore_kit_conf": ["**/*.yaml"], "spore_kit.runtime": ["templates/**/*.cpp", "support_code/*"]},
     exclude_package_data={"": ["*.c"]},  # cythonize's intermediate C; the kernels install compiled
     # Cython's support code (memoryviews, ...) compiles once, in a module the kernels share,
     # instead of once per kernel: half the build; the kernels compile in parallel

@@ -55,10 +55,11 @@ def closed_loop(task: str, seconds: float, device: str, cache: str | None = None
         return json.loads((Path(out) / "timing.json").read_text())
 
 
-def timed_network(run, seconds: float, n_input: int, cfg, rule, project: str) -> tuple[float, int, int]:
-    """Wall seconds of the standalone binary running a network of `n_input` inputs, `cfg` and
-    `rule` (at the composed `run`'s dt) for `seconds`, inputs pre-drawn for the whole run; and
-    its number of Brian2 synapses (pairs) and `footprint_bytes`, read after the run."""
+def timed_network(run, seconds: float, n_input: int, cfg, rule, project: str,
+                  clock=time.perf_counter) -> tuple[float, int, int]:  # fmt: skip
+    """Wall seconds (or `clock`'s) of the standalone binary running a network of `n_input`
+    inputs, `cfg` and `rule` (at the composed `run`'s dt) for `seconds`, inputs pre-drawn for the
+    whole run; and its number of Brian2 synapses (pairs) and `footprint_bytes`, read after the run."""
     import brian2
     from brian2 import Network, defaultclock, ms, second
 
@@ -78,9 +79,9 @@ def timed_network(run, seconds: float, n_input: int, cfg, rule, project: str) ->
             net.set_reward(1.0)
             Network(*net.network.objects).run(seconds * second, namespace={})
             backend.build_standalone(run=False)
-            t0 = time.perf_counter()
+            t0 = clock()
             standalone.run_library(brian2.device.project_dir, environ=shared.environ())
-            wall = time.perf_counter() - t0
+            wall = clock() - t0
             return wall, len(net.synapses), net.footprint_bytes
     finally:
         shared.close()

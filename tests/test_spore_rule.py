@@ -283,11 +283,14 @@ def test_bad_parameters_are_refused_naming_the_key(bad, key):
     assert err.value.violations[0][0] == key
 
 
-def test_parallel_synapses_match_per_synapse_oracle(on_device):
+@pytest.mark.parametrize("order", ["pre-major", "reversed"])
+def test_parallel_synapses_match_per_synapse_oracle(on_device, order):
     """10 parallel synapses per pair from pair accumulators equal 10 independent synapses.
 
     2 inputs x 2 posts x 10 synapses, distinct initial theta (some retracted), input spikes,
     post traces and a changing reward; T = 0 so the oracle of each synapse is deterministic.
+    All-to-all pre-major (`connect()`) runs the per-step loop nested over pre and post
+    (`vector_loops`, dense); the same pairs in reverse order run the plain loop.
     """
     n_steps, n_par = 3000, 10
     rule = SporeRule(beta=1e-4, T=0.0, cp=0.5, mu=0.2, tau_e=300.0, tau_g=5000.0, max_param_change=3.0)
@@ -300,6 +303,8 @@ def test_parallel_synapses_match_per_synapse_oracle(on_device):
     for name, values in (("sk_t_par_counts", counts), ("sk_t_par_bap", bap), ("sk_t_par_r", reward.reshape(-1, 1))):
         shared.array(name, values.shape, values.dtype)[:] = values
     pairs = [(0, 0), (0, 1), (1, 0), (1, 1)]  # all-to-all connections are created pre-major
+    if order == "reversed":
+        pairs = pairs[::-1]
     with on_device("standalone") as run:
         defaultclock.dt = 1 * ms
         pre = spike_source(2, shared.reader("sk_t_par_counts"), rule, 1.0, "sk_t_par_pre")
@@ -307,7 +312,10 @@ def test_parallel_synapses_match_per_synapse_oracle(on_device):
         post.run_regularly("bap = sk_t_par_bap(i, t_in_timesteps, N)", when="groups", order=0)
         syn = rule.build_synapses(pre, post, on_pre=None, dt_ms=1.0, name="sk_t_par_syn", n=n_par)
         syn.namespace["sk_t_par_r"] = shared.reader("sk_t_par_r")
-        syn.connect()
+        if order == "pre-major":
+            syn.connect()
+        else:
+            syn.connect(i=[i for i, _ in pairs], j=[j for _, j in pairs])
         syn.run_regularly("r = sk_t_par_r(0, t_in_timesteps, 1)", when="groups", order=5)
         for k in range(n_par):
             setattr(syn, f"theta_{k}", theta0[:, k])

@@ -312,12 +312,12 @@ class SporeRule(Schema, Rule):
             raise ValueError(f"T_u={self.T_u} ms is not a multiple of dt={dt_ms} ms")
         syn = plastic_synapses(source, target, [self.synapse_equations(n), model_extra], self.synapse_constants(dt_ms),
                                {**WEIGHT_NAMESPACE, "sk_randn": sk_randn}, on_pre=on_pre, name=name)  # fmt: skip
-        loop = element_wise()  # both write only the pair's own variables
+        # both write only the pair's own variables; the per-step code reads the pair's neurons
         syn.run_regularly(self.step_code(), dt=dt_ms * ms, when="groups", order=10, name=f"{name}_step",
-                          codeobj_class=loop)  # fmt: skip
+                          codeobj_class=element_wise(dense=True))  # fmt: skip
         syn.run_regularly(self.draw_code(n), dt=self.T_u * ms, when="start", order=-1, name=f"{name}_draw")
         syn.run_regularly(self.update_code(n), dt=self.T_u * ms, when="start", order=0, name=f"{name}_update",
-                          codeobj_class=loop)  # fmt: skip
+                          codeobj_class=element_wise())  # fmt: skip
         return syn
 
 

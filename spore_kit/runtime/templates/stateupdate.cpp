@@ -4,19 +4,9 @@
 {# USES_VARIABLES { N } #}
 {# ALLOWS_SCALAR_WRITE #}
 {% extends 'common_group.cpp' %}
+{% import 'loops.cpp' as loops with context %}
 
 {% block maincode %}
-    //// MAIN CODE ////////////
-    // scalar code
-    const size_t _vectorisation_idx = -1;
-    {{scalar_code|autoindent}}
-
-    const int _N = {{constant_or_scalar('N', variables['N'])}};
-    #pragma GCC ivdep
-    for(int _idx=0; _idx<_N; _idx++)
-    {
-        // vector code
-        const size_t _vectorisation_idx = _idx;
-        {{vector_code|autoindent}}
-    }
+{{ loops.scalar_part() }}
+{{ loops.plain_loop() }}
 {% endblock %}
