@@ -3,7 +3,7 @@
 # network, frozen (policy=random), for an hour on both tasks:
 #   spore-kit -m +experiment=kaiser2019/random_policy hydra/launcher=joblib hydra.launcher.n_jobs=2
 # Seed n's random policy is seed n's initial network under learning, so that a learning run and
-# its reference pair seed by seed. 24 jobs of ~1 min of one core each (this machine).
+# its reference pair seed by seed. 24 jobs of ~25 s of one core each (the performance page's machine).
 defaults:
   - override /policy: random
 
