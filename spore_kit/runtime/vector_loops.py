@@ -9,9 +9,9 @@ as a plastic rule's per-step accumulators and T_u update do; it does not hold fo
 writes another group's variables (several synapses may share a target), which must not use it.
 
 `element_wise(dense=True)`, for synapses: where they connect every pre to every post neuron,
-pre-major (the networks' `connect()`), the loop runs over the pre neurons around one over the post
+pre-major (the network's `connect()`), the loop runs over the pre neurons around one over the post
 neurons (`templates/dense_pairs/`), so the per-step code reads the neurons' variables without
-gathers, with the same arithmetic per pair: reaching's SPORE network alone runs 1.2x faster
+gathers, with the same arithmetic per pair: reaching's SPORE network alone runs 1.21x faster
 (`benchmarks/dense_pairs.py`). Other connectivity takes the plain loop.
 """
 
