@@ -12,23 +12,30 @@ median per build, and the median of the per-round ratios.
 from __future__ import annotations
 
 import argparse
+import functools
 import statistics
 import time
-from pathlib import Path
 
 from closed_loop import compose, timed_network
-from from_outside import machine
+from from_outside import machine, write_table
 
 from spore_kit.rules import spore
 from spore_kit.runtime import vector_loops
+
+
+@functools.cache
+def _composed(task: str):
+    """The task's composed run and groups, and its network's input count (once per task)."""
+    run, groups = compose(task, [])
+    return run, groups, groups["encoder"].build(groups["task"].frame_shape).n_neurons
+
 
 LOOPS = {"plain": lambda dense=False: vector_loops.element_wise(), "nested": vector_loops.element_wise}
 
 
 def network_rtf(task: str, loop: str, seconds: float) -> float:
     """Simulated seconds per CPU second of the task's network alone with the `loop` build."""
-    run, groups = compose(task, [])
-    n_in = groups["encoder"].build(groups["task"].frame_shape).n_neurons
+    run, groups, n_in = _composed(task)
     spore.element_wise = LOOPS[loop]  # the rule's choice of loop, read when its synapses are built
     try:
         cpu, _, _ = timed_network(run, seconds, n_in, groups["network"], groups["synapse"], f"dense-{task}-{loop}",
@@ -63,8 +70,7 @@ def main(argv: list[str] | None = None) -> None:
         lines.append(f"| {task} | {cells[0]} | {cells[1]} | {statistics.median(ratios):.2f}x "
                      f"[{min(ratios):.2f}, {max(ratios):.2f}] |")  # fmt: skip
         print(lines[-1], flush=True)
-    if args.out:
-        Path(args.out).write_text("\n".join([*lines, ""]))
+    write_table(args.out, lines)
 
 
 if __name__ == "__main__":

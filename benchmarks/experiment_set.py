@@ -26,14 +26,13 @@ from __future__ import annotations
 import argparse
 import importlib.resources
 import itertools
-import os
 from concurrent.futures import ThreadPoolExecutor
 
 import yaml
 from hydra.core.override_parser.overrides_parser import OverridesParser
 
 from closed_loop import closed_loop, environment_alone, network_alone, nest_baseline
-from from_outside import machine, wall_s
+from from_outside import machine, wall_s, write_table
 from spore_kit.cli.reproduce import EXPERIMENTS
 
 PAPER = {"kaiser2019/reaching_priors": 24, "kaiser2019/lane_annealing": 12}  # trials of 5 h in the paper
@@ -132,10 +131,7 @@ def main(argv: list[str] | None = None) -> None:
             print(f"  NEST network alone           RTF {nest_rtf:8.2f}x   closed loop / NEST: {loop / nest_rtf:.1f}")
         nest = (f"{nest_rtf:.2f}x | {loop / nest_rtf:.1f}") if nest_rtf is not None else "- | -"
         md.append(f"| {task.replace('_', ' ')} | {loop:.0f}x | {network:.0f}x | {environment:.0f}x | {nest} |")
-    if args.out:
-        os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
-        with open(args.out, "w") as f:
-            f.write("\n".join(md) + "\n")
+    write_table(args.out, md)
 
 
 if __name__ == "__main__":

@@ -49,6 +49,15 @@ def machine() -> str:
     return f"{model}, {os.cpu_count()} cores, compile target {target(backend._compiler() or 'c++', ('-march=native',))}"
 
 
+def write_table(path: str | None, lines: list[str]) -> None:
+    """Write a benchmark's table (`lines`, a newline after each) into `path`, its folder made;
+    nothing without a path (no `--out`)."""
+    if path:
+        os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+        with open(path, "w") as f:
+            f.write("\n".join([*lines, ""]))
+
+
 def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("configs", nargs="+", help="overrides of one configuration, quoted together")
@@ -68,13 +77,11 @@ def main(argv: list[str] | None = None) -> None:
               f"(the closed loop alone: {loop:.1f}x)")
         rows.append(f"| `{config}` | {rtf:.1f}x | {loop:.1f}x |")
     if args.out:
-        os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
-        with open(args.out, "w") as f:
-            f.write("\n".join([f"Measured on {machine()}, nothing else running: a {args.seconds:g} s run minus a 1 s run, "
-                               f"best of {args.repeats}, warm caches (`python benchmarks/from_outside.py ... "
+        write_table(args.out, [f"Measured on {machine()}, nothing else running: a {args.seconds:g} s run minus a 1 s "
+                               f"run, best of {args.repeats}, warm caches (`python benchmarks/from_outside.py ... "
                                f"--seconds {args.seconds:g}`).", "",
                                "| spore-kit with | from outside | the closed loop alone (`timing.json`) |",
-                               "|---|---|---|", *rows, ""]))  # fmt: skip
+                               "|---|---|---|", *rows])  # fmt: skip
 
 
 if __name__ == "__main__":

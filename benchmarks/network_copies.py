@@ -25,7 +25,7 @@ import statistics
 from pathlib import Path
 
 from closed_loop import PARTS, compose, environment_parts, timed_network
-from from_outside import machine
+from from_outside import machine, write_table
 
 
 def l2_bytes() -> int | None:
@@ -104,8 +104,7 @@ def main(argv: list[str] | None = None) -> None:
                          f"({kernel_us:.1f}) | {loop:.0f}x | {loop / base[1]:.2f}x | {ceiling:.0f}x | "
                          f"{ceiling / base[1]:.2f}x |")  # fmt: skip
             print(lines[-1], flush=True)
-    if args.out:
-        Path(args.out).write_text("\n".join([*lines, ""]))
+    write_table(args.out, lines)
 
 
 if __name__ == "__main__":
