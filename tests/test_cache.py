@@ -8,7 +8,7 @@ import os
 import threading
 import time
 
-from spore_kit.runtime.cache import built, locked_slot
+from spore_kit.runtime.cache import TRANSIENT, built, locked_slot
 
 
 def _fill(directory, name, text, mtime):
@@ -83,3 +83,14 @@ def test_a_parallel_job_of_the_same_code_copies_the_held_slot_once_its_build_is_
         assert second.name == "same-1" and (second / "main").read_text() == "the binary"
     job.join()
     assert done_at and copied_at >= done_at[0]
+
+
+def test_a_running_jobs_transient_files_are_never_copied(tmp_path):
+    """A job that runs on in its slot loads each run's library from a copy it deletes at once:
+    a slot copied meanwhile skips such files rather than failing on one that vanished."""
+    with locked_slot(tmp_path, "same") as slot:
+        _fill(slot, "main", "the binary", 1_000_000)
+        _fill(slot, f"{TRANSIENT}main-1-0.so", "a run's library, deleted once loaded", 1_000_000)
+        built(slot)
+        with locked_slot(tmp_path, "same", seed_from=("*-*",)) as second:
+            assert sorted(p.name for p in second.iterdir()) == [".building", ".lock", "main"]

@@ -24,7 +24,7 @@ import shutil
 from collections.abc import Iterator
 from pathlib import Path
 
-__all__ = ["cache_root", "locked_slot", "built"]
+__all__ = ["cache_root", "locked_slot", "built", "TRANSIENT"]
 
 
 def cache_root(cache_dir: str | None) -> Path:
@@ -35,6 +35,7 @@ def cache_root(cache_dir: str | None) -> Path:
 LOCK = ".lock"
 BUILDING = ".building"  # held by the slot's job until its build is done (`built`)
 _NOT_COPIED = (LOCK, BUILDING, "results", "make.deps")  # a run's outputs; header dependencies are remade
+TRANSIENT = ".transient-"  # a running job's files that come and go (a library's per-run copy): never copied
 _building: dict[Path, object] = {}  # slot -> its open build lock, while this process builds there
 
 
@@ -73,7 +74,7 @@ def built(directory: Path) -> None:
 
 
 def _project_files(directory: Path) -> list[Path]:
-    return [p for p in directory.iterdir() if p.name not in (LOCK, BUILDING)]
+    return [p for p in directory.iterdir() if p.name not in (LOCK, BUILDING) and not p.name.startswith(TRANSIENT)]
 
 
 def _last_used(directory: Path) -> float:
@@ -103,7 +104,7 @@ def _seed(directory: Path, candidates: list[Path], same_code: str) -> None:
                 if not _project_files(source):
                     continue
                 shutil.copytree(source, directory, dirs_exist_ok=True, ignore=lambda d, names: [
-                    n for n in names if d == str(source) and n in _NOT_COPIED])  # fmt: skip
+                    n for n in names if (d == str(source) and n in _NOT_COPIED) or n.startswith(TRANSIENT)])  # fmt: skip
                 return
             finally:
                 if done is not None:

@@ -26,6 +26,7 @@ from brian2 import Function, NeuronGroup, implementation, ms
 
 from spore_kit.errors import BackendError
 from spore_kit.runtime import run_values
+from spore_kit.runtime.cache import TRANSIENT
 from spore_kit.runtime.library_state import LibraryState
 from spore_kit.runtime.templating import render
 
@@ -57,8 +58,9 @@ def run_library(directory: str, handle: Callable[[int, LibraryState], None] | No
         the exception `handle` raised (the simulation stopped there), or BackendError.
     """
     device = brian2.get_device()
-    # a fresh copy per run: dlopen of an already loaded path would return the used library
-    copy = Path(directory) / f".main-{os.getpid()}-{next(_loads)}.so"
+    # a fresh copy per run: dlopen of an already loaded path would return the used library;
+    # transient, so a job copying this slot meanwhile skips it
+    copy = Path(directory) / f"{TRANSIENT}main-{os.getpid()}-{next(_loads)}.so"
     shutil.copyfile(Path(directory) / "main", copy)
     try:
         library = ctypes.CDLL(str(copy))
