@@ -16,6 +16,7 @@ from brian2 import Network, NeuronGroup, StateMonitor, Synapses, ms
 from spore_kit.errors import Violation
 from spore_kit.rules.base import Rule, plastic_synapses, summed_weight
 from spore_kit.rules.spore import WEIGHT_NAMESPACE, weight_constants, weight_of
+from spore_kit.runtime.vector_loops import element_wise
 from spore_kit.schema import finite, ordered, positive
 
 __all__ = ["DirectWeights", "probe"]
@@ -79,7 +80,9 @@ class DirectWeights(Rule):
                  *(f"{v} : 1 (shared)" for v in self.shared_state),
                  *(f"{v}_{s} : 1" for s in range(n) for v in ("theta", "w")), model_extra]  # fmt: skip
         syn = plastic_synapses(source, target, model, self.constants(dt_ms), WEIGHT_NAMESPACE, on_pre=on_pre, name=name)
-        syn.run_regularly(self.step_code(n), dt=dt_ms * ms, when="groups", order=10, name=f"{name}_step")
+        # writes only the pair's own variables (and shared ones in its scalar part), reads the pair's neurons
+        syn.run_regularly(self.step_code(n), dt=dt_ms * ms, when="groups", order=10, name=f"{name}_step",
+                          codeobj_class=element_wise(dense=True))  # fmt: skip
         return syn
 
     @staticmethod

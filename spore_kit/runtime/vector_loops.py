@@ -11,8 +11,8 @@ writes another group's variables (several synapses may share a target), which mu
 `element_wise(dense=True)`, for synapses: where they connect every pre to every post neuron,
 pre-major (the network's `connect()`), the loop runs over the pre neurons around one over the post
 neurons (`templates/dense_pairs/`), so the per-step code reads the neurons' variables without
-gathers, with the same arithmetic per pair: reaching's SPORE network alone runs 1.21x faster
-(`benchmarks/dense_pairs.py`). Other connectivity takes the plain loop.
+gathers, with the same arithmetic per pair: SPORE's per-step code and the whole step of the rules
+that learn w use it (`benchmarks/dense_pairs.py`). Other connectivity takes the plain loop.
 """
 
 from __future__ import annotations
