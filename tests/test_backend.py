@@ -69,14 +69,15 @@ def test_the_network_copies_benchmark_runs_two_copies():
 
 @pytest.mark.slow
 def test_the_dense_pairs_benchmark_times_both_loops():
-    """benchmarks/dense_pairs.py on lane following, one round: a rate for the plain and for the
-    nested loop, and their ratio."""
+    """benchmarks/dense_pairs.py on lane following with R-max, one round: a rate for Brian2's
+    and for the nested loop, and their ratio."""
     out = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "dense_pairs.py"), "--seconds", "0.5",
-                          "--rounds", "1", "--tasks", "lane_following"], capture_output=True, text=True, timeout=900)  # fmt: skip
+                          "--rounds", "1", "--tasks", "lane_following", "--rules", "rmax", "--loops", "brian2", "nested"],
+                         capture_output=True, text=True, timeout=900)  # fmt: skip
     assert out.returncode == 0, out.stderr
-    row = next(line for line in out.stdout.splitlines() if line.startswith("| lane_following"))
-    plain, nested, ratio = (cell.split()[0] for cell in row.strip("|").split("|")[1:])
-    assert float(plain) > 0 and float(nested) > 0 and float(ratio.rstrip("x")) > 0, row
+    row = next(line for line in out.stdout.splitlines() if line.startswith("| rmax | lane_following"))
+    base, nested, ratio = (cell.split()[0] for cell in row.strip("|").split("|")[2:])
+    assert float(base) > 0 and float(nested) > 0 and float(ratio.rstrip("x")) > 0, row
 
 
 def test_timed_calls_times_a_compiled_call_and_puts_it_back():

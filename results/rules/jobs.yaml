@@ -8,7 +8,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -93,6 +93,7 @@
       anneal_lambda: 8.5e-05
       anneal_interval: 600.0
       baseline_tau: 0.0
+      T_lambda: 0.0
       _schema_: spore
     task: &id004
       arena_m: 20.0
@@ -127,10 +128,16 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 24.424829923002108
-    run_s: 72.2746896940007
-    rtf: 49.80996826471086
+    build_s: 0.9763170350051951
+    run_s: 29.774458560998028
+    rtf: 120.90899965904634
 1:
   config:
     duration: 3600.0
@@ -141,7 +148,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -164,10 +171,16 @@
     synapse: *id003
     task: *id004
   choices: *id005
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 24.362405093001144
-    run_s: 73.32041505799862
-    rtf: 49.099558385645985
+    build_s: 4.819168547001027
+    run_s: 29.268153536999307
+    rtf: 123.00058476354047
 2:
   config:
     duration: 3600.0
@@ -178,7 +191,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -201,10 +214,16 @@
     synapse: *id003
     task: *id004
   choices: *id005
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 1.060303649996058
-    run_s: 69.51741624600254
-    rtf: 51.78558402200414
+    build_s: 0.5363600689961459
+    run_s: 33.538284091002424
+    rtf: 107.34001746278368
 3:
   config:
     duration: 3600.0
@@ -215,7 +234,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -238,10 +257,16 @@
     synapse: *id003
     task: *id004
   choices: *id005
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.940030214995204
-    run_s: 71.04781088200252
-    rtf: 50.670104473436126
+    build_s: 0.5346023460006109
+    run_s: 31.5971751199977
+    rtf: 113.93423577671591
 4:
   config:
     duration: 3600.0
@@ -252,7 +277,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -275,10 +300,16 @@
     synapse: *id003
     task: *id004
   choices: *id005
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.971506629997748
-    run_s: 74.8406899210022
-    rtf: 48.1021754850198
+    build_s: 0.47422052100591827
+    run_s: 34.97010564700031
+    rtf: 102.9450707509888
 5:
   config:
     duration: 3600.0
@@ -289,7 +320,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -312,10 +343,16 @@
     synapse: *id003
     task: *id004
   choices: *id005
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 1.2108710739994422
-    run_s: 75.64854892100266
-    rtf: 47.588487173222106
+    build_s: 0.5412709070005803
+    run_s: 38.631885709000926
+    rtf: 93.18727092737356
 6:
   config:
     duration: 3600.0
@@ -326,7 +363,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -349,10 +386,16 @@
     synapse: *id003
     task: *id004
   choices: *id005
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 30.75248329200258
-    run_s: 67.38912893801171
-    rtf: 53.421079285821925
+    build_s: 0.6914431780023733
+    run_s: 33.53056356900197
+    rtf: 107.36473285310645
 7:
   config:
     duration: 3600.0
@@ -363,7 +406,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -386,10 +429,16 @@
     synapse: *id003
     task: *id004
   choices: *id005
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 31.350738135006395
-    run_s: 72.06588408400421
-    rtf: 49.95428899205107
+    build_s: 0.7392134339970653
+    run_s: 41.50732841400168
+    rtf: 86.73167215420231
 8:
   config:
     duration: 3600.0
@@ -400,7 +449,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -445,6 +494,7 @@
       anneal_lambda: 8.5e-05
       anneal_interval: 600.0
       baseline_tau: 25.0
+      T_lambda: 0.0
       _schema_: spore
     task: *id004
   choices: &id007
@@ -466,10 +516,16 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 15.885671209005523
-    run_s: 72.99571938501322
-    rtf: 49.31796042740443
+    build_s: 15.958238815997902
+    run_s: 34.74037026699807
+    rtf: 103.62583853689817
 9:
   config:
     duration: 3600.0
@@ -480,7 +536,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -503,10 +559,16 @@
     synapse: *id006
     task: *id004
   choices: *id007
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 12.942039239002042
-    run_s: 73.78303186201083
-    rtf: 48.791706021687034
+    build_s: 4.391129219999129
+    run_s: 34.775420531004784
+    rtf: 103.52139370364598
 10:
   config:
     duration: 3600.0
@@ -517,7 +579,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -540,10 +602,16 @@
     synapse: *id006
     task: *id004
   choices: *id007
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 1.2639012220024597
-    run_s: 67.02156015000946
-    rtf: 53.71405846032803
+    build_s: 0.5503498510006466
+    run_s: 33.928575742997054
+    rtf: 106.10524966533703
 11:
   config:
     duration: 3600.0
@@ -554,7 +622,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -577,10 +645,16 @@
     synapse: *id006
     task: *id004
   choices: *id007
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.8472753399983048
-    run_s: 67.22815361099492
-    rtf: 53.54899408409802
+    build_s: 0.710938325006282
+    run_s: 33.931294325004274
+    rtf: 106.09674849176407
 12:
   config:
     duration: 3600.0
@@ -591,7 +665,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -614,10 +688,16 @@
     synapse: *id006
     task: *id004
   choices: *id007
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.7139416249992792
-    run_s: 59.44663220900111
-    rtf: 60.558518897137894
+    build_s: 0.5029329169992707
+    run_s: 42.030800535998424
+    rtf: 85.65147354061654
 13:
   config:
     duration: 3600.0
@@ -628,7 +708,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -651,10 +731,16 @@
     synapse: *id006
     task: *id004
   choices: *id007
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.6693494159990223
-    run_s: 61.82177640599548
-    rtf: 58.231908063561754
+    build_s: 0.5454772239972954
+    run_s: 38.9715262420068
+    rtf: 92.3751350574414
 14:
   config:
     duration: 3600.0
@@ -665,7 +751,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -688,10 +774,16 @@
     synapse: *id006
     task: *id004
   choices: *id007
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.7131817890040111
-    run_s: 60.09099781799887
-    rtf: 59.90913998305589
+    build_s: 0.8566495859995484
+    run_s: 31.668134599996847
+    rtf: 113.67894084927751
 15:
   config:
     duration: 3600.0
@@ -702,7 +794,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -725,10 +817,16 @@
     synapse: *id006
     task: *id004
   choices: *id007
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.66429535500356
-    run_s: 62.940202626996324
-    rtf: 57.197146652589375
+    build_s: 0.8671932290017139
+    run_s: 32.461646390998794
+    rtf: 110.90010520841095
 16:
   config:
     duration: 3600.0
@@ -739,7 +837,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -793,10 +891,16 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 14.258101166997221
-    run_s: 166.21009404900542
-    rtf: 21.65933435389655
+    build_s: 14.239351432996045
+    run_s: 69.2314685159945
+    rtf: 51.99947476440276
 17:
   config:
     duration: 3600.0
@@ -807,7 +911,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -830,10 +934,16 @@
     synapse: *id008
     task: *id004
   choices: *id009
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 8.775033411002369
-    run_s: 182.39200465199247
-    rtf: 19.73770729078213
+    build_s: 16.690165170999535
+    run_s: 59.951713545997336
+    rtf: 60.048325344995135
 18:
   config:
     duration: 3600.0
@@ -844,7 +954,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -867,10 +977,16 @@
     synapse: *id008
     task: *id004
   choices: *id009
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 1.1264182729937602
-    run_s: 156.47923070500838
-    rtf: 23.00624807382042
+    build_s: 0.7539269949993468
+    run_s: 60.2127091930015
+    rtf: 59.78804222976943
 19:
   config:
     duration: 3600.0
@@ -881,7 +997,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -904,10 +1020,16 @@
     synapse: *id008
     task: *id004
   choices: *id009
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 1.000047467998229
-    run_s: 181.8465057930007
-    rtf: 19.796915999573553
+    build_s: 0.5486231589966337
+    run_s: 63.806138486994314
+    rtf: 56.42090377767952
 20:
   config:
     duration: 3600.0
@@ -918,7 +1040,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -941,10 +1063,16 @@
     synapse: *id008
     task: *id004
   choices: *id009
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.6297545309935231
-    run_s: 177.8079839830025
-    rtf: 20.246559908941666
+    build_s: 0.44133831199724227
+    run_s: 53.832007457000145
+    rtf: 66.87471209160466
 21:
   config:
     duration: 3600.0
@@ -955,7 +1083,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -978,10 +1106,16 @@
     synapse: *id008
     task: *id004
   choices: *id009
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.6243186740030069
-    run_s: 155.69400431000395
-    rtf: 23.12227767507349
+    build_s: 0.4927557789997081
+    run_s: 64.36815654599923
+    rtf: 55.9282756129165
 22:
   config:
     duration: 3600.0
@@ -992,7 +1126,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -1015,10 +1149,16 @@
     synapse: *id008
     task: *id004
   choices: *id009
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.6670016810094239
-    run_s: 222.32538235399988
-    rtf: 16.19248311588581
+    build_s: 0.5218528609984787
+    run_s: 63.41832741699909
+    rtf: 56.7659247196581
 23:
   config:
     duration: 3600.0
@@ -1029,7 +1169,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -1052,10 +1192,16 @@
     synapse: *id008
     task: *id004
   choices: *id009
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.6275217220099876
-    run_s: 159.21676838200074
-    rtf: 22.61068376518422
+    build_s: 0.5639988440016168
+    run_s: 68.1790226469966
+    rtf: 52.80216495093137
 24:
   config:
     duration: 3600.0
@@ -1066,7 +1212,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -1117,10 +1263,16 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 18.083008606001385
-    run_s: 249.68605874299828
-    rtf: 14.41810575297469
+    build_s: 14.291604564001318
+    run_s: 44.5945574100042
+    rtf: 80.72734004065678
 25:
   config:
     duration: 3600.0
@@ -1131,7 +1283,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -1154,10 +1306,16 @@
     synapse: *id010
     task: *id004
   choices: *id011
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 4.420109384998796
-    run_s: 241.6479271959979
-    rtf: 14.897706931622388
+    build_s: 3.8427749129987205
+    run_s: 53.479468286001065
+    rtf: 67.31555333997862
 26:
   config:
     duration: 3600.0
@@ -1168,7 +1326,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -1191,10 +1349,16 @@
     synapse: *id010
     task: *id004
   choices: *id011
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.6590267420106102
-    run_s: 234.99565177100885
-    rtf: 15.319432393191745
+    build_s: 0.5289550899979076
+    run_s: 45.54212921999715
+    rtf: 79.04768752927062
 27:
   config:
     duration: 3600.0
@@ -1205,7 +1369,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -1228,10 +1392,16 @@
     synapse: *id010
     task: *id004
   choices: *id011
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.6295687919919146
-    run_s: 241.21281499600445
-    rtf: 14.92458018890759
+    build_s: 0.6241874010011088
+    run_s: 43.798173544004385
+    rtf: 82.19520835459156
 28:
   config:
     duration: 3600.0
@@ -1242,7 +1412,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -1265,10 +1435,16 @@
     synapse: *id010
     task: *id004
   choices: *id011
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.750813049991848
-    run_s: 242.05571972799953
-    rtf: 14.872608687145904
+    build_s: 0.5435029540021787
+    run_s: 45.04794598100125
+    rtf: 79.91485342124771
 29:
   config:
     duration: 3600.0
@@ -1279,7 +1455,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -1302,10 +1478,16 @@
     synapse: *id010
     task: *id004
   choices: *id011
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.6304904910066398
-    run_s: 240.34569994000776
-    rtf: 14.978424830977168
+    build_s: 0.43616129699512385
+    run_s: 44.357848945001024
+    rtf: 81.15812839490061
 30:
   config:
     duration: 3600.0
@@ -1316,7 +1498,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -1339,10 +1521,16 @@
     synapse: *id010
     task: *id004
   choices: *id011
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.6899354019988095
-    run_s: 238.7635779419943
-    rtf: 15.07767654945509
+    build_s: 0.4499104439964867
+    run_s: 43.09674928599998
+    rtf: 83.53298240917358
 31:
   config:
     duration: 3600.0
@@ -1353,7 +1541,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -1376,10 +1564,16 @@
     synapse: *id010
     task: *id004
   choices: *id011
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.5850748280063272
-    run_s: 242.70539259299403
-    rtf: 14.83279774519488
+    build_s: 0.448126201001287
+    run_s: 50.071009405997756
+    rtf: 71.89789146868635
 32:
   config:
     duration: 3600.0
@@ -1390,7 +1584,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -1442,10 +1636,16 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 16.167488589999266
-    run_s: 264.111121096008
-    rtf: 13.630626325240394
+    build_s: 13.190246087993728
+    run_s: 48.900009584001964
+    rtf: 73.61961747299472
 33:
   config:
     duration: 3600.0
@@ -1456,7 +1656,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -1479,10 +1679,16 @@
     synapse: *id012
     task: *id004
   choices: *id013
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 4.065511699009221
-    run_s: 265.5650265889999
-    rtf: 13.556001881119377
+    build_s: 3.0412615399982315
+    run_s: 48.20200140399538
+    rtf: 74.68569551349795
 34:
   config:
     duration: 3600.0
@@ -1493,7 +1699,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -1516,10 +1722,16 @@
     synapse: *id012
     task: *id004
   choices: *id013
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.6068380829965463
-    run_s: 261.20695845299633
-    rtf: 13.782174951697593
+    build_s: 0.4173935299986624
+    run_s: 46.31601310300175
+    rtf: 77.72689743380963
 35:
   config:
     duration: 3600.0
@@ -1530,7 +1742,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -1553,10 +1765,16 @@
     synapse: *id012
     task: *id004
   choices: *id013
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.6191171670070617
-    run_s: 262.9478744280059
-    rtf: 13.690926415857627
+    build_s: 0.389443731000938
+    run_s: 43.25277397999889
+    rtf: 83.23165588557916
 36:
   config:
     duration: 3600.0
@@ -1567,7 +1785,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -1590,10 +1808,16 @@
     synapse: *id012
     task: *id004
   choices: *id013
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.7569070610043127
-    run_s: 266.3278771389887
-    rtf: 13.517173037508446
+    build_s: 0.4354710860061459
+    run_s: 48.17887997499929
+    rtf: 74.72153777481111
 37:
   config:
     duration: 3600.0
@@ -1604,7 +1828,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -1627,10 +1851,16 @@
     synapse: *id012
     task: *id004
   choices: *id013
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.6026973660045769
-    run_s: 265.53916005599604
-    rtf: 13.557322389815663
+    build_s: 0.40527546699740924
+    run_s: 50.27942171200266
+    rtf: 71.5998688413835
 38:
   config:
     duration: 3600.0
@@ -1641,7 +1871,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -1664,10 +1894,16 @@
     synapse: *id012
     task: *id004
   choices: *id013
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.6510873189981794
-    run_s: 257.7408277790091
-    rtf: 13.967519352761194
+    build_s: 0.43498896699748
+    run_s: 45.83638104599959
+    rtf: 78.5402319696047
 39:
   config:
     duration: 3600.0
@@ -1678,7 +1914,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -1701,10 +1937,16 @@
     synapse: *id012
     task: *id004
   choices: *id013
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.5873609870031942
-    run_s: 270.705274300999
-    rtf: 13.298595711870526
+    build_s: 0.44991060399479466
+    run_s: 51.910472675001074
+    rtf: 69.35016798129985
 40:
   config:
     duration: 3600.0
@@ -1715,7 +1957,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -1767,10 +2009,16 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 15.868676579993917
-    run_s: 137.23704289100715
-    rtf: 26.231984631577195
+    build_s: 13.078588337004476
+    run_s: 31.778024264000123
+    rtf: 113.28583457840317
 41:
   config:
     duration: 3600.0
@@ -1781,7 +2029,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -1804,10 +2052,16 @@
     synapse: *id014
     task: *id004
   choices: *id015
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 3.9303945289866533
-    run_s: 137.29595628498646
-    rtf: 26.22072854445507
+    build_s: 2.8374015829976997
+    run_s: 32.62336476200289
+    rtf: 110.35035859308401
 42:
   config:
     duration: 3600.0
@@ -1818,7 +2072,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -1841,10 +2095,16 @@
     synapse: *id014
     task: *id004
   choices: *id015
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.6013664089987287
-    run_s: 136.37709839700256
-    rtf: 26.397394007607986
+    build_s: 0.4099447550033801
+    run_s: 33.36575888800144
+    rtf: 107.89504330125054
 43:
   config:
     duration: 3600.0
@@ -1855,7 +2115,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -1878,10 +2138,16 @@
     synapse: *id014
     task: *id004
   choices: *id015
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.5698928589990828
-    run_s: 137.1617907089967
-    rtf: 26.24637649735692
+    build_s: 0.4079423169969232
+    run_s: 30.59569499099598
+    rtf: 117.66361251344169
 44:
   config:
     duration: 3600.0
@@ -1892,7 +2158,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -1915,10 +2181,16 @@
     synapse: *id014
     task: *id004
   choices: *id015
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.6128477660095086
-    run_s: 136.9554038060014
-    rtf: 26.28592884950661
+    build_s: 0.41129547000309685
+    run_s: 30.582525358004204
+    rtf: 117.71428153358143
 45:
   config:
     duration: 3600.0
@@ -1929,7 +2201,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -1952,10 +2224,16 @@
     synapse: *id014
     task: *id004
   choices: *id015
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.5928930139925797
-    run_s: 137.89070028100105
-    rtf: 26.107634471822447
+    build_s: 0.4195896970049944
+    run_s: 30.905988384998636
+    rtf: 116.4822802349655
 46:
   config:
     duration: 3600.0
@@ -1966,7 +2244,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -1989,10 +2267,16 @@
     synapse: *id014
     task: *id004
   choices: *id015
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.6344174179976108
-    run_s: 136.35631470900262
-    rtf: 26.401417548448293
+    build_s: 0.45215659600216895
+    run_s: 32.42937831499876
+    rtf: 111.01045370132739
 47:
   config:
     duration: 3600.0
@@ -2003,7 +2287,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -2026,10 +2310,16 @@
     synapse: *id014
     task: *id004
   choices: *id015
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.5805913280055393
-    run_s: 141.71737318199303
-    rtf: 25.402672369441188
+    build_s: 0.39637871000013547
+    run_s: 36.73881975199765
+    rtf: 97.98899431994552
 48:
   config:
     duration: 3600.0
@@ -2040,7 +2330,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -2094,10 +2384,16 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 13.204827964000287
-    run_s: 174.44590824999614
-    rtf: 20.63676950703187
+    build_s: 11.823877660004655
+    run_s: 45.06333245099813
+    rtf: 79.88756721253671
 49:
   config:
     duration: 3600.0
@@ -2108,7 +2404,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -2131,10 +2427,16 @@
     synapse: *id016
     task: *id004
   choices: *id017
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 3.8015356070100097
-    run_s: 177.61971428499965
-    rtf: 20.26802044182788
+    build_s: 2.746895604999736
+    run_s: 46.88435814600234
+    rtf: 76.78467067394328
 50:
   config:
     duration: 3600.0
@@ -2145,7 +2447,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -2168,10 +2470,16 @@
     synapse: *id016
     task: *id004
   choices: *id017
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.6747694320074515
-    run_s: 173.19434883099166
-    rtf: 20.78589760173405
+    build_s: 0.503651119004644
+    run_s: 45.09312854899326
+    rtf: 79.83478006163696
 51:
   config:
     duration: 3600.0
@@ -2182,7 +2490,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -2205,10 +2513,16 @@
     synapse: *id016
     task: *id004
   choices: *id017
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.57336177698744
-    run_s: 174.33723913200083
-    rtf: 20.6496329638112
+    build_s: 0.5832195849943673
+    run_s: 48.897798714999226
+    rtf: 73.62294611629854
 52:
   config:
     duration: 3600.0
@@ -2219,7 +2533,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -2242,10 +2556,16 @@
     synapse: *id016
     task: *id004
   choices: *id017
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.6744022939965362
-    run_s: 176.98196171100426
-    rtf: 20.34105603303504
+    build_s: 0.4148671299990383
+    run_s: 47.65928515500127
+    rtf: 75.53617282113647
 53:
   config:
     duration: 3600.0
@@ -2256,7 +2576,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -2279,10 +2599,16 @@
     synapse: *id016
     task: *id004
   choices: *id017
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.5963137209910201
-    run_s: 176.27778466300515
-    rtf: 20.422312470526073
+    build_s: 0.41479836699727457
+    run_s: 47.2293324170023
+    rtf: 76.22381718662659
 54:
   config:
     duration: 3600.0
@@ -2293,7 +2619,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -2316,10 +2642,16 @@
     synapse: *id016
     task: *id004
   choices: *id017
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.626440795007511
-    run_s: 176.03404307900928
-    rtf: 20.4505897667999
+    build_s: 0.5460110400017584
+    run_s: 48.540526685996156
+    rtf: 74.1648318587073
 55:
   config:
     duration: 3600.0
@@ -2330,7 +2662,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -2353,10 +2685,16 @@
     synapse: *id016
     task: *id004
   choices: *id017
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.583442806993844
-    run_s: 181.5916947030055
-    rtf: 19.824695209149436
+    build_s: 0.4683841609949013
+    run_s: 45.37154645100236
+    rtf: 79.34488201515705
 56:
   config:
     duration: 3600.0
@@ -2367,7 +2705,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -2412,10 +2750,16 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 12.270880209005554
-    run_s: 44.68496540399792
-    rtf: 80.56401000766829
+    build_s: 0.5164531729969895
+    run_s: 23.522245973996178
+    rtf: 153.04660974890734
 57:
   config:
     duration: 3600.0
@@ -2426,7 +2770,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -2453,10 +2797,16 @@
       _schema_: static
     task: *id004
   choices: *id018
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 3.4664830359979533
-    run_s: 45.57264091799152
-    rtf: 78.9947636889914
+    build_s: 2.728918959001021
+    run_s: 25.61040086000139
+    rtf: 140.56788957265093
 58:
   config:
     duration: 3600.0
@@ -2467,7 +2817,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -2494,10 +2844,16 @@
       _schema_: static
     task: *id004
   choices: *id018
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.6066312350012595
-    run_s: 44.6874857419898
-    rtf: 80.55946626277351
+    build_s: 0.5625894110053196
+    run_s: 24.207932177007024
+    rtf: 148.71158650301086
 59:
   config:
     duration: 3600.0
@@ -2508,7 +2864,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -2535,10 +2891,16 @@
       _schema_: static
     task: *id004
   choices: *id018
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.5898182870005257
-    run_s: 44.80334392499935
-    rtf: 80.35114535259662
+    build_s: 0.4421538890019292
+    run_s: 24.692651659999683
+    rtf: 145.79236161306
 60:
   config:
     duration: 3600.0
@@ -2549,7 +2911,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -2576,10 +2938,16 @@
       _schema_: static
     task: *id004
   choices: *id018
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.5778953510016436
-    run_s: 45.00383963700733
-    rtf: 79.99317456103603
+    build_s: 0.5533403880035621
+    run_s: 25.69148719200166
+    rtf: 140.12423543627173
 61:
   config:
     duration: 3600.0
@@ -2590,7 +2958,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -2617,10 +2985,16 @@
       _schema_: static
     task: *id004
   choices: *id018
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.5836816549999639
-    run_s: 45.59185475099366
-    rtf: 78.96147282583495
+    build_s: 0.47374141500040423
+    run_s: 27.346801573003177
+    rtf: 131.64245150898847
 62:
   config:
     duration: 3600.0
@@ -2631,7 +3005,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -2658,10 +3032,16 @@
       _schema_: static
     task: *id004
   choices: *id018
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.6027626979921479
-    run_s: 44.60842464400048
-    rtf: 80.70224467082082
+    build_s: 0.6410567339989939
+    run_s: 27.939885824998782
+    rtf: 128.84805695157692
 63:
   config:
     duration: 3600.0
@@ -2672,7 +3052,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -2699,10 +3079,16 @@
       _schema_: static
     task: *id004
   choices: *id018
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.619146571989404
-    run_s: 45.143078267996316
-    rtf: 79.74644481770265
+    build_s: 0.4822216309985379
+    run_s: 23.2546447479981
+    rtf: 154.80778309072684
 64:
   config:
     duration: 3600.0
@@ -2713,7 +3099,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -2754,10 +3140,16 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.8844733369915048
-    run_s: 57.4560426530079
-    rtf: 62.656595090290914
+    build_s: 0.6085774559978745
+    run_s: 35.157675420996384
+    rtf: 102.39584832875661
 65:
   config:
     duration: 3600.0
@@ -2768,7 +3160,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -2791,10 +3183,16 @@
     synapse: *id003
     task: *id004
   choices: *id019
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.8875136909919092
-    run_s: 59.33739742000762
-    rtf: 60.670001660472856
+    build_s: 0.6098167999953148
+    run_s: 32.99333638300595
+    rtf: 109.11294202590165
 66:
   config:
     duration: 3600.0
@@ -2805,7 +3203,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -2828,10 +3226,16 @@
     synapse: *id003
     task: *id004
   choices: *id019
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.6933321840042481
-    run_s: 60.451365277011064
-    rtf: 59.55200488034366
+    build_s: 0.6362310120020993
+    run_s: 30.139666145994852
+    rtf: 119.44392424792638
 67:
   config:
     duration: 3600.0
@@ -2842,7 +3246,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -2865,10 +3269,16 @@
     synapse: *id003
     task: *id004
   choices: *id019
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.7641248610016191
-    run_s: 59.42894024099223
-    rtf: 60.576547140189994
+    build_s: 0.5257978130030097
+    run_s: 33.728541128999495
+    rtf: 106.73453044504058
 68:
   config:
     duration: 3600.0
@@ -2879,7 +3289,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -2902,10 +3312,16 @@
     synapse: *id003
     task: *id004
   choices: *id019
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.731737025998882
-    run_s: 59.928385060004075
-    rtf: 60.07170052047044
+    build_s: 0.6804710939977667
+    run_s: 38.121718993003014
+    rtf: 94.43435645335815
 69:
   config:
     duration: 3600.0
@@ -2916,7 +3332,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -2939,10 +3355,16 @@
     synapse: *id003
     task: *id004
   choices: *id019
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.7408705289999489
-    run_s: 58.84590800400474
-    rtf: 61.176726166839046
+    build_s: 0.5813217940012692
+    run_s: 36.92049147099897
+    rtf: 97.5068276874862
 70:
   config:
     duration: 3600.0
@@ -2953,7 +3375,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -2976,10 +3398,16 @@
     synapse: *id003
     task: *id004
   choices: *id019
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.6770017500093672
-    run_s: 57.05695364699932
-    rtf: 63.09485119504496
+    build_s: 0.7030471399993985
+    run_s: 33.16734138299944
+    rtf: 108.5405055059749
 71:
   config:
     duration: 3600.0
@@ -2990,7 +3418,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 250.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -3013,10 +3441,16 @@
     synapse: *id003
     task: *id004
   choices: *id019
+  task:
+    performance: reaches
+    per_episode: {}
+    criterion:
+    - 60.0
+    - 3600.0
   timing:
-    build_s: 0.6950607360049617
-    run_s: 58.74380419199588
-    rtf: 61.283058690477475
+    build_s: 0.5711424940018333
+    run_s: 35.75155334699957
+    rtf: 100.69492547803179
 72:
   config:
     duration: 3600.0
@@ -3027,7 +3461,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -3044,7 +3478,7 @@
       theta_init_std: 0.6
       theta_init_min: 0.0
       motor: *id020
-      exploration: &id040
+      exploration: &id041
         enabled: false
         noise_rate_hz: 35.0
         w_noise: 750.0
@@ -3101,6 +3535,7 @@
       anneal_lambda: 8.5e-05
       anneal_interval: 600.0
       baseline_tau: 10.0
+      T_lambda: 0.0
       _schema_: spore
     task: &id024
       env_id: CartPole-v1
@@ -3130,10 +3565,16 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  task: &id026
+    performance: episode_return
+    per_episode:
+      episode_return: episodes
+      episode_length: episodes
+    criterion: null
   timing:
-    build_s: 4.885817358008353
-    run_s: 28.04195070399146
-    rtf: 128.3790859630739
+    build_s: 0.7586441690000356
+    run_s: 12.14028789200529
+    rtf: 296.5333303480141
 73:
   config:
     duration: 3600.0
@@ -3144,7 +3585,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -3167,10 +3608,11 @@
     synapse: *id023
     task: *id024
   choices: *id025
+  task: *id026
   timing:
-    build_s: 6.911615239994717
-    run_s: 28.139967869996326
-    rtf: 127.93191579434699
+    build_s: 2.569960701999662
+    run_s: 11.980285457000718
+    rtf: 300.49367462244635
 74:
   config:
     duration: 3600.0
@@ -3181,7 +3623,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -3204,10 +3646,11 @@
     synapse: *id023
     task: *id024
   choices: *id025
+  task: *id026
   timing:
-    build_s: 0.5644351610098965
-    run_s: 30.735165357007645
-    rtf: 117.12967729907452
+    build_s: 0.38418084799923236
+    run_s: 15.453587089999928
+    rtf: 232.95562247354033
 75:
   config:
     duration: 3600.0
@@ -3218,7 +3661,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -3241,10 +3684,11 @@
     synapse: *id023
     task: *id024
   choices: *id025
+  task: *id026
   timing:
-    build_s: 0.5420611799927428
-    run_s: 28.84260303499468
-    rtf: 124.81536412064217
+    build_s: 0.5253878560033627
+    run_s: 13.235695160001342
+    rtf: 271.9917583837459
 76:
   config:
     duration: 3600.0
@@ -3255,7 +3699,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -3278,10 +3722,11 @@
     synapse: *id023
     task: *id024
   choices: *id025
+  task: *id026
   timing:
-    build_s: 0.5514104989997577
-    run_s: 28.94022245600354
-    rtf: 124.39434442748016
+    build_s: 0.37217688600503607
+    run_s: 11.470854768995196
+    rtf: 313.838861401202
 77:
   config:
     duration: 3600.0
@@ -3292,7 +3737,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -3315,10 +3760,11 @@
     synapse: *id023
     task: *id024
   choices: *id025
+  task: *id026
   timing:
-    build_s: 0.551420778996544
-    run_s: 28.217515027994523
-    rtf: 127.58033428629167
+    build_s: 0.40759994499967434
+    run_s: 12.193397508999624
+    rtf: 295.2417484415591
 78:
   config:
     duration: 3600.0
@@ -3329,7 +3775,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -3352,10 +3798,11 @@
     synapse: *id023
     task: *id024
   choices: *id025
+  task: *id026
   timing:
-    build_s: 0.6274847939930623
-    run_s: 29.548783411009936
-    rtf: 121.83242707239962
+    build_s: 0.5097979510028381
+    run_s: 13.860948631998326
+    rtf: 259.72248332912187
 79:
   config:
     duration: 3600.0
@@ -3366,7 +3813,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -3389,10 +3836,11 @@
     synapse: *id023
     task: *id024
   choices: *id025
+  task: *id026
   timing:
-    build_s: 0.6829063259938266
-    run_s: 30.989991043999908
-    rtf: 116.16653889601591
+    build_s: 0.428091043002496
+    run_s: 12.280784905000473
+    rtf: 293.14087233415813
 80:
   config:
     duration: 3600.0
@@ -3403,7 +3851,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -3423,7 +3871,7 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: &id026
+    synapse: &id027
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -3448,9 +3896,10 @@
       anneal_lambda: 8.5e-05
       anneal_interval: 600.0
       baseline_tau: 25.0
+      T_lambda: 0.0
       _schema_: spore
     task: *id024
-  choices: &id027
+  choices: &id028
     experiment: rules/leaderboard
     rule: spore_baseline
     task: gym
@@ -3469,10 +3918,11 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  task: *id026
   timing:
-    build_s: 2.2970148870081175
-    run_s: 27.833398147995467
-    rtf: 129.3410161726612
+    build_s: 1.6062787770060822
+    run_s: 13.91351398799452
+    rtf: 258.74124991762056
 81:
   config:
     duration: 3600.0
@@ -3483,7 +3933,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -3503,13 +3953,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id026
+    synapse: *id027
     task: *id024
-  choices: *id027
+  choices: *id028
+  task: *id026
   timing:
-    build_s: 2.0473484179965453
-    run_s: 28.360703650003416
-    rtf: 126.93620173981708
+    build_s: 1.9246534049962065
+    run_s: 11.35382302099606
+    rtf: 317.0738167525334
 82:
   config:
     duration: 3600.0
@@ -3520,7 +3971,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -3540,13 +3991,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id026
+    synapse: *id027
     task: *id024
-  choices: *id027
+  choices: *id028
+  task: *id026
   timing:
-    build_s: 0.527894496000954
-    run_s: 28.327038249000907
-    rtf: 127.08705966205174
+    build_s: 0.4253686709998874
+    run_s: 14.96283453200158
+    rtf: 240.59612450438746
 83:
   config:
     duration: 3600.0
@@ -3557,7 +4009,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -3577,13 +4029,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id026
+    synapse: *id027
     task: *id024
-  choices: *id027
+  choices: *id028
+  task: *id026
   timing:
-    build_s: 0.6242462790105492
-    run_s: 29.947097632000805
-    rtf: 120.2119832859235
+    build_s: 0.3732557659968734
+    run_s: 15.178026401001262
+    rtf: 237.184987355307
 84:
   config:
     duration: 3600.0
@@ -3594,7 +4047,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -3614,13 +4067,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id026
+    synapse: *id027
     task: *id024
-  choices: *id027
+  choices: *id028
+  task: *id026
   timing:
-    build_s: 0.5716438840026967
-    run_s: 28.24624283799494
-    rtf: 127.45057884857957
+    build_s: 0.41553142100019613
+    run_s: 11.779443965999235
+    rtf: 305.6171420647033
 85:
   config:
     duration: 3600.0
@@ -3631,7 +4085,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -3651,13 +4105,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id026
+    synapse: *id027
     task: *id024
-  choices: *id027
+  choices: *id028
+  task: *id026
   timing:
-    build_s: 0.5488499560015043
-    run_s: 27.919932694989257
-    rtf: 128.94013890821756
+    build_s: 0.4158765619940823
+    run_s: 10.90892233899649
+    rtf: 330.00509932415224
 86:
   config:
     duration: 3600.0
@@ -3668,7 +4123,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -3688,13 +4143,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id026
+    synapse: *id027
     task: *id024
-  choices: *id027
+  choices: *id028
+  task: *id026
   timing:
-    build_s: 0.5832969030016102
-    run_s: 28.93381170000066
-    rtf: 124.42190601523538
+    build_s: 0.3912960860034218
+    run_s: 14.441596900003788
+    rtf: 249.27991169723452
 87:
   config:
     duration: 3600.0
@@ -3705,7 +4161,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -3725,13 +4181,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id026
+    synapse: *id027
     task: *id024
-  choices: *id027
+  choices: *id028
+  task: *id026
   timing:
-    build_s: 0.5651137739914702
-    run_s: 30.662455472003785
-    rtf: 117.40742691944432
+    build_s: 0.386771094003052
+    run_s: 14.70365493400459
+    rtf: 244.83708412351376
 88:
   config:
     duration: 3600.0
@@ -3742,7 +4199,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -3762,7 +4219,7 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: &id028
+    synapse: &id029
       Wmin: 0.0
       Wmax: 7.39
       theta0: 3.0
@@ -3777,7 +4234,7 @@
       lr: 0.0001
       _schema_: rstdp
     task: *id024
-  choices: &id029
+  choices: &id030
     experiment: rules/leaderboard
     rule: rstdp
     task: gym
@@ -3796,10 +4253,11 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  task: *id026
   timing:
-    build_s: 7.402215598005569
-    run_s: 30.990252003000933
-    rtf: 116.16556069474346
+    build_s: 6.127846682000381
+    run_s: 13.647262070997385
+    rtf: 263.7891748008984
 89:
   config:
     duration: 3600.0
@@ -3810,7 +4268,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -3830,13 +4288,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id028
+    synapse: *id029
     task: *id024
-  choices: *id029
+  choices: *id030
+  task: *id026
   timing:
-    build_s: 3.06192918898887
-    run_s: 31.083458957000403
-    rtf: 115.81722629325436
+    build_s: 6.368168850000075
+    run_s: 13.576955395001278
+    rtf: 265.1551761984456
 90:
   config:
     duration: 3600.0
@@ -3847,7 +4306,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -3867,13 +4326,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id028
+    synapse: *id029
     task: *id024
-  choices: *id029
+  choices: *id030
+  task: *id026
   timing:
-    build_s: 0.5206609969900455
-    run_s: 32.8968910810072
-    rtf: 109.43283336820956
+    build_s: 0.355910792000941
+    run_s: 12.426245791000838
+    rtf: 289.70938291009355
 91:
   config:
     duration: 3600.0
@@ -3884,7 +4344,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -3904,13 +4364,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id028
+    synapse: *id029
     task: *id024
-  choices: *id029
+  choices: *id030
+  task: *id026
   timing:
-    build_s: 0.73669965499721
-    run_s: 32.29888128800667
-    rtf: 111.45896874566873
+    build_s: 0.41140118800103664
+    run_s: 12.41872642999806
+    rtf: 289.88479779247075
 92:
   config:
     duration: 3600.0
@@ -3921,7 +4382,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -3941,13 +4402,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id028
+    synapse: *id029
     task: *id024
-  choices: *id029
+  choices: *id030
+  task: *id026
   timing:
-    build_s: 0.6453032080025878
-    run_s: 33.40763182799856
-    rtf: 107.7598082538398
+    build_s: 0.3763595069976873
+    run_s: 12.696284953999566
+    rtf: 283.54751118483154
 93:
   config:
     duration: 3600.0
@@ -3958,7 +4420,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -3978,13 +4440,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id028
+    synapse: *id029
     task: *id024
-  choices: *id029
+  choices: *id030
+  task: *id026
   timing:
-    build_s: 0.5310541530052433
-    run_s: 33.16851368700736
-    rtf: 108.536669263241
+    build_s: 0.36372138699516654
+    run_s: 12.202927141996042
+    rtf: 295.0111852762521
 94:
   config:
     duration: 3600.0
@@ -3995,7 +4458,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -4015,13 +4478,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id028
+    synapse: *id029
     task: *id024
-  choices: *id029
+  choices: *id030
+  task: *id026
   timing:
-    build_s: 0.5383145029918524
-    run_s: 33.47619079600554
-    rtf: 107.53911703805801
+    build_s: 0.43175437999889255
+    run_s: 11.914557939002407
+    rtf: 302.1513696463189
 95:
   config:
     duration: 3600.0
@@ -4032,7 +4496,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -4052,13 +4516,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id028
+    synapse: *id029
     task: *id024
-  choices: *id029
+  choices: *id030
+  task: *id026
   timing:
-    build_s: 0.4990711380087305
-    run_s: 33.862532417988405
-    rtf: 106.31219058169475
+    build_s: 0.5556576559974928
+    run_s: 13.199842369998805
+    rtf: 272.73052958437154
 96:
   config:
     duration: 3600.0
@@ -4069,7 +4534,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -4089,7 +4554,7 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: &id030
+    synapse: &id031
       Wmin: 0.0
       Wmax: 7.39
       theta0: 3.0
@@ -4101,7 +4566,7 @@
       tau_minus: 20.0
       _schema_: mstdp
     task: *id024
-  choices: &id031
+  choices: &id032
     experiment: rules/leaderboard
     rule: mstdp
     task: gym
@@ -4120,10 +4585,11 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  task: *id026
   timing:
-    build_s: 6.780167032004101
-    run_s: 33.05131977700512
-    rtf: 108.92152035951791
+    build_s: 4.795921755998279
+    run_s: 12.866111949995684
+    rtf: 279.8048092532886
 97:
   config:
     duration: 3600.0
@@ -4134,7 +4600,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -4154,13 +4620,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id030
+    synapse: *id031
     task: *id024
-  choices: *id031
+  choices: *id032
+  task: *id026
   timing:
-    build_s: 6.136567580004339
-    run_s: 35.055330549992505
-    rtf: 102.69479544248
+    build_s: 3.033713605997036
+    run_s: 11.545707618999586
+    rtf: 311.8041889503463
 98:
   config:
     duration: 3600.0
@@ -4171,7 +4638,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -4191,13 +4658,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id030
+    synapse: *id031
     task: *id024
-  choices: *id031
+  choices: *id032
+  task: *id026
   timing:
-    build_s: 0.7434790319966851
-    run_s: 31.081253498996375
-    rtf: 115.82544443119855
+    build_s: 0.36155754799983697
+    run_s: 11.82077757499792
+    rtf: 304.5484932915366
 99:
   config:
     duration: 3600.0
@@ -4208,7 +4676,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -4228,13 +4696,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id030
+    synapse: *id031
     task: *id024
-  choices: *id031
+  choices: *id032
+  task: *id026
   timing:
-    build_s: 0.5962557029997697
-    run_s: 31.9442029310012
-    rtf: 112.69650420691114
+    build_s: 0.3997007379948627
+    run_s: 11.418192337994697
+    rtf: 315.286333723841
 100:
   config:
     duration: 3600.0
@@ -4245,7 +4714,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -4265,13 +4734,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id030
+    synapse: *id031
     task: *id024
-  choices: *id031
+  choices: *id032
+  task: *id026
   timing:
-    build_s: 0.6999559700052487
-    run_s: 30.350775676008197
-    rtf: 118.61311349764752
+    build_s: 0.35981836300197756
+    run_s: 11.469384163996438
+    rtf: 313.87910183536843
 101:
   config:
     duration: 3600.0
@@ -4282,7 +4752,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -4302,13 +4772,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id030
+    synapse: *id031
     task: *id024
-  choices: *id031
+  choices: *id032
+  task: *id026
   timing:
-    build_s: 0.5705609120050212
-    run_s: 32.00631013599923
-    rtf: 112.47782030178122
+    build_s: 0.343148623003799
+    run_s: 11.086916111999017
+    rtf: 324.7070658452836
 102:
   config:
     duration: 3600.0
@@ -4319,7 +4790,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -4339,13 +4810,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id030
+    synapse: *id031
     task: *id024
-  choices: *id031
+  choices: *id032
+  task: *id026
   timing:
-    build_s: 0.5268012849992374
-    run_s: 32.64223852800205
-    rtf: 110.2865539356852
+    build_s: 0.31722209799772827
+    run_s: 11.72524427499593
+    rtf: 307.029850770529
 103:
   config:
     duration: 3600.0
@@ -4356,7 +4828,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -4376,13 +4848,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id030
+    synapse: *id031
     task: *id024
-  choices: *id031
+  choices: *id032
+  task: *id026
   timing:
-    build_s: 0.5333539870043751
-    run_s: 34.00434041999688
-    rtf: 105.86883778763
+    build_s: 0.40235917500103824
+    run_s: 11.690725578002457
+    rtf: 307.9364044584063
 104:
   config:
     duration: 3600.0
@@ -4393,7 +4866,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -4413,7 +4886,7 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: &id032
+    synapse: &id033
       Wmin: 0.0
       Wmax: 7.39
       theta0: 3.0
@@ -4426,7 +4899,7 @@
       tau_z: 25.0
       _schema_: mstdpet
     task: *id024
-  choices: &id033
+  choices: &id034
     experiment: rules/leaderboard
     rule: mstdpet
     task: gym
@@ -4445,10 +4918,11 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  task: *id026
   timing:
-    build_s: 8.642960380995646
-    run_s: 33.2168145129981
-    rtf: 108.37884525595557
+    build_s: 3.9657844850007677
+    run_s: 11.625603098000283
+    rtf: 309.6613543102323
 105:
   config:
     duration: 3600.0
@@ -4459,7 +4933,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -4479,13 +4953,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id032
+    synapse: *id033
     task: *id024
-  choices: *id033
+  choices: *id034
+  task: *id026
   timing:
-    build_s: 1.8711469490081072
-    run_s: 34.727676156006055
-    rtf: 103.66371719857766
+    build_s: 4.361761025997112
+    run_s: 11.733722814999055
+    rtf: 306.80799749233637
 106:
   config:
     duration: 3600.0
@@ -4496,7 +4971,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -4516,13 +4991,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id032
+    synapse: *id033
     task: *id024
-  choices: *id033
+  choices: *id034
+  task: *id026
   timing:
-    build_s: 0.7263351029978367
-    run_s: 31.46906609099824
-    rtf: 114.39805647838351
+    build_s: 0.3333916369956569
+    run_s: 11.224971492003533
+    rtf: 320.7135093897187
 107:
   config:
     duration: 3600.0
@@ -4533,7 +5009,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -4553,13 +5029,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id032
+    synapse: *id033
     task: *id024
-  choices: *id033
+  choices: *id034
+  task: *id026
   timing:
-    build_s: 0.5473457040061476
-    run_s: 31.78221505500551
-    rtf: 113.27089675057188
+    build_s: 0.3512899959969218
+    run_s: 11.490610070002731
+    rtf: 313.29929203655803
 108:
   config:
     duration: 3600.0
@@ -4570,7 +5047,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -4590,13 +5067,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id032
+    synapse: *id033
     task: *id024
-  choices: *id033
+  choices: *id034
+  task: *id026
   timing:
-    build_s: 0.5360387539985823
-    run_s: 31.117322378995595
-    rtf: 115.69118821194026
+    build_s: 0.3181651049962966
+    run_s: 11.181112621998182
+    rtf: 321.9715355444334
 109:
   config:
     duration: 3600.0
@@ -4607,7 +5085,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -4627,13 +5105,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id032
+    synapse: *id033
     task: *id024
-  choices: *id033
+  choices: *id034
+  task: *id026
   timing:
-    build_s: 0.5004640300030587
-    run_s: 32.71442493000359
-    rtf: 110.04319983318152
+    build_s: 0.32491893399856053
+    run_s: 11.029787270999805
+    rtf: 326.38888779526525
 110:
   config:
     duration: 3600.0
@@ -4644,7 +5123,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -4664,13 +5143,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id032
+    synapse: *id033
     task: *id024
-  choices: *id033
+  choices: *id034
+  task: *id026
   timing:
-    build_s: 0.5677209549903637
-    run_s: 31.819776635005837
-    rtf: 113.13718638865421
+    build_s: 0.31548741000005975
+    run_s: 11.221803669999645
+    rtf: 320.80404415060616
 111:
   config:
     duration: 3600.0
@@ -4681,7 +5161,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -4701,13 +5181,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id032
+    synapse: *id033
     task: *id024
-  choices: *id033
+  choices: *id034
+  task: *id026
   timing:
-    build_s: 0.5036059440026293
-    run_s: 36.488653873006115
-    rtf: 98.66080597353137
+    build_s: 0.31842345100449165
+    run_s: 12.096208468996338
+    rtf: 297.6139183800545
 112:
   config:
     duration: 3600.0
@@ -4718,7 +5199,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -4738,7 +5219,7 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: &id034
+    synapse: &id035
       Wmin: 0.0
       Wmax: 7.39
       theta0: 3.0
@@ -4751,7 +5232,7 @@
       tau_e: 1000.0
       _schema_: rmax
     task: *id024
-  choices: &id035
+  choices: &id036
     experiment: rules/leaderboard
     rule: rmax
     task: gym
@@ -4770,10 +5251,11 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  task: *id026
   timing:
-    build_s: 9.419844566000393
-    run_s: 31.83514034500695
-    rtf: 113.08258612921829
+    build_s: 4.189953959998093
+    run_s: 10.71670586700202
+    rtf: 335.92412115040105
 113:
   config:
     duration: 3600.0
@@ -4784,7 +5266,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -4804,13 +5286,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id034
+    synapse: *id035
     task: *id024
-  choices: *id035
+  choices: *id036
+  task: *id026
   timing:
-    build_s: 2.0203985939879203
-    run_s: 31.944555081994622
-    rtf: 112.69526186104626
+    build_s: 2.263574062999396
+    run_s: 10.366587147997052
+    rtf: 347.2695447986045
 114:
   config:
     duration: 3600.0
@@ -4821,7 +5304,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -4841,13 +5324,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id034
+    synapse: *id035
     task: *id024
-  choices: *id035
+  choices: *id036
+  task: *id026
   timing:
-    build_s: 0.5918214140110649
-    run_s: 29.307911148003768
-    rtf: 122.83372847079225
+    build_s: 0.3112359050064697
+    run_s: 11.276782862994878
+    rtf: 319.2399857066961
 115:
   config:
     duration: 3600.0
@@ -4858,7 +5342,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -4878,13 +5362,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id034
+    synapse: *id035
     task: *id024
-  choices: *id035
+  choices: *id036
+  task: *id026
   timing:
-    build_s: 0.5252223440038506
-    run_s: 30.483177421992877
-    rtf: 118.09792496902527
+    build_s: 0.3212647710024612
+    run_s: 10.39272544800042
+    rtf: 346.39614199494196
 116:
   config:
     duration: 3600.0
@@ -4895,7 +5380,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -4915,13 +5400,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id034
+    synapse: *id035
     task: *id024
-  choices: *id035
+  choices: *id036
+  task: *id026
   timing:
-    build_s: 0.5714205149997724
-    run_s: 31.291435911989538
-    rtf: 115.04745292371304
+    build_s: 0.34876530800102046
+    run_s: 10.761693075000949
+    rtf: 334.51985434918964
 117:
   config:
     duration: 3600.0
@@ -4932,7 +5418,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -4952,13 +5438,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id034
+    synapse: *id035
     task: *id024
-  choices: *id035
+  choices: *id036
+  task: *id026
   timing:
-    build_s: 0.4995432330033509
-    run_s: 32.3553104409948
-    rtf: 111.2645791659205
+    build_s: 0.3019468440033961
+    run_s: 10.579415473999688
+    rtf: 340.2834503330998
 118:
   config:
     duration: 3600.0
@@ -4969,7 +5456,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -4989,13 +5476,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id034
+    synapse: *id035
     task: *id024
-  choices: *id035
+  choices: *id036
+  task: *id026
   timing:
-    build_s: 0.5878269910026575
-    run_s: 32.88404142600484
-    rtf: 109.47559496604649
+    build_s: 0.31421760900411755
+    run_s: 10.220367816000362
+    rtf: 352.2378122599529
 119:
   config:
     duration: 3600.0
@@ -5006,7 +5494,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -5026,13 +5514,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id034
+    synapse: *id035
     task: *id024
-  choices: *id035
+  choices: *id036
+  task: *id026
   timing:
-    build_s: 0.5433876589959254
-    run_s: 33.930979806013056
-    rtf: 106.0977319423599
+    build_s: 0.3761098339964519
+    run_s: 10.307454371002677
+    rtf: 349.26179349652585
 120:
   config:
     duration: 3600.0
@@ -5043,7 +5532,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -5063,7 +5552,7 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: &id036
+    synapse: &id037
       Wmin: 0.0
       Wmax: 7.39
       theta0: 3.0
@@ -5078,7 +5567,7 @@
       tau_e: 0.0
       _schema_: eh
     task: *id024
-  choices: &id037
+  choices: &id038
     experiment: rules/leaderboard
     rule: eh
     task: gym
@@ -5097,10 +5586,11 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  task: *id026
   timing:
-    build_s: 7.214273674006108
-    run_s: 35.34150267900259
-    rtf: 101.86324086719902
+    build_s: 1.4038654920004774
+    run_s: 11.662376565000159
+    rtf: 308.6849391232936
 121:
   config:
     duration: 3600.0
@@ -5111,7 +5601,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -5131,13 +5621,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id036
+    synapse: *id037
     task: *id024
-  choices: *id037
+  choices: *id038
+  task: *id026
   timing:
-    build_s: 3.527444891995401
-    run_s: 38.81769320400781
-    rtf: 92.74121419529152
+    build_s: 1.7820009010029025
+    run_s: 11.474758062999172
+    rtf: 313.73210487185327
 122:
   config:
     duration: 3600.0
@@ -5148,7 +5639,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -5168,13 +5659,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id036
+    synapse: *id037
     task: *id024
-  choices: *id037
+  choices: *id038
+  task: *id026
   timing:
-    build_s: 0.566816448001191
-    run_s: 34.30367490000208
-    rtf: 104.94502441777111
+    build_s: 0.347219422001217
+    run_s: 11.52819553000154
+    rtf: 312.27784006882814
 123:
   config:
     duration: 3600.0
@@ -5185,7 +5677,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -5205,13 +5697,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id036
+    synapse: *id037
     task: *id024
-  choices: *id037
+  choices: *id038
+  task: *id026
   timing:
-    build_s: 0.5050062710070051
-    run_s: 33.35450661400682
-    rtf: 107.93144211847593
+    build_s: 0.3355962979985634
+    run_s: 11.469890820000728
+    rtf: 313.8652369491144
 124:
   config:
     duration: 3600.0
@@ -5222,7 +5715,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -5242,13 +5735,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id036
+    synapse: *id037
     task: *id024
-  choices: *id037
+  choices: *id038
+  task: *id026
   timing:
-    build_s: 0.5517462990101194
-    run_s: 35.28836646300624
-    rtf: 102.01662363073616
+    build_s: 0.3611615370027721
+    run_s: 11.415430105997075
+    rtf: 315.3626246731384
 125:
   config:
     duration: 3600.0
@@ -5259,7 +5753,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -5279,13 +5773,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id036
+    synapse: *id037
     task: *id024
-  choices: *id037
+  choices: *id038
+  task: *id026
   timing:
-    build_s: 0.7348039299977245
-    run_s: 37.419859504996566
-    rtf: 96.2055990487966
+    build_s: 0.35041635299421614
+    run_s: 11.198207522000303
+    rtf: 321.4800219523832
 126:
   config:
     duration: 3600.0
@@ -5296,7 +5791,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -5316,13 +5811,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id036
+    synapse: *id037
     task: *id024
-  choices: *id037
+  choices: *id038
+  task: *id026
   timing:
-    build_s: 0.6995172059978358
-    run_s: 33.50810557299701
-    rtf: 107.43669146432175
+    build_s: 0.3374970740042045
+    run_s: 12.772832675000245
+    rtf: 281.848207958297
 127:
   config:
     duration: 3600.0
@@ -5333,7 +5829,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -5353,13 +5849,14 @@
     encoder: *id022
     sensor:
       _schema_: observation
-    synapse: *id036
+    synapse: *id037
     task: *id024
-  choices: *id037
+  choices: *id038
+  task: *id026
   timing:
-    build_s: 0.578673539988813
-    run_s: 36.54617731999315
-    rtf: 98.50551450234892
+    build_s: 0.3474179280019598
+    run_s: 12.10881911800243
+    rtf: 297.3039703473484
 128:
   config:
     duration: 3600.0
@@ -5370,7 +5867,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -5396,7 +5893,7 @@
       update_ms: 100.0
       _schema_: static
     task: *id024
-  choices: &id038
+  choices: &id039
     experiment: rules/leaderboard
     rule: static
     task: gym
@@ -5415,10 +5912,11 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  task: *id026
   timing:
-    build_s: 8.340733635996003
-    run_s: 25.36118072598765
-    rtf: 141.94922700547113
+    build_s: 3.691911510999489
+    run_s: 10.362085394997848
+    rtf: 347.42041420907896
 129:
   config:
     duration: 3600.0
@@ -5429,7 +5927,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -5455,11 +5953,12 @@
       update_ms: 100.0
       _schema_: static
     task: *id024
-  choices: *id038
+  choices: *id039
+  task: *id026
   timing:
-    build_s: 1.6751300489995629
-    run_s: 26.17449313600082
-    rtf: 137.53847997340975
+    build_s: 4.60543493500154
+    run_s: 9.947786664000887
+    rtf: 361.8895460462278
 130:
   config:
     duration: 3600.0
@@ -5470,7 +5969,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -5496,11 +5995,12 @@
       update_ms: 100.0
       _schema_: static
     task: *id024
-  choices: *id038
+  choices: *id039
+  task: *id026
   timing:
-    build_s: 0.5251795730000595
-    run_s: 28.329471201999695
-    rtf: 127.07614534456565
+    build_s: 0.30552558400086127
+    run_s: 9.980460245002178
+    rtf: 360.7048083581855
 131:
   config:
     duration: 3600.0
@@ -5511,7 +6011,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -5537,11 +6037,12 @@
       update_ms: 100.0
       _schema_: static
     task: *id024
-  choices: *id038
+  choices: *id039
+  task: *id026
   timing:
-    build_s: 0.4881663709966233
-    run_s: 27.579833206997137
-    rtf: 130.53015850315813
+    build_s: 0.30724028300028294
+    run_s: 9.827503779000835
+    rtf: 366.3188619364757
 132:
   config:
     duration: 3600.0
@@ -5552,7 +6053,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -5578,11 +6079,12 @@
       update_ms: 100.0
       _schema_: static
     task: *id024
-  choices: *id038
+  choices: *id039
+  task: *id026
   timing:
-    build_s: 0.5673722409992479
-    run_s: 27.153746326992405
-    rtf: 132.578391086367
+    build_s: 0.3359250430003158
+    run_s: 10.354992000000493
+    rtf: 347.6584047578046
 133:
   config:
     duration: 3600.0
@@ -5593,7 +6095,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -5619,11 +6121,12 @@
       update_ms: 100.0
       _schema_: static
     task: *id024
-  choices: *id038
+  choices: *id039
+  task: *id026
   timing:
-    build_s: 0.523780068004271
-    run_s: 26.950410908990307
-    rtf: 133.57866832372068
+    build_s: 0.3381799420021707
+    run_s: 10.554144911999174
+    rtf: 341.098215915825
 134:
   config:
     duration: 3600.0
@@ -5634,7 +6137,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -5660,11 +6163,12 @@
       update_ms: 100.0
       _schema_: static
     task: *id024
-  choices: *id038
+  choices: *id039
+  task: *id026
   timing:
-    build_s: 0.7794102339976234
-    run_s: 30.17715813399991
-    rtf: 119.29552756473655
+    build_s: 0.3207058369953302
+    run_s: 10.470094673997664
+    rtf: 343.83643243843346
 135:
   config:
     duration: 3600.0
@@ -5675,7 +6179,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -5701,11 +6205,12 @@
       update_ms: 100.0
       _schema_: static
     task: *id024
-  choices: *id038
+  choices: *id039
+  task: *id026
   timing:
-    build_s: 0.5601312679937109
-    run_s: 29.39375681200181
-    rtf: 122.4749875636883
+    build_s: 0.33858086099644424
+    run_s: 10.467726290000428
+    rtf: 343.914227432465
 136:
   config:
     duration: 3600.0
@@ -5716,7 +6221,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -5738,7 +6243,7 @@
       _schema_: observation
     synapse: *id023
     task: *id024
-  choices: &id039
+  choices: &id040
     experiment: rules/leaderboard
     rule: random
     task: gym
@@ -5757,10 +6262,11 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
+  task: *id026
   timing:
-    build_s: 0.6834498259995598
-    run_s: 29.83148583000002
-    rtf: 120.6778643382108
+    build_s: 0.4363653609980247
+    run_s: 10.716285093003535
+    rtf: 335.9373111816868
 137:
   config:
     duration: 3600.0
@@ -5771,7 +6277,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -5793,11 +6299,12 @@
       _schema_: observation
     synapse: *id023
     task: *id024
-  choices: *id039
+  choices: *id040
+  task: *id026
   timing:
-    build_s: 0.6384109089995036
-    run_s: 30.626898493006593
-    rtf: 117.54373368305744
+    build_s: 0.396109499000886
+    run_s: 11.205875060004473
+    rtf: 321.26005159998306
 138:
   config:
     duration: 3600.0
@@ -5808,7 +6315,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -5830,11 +6337,12 @@
       _schema_: observation
     synapse: *id023
     task: *id024
-  choices: *id039
+  choices: *id040
+  task: *id026
   timing:
-    build_s: 0.5742527980037266
-    run_s: 32.13941388000967
-    rtf: 112.01199914349269
+    build_s: 0.38502192300074967
+    run_s: 11.188139063000563
+    rtf: 321.7693290839836
 139:
   config:
     duration: 3600.0
@@ -5845,7 +6353,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -5867,11 +6375,12 @@
       _schema_: observation
     synapse: *id023
     task: *id024
-  choices: *id039
+  choices: *id040
+  task: *id026
   timing:
-    build_s: 0.5544368359987857
-    run_s: 33.19881422599428
-    rtf: 108.43760790652703
+    build_s: 0.38009557199984556
+    run_s: 12.313248054000724
+    rtf: 292.36802379127874
 140:
   config:
     duration: 3600.0
@@ -5882,7 +6391,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -5904,11 +6413,12 @@
       _schema_: observation
     synapse: *id023
     task: *id024
-  choices: *id039
+  choices: *id040
+  task: *id026
   timing:
-    build_s: 0.7007202430104371
-    run_s: 29.853890269005205
-    rtf: 120.58729926188475
+    build_s: 0.5450709789947723
+    run_s: 11.032883587002289
+    rtf: 326.29728861103166
 141:
   config:
     duration: 3600.0
@@ -5919,7 +6429,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -5941,11 +6451,12 @@
       _schema_: observation
     synapse: *id023
     task: *id024
-  choices: *id039
+  choices: *id040
+  task: *id026
   timing:
-    build_s: 0.5483496780070709
-    run_s: 31.05406357499305
-    rtf: 115.92685740809061
+    build_s: 0.37563067900191527
+    run_s: 12.234103533999587
+    rtf: 294.2594028238605
 142:
   config:
     duration: 3600.0
@@ -5956,7 +6467,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -5978,11 +6489,12 @@
       _schema_: observation
     synapse: *id023
     task: *id024
-  choices: *id039
+  choices: *id040
+  task: *id026
   timing:
-    build_s: 0.5489637889986625
-    run_s: 32.27338446000067
-    rtf: 111.54702428131782
+    build_s: 0.3297423210024135
+    run_s: 10.996504258997447
+    rtf: 327.37676585306144
 143:
   config:
     duration: 3600.0
@@ -5993,7 +6505,7 @@
     reward_norm_tau: 0.0
     metrics_bin: 100.0
     snapshot_every: 3600.0
-    progress: true
+    progress: false
     device: standalone
     target: cython
     cache_dir: null
@@ -6015,11 +6527,12 @@
       _schema_: observation
     synapse: *id023
     task: *id024
-  choices: *id039
+  choices: *id040
+  task: *id026
   timing:
-    build_s: 0.6007046670129057
-    run_s: 31.28329460999521
-    rtf: 115.07739337818266
+    build_s: 0.3322804090057616
+    run_s: 11.399284626997542
+    rtf: 315.80929135447025
 144:
   config:
     duration: 3600.0
@@ -6040,19 +6553,19 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: &id041
+    network: &id042
       n_motor: 8
       synapses_per_pair: 1
       theta_init_mean: 0.8
       theta_init_std: 0.6
       theta_init_min: 0.0
       motor: *id020
-      exploration: *id040
+      exploration: *id041
       count_weight_changes: true
       _schema_: feedforward
     policy:
       _schema_: learn
-    decoder: &id042
+    decoder: &id043
       tau_ms: 100.0
       mode: ratio
       boundaries:
@@ -6076,7 +6589,7 @@
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: &id043
+    synapse: &id044
       beta: 1.0e-07
       tau_e: 2000.0
       tau_g: 50000.0
@@ -6101,8 +6614,9 @@
       anneal_lambda: 8.5e-05
       anneal_interval: 600.0
       baseline_tau: 0.0
+      T_lambda: 0.0
       _schema_: spore
-    task: &id044
+    task: &id045
       track:
         segments:
         - - straight
@@ -6142,8 +6656,9 @@
       reset_on: right_lane
       start: fixed
       start_s: 6.0
+      reset_hold_s: 0.0
       _schema_: lane_following
-  choices: &id045
+  choices: &id046
     experiment: rules/leaderboard
     rule: spore
     task: lane_following
@@ -6162,7 +6677,7 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
-  task: &id046
+  task: &id047
     performance: time_on_lane_s
     per_episode:
       time_on_lane_s: resets
@@ -6171,9 +6686,9 @@
     - 60.0
     - 0.0
   timing:
-    build_s: 5.066350316999888
-    run_s: 19.21514795400003
-    rtf: 187.35218737936313
+    build_s: 5.369057599004009
+    run_s: 20.252436535003653
+    rtf: 177.75638964614836
 145:
   config:
     duration: 3600.0
@@ -6194,22 +6709,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id043
-    task: *id044
-  choices: *id045
-  task: *id046
+    synapse: *id044
+    task: *id045
+  choices: *id046
+  task: *id047
   timing:
-    build_s: 3.8861852940001427
-    run_s: 21.361875331999954
-    rtf: 168.5245299885831
+    build_s: 4.009272616000089
+    run_s: 21.699378739998792
+    rtf: 165.9033672408356
 146:
   config:
     duration: 3600.0
@@ -6230,22 +6745,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id043
-    task: *id044
-  choices: *id045
-  task: *id046
+    synapse: *id044
+    task: *id045
+  choices: *id046
+  task: *id047
   timing:
-    build_s: 0.34104811299994253
-    run_s: 19.270425493999937
-    rtf: 186.81476447527848
+    build_s: 0.3722732590031228
+    run_s: 31.418509299997822
+    rtf: 114.58213900683855
 147:
   config:
     duration: 3600.0
@@ -6266,22 +6781,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id043
-    task: *id044
-  choices: *id045
-  task: *id046
+    synapse: *id044
+    task: *id045
+  choices: *id046
+  task: *id047
   timing:
-    build_s: 0.3432336139999279
-    run_s: 19.576610920999883
-    rtf: 183.89291254382903
+    build_s: 0.43878391600446776
+    run_s: 25.923711802999605
+    rtf: 138.86900253163006
 148:
   config:
     duration: 3600.0
@@ -6302,22 +6817,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id043
-    task: *id044
-  choices: *id045
-  task: *id046
+    synapse: *id044
+    task: *id045
+  choices: *id046
+  task: *id047
   timing:
-    build_s: 0.35265549400014606
-    run_s: 19.070766148999837
-    rtf: 188.7706016566514
+    build_s: 0.716952554997988
+    run_s: 22.665984308994666
+    rtf: 158.82831078160555
 149:
   config:
     duration: 3600.0
@@ -6338,22 +6853,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id043
-    task: *id044
-  choices: *id045
-  task: *id046
+    synapse: *id044
+    task: *id045
+  choices: *id046
+  task: *id047
   timing:
-    build_s: 0.3132488389999253
-    run_s: 20.13558428500005
-    rtf: 178.7879581265397
+    build_s: 0.37790966899774503
+    run_s: 22.021628174996295
+    rtf: 163.4756509097496
 150:
   config:
     duration: 3600.0
@@ -6374,22 +6889,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id043
-    task: *id044
-  choices: *id045
-  task: *id046
+    synapse: *id044
+    task: *id045
+  choices: *id046
+  task: *id047
   timing:
-    build_s: 0.33349412999996275
-    run_s: 19.08690043599995
-    rtf: 188.61103258075428
+    build_s: 0.41238297300151316
+    run_s: 26.41870580700197
+    rtf: 136.2670838722865
 151:
   config:
     duration: 3600.0
@@ -6410,22 +6925,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id043
-    task: *id044
-  choices: *id045
-  task: *id046
+    synapse: *id044
+    task: *id045
+  choices: *id046
+  task: *id047
   timing:
-    build_s: 0.3587055620000683
-    run_s: 21.218027627999845
-    rtf: 169.66704272028326
+    build_s: 0.44867757400061237
+    run_s: 28.108719344003475
+    rtf: 128.0741379904951
 152:
   config:
     duration: 3600.0
@@ -6446,15 +6961,15 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: &id047
+    synapse: &id048
       beta: 1.0e-07
       tau_e: 2000.0
       tau_g: 50000.0
@@ -6479,9 +6994,10 @@
       anneal_lambda: 8.5e-05
       anneal_interval: 600.0
       baseline_tau: 25.0
+      T_lambda: 0.0
       _schema_: spore
-    task: *id044
-  choices: &id048
+    task: *id045
+  choices: &id049
     experiment: rules/leaderboard
     rule: spore_baseline
     task: lane_following
@@ -6500,11 +7016,11 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
-  task: *id046
+  task: *id047
   timing:
-    build_s: 5.220313489000091
-    run_s: 19.761744203999797
-    rtf: 182.17015476150917
+    build_s: 7.233180857998377
+    run_s: 29.269697657000506
+    rtf: 122.9940958798725
 153:
   config:
     duration: 3600.0
@@ -6525,22 +7041,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id047
-    task: *id044
-  choices: *id048
-  task: *id046
+    synapse: *id048
+    task: *id045
+  choices: *id049
+  task: *id047
   timing:
-    build_s: 1.4504888030000984
-    run_s: 20.237324308000098
-    rtf: 177.88912927470702
+    build_s: 3.6127839619948645
+    run_s: 30.67066880100174
+    rtf: 117.37598626745368
 154:
   config:
     duration: 3600.0
@@ -6561,22 +7077,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id047
-    task: *id044
-  choices: *id048
-  task: *id046
+    synapse: *id048
+    task: *id045
+  choices: *id049
+  task: *id047
   timing:
-    build_s: 0.35643374300002506
-    run_s: 20.376854072000015
-    rtf: 176.67103995934224
+    build_s: 0.7438511200016364
+    run_s: 27.192680209001992
+    rtf: 132.3885682591979
 155:
   config:
     duration: 3600.0
@@ -6597,22 +7113,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id047
-    task: *id044
-  choices: *id048
-  task: *id046
+    synapse: *id048
+    task: *id045
+  choices: *id049
+  task: *id047
   timing:
-    build_s: 0.3470914110000649
-    run_s: 20.425238701000126
-    rtf: 176.25253015151912
+    build_s: 0.8064201589950244
+    run_s: 30.79781881099916
+    rtf: 116.89139487742855
 156:
   config:
     duration: 3600.0
@@ -6633,22 +7149,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id047
-    task: *id044
-  choices: *id048
-  task: *id046
+    synapse: *id048
+    task: *id045
+  choices: *id049
+  task: *id047
   timing:
-    build_s: 0.3770045190001383
-    run_s: 20.907181114999958
-    rtf: 172.1896404971191
+    build_s: 0.5159282300010091
+    run_s: 26.66122250999615
+    rtf: 135.02756667104234
 157:
   config:
     duration: 3600.0
@@ -6669,22 +7185,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id047
-    task: *id044
-  choices: *id048
-  task: *id046
+    synapse: *id048
+    task: *id045
+  choices: *id049
+  task: *id047
   timing:
-    build_s: 0.37346167200007585
-    run_s: 21.38097803200003
-    rtf: 168.3739628099345
+    build_s: 0.5660448470007395
+    run_s: 27.059174718997383
+    rtf: 133.041751545828
 158:
   config:
     duration: 3600.0
@@ -6705,22 +7221,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id047
-    task: *id044
-  choices: *id048
-  task: *id046
+    synapse: *id048
+    task: *id045
+  choices: *id049
+  task: *id047
   timing:
-    build_s: 0.3618826730000819
-    run_s: 19.989895099000023
-    rtf: 180.09099008128797
+    build_s: 0.608857685001567
+    run_s: 23.97354524500406
+    rtf: 150.16552467350309
 159:
   config:
     duration: 3600.0
@@ -6741,22 +7257,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id047
-    task: *id044
-  choices: *id048
-  task: *id046
+    synapse: *id048
+    task: *id045
+  choices: *id049
+  task: *id047
   timing:
-    build_s: 0.360113943999977
-    run_s: 20.219434182000214
-    rtf: 178.04652531794383
+    build_s: 0.6265063310056576
+    run_s: 23.816844961998868
+    rtf: 151.15352204475468
 160:
   config:
     duration: 3600.0
@@ -6777,15 +7293,15 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: &id049
+    synapse: &id050
       Wmin: 0.0
       Wmax: 7.39
       theta0: 3.0
@@ -6799,8 +7315,8 @@
       b: 0.0
       lr: 1.0e-08
       _schema_: rstdp
-    task: *id044
-  choices: &id050
+    task: *id045
+  choices: &id051
     experiment: rules/leaderboard
     rule: rstdp
     task: lane_following
@@ -6819,11 +7335,11 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
-  task: *id046
+  task: *id047
   timing:
-    build_s: 4.615043830999866
-    run_s: 20.834608977000016
-    rtf: 172.78941994899708
+    build_s: 1.7759449129953282
+    run_s: 26.53202327100007
+    rtf: 135.6850913037928
 161:
   config:
     duration: 3600.0
@@ -6844,22 +7360,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id049
-    task: *id044
-  choices: *id050
-  task: *id046
+    synapse: *id050
+    task: *id045
+  choices: *id051
+  task: *id047
   timing:
-    build_s: 2.517473778000067
-    run_s: 20.676264842000137
-    rtf: 174.11268560882638
+    build_s: 1.3961936849955237
+    run_s: 27.491008543001954
+    rtf: 130.95190721609256
 162:
   config:
     duration: 3600.0
@@ -6880,22 +7396,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id049
-    task: *id044
-  choices: *id050
-  task: *id046
+    synapse: *id050
+    task: *id045
+  choices: *id051
+  task: *id047
   timing:
-    build_s: 0.3328463139998803
-    run_s: 21.30838282700006
-    rtf: 168.9475935000757
+    build_s: 0.4378898860013578
+    run_s: 28.423353900005168
+    rtf: 126.65641122666194
 163:
   config:
     duration: 3600.0
@@ -6916,22 +7432,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id049
-    task: *id044
-  choices: *id050
-  task: *id046
+    synapse: *id050
+    task: *id045
+  choices: *id051
+  task: *id047
   timing:
-    build_s: 0.3136340739999923
-    run_s: 20.61259003300006
-    rtf: 174.6505409672691
+    build_s: 0.6697972820038558
+    run_s: 31.54501933499705
+    rtf: 114.12261193341686
 164:
   config:
     duration: 3600.0
@@ -6952,22 +7468,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id049
-    task: *id044
-  choices: *id050
-  task: *id046
+    synapse: *id050
+    task: *id045
+  choices: *id051
+  task: *id047
   timing:
-    build_s: 0.3339157590000923
-    run_s: 20.77666532599983
-    rtf: 173.271309111139
+    build_s: 0.4314162959999521
+    run_s: 28.041093257998
+    rtf: 128.3830115636876
 165:
   config:
     duration: 3600.0
@@ -6988,22 +7504,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id049
-    task: *id044
-  choices: *id050
-  task: *id046
+    synapse: *id050
+    task: *id045
+  choices: *id051
+  task: *id047
   timing:
-    build_s: 0.3367133639999338
-    run_s: 21.412331214999995
-    rtf: 168.12741984292163
+    build_s: 0.4880359969974961
+    run_s: 29.28595869200217
+    rtf: 122.92580338109744
 166:
   config:
     duration: 3600.0
@@ -7024,22 +7540,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id049
-    task: *id044
-  choices: *id050
-  task: *id046
+    synapse: *id050
+    task: *id045
+  choices: *id051
+  task: *id047
   timing:
-    build_s: 0.3253671019999729
-    run_s: 21.435132790000125
-    rtf: 167.94857467267312
+    build_s: 0.5063932409975678
+    run_s: 28.691281138002523
+    rtf: 125.4736581013695
 167:
   config:
     duration: 3600.0
@@ -7060,22 +7576,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id049
-    task: *id044
-  choices: *id050
-  task: *id046
+    synapse: *id050
+    task: *id045
+  choices: *id051
+  task: *id047
   timing:
-    build_s: 0.3087041070000396
-    run_s: 22.105973149999954
-    rtf: 162.85191226697964
+    build_s: 0.40918293799768435
+    run_s: 29.247746765002375
+    rtf: 123.08640487504944
 168:
   config:
     duration: 3600.0
@@ -7096,15 +7612,15 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: &id051
+    synapse: &id052
       Wmin: 0.0
       Wmax: 7.39
       theta0: 3.0
@@ -7115,8 +7631,8 @@
       tau_plus: 20.0
       tau_minus: 20.0
       _schema_: mstdp
-    task: *id044
-  choices: &id052
+    task: *id045
+  choices: &id053
     experiment: rules/leaderboard
     rule: mstdp
     task: lane_following
@@ -7135,11 +7651,11 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
-  task: *id046
+  task: *id047
   timing:
-    build_s: 4.1630291839999245
-    run_s: 20.782179682999868
-    rtf: 173.22533318989892
+    build_s: 2.6919251500003156
+    run_s: 30.13905632699607
+    rtf: 119.44634101816314
 169:
   config:
     duration: 3600.0
@@ -7160,22 +7676,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id051
-    task: *id044
-  choices: *id052
-  task: *id046
+    synapse: *id052
+    task: *id045
+  choices: *id053
+  task: *id047
   timing:
-    build_s: 3.1677781180001148
-    run_s: 21.03377231799982
-    rtf: 171.1533216949045
+    build_s: 1.7011328439984936
+    run_s: 24.28021908699884
+    rtf: 148.26884333707133
 170:
   config:
     duration: 3600.0
@@ -7196,22 +7712,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id051
-    task: *id044
-  choices: *id052
-  task: *id046
+    synapse: *id052
+    task: *id045
+  choices: *id053
+  task: *id047
   timing:
-    build_s: 0.34519762500008255
-    run_s: 20.848661957000104
-    rtf: 172.6729517426547
+    build_s: 0.5950776419995236
+    run_s: 26.884098941001866
+    rtf: 133.9081517256848
 171:
   config:
     duration: 3600.0
@@ -7232,22 +7748,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id051
-    task: *id044
-  choices: *id052
-  task: *id046
+    synapse: *id052
+    task: *id045
+  choices: *id053
+  task: *id047
   timing:
-    build_s: 0.4759911329999795
-    run_s: 20.129599779000046
-    rtf: 178.84111157319956
+    build_s: 0.5056715739992796
+    run_s: 31.894387559004826
+    rtf: 112.87252320929431
 172:
   config:
     duration: 3600.0
@@ -7268,22 +7784,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id051
-    task: *id044
-  choices: *id052
-  task: *id046
+    synapse: *id052
+    task: *id045
+  choices: *id053
+  task: *id047
   timing:
-    build_s: 0.37702197500016155
-    run_s: 20.82205805300009
-    rtf: 172.89357232779895
+    build_s: 0.5992829519964289
+    run_s: 30.121310114998778
+    rtf: 119.51671379019452
 173:
   config:
     duration: 3600.0
@@ -7304,22 +7820,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id051
-    task: *id044
-  choices: *id052
-  task: *id046
+    synapse: *id052
+    task: *id045
+  choices: *id053
+  task: *id047
   timing:
-    build_s: 0.35592812799995954
-    run_s: 21.795154041999922
-    rtf: 165.17433155382574
+    build_s: 0.6402131950017065
+    run_s: 32.74808889900305
+    rtf: 109.93007900713238
 174:
   config:
     duration: 3600.0
@@ -7340,22 +7856,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id051
-    task: *id044
-  choices: *id052
-  task: *id046
+    synapse: *id052
+    task: *id045
+  choices: *id053
+  task: *id047
   timing:
-    build_s: 0.412299578000102
-    run_s: 21.778942574999974
-    rtf: 165.29728142689703
+    build_s: 0.524775933001365
+    run_s: 27.52863297300064
+    rtf: 130.7729302624938
 175:
   config:
     duration: 3600.0
@@ -7376,22 +7892,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id051
-    task: *id044
-  choices: *id052
-  task: *id046
+    synapse: *id052
+    task: *id045
+  choices: *id053
+  task: *id047
   timing:
-    build_s: 0.36255998399997225
-    run_s: 21.44642293900006
-    rtf: 167.86016065427134
+    build_s: 0.6165915550009231
+    run_s: 29.019765120996453
+    rtf: 124.05338172069901
 176:
   config:
     duration: 3600.0
@@ -7412,15 +7928,15 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: &id053
+    synapse: &id054
       Wmin: 0.0
       Wmax: 7.39
       theta0: 3.0
@@ -7432,8 +7948,8 @@
       tau_minus: 20.0
       tau_z: 25.0
       _schema_: mstdpet
-    task: *id044
-  choices: &id054
+    task: *id045
+  choices: &id055
     experiment: rules/leaderboard
     rule: mstdpet
     task: lane_following
@@ -7452,11 +7968,11 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
-  task: *id046
+  task: *id047
   timing:
-    build_s: 5.633213093999984
-    run_s: 21.639301799999885
-    rtf: 166.3639628151043
+    build_s: 2.1954331230008393
+    run_s: 34.86112637199403
+    rtf: 103.26688706455822
 177:
   config:
     duration: 3600.0
@@ -7477,22 +7993,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id053
-    task: *id044
-  choices: *id054
-  task: *id046
+    synapse: *id054
+    task: *id045
+  choices: *id055
+  task: *id047
   timing:
-    build_s: 4.474016980999977
-    run_s: 22.465048920000072
-    rtf: 160.24892769296443
+    build_s: 2.2035081639987766
+    run_s: 25.033680082997307
+    rtf: 143.8062637240896
 178:
   config:
     duration: 3600.0
@@ -7513,22 +8029,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id053
-    task: *id044
-  choices: *id054
-  task: *id046
+    synapse: *id054
+    task: *id045
+  choices: *id055
+  task: *id047
   timing:
-    build_s: 0.3636693999999352
-    run_s: 23.071056000999988
-    rtf: 156.03967151932542
+    build_s: 0.48203168700274546
+    run_s: 30.4345833749976
+    rtf: 118.28648861864973
 179:
   config:
     duration: 3600.0
@@ -7549,22 +8065,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id053
-    task: *id044
-  choices: *id054
-  task: *id046
+    synapse: *id054
+    task: *id045
+  choices: *id055
+  task: *id047
   timing:
-    build_s: 0.3280279640000572
-    run_s: 22.629149149999876
-    rtf: 159.08684750526822
+    build_s: 0.5715828199972748
+    run_s: 25.503698487998918
+    rtf: 141.1559974995009
 180:
   config:
     duration: 3600.0
@@ -7585,22 +8101,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id053
-    task: *id044
-  choices: *id054
-  task: *id046
+    synapse: *id054
+    task: *id045
+  choices: *id055
+  task: *id047
   timing:
-    build_s: 0.3896505900002012
-    run_s: 21.591565745000025
-    rtf: 166.7317712164369
+    build_s: 0.6601404419998289
+    run_s: 28.28697320500214
+    rtf: 127.26706296605083
 181:
   config:
     duration: 3600.0
@@ -7621,22 +8137,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id053
-    task: *id044
-  choices: *id054
-  task: *id046
+    synapse: *id054
+    task: *id045
+  choices: *id055
+  task: *id047
   timing:
-    build_s: 0.35730115599972123
-    run_s: 21.658664964999844
-    rtf: 166.2152309857306
+    build_s: 0.46631448300468037
+    run_s: 24.106197010994947
+    rtf: 149.3391926714124
 182:
   config:
     duration: 3600.0
@@ -7657,22 +8173,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id053
-    task: *id044
-  choices: *id054
-  task: *id046
+    synapse: *id054
+    task: *id045
+  choices: *id055
+  task: *id047
   timing:
-    build_s: 0.33942390899983366
-    run_s: 24.67156476199989
-    rtf: 145.91697100399813
+    build_s: 0.4503160390013363
+    run_s: 23.627824773997418
+    rtf: 152.36273480247849
 183:
   config:
     duration: 3600.0
@@ -7693,22 +8209,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id053
-    task: *id044
-  choices: *id054
-  task: *id046
+    synapse: *id054
+    task: *id045
+  choices: *id055
+  task: *id047
   timing:
-    build_s: 0.36405943099998694
-    run_s: 28.71753764799996
-    rtf: 125.35893725034336
+    build_s: 0.4294545079974341
+    run_s: 26.355126745002053
+    rtf: 136.59581434882298
 184:
   config:
     duration: 3600.0
@@ -7729,15 +8245,15 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: &id055
+    synapse: &id056
       Wmin: 0.0
       Wmax: 7.39
       theta0: 3.0
@@ -7749,8 +8265,8 @@
       eta: 1.0e-10
       tau_e: 1000.0
       _schema_: rmax
-    task: *id044
-  choices: &id056
+    task: *id045
+  choices: &id057
     experiment: rules/leaderboard
     rule: rmax
     task: lane_following
@@ -7769,11 +8285,11 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
-  task: *id046
+  task: *id047
   timing:
-    build_s: 7.305032053999639
-    run_s: 28.016486963999796
-    rtf: 128.4957676751505
+    build_s: 2.702840924001066
+    run_s: 36.87238282099861
+    rtf: 97.63404815676357
 185:
   config:
     duration: 3600.0
@@ -7794,22 +8310,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id055
-    task: *id044
-  choices: *id056
-  task: *id046
+    synapse: *id056
+    task: *id045
+  choices: *id057
+  task: *id047
   timing:
-    build_s: 1.6587696899996445
-    run_s: 29.6332543540002
-    rtf: 121.48513818274013
+    build_s: 1.823959412999102
+    run_s: 32.75929496200115
+    rtf: 109.89247491973767
 186:
   config:
     duration: 3600.0
@@ -7830,22 +8346,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id055
-    task: *id044
-  choices: *id056
-  task: *id046
+    synapse: *id056
+    task: *id045
+  choices: *id057
+  task: *id047
   timing:
-    build_s: 0.5399240179999651
-    run_s: 26.51395439299995
-    rtf: 135.77755873904837
+    build_s: 0.525134026996966
+    run_s: 27.395352585001092
+    rtf: 131.40915010420395
 187:
   config:
     duration: 3600.0
@@ -7866,22 +8382,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id055
-    task: *id044
-  choices: *id056
-  task: *id046
+    synapse: *id056
+    task: *id045
+  choices: *id057
+  task: *id047
   timing:
-    build_s: 0.4076771110003392
-    run_s: 26.020433176000097
-    rtf: 138.35280818155073
+    build_s: 0.4641124359986861
+    run_s: 29.792579874003422
+    rtf: 120.83545685619889
 188:
   config:
     duration: 3600.0
@@ -7902,22 +8418,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id055
-    task: *id044
-  choices: *id056
-  task: *id046
+    synapse: *id056
+    task: *id045
+  choices: *id057
+  task: *id047
   timing:
-    build_s: 0.5967782990001069
-    run_s: 28.15124869400006
-    rtf: 127.88065066425548
+    build_s: 0.6677976790015236
+    run_s: 23.752784652002447
+    rtf: 151.56117704694077
 189:
   config:
     duration: 3600.0
@@ -7938,22 +8454,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id055
-    task: *id044
-  choices: *id056
-  task: *id046
+    synapse: *id056
+    task: *id045
+  choices: *id057
+  task: *id047
   timing:
-    build_s: 0.6437323270001798
-    run_s: 27.428994717000023
-    rtf: 131.2479745299882
+    build_s: 0.6321046350058168
+    run_s: 26.603487950997078
+    rtf: 135.32060181849482
 190:
   config:
     duration: 3600.0
@@ -7974,22 +8490,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id055
-    task: *id044
-  choices: *id056
-  task: *id046
+    synapse: *id056
+    task: *id045
+  choices: *id057
+  task: *id047
   timing:
-    build_s: 0.5480209809998087
-    run_s: 31.281420041000274
-    rtf: 115.08428950097255
+    build_s: 0.4808959119982319
+    run_s: 29.595578459993703
+    rtf: 121.63979172991525
 191:
   config:
     duration: 3600.0
@@ -8010,22 +8526,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id055
-    task: *id044
-  choices: *id056
-  task: *id046
+    synapse: *id056
+    task: *id045
+  choices: *id057
+  task: *id047
   timing:
-    build_s: 0.450633612999809
-    run_s: 30.515480959999877
-    rtf: 117.97290708669907
+    build_s: 0.4754998999997042
+    run_s: 29.412984442002198
+    rtf: 122.39492415666409
 192:
   config:
     duration: 3600.0
@@ -8046,15 +8562,15 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: &id057
+    synapse: &id058
       Wmin: 0.0
       Wmax: 7.39
       theta0: 3.0
@@ -8068,8 +8584,8 @@
       tau_abar: 1000.0
       tau_e: 0.0
       _schema_: eh
-    task: *id044
-  choices: &id058
+    task: *id045
+  choices: &id059
     experiment: rules/leaderboard
     rule: eh
     task: lane_following
@@ -8088,11 +8604,11 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
-  task: *id046
+  task: *id047
   timing:
-    build_s: 6.233644184000241
-    run_s: 31.323590830000285
-    rtf: 114.92935211476734
+    build_s: 1.918297349999193
+    run_s: 26.058777721998922
+    rtf: 138.1492270437867
 193:
   config:
     duration: 3600.0
@@ -8113,22 +8629,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id057
-    task: *id044
-  choices: *id058
-  task: *id046
+    synapse: *id058
+    task: *id045
+  choices: *id059
+  task: *id047
   timing:
-    build_s: 7.4335875820002
-    run_s: 31.51992225899994
-    rtf: 114.2134796659305
+    build_s: 1.9530169910067343
+    run_s: 27.170236056997965
+    rtf: 132.49792870580467
 194:
   config:
     duration: 3600.0
@@ -8149,22 +8665,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id057
-    task: *id044
-  choices: *id058
-  task: *id046
+    synapse: *id058
+    task: *id045
+  choices: *id059
+  task: *id047
   timing:
-    build_s: 0.4488063459998557
-    run_s: 35.27668093700004
-    rtf: 102.05041700009058
+    build_s: 0.3572566600050777
+    run_s: 28.753591271000914
+    rtf: 125.20175188101587
 195:
   config:
     duration: 3600.0
@@ -8185,22 +8701,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id057
-    task: *id044
-  choices: *id058
-  task: *id046
+    synapse: *id058
+    task: *id045
+  choices: *id059
+  task: *id047
   timing:
-    build_s: 0.4376124819996221
-    run_s: 32.69286147999992
-    rtf: 110.11578176484565
+    build_s: 0.5604519199987408
+    run_s: 25.00225037099881
+    rtf: 143.98703902972653
 196:
   config:
     duration: 3600.0
@@ -8221,22 +8737,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id057
-    task: *id044
-  choices: *id058
-  task: *id046
+    synapse: *id058
+    task: *id045
+  choices: *id059
+  task: *id047
   timing:
-    build_s: 0.5863824159996511
-    run_s: 32.12735250200012
-    rtf: 112.05405113215843
+    build_s: 0.5493787160012289
+    run_s: 26.702968186000362
+    rtf: 134.81647339442145
 197:
   config:
     duration: 3600.0
@@ -8257,22 +8773,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id057
-    task: *id044
-  choices: *id058
-  task: *id046
+    synapse: *id058
+    task: *id045
+  choices: *id059
+  task: *id047
   timing:
-    build_s: 0.45867592400009016
-    run_s: 32.56765054200014
-    rtf: 110.53913745965006
+    build_s: 0.48665675899974303
+    run_s: 30.602687701000832
+    rtf: 117.63672639388028
 198:
   config:
     duration: 3600.0
@@ -8293,22 +8809,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id057
-    task: *id044
-  choices: *id058
-  task: *id046
+    synapse: *id058
+    task: *id045
+  choices: *id059
+  task: *id047
   timing:
-    build_s: 0.46611253199989733
-    run_s: 34.8025395210002
-    rtf: 103.44072730174544
+    build_s: 0.5153655200047069
+    run_s: 26.506691133996355
+    rtf: 135.81476397039964
 199:
   config:
     duration: 3600.0
@@ -8329,22 +8845,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id057
-    task: *id044
-  choices: *id058
-  task: *id046
+    synapse: *id058
+    task: *id045
+  choices: *id059
+  task: *id047
   timing:
-    build_s: 0.6617076599995926
-    run_s: 30.38297214300019
-    rtf: 118.48742062021702
+    build_s: 0.3832729939967976
+    run_s: 28.975280673999805
+    rtf: 124.24383530580823
 200:
   config:
     duration: 3600.0
@@ -8365,10 +8881,10 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
@@ -8378,8 +8894,8 @@
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task: *id044
-  choices: &id059
+    task: *id045
+  choices: &id060
     experiment: rules/leaderboard
     rule: static
     task: lane_following
@@ -8398,11 +8914,11 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
-  task: *id046
+  task: *id047
   timing:
-    build_s: 6.286704752999867
-    run_s: 25.95538784099972
-    rtf: 138.69952635858357
+    build_s: 0.38241178799944464
+    run_s: 26.317030321995844
+    rtf: 136.79354987827446
 201:
   config:
     duration: 3600.0
@@ -8423,10 +8939,10 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
@@ -8436,13 +8952,13 @@
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task: *id044
-  choices: *id059
-  task: *id046
+    task: *id045
+  choices: *id060
+  task: *id047
   timing:
-    build_s: 4.617296276000161
-    run_s: 25.610381315000268
-    rtf: 140.56799684944332
+    build_s: 0.5919150570043712
+    run_s: 24.292291912999644
+    rtf: 148.19515642628664
 202:
   config:
     duration: 3600.0
@@ -8463,10 +8979,10 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
@@ -8476,13 +8992,13 @@
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task: *id044
-  choices: *id059
-  task: *id046
+    task: *id045
+  choices: *id060
+  task: *id047
   timing:
-    build_s: 0.6373688210001092
-    run_s: 29.403252476000034
-    rtf: 122.43543475125571
+    build_s: 0.5178707489976659
+    run_s: 23.774106569995638
+    rtf: 151.4252487007616
 203:
   config:
     duration: 3600.0
@@ -8503,10 +9019,10 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
@@ -8516,13 +9032,13 @@
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task: *id044
-  choices: *id059
-  task: *id046
+    task: *id045
+  choices: *id060
+  task: *id047
   timing:
-    build_s: 0.5540552609995757
-    run_s: 27.470501414999944
-    rtf: 131.04966471541223
+    build_s: 0.7759860139994998
+    run_s: 23.883227732003434
+    rtf: 150.7333950166214
 204:
   config:
     duration: 3600.0
@@ -8543,10 +9059,10 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
@@ -8556,13 +9072,13 @@
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task: *id044
-  choices: *id059
-  task: *id046
+    task: *id045
+  choices: *id060
+  task: *id047
   timing:
-    build_s: 0.45291456699987975
-    run_s: 26.378246717000366
-    rtf: 136.47609102389117
+    build_s: 0.4850676280038897
+    run_s: 22.780023293998966
+    rtf: 158.03320099977083
 205:
   config:
     duration: 3600.0
@@ -8583,10 +9099,10 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
@@ -8596,13 +9112,13 @@
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task: *id044
-  choices: *id059
-  task: *id046
+    task: *id045
+  choices: *id060
+  task: *id047
   timing:
-    build_s: 0.46544777000008253
-    run_s: 34.3651187180003
-    rtf: 104.75738581151286
+    build_s: 0.6294134650015621
+    run_s: 24.760408695998194
+    rtf: 145.39339976976373
 206:
   config:
     duration: 3600.0
@@ -8623,10 +9139,10 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
@@ -8636,13 +9152,13 @@
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task: *id044
-  choices: *id059
-  task: *id046
+    task: *id045
+  choices: *id060
+  task: *id047
   timing:
-    build_s: 0.6396791080001094
-    run_s: 26.35967831800008
-    rtf: 136.57222810422877
+    build_s: 0.4486012900015339
+    run_s: 21.06398378000449
+    rtf: 170.90784144153156
 207:
   config:
     duration: 3600.0
@@ -8663,10 +9179,10 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: learn
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
@@ -8676,13 +9192,13 @@
       w0: 1.0
       update_ms: 100.0
       _schema_: static
-    task: *id044
-  choices: *id059
-  task: *id046
+    task: *id045
+  choices: *id060
+  task: *id047
   timing:
-    build_s: 0.5271971750003104
-    run_s: 25.31748594999999
-    rtf: 142.19421340293076
+    build_s: 0.47661289099778514
+    run_s: 22.71098847599933
+    rtf: 158.51357609574907
 208:
   config:
     duration: 3600.0
@@ -8703,17 +9219,17 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: random
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id047
-    task: *id044
-  choices: &id060
+    synapse: *id048
+    task: *id045
+  choices: &id061
     experiment: rules/leaderboard
     rule: random
     task: lane_following
@@ -8732,11 +9248,11 @@
     hydra/sweeper: basic
     hydra/launcher: joblib
     hydra/output: default
-  task: *id046
+  task: *id047
   timing:
-    build_s: 0.5073010249998333
-    run_s: 25.128911782999694
-    rtf: 143.26127733217183
+    build_s: 0.6454096900051809
+    run_s: 26.545995444001164
+    rtf: 135.61367504918803
 209:
   config:
     duration: 3600.0
@@ -8757,22 +9273,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: random
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id047
-    task: *id044
-  choices: *id060
-  task: *id046
+    synapse: *id048
+    task: *id045
+  choices: *id061
+  task: *id047
   timing:
-    build_s: 0.7426794019997942
-    run_s: 29.814082005000273
-    rtf: 120.74830945310426
+    build_s: 0.5064980079987436
+    run_s: 25.410738628001127
+    rtf: 141.67238712349013
 210:
   config:
     duration: 3600.0
@@ -8793,22 +9309,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: random
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id047
-    task: *id044
-  choices: *id060
-  task: *id046
+    synapse: *id048
+    task: *id045
+  choices: *id061
+  task: *id047
   timing:
-    build_s: 0.700877612000113
-    run_s: 31.176926064000327
-    rtf: 115.47001114253155
+    build_s: 0.6019589600036852
+    run_s: 30.741960746003315
+    rtf: 117.10378624655641
 211:
   config:
     duration: 3600.0
@@ -8829,22 +9345,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: random
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id047
-    task: *id044
-  choices: *id060
-  task: *id046
+    synapse: *id048
+    task: *id045
+  choices: *id061
+  task: *id047
   timing:
-    build_s: 0.5390869889997703
-    run_s: 27.06083148200014
-    rtf: 133.03360624356966
+    build_s: 0.47224781700060703
+    run_s: 25.795877379998274
+    rtf: 139.55718376888333
 212:
   config:
     duration: 3600.0
@@ -8865,22 +9381,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: random
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id047
-    task: *id044
-  choices: *id060
-  task: *id046
+    synapse: *id048
+    task: *id045
+  choices: *id061
+  task: *id047
   timing:
-    build_s: 0.4517140449997896
-    run_s: 29.921318198000336
-    rtf: 120.31555482206632
+    build_s: 0.5003921650059056
+    run_s: 30.23559418199875
+    rtf: 119.06496622260258
 213:
   config:
     duration: 3600.0
@@ -8901,22 +9417,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: random
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id047
-    task: *id044
-  choices: *id060
-  task: *id046
+    synapse: *id048
+    task: *id045
+  choices: *id061
+  task: *id047
   timing:
-    build_s: 0.47087529800000993
-    run_s: 29.53055871300012
-    rtf: 121.90761559872507
+    build_s: 0.42343190099927597
+    run_s: 31.06948238000041
+    rtf: 115.86932656198158
 214:
   config:
     duration: 3600.0
@@ -8937,22 +9453,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: random
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id047
-    task: *id044
-  choices: *id060
-  task: *id046
+    synapse: *id048
+    task: *id045
+  choices: *id061
+  task: *id047
   timing:
-    build_s: 1.0686281719999897
-    run_s: 34.979553313999986
-    rtf: 102.91726620074247
+    build_s: 0.777279403002467
+    run_s: 29.25691634300165
+    rtf: 123.04782765874545
 215:
   config:
     duration: 3600.0
@@ -8973,22 +9489,22 @@
     video_fps: 25
     checkpoint_every: null
     resume: false
-    network: *id041
+    network: *id042
     policy:
       _schema_: random
-    decoder: *id042
+    decoder: *id043
     encoder:
       window: 8
       _schema_: pooled
     sensor: *id002
-    synapse: *id047
-    task: *id044
-  choices: *id060
-  task: *id046
+    synapse: *id048
+    task: *id045
+  choices: *id061
+  task: *id047
   timing:
-    build_s: 0.7041289040002994
-    run_s: 32.22539531499979
-    rtf: 111.71313694713085
+    build_s: 0.7836923130016658
+    run_s: 27.643437136001012
+    rtf: 130.2298257010737
 216:
   config:
     duration: 3600.0
@@ -9010,7 +9526,7 @@
     checkpoint_every: null
     resume: false
     network: *id001
-    policy: &id061
+    policy: &id062
       learning_rate: 0.0003
       n_steps: 2048
       batch_size: 64
@@ -9032,9 +9548,34 @@
     encoder:
       _schema_: pixel_axis
     sensor: *id002
-    synapse: *id003
+    synapse: &id063
+      beta: 1.0e-07
+      tau_e: 1000.0
+      tau_g: 50000.0
+      tau_r: 2.0
+      tau_m: 20.0
+      psp_cutoff: 0.0001
+      T: 0.1
+      T_g: 0.0
+      theta_min: -2.0
+      theta_max: 5.0
+      max_param_change: 40.0
+      c_e: 0.0
+      theta0: 3.0
+      w0: 1.0
+      T_u: 100.0
+      c_g: 1.0e-06
+      mu: 0.0
+      cp: 0.25
+      simulate_retracted: false
+      delete_retracted: false
+      anneal: false
+      anneal_lambda: 8.5e-05
+      anneal_interval: 600.0
+      baseline_tau: 0.0
+      _schema_: spore
     task: *id004
-  choices: &id062
+  choices: &id064
     experiment: rules/leaderboard
     rule: ppo
     task: reaching
@@ -9084,7 +9625,7 @@
     checkpoint_every: null
     resume: false
     network: *id001
-    policy: *id061
+    policy: *id062
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -9092,9 +9633,9 @@
     encoder:
       _schema_: pixel_axis
     sensor: *id002
-    synapse: *id003
+    synapse: *id063
     task: *id004
-  choices: *id062
+  choices: *id064
   task:
     performance: reaches
     per_episode: {}
@@ -9126,7 +9667,7 @@
     checkpoint_every: null
     resume: false
     network: *id001
-    policy: *id061
+    policy: *id062
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -9134,9 +9675,9 @@
     encoder:
       _schema_: pixel_axis
     sensor: *id002
-    synapse: *id003
+    synapse: *id063
     task: *id004
-  choices: *id062
+  choices: *id064
   task:
     performance: reaches
     per_episode: {}
@@ -9168,7 +9709,7 @@
     checkpoint_every: null
     resume: false
     network: *id001
-    policy: *id061
+    policy: *id062
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -9176,9 +9717,9 @@
     encoder:
       _schema_: pixel_axis
     sensor: *id002
-    synapse: *id003
+    synapse: *id063
     task: *id004
-  choices: *id062
+  choices: *id064
   task:
     performance: reaches
     per_episode: {}
@@ -9210,7 +9751,7 @@
     checkpoint_every: null
     resume: false
     network: *id001
-    policy: *id061
+    policy: *id062
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -9218,9 +9759,9 @@
     encoder:
       _schema_: pixel_axis
     sensor: *id002
-    synapse: *id003
+    synapse: *id063
     task: *id004
-  choices: *id062
+  choices: *id064
   task:
     performance: reaches
     per_episode: {}
@@ -9252,7 +9793,7 @@
     checkpoint_every: null
     resume: false
     network: *id001
-    policy: *id061
+    policy: *id062
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -9260,9 +9801,9 @@
     encoder:
       _schema_: pixel_axis
     sensor: *id002
-    synapse: *id003
+    synapse: *id063
     task: *id004
-  choices: *id062
+  choices: *id064
   task:
     performance: reaches
     per_episode: {}
@@ -9294,7 +9835,7 @@
     checkpoint_every: null
     resume: false
     network: *id001
-    policy: *id061
+    policy: *id062
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -9302,9 +9843,9 @@
     encoder:
       _schema_: pixel_axis
     sensor: *id002
-    synapse: *id003
+    synapse: *id063
     task: *id004
-  choices: *id062
+  choices: *id064
   task:
     performance: reaches
     per_episode: {}
@@ -9336,7 +9877,7 @@
     checkpoint_every: null
     resume: false
     network: *id001
-    policy: *id061
+    policy: *id062
     decoder:
       tau_ms: 100.0
       gain: 1.6
@@ -9344,9 +9885,9 @@
     encoder:
       _schema_: pixel_axis
     sensor: *id002
-    synapse: *id003
+    synapse: *id063
     task: *id004
-  choices: *id062
+  choices: *id064
   task:
     performance: reaches
     per_episode: {}

@@ -2,7 +2,7 @@ hydra:
   run:
     dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}
   sweep:
-    dir: /work/runs/leaderboard/all
+    dir: /work/runs/lb2/reaching
     subdir: ${hydra.job.num}
   launcher:
     _target_: hydra_plugins.hydra_joblib_launcher.joblib_launcher.JoblibLauncher
@@ -131,15 +131,16 @@ hydra:
     hydra:
     - hydra/launcher=joblib
     - hydra.launcher.n_jobs=2
-    - hydra.sweep.dir=/work/runs/leaderboard/all
+    - hydra.sweep.dir=/work/runs/lb2/reaching
     - hydra.mode=MULTIRUN
     task:
     - +experiment=rules/leaderboard
     - task=reaching
+    - progress=false
   job:
     name: main
     chdir: false
-    override_dirname: +experiment=rules/leaderboard,task=reaching
+    override_dirname: +experiment=rules/leaderboard,progress=false,task=reaching
     id: ???
     num: ???
     config_name: config
@@ -153,7 +154,7 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /work/runs/leaderboard
+    cwd: /work/runs/lb2
     config_sources:
     - path: hydra.conf
       schema: pkg
@@ -193,7 +194,7 @@ reward_tau: 1.0
 reward_norm_tau: 0.0
 metrics_bin: 250.0
 snapshot_every: 3600.0
-progress: true
+progress: false
 device: standalone
 target: cython
 cache_dir: null
@@ -278,6 +279,7 @@ synapse:
   anneal_lambda: 8.5e-05
   anneal_interval: 600.0
   baseline_tau: 0.0
+  T_lambda: 0.0
   _schema_: spore
 task:
   arena_m: 20.0

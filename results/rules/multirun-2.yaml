@@ -2,7 +2,7 @@ hydra:
   run:
     dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}
   sweep:
-    dir: /work/runs/leaderboard/lane
+    dir: /work/runs/lb2/lane_following
     subdir: ${hydra.job.num}
   launcher:
     _target_: hydra_plugins.hydra_joblib_launcher.joblib_launcher.JoblibLauncher
@@ -131,7 +131,7 @@ hydra:
     hydra:
     - hydra/launcher=joblib
     - hydra.launcher.n_jobs=2
-    - hydra.sweep.dir=/work/runs/leaderboard/lane
+    - hydra.sweep.dir=/work/runs/lb2/lane_following
     - hydra.mode=MULTIRUN
     task:
     - +experiment=rules/leaderboard
@@ -154,7 +154,7 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /work/runs/leaderboard
+    cwd: /work/runs/lb2
     config_sources:
     - path: hydra.conf
       schema: pkg
@@ -296,6 +296,7 @@ synapse:
   anneal_lambda: 8.5e-05
   anneal_interval: 600.0
   baseline_tau: 0.0
+  T_lambda: 0.0
   _schema_: spore
 task:
   track:
@@ -337,4 +338,5 @@ task:
   reset_on: right_lane
   start: fixed
   start_s: 6.0
+  reset_hold_s: 0.0
   _schema_: lane_following
