@@ -1,9 +1,12 @@
 """The rule contract (`rules/base.py`) checked on a tiny closed loop, as gymnasium's `check_env`
 checks an environment: `check_rule("NAME")` or `spore-kit-check synapse=NAME`.
 
-The loop is the pattern-matching task (50 inputs -> 20 neurons, no robot) for 2 s. The task is
-open loop, so its inputs do not depend on the rule, and two runs that differ only in the
-delivered reward differ in their weights exactly when the reward reaches the synapses. On each
+Before anything is built: the declarations (names, exports, the frozen copy, the clock) and,
+for a rule that learns w, a per-step code that writes no neuron's variable (its loop takes the
+pairs in any order, vectorised). The loop is the pattern-matching task (50 inputs -> 20
+neurons, no robot) for 2 s. The task is open loop, so its inputs do not depend on the rule,
+and two runs that differ only in the delivered reward differ in their weights exactly when
+the reward reaches the synapses. On each
 device: theta and w are exported and finite, the weights learn, `frozen()` freezes them, the
 counters only grow, the reward reaches the synapses, a checkpoint round trip (1 s, then resumed
 to 2 s) is exact, and (standalone) the frozen copy and a sweep over the rule's parameters (but
@@ -29,6 +32,7 @@ import pandas as pd
 from spore_kit.errors import ConfigError
 from spore_kit.results.files import METRICS, SYNAPSES, read_parquet
 from spore_kit.rules.base import Rule
+from spore_kit.rules.direct_weights import DirectWeights
 from spore_kit.schema import Schema
 
 __all__ = ["Problem", "check_rule", "TINY"]
@@ -77,6 +81,12 @@ def static_problems(rule: object) -> Iterator[Problem]:
             if name.endswith(suffix):
                 yield Problem("names", f"variable {name!r} ends in {suffix!r}, which Brian2 reserves for the pre and "
                                        "post neurons' variables: rename it")  # fmt: skip
+    if isinstance(rule, DirectWeights):
+        for name in _written(rule.step_code(1)):
+            if name.endswith(_RESERVED):
+                yield Problem("writes", f"step_code writes {name!r}, a neuron's variable: the step's loop takes the "
+                                        "pairs in any order, vectorised, so it writes only the pair's own and shared "
+                                        "variables")  # fmt: skip
     frozen = rule.frozen()
     if type(frozen) is not type(rule):
         yield Problem("frozen", f"frozen() returns a {type(frozen).__name__}, not a {type(rule).__name__}")
@@ -90,6 +100,13 @@ def static_problems(rule: object) -> Iterator[Problem]:
         return
     for v in list(rule.check_timing(1.0, 1.0, True))[:1]:  # the first: the others follow from it
         yield Problem("clock", f"the 1 ms step with 1 s checkpoints breaks its clock rules: {v}")
+
+
+def _written(code: str) -> list[str]:
+    """The variables that Brian2 `code` assigns to, statement by statement."""
+    from brian2.parsing.statements import parse_statement
+
+    return [parse_statement(line)[0] for line in code.splitlines() if line.strip() and not line.strip().startswith("#")]
 
 
 def _error_line(err: BaseException, rule: Rule) -> str:

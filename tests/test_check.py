@@ -68,6 +68,12 @@ class LiteralRate(Rmax):
 
 
 @dataclasses.dataclass(frozen=True)
+class WritesItsNeuron(Rmax):
+    def step_code(self, n):
+        return super().step_code(n) + "\nbap_post = 0"
+
+
+@dataclasses.dataclass(frozen=True)
 class OffTheGrid(Rmax):
     @property
     def update_period_ms(self):
@@ -79,6 +85,7 @@ BROKEN = [  # (rule, the checks that refuse it, what their lines name)
     (NeverFrozen(eta=1e-4), ["frozen"], ["learning_rate(t) must be 0"]),
     (NoWeights(eta=1e-4), ["exports"], ["('theta',)"]),
     (OffTheGrid(eta=1e-4), ["clock"], ["multiple of dt=1.0 ms"]),
+    (WritesItsNeuron(eta=1e-4), ["writes"], ["step_code writes 'bap_post'"]),
     (UndeclaredCounter(eta=1e-4), ["[runtime] build"], ["counter 'n_missing' is not a variable"]),
     (FallingCounter(eta=1e-4), ["[runtime] counters"], ["n_down: a sum fell"]),
     (DeafToReward(eta=1e-4), ["[runtime] reward"], ["do not depend on the reward"]),
