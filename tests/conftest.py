@@ -32,9 +32,10 @@ def compose_config():
     return compose
 
 
-@pytest.fixture
+@pytest.fixture(scope="module")
 def on_device(request):
-    """Build inside `with on_device(device) as run:`, then `run(network, duration, environ)`.
+    """Build inside `with on_device(device) as run:`, then `run(network, duration, environ)`
+    (module-scoped, so that a module's fixture can build once for several tests).
 
     The standalone projects of a test file share ~/.cache/spore_kit/tests/<file>: make
     recompiles only the files a test changed (Brian2 rewrites a source only when its text

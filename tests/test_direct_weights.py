@@ -47,18 +47,15 @@ def _pairs(order: str) -> list[tuple[int, int]]:
 
 
 @pytest.fixture(scope="module")
-def standalone_weights(tmp_path_factory):
+def standalone_weights(on_device):
     """Every rule's w per step of each pair, both orders, from one standalone build; the initial w."""
-    from spore_kit.runtime import backend
-
     pre, z, bap, reward = _inputs()
     w_init = np.linspace(0.4, 1.1, N_PRE * N_POST)
     shared = SharedArrays()
     for name, values in (("sk_t_dw_pre", pre), ("sk_t_dw_z", z), ("sk_t_dw_bap", bap), ("sk_t_dw_r", reward)):
         shared.array(name, values.shape, values.dtype)[:] = values
     got = {}
-    directory = tmp_path_factory.mktemp("standalone")
-    with backend.use_device("standalone", str(directory)):
+    with on_device("standalone") as run:
         defaultclock.dt = 1 * ms
         post = NeuronGroup(N_POST, "z : integer\nbap : 1", name="sk_t_dw_post",
                            namespace={"sk_t_dw_z": shared.reader("sk_t_dw_z"), "sk_t_dw_bap": shared.reader("sk_t_dw_bap")})  # fmt: skip
@@ -80,8 +77,7 @@ def standalone_weights(tmp_path_factory):
                 syn.w_0 = [w_init[_pairs("pre-major").index(p)] for p in pairs]
                 monitors[name, order] = StateMonitor(syn, "w_0", record=np.arange(len(pairs)), when="end")
                 objects += [syn, monitors[name, order]]
-        Network(*objects).run(STEPS * ms, namespace={})
-        backend.build_standalone(run=True, environ=shared.environ())
+        run(Network(*objects), STEPS * ms, shared.environ())
         for (name, order), mon in monitors.items():
             got[name, order] = {p: mon.w_0[k] for k, p in enumerate(_pairs(order))}
     shared.close()
