@@ -53,22 +53,7 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    encoder:
-      _schema_: pixel_axis
-    sensor: &id002
-      model: log
-      contrast_threshold: 0.2
-      log_eps: 1.0
-      intensity_threshold: 10
-      noise:
-        threshold_sigma: 0.0
-        shot_rate_hz: 0.0
-        leak_rate_hz: 0.0
-        refractory_s: 0.0
-        cutoff_hz: 0.0
-      record: false
-      _schema_: dvs
-    synapse: &id003
+    synapse: &id002
       beta: 1.0e-07
       tau_e: 1000.0
       tau_g: 50000.0
@@ -95,6 +80,21 @@
       baseline_tau: 0.0
       T_lambda: 0.0
       _schema_: spore
+    encoder:
+      _schema_: pixel_axis
+    sensor: &id003
+      model: log
+      contrast_threshold: 0.2
+      log_eps: 1.0
+      intensity_threshold: 10
+      noise:
+        threshold_sigma: 0.0
+        shot_rate_hz: 0.0
+        leak_rate_hz: 0.0
+        refractory_s: 0.0
+        cutoff_hz: 0.0
+      record: false
+      _schema_: dvs
     task: &id004
       arena_m: 20.0
       wall_height_m: 4.0
@@ -135,9 +135,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.9763170350051951
-    run_s: 29.774458560998028
-    rtf: 120.90899965904634
+    build_s: 0.87937475599756
+    run_s: 26.066450220998377
+    rtf: 138.10856367009055
 1:
   config:
     duration: 3600.0
@@ -165,10 +165,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id002
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id003
+    sensor: *id003
     task: *id004
   choices: *id005
   task:
@@ -178,9 +178,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 4.819168547001027
-    run_s: 29.268153536999307
-    rtf: 123.00058476354047
+    build_s: 0.8344421149959089
+    run_s: 27.544500487012556
+    rtf: 130.69759612077291
 2:
   config:
     duration: 3600.0
@@ -208,10 +208,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id002
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id003
+    sensor: *id003
     task: *id004
   choices: *id005
   task:
@@ -221,9 +221,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.5363600689961459
-    run_s: 33.538284091002424
-    rtf: 107.34001746278368
+    build_s: 0.4393254679889651
+    run_s: 25.358081685000798
+    rtf: 141.96657478745269
 3:
   config:
     duration: 3600.0
@@ -251,10 +251,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id002
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id003
+    sensor: *id003
     task: *id004
   choices: *id005
   task:
@@ -264,9 +264,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.5346023460006109
-    run_s: 31.5971751199977
-    rtf: 113.93423577671591
+    build_s: 0.4533384690003004
+    run_s: 26.600095614005113
+    rtf: 135.33785939117368
 4:
   config:
     duration: 3600.0
@@ -294,10 +294,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id002
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id003
+    sensor: *id003
     task: *id004
   choices: *id005
   task:
@@ -307,9 +307,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.47422052100591827
-    run_s: 34.97010564700031
-    rtf: 102.9450707509888
+    build_s: 0.4789431480021449
+    run_s: 27.588685037000687
+    rtf: 130.48827789986527
 5:
   config:
     duration: 3600.0
@@ -337,10 +337,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id002
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id003
+    sensor: *id003
     task: *id004
   choices: *id005
   task:
@@ -350,9 +350,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.5412709070005803
-    run_s: 38.631885709000926
-    rtf: 93.18727092737356
+    build_s: 0.5727811679971637
+    run_s: 29.549087077000877
+    rtf: 121.83117504168209
 6:
   config:
     duration: 3600.0
@@ -380,10 +380,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id002
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id003
+    sensor: *id003
     task: *id004
   choices: *id005
   task:
@@ -393,9 +393,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.6914431780023733
-    run_s: 33.53056356900197
-    rtf: 107.36473285310645
+    build_s: 0.56538515300781
+    run_s: 27.539085110998712
+    rtf: 130.723296924712
 7:
   config:
     duration: 3600.0
@@ -423,10 +423,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id002
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id003
+    sensor: *id003
     task: *id004
   choices: *id005
   task:
@@ -436,9 +436,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.7392134339970653
-    run_s: 41.50732841400168
-    rtf: 86.73167215420231
+    build_s: 0.5027131489914609
+    run_s: 28.096592295987648
+    rtf: 128.12941733557133
 8:
   config:
     duration: 3600.0
@@ -466,9 +466,6 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    encoder:
-      _schema_: pixel_axis
-    sensor: *id002
     synapse: &id006
       beta: 1.0e-07
       tau_e: 1000.0
@@ -496,6 +493,9 @@
       baseline_tau: 25.0
       T_lambda: 0.0
       _schema_: spore
+    encoder:
+      _schema_: pixel_axis
+    sensor: *id003
     task: *id004
   choices: &id007
     experiment: rules/leaderboard
@@ -523,9 +523,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 15.958238815997902
-    run_s: 34.74037026699807
-    rtf: 103.62583853689817
+    build_s: 0.5306929469952593
+    run_s: 30.209302862000186
+    rtf: 119.16858910797256
 9:
   config:
     duration: 3600.0
@@ -553,10 +553,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id006
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id006
+    sensor: *id003
     task: *id004
   choices: *id007
   task:
@@ -566,9 +566,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 4.391129219999129
-    run_s: 34.775420531004784
-    rtf: 103.52139370364598
+    build_s: 0.6052476270124316
+    run_s: 28.931725083006313
+    rtf: 124.4308795853497
 10:
   config:
     duration: 3600.0
@@ -596,10 +596,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id006
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id006
+    sensor: *id003
     task: *id004
   choices: *id007
   task:
@@ -609,9 +609,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.5503498510006466
-    run_s: 33.928575742997054
-    rtf: 106.10524966533703
+    build_s: 0.5549370310036466
+    run_s: 31.89597922899702
+    rtf: 112.86689065583528
 11:
   config:
     duration: 3600.0
@@ -639,10 +639,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id006
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id006
+    sensor: *id003
     task: *id004
   choices: *id007
   task:
@@ -652,9 +652,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.710938325006282
-    run_s: 33.931294325004274
-    rtf: 106.09674849176407
+    build_s: 0.5988538259989582
+    run_s: 32.31821580999531
+    rtf: 111.39228790243426
 12:
   config:
     duration: 3600.0
@@ -682,10 +682,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id006
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id006
+    sensor: *id003
     task: *id004
   choices: *id007
   task:
@@ -695,9 +695,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.5029329169992707
-    run_s: 42.030800535998424
-    rtf: 85.65147354061654
+    build_s: 0.5285408409981756
+    run_s: 30.109855396003695
+    rtf: 119.56218163963042
 13:
   config:
     duration: 3600.0
@@ -725,10 +725,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id006
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id006
+    sensor: *id003
     task: *id004
   choices: *id007
   task:
@@ -738,9 +738,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.5454772239972954
-    run_s: 38.9715262420068
-    rtf: 92.3751350574414
+    build_s: 0.5008418359939242
+    run_s: 31.150564014998963
+    rtf: 115.56773091705831
 14:
   config:
     duration: 3600.0
@@ -768,10 +768,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id006
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id006
+    sensor: *id003
     task: *id004
   choices: *id007
   task:
@@ -781,9 +781,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.8566495859995484
-    run_s: 31.668134599996847
-    rtf: 113.67894084927751
+    build_s: 0.5212018199963495
+    run_s: 29.324832486003288
+    rtf: 122.76284959916741
 15:
   config:
     duration: 3600.0
@@ -811,10 +811,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id006
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id006
+    sensor: *id003
     task: *id004
   choices: *id007
   task:
@@ -824,9 +824,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.8671932290017139
-    run_s: 32.461646390998794
-    rtf: 110.90010520841095
+    build_s: 0.6810641799966106
+    run_s: 33.95196897200367
+    rtf: 106.03214214081402
 16:
   config:
     duration: 3600.0
@@ -854,9 +854,6 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    encoder:
-      _schema_: pixel_axis
-    sensor: *id002
     synapse: &id008
       Wmin: 0.0
       Wmax: 7.39
@@ -871,6 +868,9 @@
       b: 0.0
       lr: 1.0e-09
       _schema_: rstdp
+    encoder:
+      _schema_: pixel_axis
+    sensor: *id003
     task: *id004
   choices: &id009
     experiment: rules/leaderboard
@@ -898,9 +898,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 14.239351432996045
-    run_s: 69.2314685159945
-    rtf: 51.99947476440276
+    build_s: 0.7454525299981469
+    run_s: 61.36372967599891
+    rtf: 58.66657745557571
 17:
   config:
     duration: 3600.0
@@ -928,10 +928,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id008
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id008
+    sensor: *id003
     task: *id004
   choices: *id009
   task:
@@ -941,9 +941,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 16.690165170999535
-    run_s: 59.951713545997336
-    rtf: 60.048325344995135
+    build_s: 0.49701817700406536
+    run_s: 56.247891506005544
+    rtf: 64.00239908753967
 18:
   config:
     duration: 3600.0
@@ -971,10 +971,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id008
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id008
+    sensor: *id003
     task: *id004
   choices: *id009
   task:
@@ -984,9 +984,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.7539269949993468
-    run_s: 60.2127091930015
-    rtf: 59.78804222976943
+    build_s: 0.5579857800039463
+    run_s: 59.21750752699154
+    rtf: 60.79283222717721
 19:
   config:
     duration: 3600.0
@@ -1014,10 +1014,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id008
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id008
+    sensor: *id003
     task: *id004
   choices: *id009
   task:
@@ -1027,9 +1027,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.5486231589966337
-    run_s: 63.806138486994314
-    rtf: 56.42090377767952
+    build_s: 0.4821864569967147
+    run_s: 61.93834659999993
+    rtf: 58.12231352007068
 20:
   config:
     duration: 3600.0
@@ -1057,10 +1057,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id008
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id008
+    sensor: *id003
     task: *id004
   choices: *id009
   task:
@@ -1070,9 +1070,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.44133831199724227
-    run_s: 53.832007457000145
-    rtf: 66.87471209160466
+    build_s: 0.4249223850056296
+    run_s: 56.226289604994236
+    rtf: 64.0269885366975
 21:
   config:
     duration: 3600.0
@@ -1100,10 +1100,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id008
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id008
+    sensor: *id003
     task: *id004
   choices: *id009
   task:
@@ -1113,9 +1113,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.4927557789997081
-    run_s: 64.36815654599923
-    rtf: 55.9282756129165
+    build_s: 0.6109217750054086
+    run_s: 59.14583622998907
+    rtf: 60.86649930861355
 22:
   config:
     duration: 3600.0
@@ -1143,10 +1143,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id008
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id008
+    sensor: *id003
     task: *id004
   choices: *id009
   task:
@@ -1156,9 +1156,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.5218528609984787
-    run_s: 63.41832741699909
-    rtf: 56.7659247196581
+    build_s: 0.49309275300765876
+    run_s: 67.99201317000552
+    rtf: 52.94739532125119
 23:
   config:
     duration: 3600.0
@@ -1186,10 +1186,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id008
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id008
+    sensor: *id003
     task: *id004
   choices: *id009
   task:
@@ -1199,9 +1199,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.5639988440016168
-    run_s: 68.1790226469966
-    rtf: 52.80216495093137
+    build_s: 0.49830688298970927
+    run_s: 64.25871347700013
+    rtf: 56.0235305876227
 24:
   config:
     duration: 3600.0
@@ -1229,9 +1229,6 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    encoder:
-      _schema_: pixel_axis
-    sensor: *id002
     synapse: &id010
       Wmin: 0.0
       Wmax: 7.39
@@ -1243,6 +1240,9 @@
       tau_plus: 20.0
       tau_minus: 20.0
       _schema_: mstdp
+    encoder:
+      _schema_: pixel_axis
+    sensor: *id003
     task: *id004
   choices: &id011
     experiment: rules/leaderboard
@@ -1270,9 +1270,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 14.291604564001318
-    run_s: 44.5945574100042
-    rtf: 80.72734004065678
+    build_s: 0.4962366440013284
+    run_s: 46.51539764799236
+    rtf: 77.39372728237612
 25:
   config:
     duration: 3600.0
@@ -1300,10 +1300,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id010
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id010
+    sensor: *id003
     task: *id004
   choices: *id011
   task:
@@ -1313,9 +1313,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 3.8427749129987205
-    run_s: 53.479468286001065
-    rtf: 67.31555333997862
+    build_s: 0.5119982150063151
+    run_s: 46.53685911600769
+    rtf: 77.35803550957044
 26:
   config:
     duration: 3600.0
@@ -1343,10 +1343,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id010
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id010
+    sensor: *id003
     task: *id004
   choices: *id011
   task:
@@ -1356,9 +1356,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.5289550899979076
-    run_s: 45.54212921999715
-    rtf: 79.04768752927062
+    build_s: 0.49524473400379065
+    run_s: 39.176560166000854
+    rtf: 91.89168177976582
 27:
   config:
     duration: 3600.0
@@ -1386,10 +1386,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id010
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id010
+    sensor: *id003
     task: *id004
   choices: *id011
   task:
@@ -1399,9 +1399,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.6241874010011088
-    run_s: 43.798173544004385
-    rtf: 82.19520835459156
+    build_s: 0.6313260030001402
+    run_s: 37.349012462000246
+    rtf: 96.38809068011433
 28:
   config:
     duration: 3600.0
@@ -1429,10 +1429,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id010
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id010
+    sensor: *id003
     task: *id004
   choices: *id011
   task:
@@ -1442,9 +1442,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.5435029540021787
-    run_s: 45.04794598100125
-    rtf: 79.91485342124771
+    build_s: 0.41992996499175206
+    run_s: 37.269065524000325
+    rtf: 96.59485552922415
 29:
   config:
     duration: 3600.0
@@ -1472,10 +1472,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id010
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id010
+    sensor: *id003
     task: *id004
   choices: *id011
   task:
@@ -1485,9 +1485,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.43616129699512385
-    run_s: 44.357848945001024
-    rtf: 81.15812839490061
+    build_s: 0.41778545499255415
+    run_s: 37.65990244600107
+    rtf: 95.59238782314657
 30:
   config:
     duration: 3600.0
@@ -1515,10 +1515,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id010
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id010
+    sensor: *id003
     task: *id004
   choices: *id011
   task:
@@ -1528,9 +1528,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.4499104439964867
-    run_s: 43.09674928599998
-    rtf: 83.53298240917358
+    build_s: 0.45424401099444367
+    run_s: 38.767991182990954
+    rtf: 92.8601119157152
 31:
   config:
     duration: 3600.0
@@ -1558,10 +1558,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id010
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id010
+    sensor: *id003
     task: *id004
   choices: *id011
   task:
@@ -1571,9 +1571,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.448126201001287
-    run_s: 50.071009405997756
-    rtf: 71.89789146868635
+    build_s: 0.4140480179921724
+    run_s: 39.711880446993746
+    rtf: 90.65297234678107
 32:
   config:
     duration: 3600.0
@@ -1601,9 +1601,6 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    encoder:
-      _schema_: pixel_axis
-    sensor: *id002
     synapse: &id012
       Wmin: 0.0
       Wmax: 7.39
@@ -1616,6 +1613,9 @@
       tau_minus: 20.0
       tau_z: 25.0
       _schema_: mstdpet
+    encoder:
+      _schema_: pixel_axis
+    sensor: *id003
     task: *id004
   choices: &id013
     experiment: rules/leaderboard
@@ -1643,9 +1643,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 13.190246087993728
-    run_s: 48.900009584001964
-    rtf: 73.61961747299472
+    build_s: 0.6160875929926988
+    run_s: 47.61344062798889
+    rtf: 75.60890270727023
 33:
   config:
     duration: 3600.0
@@ -1673,10 +1673,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id012
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id012
+    sensor: *id003
     task: *id004
   choices: *id013
   task:
@@ -1686,9 +1686,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 3.0412615399982315
-    run_s: 48.20200140399538
-    rtf: 74.68569551349795
+    build_s: 0.44476864101307
+    run_s: 46.678591097996105
+    rtf: 77.12315036334819
 34:
   config:
     duration: 3600.0
@@ -1716,10 +1716,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id012
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id012
+    sensor: *id003
     task: *id004
   choices: *id013
   task:
@@ -1729,9 +1729,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.4173935299986624
-    run_s: 46.31601310300175
-    rtf: 77.72689743380963
+    build_s: 0.4660823669983074
+    run_s: 45.26785781599756
+    rtf: 79.52662603636102
 35:
   config:
     duration: 3600.0
@@ -1759,10 +1759,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id012
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id012
+    sensor: *id003
     task: *id004
   choices: *id013
   task:
@@ -1772,9 +1772,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.389443731000938
-    run_s: 43.25277397999889
-    rtf: 83.23165588557916
+    build_s: 0.4286282149987528
+    run_s: 47.91982645500684
+    rtf: 75.12548075231726
 36:
   config:
     duration: 3600.0
@@ -1802,10 +1802,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id012
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id012
+    sensor: *id003
     task: *id004
   choices: *id013
   task:
@@ -1815,9 +1815,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.4354710860061459
-    run_s: 48.17887997499929
-    rtf: 74.72153777481111
+    build_s: 0.43319520000659395
+    run_s: 48.76388502000191
+    rtf: 73.8251269053595
 37:
   config:
     duration: 3600.0
@@ -1845,10 +1845,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id012
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id012
+    sensor: *id003
     task: *id004
   choices: *id013
   task:
@@ -1858,9 +1858,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.40527546699740924
-    run_s: 50.27942171200266
-    rtf: 71.5998688413835
+    build_s: 0.49971102000563405
+    run_s: 47.61047060599958
+    rtf: 75.61361931898968
 38:
   config:
     duration: 3600.0
@@ -1888,10 +1888,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id012
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id012
+    sensor: *id003
     task: *id004
   choices: *id013
   task:
@@ -1901,9 +1901,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.43498896699748
-    run_s: 45.83638104599959
-    rtf: 78.5402319696047
+    build_s: 0.44206341900280677
+    run_s: 42.75848351500463
+    rtf: 84.19381849070263
 39:
   config:
     duration: 3600.0
@@ -1931,10 +1931,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id012
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id012
+    sensor: *id003
     task: *id004
   choices: *id013
   task:
@@ -1944,9 +1944,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.44991060399479466
-    run_s: 51.910472675001074
-    rtf: 69.35016798129985
+    build_s: 0.4060382449970348
+    run_s: 44.28775664899149
+    rtf: 81.28657381615147
 40:
   config:
     duration: 3600.0
@@ -1974,9 +1974,6 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    encoder:
-      _schema_: pixel_axis
-    sensor: *id002
     synapse: &id014
       Wmin: 0.0
       Wmax: 7.39
@@ -1986,9 +1983,12 @@
       tau_r: 2.0
       tau_m: 20.0
       psp_cutoff: 0.0001
-      eta: 0.1
+      eta: 0.001
       tau_e: 1000.0
       _schema_: rmax
+    encoder:
+      _schema_: pixel_axis
+    sensor: *id003
     task: *id004
   choices: &id015
     experiment: rules/leaderboard
@@ -2016,9 +2016,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 13.078588337004476
-    run_s: 31.778024264000123
-    rtf: 113.28583457840317
+    build_s: 0.4716929689893732
+    run_s: 30.733553792000748
+    rtf: 117.13581918850527
 41:
   config:
     duration: 3600.0
@@ -2046,10 +2046,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id014
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id014
+    sensor: *id003
     task: *id004
   choices: *id015
   task:
@@ -2059,9 +2059,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 2.8374015829976997
-    run_s: 32.62336476200289
-    rtf: 110.35035859308401
+    build_s: 0.54313153399562
+    run_s: 32.55303025500325
+    rtf: 110.58878303492796
 42:
   config:
     duration: 3600.0
@@ -2089,10 +2089,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id014
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id014
+    sensor: *id003
     task: *id004
   choices: *id015
   task:
@@ -2102,9 +2102,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.4099447550033801
-    run_s: 33.36575888800144
-    rtf: 107.89504330125054
+    build_s: 0.4418806909961859
+    run_s: 32.417456138005946
+    rtf: 111.05128004721477
 43:
   config:
     duration: 3600.0
@@ -2132,10 +2132,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id014
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id014
+    sensor: *id003
     task: *id004
   choices: *id015
   task:
@@ -2145,9 +2145,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.4079423169969232
-    run_s: 30.59569499099598
-    rtf: 117.66361251344169
+    build_s: 0.44588916400971357
+    run_s: 34.07597346899274
+    rtf: 105.64628486038121
 44:
   config:
     duration: 3600.0
@@ -2175,10 +2175,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id014
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id014
+    sensor: *id003
     task: *id004
   choices: *id015
   task:
@@ -2188,9 +2188,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.41129547000309685
-    run_s: 30.582525358004204
-    rtf: 117.71428153358143
+    build_s: 0.4788408759923186
+    run_s: 35.194343833994935
+    rtf: 102.28916376394227
 45:
   config:
     duration: 3600.0
@@ -2218,10 +2218,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id014
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id014
+    sensor: *id003
     task: *id004
   choices: *id015
   task:
@@ -2231,9 +2231,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.4195896970049944
-    run_s: 30.905988384998636
-    rtf: 116.4822802349655
+    build_s: 0.4727822139975615
+    run_s: 37.38179323000077
+    rtf: 96.30356622674856
 46:
   config:
     duration: 3600.0
@@ -2261,10 +2261,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id014
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id014
+    sensor: *id003
     task: *id004
   choices: *id015
   task:
@@ -2274,9 +2274,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.45215659600216895
-    run_s: 32.42937831499876
-    rtf: 111.01045370132739
+    build_s: 0.4499350200057961
+    run_s: 36.778898493008455
+    rtf: 97.88221364716368
 47:
   config:
     duration: 3600.0
@@ -2304,10 +2304,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id014
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id014
+    sensor: *id003
     task: *id004
   choices: *id015
   task:
@@ -2317,9 +2317,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.39637871000013547
-    run_s: 36.73881975199765
-    rtf: 97.98899431994552
+    build_s: 0.5252975610055728
+    run_s: 39.10401953100518
+    rtf: 92.06214714437724
 48:
   config:
     duration: 3600.0
@@ -2347,9 +2347,6 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    encoder:
-      _schema_: pixel_axis
-    sensor: *id002
     synapse: &id016
       Wmin: 0.0
       Wmax: 7.39
@@ -2364,6 +2361,9 @@
       tau_abar: 1000.0
       tau_e: 0.0
       _schema_: eh
+    encoder:
+      _schema_: pixel_axis
+    sensor: *id003
     task: *id004
   choices: &id017
     experiment: rules/leaderboard
@@ -2391,9 +2391,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 11.823877660004655
-    run_s: 45.06333245099813
-    rtf: 79.88756721253671
+    build_s: 0.6394285679998575
+    run_s: 52.351529177001794
+    rtf: 68.7658996135206
 49:
   config:
     duration: 3600.0
@@ -2421,10 +2421,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id016
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id016
+    sensor: *id003
     task: *id004
   choices: *id017
   task:
@@ -2434,9 +2434,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 2.746895604999736
-    run_s: 46.88435814600234
-    rtf: 76.78467067394328
+    build_s: 0.5332370949909091
+    run_s: 49.88469108499703
+    rtf: 72.16642865174946
 50:
   config:
     duration: 3600.0
@@ -2464,10 +2464,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id016
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id016
+    sensor: *id003
     task: *id004
   choices: *id017
   task:
@@ -2477,9 +2477,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.503651119004644
-    run_s: 45.09312854899326
-    rtf: 79.83478006163696
+    build_s: 0.6680249780038139
+    run_s: 45.78557575200102
+    rtf: 78.62738298846585
 51:
   config:
     duration: 3600.0
@@ -2507,10 +2507,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id016
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id016
+    sensor: *id003
     task: *id004
   choices: *id017
   task:
@@ -2520,9 +2520,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.5832195849943673
-    run_s: 48.897798714999226
-    rtf: 73.62294611629854
+    build_s: 0.5028710350015899
+    run_s: 48.12265590899915
+    rtf: 74.80883862286545
 52:
   config:
     duration: 3600.0
@@ -2550,10 +2550,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id016
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id016
+    sensor: *id003
     task: *id004
   choices: *id017
   task:
@@ -2563,9 +2563,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.4148671299990383
-    run_s: 47.65928515500127
-    rtf: 75.53617282113647
+    build_s: 0.5093391870032065
+    run_s: 46.058391558006406
+    rtf: 78.16165259410162
 53:
   config:
     duration: 3600.0
@@ -2593,10 +2593,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id016
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id016
+    sensor: *id003
     task: *id004
   choices: *id017
   task:
@@ -2606,9 +2606,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.41479836699727457
-    run_s: 47.2293324170023
-    rtf: 76.22381718662659
+    build_s: 0.5773637430102099
+    run_s: 48.63294577000488
+    rtf: 74.0238935355702
 54:
   config:
     duration: 3600.0
@@ -2636,10 +2636,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id016
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id016
+    sensor: *id003
     task: *id004
   choices: *id017
   task:
@@ -2649,9 +2649,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.5460110400017584
-    run_s: 48.540526685996156
-    rtf: 74.1648318587073
+    build_s: 0.46844391099875793
+    run_s: 43.889408137998544
+    rtf: 82.02434602628405
 55:
   config:
     duration: 3600.0
@@ -2679,10 +2679,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id016
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id016
+    sensor: *id003
     task: *id004
   choices: *id017
   task:
@@ -2692,9 +2692,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.4683841609949013
-    run_s: 45.37154645100236
-    rtf: 79.34488201515705
+    build_s: 0.5715393760037841
+    run_s: 48.28408020299685
+    rtf: 74.55873623075787
 56:
   config:
     duration: 3600.0
@@ -2722,14 +2722,14 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    encoder:
-      _schema_: pixel_axis
-    sensor: *id002
     synapse:
       theta0: 3.0
       w0: 1.0
       update_ms: 100.0
       _schema_: static
+    encoder:
+      _schema_: pixel_axis
+    sensor: *id003
     task: *id004
   choices: &id018
     experiment: rules/leaderboard
@@ -2757,9 +2757,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.5164531729969895
-    run_s: 23.522245973996178
-    rtf: 153.04660974890734
+    build_s: 0.6510775170027046
+    run_s: 23.778463553011534
+    rtf: 151.39750270130727
 57:
   config:
     duration: 3600.0
@@ -2787,14 +2787,14 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    encoder:
-      _schema_: pixel_axis
-    sensor: *id002
     synapse:
       theta0: 3.0
       w0: 1.0
       update_ms: 100.0
       _schema_: static
+    encoder:
+      _schema_: pixel_axis
+    sensor: *id003
     task: *id004
   choices: *id018
   task:
@@ -2804,9 +2804,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 2.728918959001021
-    run_s: 25.61040086000139
-    rtf: 140.56788957265093
+    build_s: 0.48766601500392426
+    run_s: 27.24725760500587
+    rtf: 132.12338842271626
 58:
   config:
     duration: 3600.0
@@ -2834,14 +2834,14 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    encoder:
-      _schema_: pixel_axis
-    sensor: *id002
     synapse:
       theta0: 3.0
       w0: 1.0
       update_ms: 100.0
       _schema_: static
+    encoder:
+      _schema_: pixel_axis
+    sensor: *id003
     task: *id004
   choices: *id018
   task:
@@ -2851,9 +2851,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.5625894110053196
-    run_s: 24.207932177007024
-    rtf: 148.71158650301086
+    build_s: 0.44319034498766996
+    run_s: 27.4723709430109
+    rtf: 131.04074662750784
 59:
   config:
     duration: 3600.0
@@ -2881,14 +2881,14 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    encoder:
-      _schema_: pixel_axis
-    sensor: *id002
     synapse:
       theta0: 3.0
       w0: 1.0
       update_ms: 100.0
       _schema_: static
+    encoder:
+      _schema_: pixel_axis
+    sensor: *id003
     task: *id004
   choices: *id018
   task:
@@ -2898,9 +2898,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.4421538890019292
-    run_s: 24.692651659999683
-    rtf: 145.79236161306
+    build_s: 0.5085318219935289
+    run_s: 28.74381572799757
+    rtf: 125.24433200055144
 60:
   config:
     duration: 3600.0
@@ -2928,14 +2928,14 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    encoder:
-      _schema_: pixel_axis
-    sensor: *id002
     synapse:
       theta0: 3.0
       w0: 1.0
       update_ms: 100.0
       _schema_: static
+    encoder:
+      _schema_: pixel_axis
+    sensor: *id003
     task: *id004
   choices: *id018
   task:
@@ -2945,9 +2945,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.5533403880035621
-    run_s: 25.69148719200166
-    rtf: 140.12423543627173
+    build_s: 0.6194752390001668
+    run_s: 28.84698568598833
+    rtf: 124.79640123191818
 61:
   config:
     duration: 3600.0
@@ -2975,14 +2975,14 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    encoder:
-      _schema_: pixel_axis
-    sensor: *id002
     synapse:
       theta0: 3.0
       w0: 1.0
       update_ms: 100.0
       _schema_: static
+    encoder:
+      _schema_: pixel_axis
+    sensor: *id003
     task: *id004
   choices: *id018
   task:
@@ -2992,9 +2992,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.47374141500040423
-    run_s: 27.346801573003177
-    rtf: 131.64245150898847
+    build_s: 0.7261995090084383
+    run_s: 30.35858023299079
+    rtf: 118.58262054323166
 62:
   config:
     duration: 3600.0
@@ -3022,14 +3022,14 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    encoder:
-      _schema_: pixel_axis
-    sensor: *id002
     synapse:
       theta0: 3.0
       w0: 1.0
       update_ms: 100.0
       _schema_: static
+    encoder:
+      _schema_: pixel_axis
+    sensor: *id003
     task: *id004
   choices: *id018
   task:
@@ -3039,9 +3039,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.6410567339989939
-    run_s: 27.939885824998782
-    rtf: 128.84805695157692
+    build_s: 0.5160883979988284
+    run_s: 24.946198042001924
+    rtf: 144.31056764396234
 63:
   config:
     duration: 3600.0
@@ -3069,14 +3069,14 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
-    encoder:
-      _schema_: pixel_axis
-    sensor: *id002
     synapse:
       theta0: 3.0
       w0: 1.0
       update_ms: 100.0
       _schema_: static
+    encoder:
+      _schema_: pixel_axis
+    sensor: *id003
     task: *id004
   choices: *id018
   task:
@@ -3086,9 +3086,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.4822216309985379
-    run_s: 23.2546447479981
-    rtf: 154.80778309072684
+    build_s: 0.47468918000231497
+    run_s: 25.004090597998584
+    rtf: 143.9764420101788
 64:
   config:
     duration: 3600.0
@@ -3116,10 +3116,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id002
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id003
+    sensor: *id003
     task: *id004
   choices: &id019
     experiment: rules/leaderboard
@@ -3147,9 +3147,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.6085774559978745
-    run_s: 35.157675420996384
-    rtf: 102.39584832875661
+    build_s: 0.5594159840111388
+    run_s: 28.213784924009815
+    rtf: 127.59720149905924
 65:
   config:
     duration: 3600.0
@@ -3177,10 +3177,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id002
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id003
+    sensor: *id003
     task: *id004
   choices: *id019
   task:
@@ -3190,9 +3190,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.6098167999953148
-    run_s: 32.99333638300595
-    rtf: 109.11294202590165
+    build_s: 0.5289508090063464
+    run_s: 28.603050420002546
+    rtf: 125.86070181809929
 66:
   config:
     duration: 3600.0
@@ -3220,10 +3220,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id002
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id003
+    sensor: *id003
     task: *id004
   choices: *id019
   task:
@@ -3233,9 +3233,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.6362310120020993
-    run_s: 30.139666145994852
-    rtf: 119.44392424792638
+    build_s: 0.5511102999880677
+    run_s: 29.112520131006022
+    rtf: 123.6581369046733
 67:
   config:
     duration: 3600.0
@@ -3263,10 +3263,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id002
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id003
+    sensor: *id003
     task: *id004
   choices: *id019
   task:
@@ -3276,9 +3276,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.5257978130030097
-    run_s: 33.728541128999495
-    rtf: 106.73453044504058
+    build_s: 0.5566647789964918
+    run_s: 30.822280403997866
+    rtf: 116.79862595543239
 68:
   config:
     duration: 3600.0
@@ -3306,10 +3306,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id002
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id003
+    sensor: *id003
     task: *id004
   choices: *id019
   task:
@@ -3319,9 +3319,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.6804710939977667
-    run_s: 38.121718993003014
-    rtf: 94.43435645335815
+    build_s: 0.5846614729962312
+    run_s: 31.712427491002018
+    rtf: 113.52016495808945
 69:
   config:
     duration: 3600.0
@@ -3349,10 +3349,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id002
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id003
+    sensor: *id003
     task: *id004
   choices: *id019
   task:
@@ -3362,9 +3362,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.5813217940012692
-    run_s: 36.92049147099897
-    rtf: 97.5068276874862
+    build_s: 0.6747679950058227
+    run_s: 31.581818032995216
+    rtf: 113.98963784285273
 70:
   config:
     duration: 3600.0
@@ -3392,10 +3392,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id002
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id003
+    sensor: *id003
     task: *id004
   choices: *id019
   task:
@@ -3405,9 +3405,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.7030471399993985
-    run_s: 33.16734138299944
-    rtf: 108.5405055059749
+    build_s: 0.5650924550136551
+    run_s: 30.462300806000712
+    rtf: 118.17886058333593
 71:
   config:
     duration: 3600.0
@@ -3435,10 +3435,10 @@
       tau_ms: 100.0
       gain: 1.6
       _schema_: circular
+    synapse: *id002
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
-    synapse: *id003
+    sensor: *id003
     task: *id004
   choices: *id019
   task:
@@ -3448,9 +3448,9 @@
     - 60.0
     - 3600.0
   timing:
-    build_s: 0.5711424940018333
-    run_s: 35.75155334699957
-    rtf: 100.69492547803179
+    build_s: 0.6302762269915547
+    run_s: 29.705098302001716
+    rtf: 121.19131751055035
 72:
   config:
     duration: 3600.0
@@ -6588,7 +6588,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: &id044
       beta: 1.0e-07
       tau_e: 2000.0
@@ -6716,7 +6716,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id044
     task: *id045
   choices: *id046
@@ -6752,7 +6752,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id044
     task: *id045
   choices: *id046
@@ -6788,7 +6788,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id044
     task: *id045
   choices: *id046
@@ -6824,7 +6824,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id044
     task: *id045
   choices: *id046
@@ -6860,7 +6860,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id044
     task: *id045
   choices: *id046
@@ -6896,7 +6896,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id044
     task: *id045
   choices: *id046
@@ -6932,7 +6932,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id044
     task: *id045
   choices: *id046
@@ -6968,7 +6968,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: &id048
       beta: 1.0e-07
       tau_e: 2000.0
@@ -7048,7 +7048,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id048
     task: *id045
   choices: *id049
@@ -7084,7 +7084,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id048
     task: *id045
   choices: *id049
@@ -7120,7 +7120,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id048
     task: *id045
   choices: *id049
@@ -7156,7 +7156,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id048
     task: *id045
   choices: *id049
@@ -7192,7 +7192,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id048
     task: *id045
   choices: *id049
@@ -7228,7 +7228,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id048
     task: *id045
   choices: *id049
@@ -7264,7 +7264,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id048
     task: *id045
   choices: *id049
@@ -7300,7 +7300,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: &id050
       Wmin: 0.0
       Wmax: 7.39
@@ -7367,7 +7367,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id050
     task: *id045
   choices: *id051
@@ -7403,7 +7403,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id050
     task: *id045
   choices: *id051
@@ -7439,7 +7439,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id050
     task: *id045
   choices: *id051
@@ -7475,7 +7475,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id050
     task: *id045
   choices: *id051
@@ -7511,7 +7511,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id050
     task: *id045
   choices: *id051
@@ -7547,7 +7547,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id050
     task: *id045
   choices: *id051
@@ -7583,7 +7583,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id050
     task: *id045
   choices: *id051
@@ -7619,7 +7619,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: &id052
       Wmin: 0.0
       Wmax: 7.39
@@ -7683,7 +7683,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id052
     task: *id045
   choices: *id053
@@ -7719,7 +7719,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id052
     task: *id045
   choices: *id053
@@ -7755,7 +7755,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id052
     task: *id045
   choices: *id053
@@ -7791,7 +7791,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id052
     task: *id045
   choices: *id053
@@ -7827,7 +7827,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id052
     task: *id045
   choices: *id053
@@ -7863,7 +7863,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id052
     task: *id045
   choices: *id053
@@ -7899,7 +7899,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id052
     task: *id045
   choices: *id053
@@ -7935,7 +7935,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: &id054
       Wmin: 0.0
       Wmax: 7.39
@@ -8000,7 +8000,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id054
     task: *id045
   choices: *id055
@@ -8036,7 +8036,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id054
     task: *id045
   choices: *id055
@@ -8072,7 +8072,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id054
     task: *id045
   choices: *id055
@@ -8108,7 +8108,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id054
     task: *id045
   choices: *id055
@@ -8144,7 +8144,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id054
     task: *id045
   choices: *id055
@@ -8180,7 +8180,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id054
     task: *id045
   choices: *id055
@@ -8216,7 +8216,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id054
     task: *id045
   choices: *id055
@@ -8252,7 +8252,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: &id056
       Wmin: 0.0
       Wmax: 7.39
@@ -8317,7 +8317,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id056
     task: *id045
   choices: *id057
@@ -8353,7 +8353,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id056
     task: *id045
   choices: *id057
@@ -8389,7 +8389,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id056
     task: *id045
   choices: *id057
@@ -8425,7 +8425,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id056
     task: *id045
   choices: *id057
@@ -8461,7 +8461,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id056
     task: *id045
   choices: *id057
@@ -8497,7 +8497,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id056
     task: *id045
   choices: *id057
@@ -8533,7 +8533,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id056
     task: *id045
   choices: *id057
@@ -8569,7 +8569,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: &id058
       Wmin: 0.0
       Wmax: 7.39
@@ -8636,7 +8636,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id058
     task: *id045
   choices: *id059
@@ -8672,7 +8672,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id058
     task: *id045
   choices: *id059
@@ -8708,7 +8708,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id058
     task: *id045
   choices: *id059
@@ -8744,7 +8744,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id058
     task: *id045
   choices: *id059
@@ -8780,7 +8780,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id058
     task: *id045
   choices: *id059
@@ -8816,7 +8816,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id058
     task: *id045
   choices: *id059
@@ -8852,7 +8852,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id058
     task: *id045
   choices: *id059
@@ -8888,7 +8888,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse:
       theta0: 3.0
       w0: 1.0
@@ -8946,7 +8946,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse:
       theta0: 3.0
       w0: 1.0
@@ -8986,7 +8986,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse:
       theta0: 3.0
       w0: 1.0
@@ -9026,7 +9026,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse:
       theta0: 3.0
       w0: 1.0
@@ -9066,7 +9066,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse:
       theta0: 3.0
       w0: 1.0
@@ -9106,7 +9106,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse:
       theta0: 3.0
       w0: 1.0
@@ -9146,7 +9146,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse:
       theta0: 3.0
       w0: 1.0
@@ -9186,7 +9186,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse:
       theta0: 3.0
       w0: 1.0
@@ -9226,7 +9226,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id048
     task: *id045
   choices: &id061
@@ -9280,7 +9280,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id048
     task: *id045
   choices: *id061
@@ -9316,7 +9316,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id048
     task: *id045
   choices: *id061
@@ -9352,7 +9352,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id048
     task: *id045
   choices: *id061
@@ -9388,7 +9388,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id048
     task: *id045
   choices: *id061
@@ -9424,7 +9424,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id048
     task: *id045
   choices: *id061
@@ -9460,7 +9460,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id048
     task: *id045
   choices: *id061
@@ -9496,7 +9496,7 @@
     encoder:
       window: 8
       _schema_: pooled
-    sensor: *id002
+    sensor: *id003
     synapse: *id048
     task: *id045
   choices: *id061
@@ -9547,7 +9547,7 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
+    sensor: *id003
     synapse: &id063
       beta: 1.0e-07
       tau_e: 1000.0
@@ -9632,7 +9632,7 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
+    sensor: *id003
     synapse: *id063
     task: *id004
   choices: *id064
@@ -9674,7 +9674,7 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
+    sensor: *id003
     synapse: *id063
     task: *id004
   choices: *id064
@@ -9716,7 +9716,7 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
+    sensor: *id003
     synapse: *id063
     task: *id004
   choices: *id064
@@ -9758,7 +9758,7 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
+    sensor: *id003
     synapse: *id063
     task: *id004
   choices: *id064
@@ -9800,7 +9800,7 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
+    sensor: *id003
     synapse: *id063
     task: *id004
   choices: *id064
@@ -9842,7 +9842,7 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
+    sensor: *id003
     synapse: *id063
     task: *id004
   choices: *id064
@@ -9884,7 +9884,7 @@
       _schema_: circular
     encoder:
       _schema_: pixel_axis
-    sensor: *id002
+    sensor: *id003
     synapse: *id063
     task: *id004
   choices: *id064

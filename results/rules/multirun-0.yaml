@@ -2,7 +2,7 @@ hydra:
   run:
     dir: outputs/${now:%Y-%m-%d}/${now:%H-%M-%S}
   sweep:
-    dir: /work/runs/lb2/reaching
+    dir: /work/runs/lb3/reaching
     subdir: ${hydra.job.num}
   launcher:
     _target_: hydra_plugins.hydra_joblib_launcher.joblib_launcher.JoblibLauncher
@@ -131,7 +131,7 @@ hydra:
     hydra:
     - hydra/launcher=joblib
     - hydra.launcher.n_jobs=2
-    - hydra.sweep.dir=/work/runs/lb2/reaching
+    - hydra.sweep.dir=/work/runs/lb3/reaching
     - hydra.mode=MULTIRUN
     task:
     - +experiment=rules/leaderboard
@@ -154,7 +154,7 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /work/runs/lb2
+    cwd: /work/runs/lb3
     config_sources:
     - path: hydra.conf
       schema: pkg
@@ -239,21 +239,6 @@ decoder:
   tau_ms: 100.0
   gain: 1.6
   _schema_: circular
-encoder:
-  _schema_: pixel_axis
-sensor:
-  model: log
-  contrast_threshold: 0.2
-  log_eps: 1.0
-  intensity_threshold: 10
-  noise:
-    threshold_sigma: 0.0
-    shot_rate_hz: 0.0
-    leak_rate_hz: 0.0
-    refractory_s: 0.0
-    cutoff_hz: 0.0
-  record: false
-  _schema_: dvs
 synapse:
   beta: 1.0e-07
   tau_e: 1000.0
@@ -281,6 +266,21 @@ synapse:
   baseline_tau: 0.0
   T_lambda: 0.0
   _schema_: spore
+encoder:
+  _schema_: pixel_axis
+sensor:
+  model: log
+  contrast_threshold: 0.2
+  log_eps: 1.0
+  intensity_threshold: 10
+  noise:
+    threshold_sigma: 0.0
+    shot_rate_hz: 0.0
+    leak_rate_hz: 0.0
+    refractory_s: 0.0
+    cutoff_hz: 0.0
+  record: false
+  _schema_: dvs
 task:
   arena_m: 20.0
   wall_height_m: 4.0
